@@ -1,0 +1,97 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/SimulateCommand.h"
+
+#include "core/SimulationSummary.h"
+#include "sim/Recording.h"
+#include "sim/Simulation.h"
+#include "sim/control/RandomWalkController.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+namespace dtf::app {
+
+namespace {
+struct SimulateOptions {
+    std::uint64_t seed = 1;
+    double duration = 120.0;
+    int robots = 20;
+    std::string record;
+    bool json = false;
+    bool noNoise = false;
+};
+
+int runSimulate(const SimulateOptions& o) {
+    if (!std::isfinite(o.duration) || o.duration <= 0.0 || o.duration > 1e6) {
+        std::cerr << "dtf simulate: --duration must be a number of seconds in (0, 1e6], got " << o.duration << "\n";
+        return 2;
+    }
+    sim::SimulationSettings settings;
+    settings.seed = o.seed;
+    settings.robotCount = o.robots;
+    settings.steps = static_cast<int>(std::lround(o.duration / sim::Simulation::kControlStep));
+    if (o.noNoise) {
+        settings.noise = sim::NoiseModel::none();
+    }
+    try {
+        // Open the recording first: a path that cannot be written fails before any work is done.
+        std::optional<sim::RecordingWriter> recorder;
+        if (!o.record.empty()) {
+            recorder.emplace(o.record);
+        }
+        const auto start = std::chrono::steady_clock::now();
+        sim::Simulation simulation(sim::Arena::paperHexagon(), settings, sim::RandomWalkController::factory());
+        if (recorder) {
+            simulation.setObserver(&*recorder);
+        }
+        simulation.run();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (recorder) {
+            recorder->finish();
+        }
+        const core::SimulationSummary summary = core::SimulationSummary::of(simulation, wall);
+        if (o.json) {
+            std::cout << summary.json().dump(2) << "\n";
+        } else {
+            std::cout << summary.text();
+            if (recorder) {
+                std::cout << "recording written to " << o.record << "\n";
+            }
+        }
+        return 0;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "dtf simulate: " << e.what() << "\n";
+        return 2;
+    } catch (const std::runtime_error& e) {
+        std::cerr << "dtf simulate: " << e.what() << "\n";
+        return 2;
+    }
+}
+} // namespace
+
+std::function<int()> addSimulateCommand(CLI::App& dtf) {
+    auto options = std::make_shared<SimulateOptions>();
+    CLI::App* cmd = dtf.add_subcommand("simulate", "Run one simulation of the built-in test controller "
+                                                   "(random walk with obstacle avoidance) in the paper's arena "
+                                                   "and print the final positions");
+    cmd->add_option("--seed", options->seed, "Random seed (a whole number); the same seed gives the same run")
+        ->capture_default_str();
+    cmd->add_option("--duration", options->duration, "Simulated time in seconds (100-ms steps)")
+        ->capture_default_str();
+    cmd->add_option("--robots", options->robots, "Number of e-pucks")->capture_default_str();
+    cmd->add_option("--record", options->record,
+                    "Write every step (poses, LEDs, controller states, wall colours) to this recording file");
+    cmd->add_flag("--json", options->json, "Print the result as JSON");
+    cmd->add_flag("--no-noise", options->noNoise, "Turn off sensor, actuator and communication noise");
+    return [cmd, options]() -> int {
+        (void)cmd;
+        return runSimulate(*options);
+    };
+}
+
+} // namespace dtf::app

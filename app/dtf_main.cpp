@@ -1,0 +1,41 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// dtf: the command-line front of DTF Studio. Exit status 0 on success, 2 on bad input, 1 otherwise.
+#include "app/SimulateCommand.h"
+#include "core/Version.h"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <string>
+
+int main(int argc, char** argv) {
+    CLI::App dtf{"DTF Studio command line: design robot swarms from demonstrations", "dtf"};
+    dtf.set_version_flag("--version", std::string("dtf ") + std::string(dtf::core::programVersion()));
+    dtf.require_subcommand(1);
+    const auto simulate = dtf::app::addSimulateCommand(dtf);
+
+    try {
+        dtf.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return dtf.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return dtf.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return dtf.exit(e);
+    } catch (const CLI::ParseError& e) {
+        // One line naming the problem; scripts rely on status 2 for bad input.
+        std::cerr << "dtf: " << e.what() << " (see dtf --help)\n";
+        return 2;
+    }
+    try {
+        if (dtf.got_subcommand("simulate")) {
+            return simulate();
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "dtf: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

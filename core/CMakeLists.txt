@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# core: everything a design needs (missions, features, learning, tuning, experiments). No Qt.
+configure_file(Version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp @ONLY)
+add_library(dtf_core STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
+  SimulationSummary.cpp
+)
+target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dtf_core PUBLIC dtf_sim nlohmann_json::nlohmann_json)
+dtf_configure_target(dtf_core)

@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# sim: the arena, the e-puck and its sensors, RM3, controllers, physics. No Qt.
+add_library(dtf_sim STATIC
+  arena/Arena.cpp
+  arena/FloorPatch.cpp
+  arena/WallSchedule.cpp
+  control/RandomWalkController.cpp
+  io/AtomicFile.cpp
+  physics/PhysicsWorld.cpp
+  robot/GroundSensor.cpp
+  robot/OmnidirectionalCamera.cpp
+  robot/ProximitySensor.cpp
+  robot/RangeAndBearing.cpp
+  robot/ReferenceModel3.cpp
+  Recording.cpp
+  Simulation.cpp
+  StartDistribution.cpp
+)
+target_include_directories(dtf_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dtf_sim PRIVATE box2d::box2d)
+dtf_configure_target(dtf_sim)

@@ -1,0 +1,52 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sim/arena/Arena.h"
+#include "sim/random/RandomGenerator.h"
+
+#include <vector>
+
+namespace dtf::sim {
+
+/// A robot's position and heading.
+struct Pose {
+    Vec2 position;
+    double heading = 0.0;
+    bool operator==(const Pose&) const = default;
+};
+
+/// Where robots start (spec README "Start").
+///
+/// Uniform: each robot in turn is drawn uniformly in the arena (rejection sampling: a point in the
+/// bounding box, heading uniform in [-pi, pi)) until it is at least `clearance` from every wall and from
+/// every robot already placed; at most kAttemptsPerRobot draws per robot. Fixed: the given poses.
+class StartDistribution {
+public:
+    static constexpr int kAttemptsPerRobot = 1000;
+    static constexpr double kDefaultClearance = 0.01;
+
+    /// Uniform in the arena with the default 1-cm clearance.
+    StartDistribution() = default;
+    static StartDistribution uniform(double clearance = kDefaultClearance);
+    static StartDistribution fixed(std::vector<Pose> poses);
+
+    bool isFixed() const { return fixed_; }
+    const std::vector<Pose>& poses() const { return poses_; }
+    double clearance() const { return clearance_; }
+
+    /// The most robots of this radius that the arena can hold with the clearance (a packing bound; random
+    /// placement may fail before it).
+    static int capacity(const Arena& arena, double robotRadius, double clearance);
+
+    /// Draws `count` start poses. Throws std::invalid_argument with a one-line reason when they cannot be
+    /// placed (too many robots, fixed list of the wrong size or outside the arena).
+    std::vector<Pose> draw(const Arena& arena, int count, double robotRadius, RandomGenerator& rng) const;
+
+private:
+    bool fixed_ = false;
+    double clearance_ = kDefaultClearance;
+    std::vector<Pose> poses_;
+};
+
+} // namespace dtf::sim

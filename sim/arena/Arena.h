@@ -1,0 +1,88 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sim/arena/Colour.h"
+#include "sim/arena/FloorPatch.h"
+#include "sim/arena/WallSchedule.h"
+#include "sim/math/Vec2.h"
+
+#include <array>
+#include <vector>
+
+namespace dtf::sim {
+
+/// One straight wall of the arena, from a to b with the arena on its left.
+struct Wall {
+    Vec2 a, b;
+    Vec2 inwardNormal; ///< Unit normal pointing into the arena.
+    double offset = 0.0; ///< inwardNormal.dot(p) - offset is the signed distance of p, positive inside.
+
+    double signedDistance(Vec2 p) const { return inwardNormal.dot(p) - offset; }
+};
+
+/// One RGB block of a wall, with its two LEDs on the inner face.
+struct WallBlock {
+    int wall = 0;     ///< Index of the wall it belongs to.
+    int position = 0; ///< 0.. blocksPerWall-1 from the wall's start vertex.
+    Vec2 centre;
+    std::array<Vec2, 2> leds;
+};
+
+/// The arena: a convex polygon of walls made of RGB blocks, a painted floor and a wall colour schedule.
+///
+/// All geometry questions (inside, distance to walls and patches, floor colour) are answered here,
+/// for physics, sensors and features alike.
+class Arena {
+public:
+    /// Side of one wall block (m), LED spacing along a block and LED height (automode-reference §3.9).
+    static constexpr double kBlockLength = 0.25;
+    static constexpr double kLedOffset = 0.0625;
+    static constexpr double kLedHeight = 0.067;
+
+    /// The paper's arena (spec README "Arena", "Floor"): hexagon of side 1 m with vertices at (+-1, 0),
+    /// white disc r = 0.65 m, black triangles at x >= 0.5 and x <= -0.5, four green blocks at the right
+    /// vertex and the other twenty red before 60 s and blue after.
+    static Arena paperHexagon();
+    /// Indices of the four blocks nearest the vertex (1, 0) of paperHexagon().
+    static std::vector<int> paperGreenBlocks();
+
+    /// vertices: a convex polygon, counter-clockwise; blocksPerWall blocks of equal length per wall.
+    /// Later patches paint over earlier ones; the floor elsewhere has backgroundGrey.
+    Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPatch> patches, WallSchedule schedule,
+          double backgroundGrey = FloorPatch::kGray);
+
+    const std::vector<Vec2>& vertices() const { return vertices_; }
+    const std::vector<Wall>& walls() const { return walls_; }
+    const std::vector<WallBlock>& blocks() const { return blocks_; }
+    const std::vector<FloorPatch>& patches() const { return patches_; }
+    const WallSchedule& schedule() const { return schedule_; }
+    void setSchedule(WallSchedule s) { schedule_ = std::move(s); }
+    double backgroundGrey() const { return backgroundGrey_; }
+
+    /// Area in square metres.
+    double area() const;
+    /// Smallest signed distance from p to the walls (m): positive inside the arena.
+    double signedDistanceToWalls(Vec2 p) const;
+    /// True when p is inside with at least `margin` metres to every wall.
+    bool contains(Vec2 p, double margin = 0.0) const { return signedDistanceToWalls(p) >= margin; }
+    /// Grey level of the floor at p, as the ground sensor reads it (0 black, 0.5 gray, 1 white).
+    double floorGrey(Vec2 p) const;
+    /// Distance from p to patch i (0 inside).
+    double distanceToPatch(int i, Vec2 p) const { return patches_[static_cast<std::size_t>(i)].distance(p); }
+
+    /// Axis-aligned bounding box.
+    Vec2 lowerCorner() const { return lower_; }
+    Vec2 upperCorner() const { return upper_; }
+
+private:
+    std::vector<Vec2> vertices_;
+    std::vector<Wall> walls_;
+    std::vector<WallBlock> blocks_;
+    std::vector<FloorPatch> patches_;
+    WallSchedule schedule_;
+    double backgroundGrey_ = FloorPatch::kGray;
+    Vec2 lower_, upper_;
+};
+
+} // namespace dtf::sim

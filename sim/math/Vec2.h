@@ -1,0 +1,66 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cmath>
+
+namespace dtf::sim {
+
+/// A 2-D vector in metres (or unitless), counter-clockwise angles in radians.
+struct Vec2 {
+    double x = 0.0;
+    double y = 0.0;
+
+    constexpr Vec2() = default;
+    constexpr Vec2(double x_, double y_) : x(x_), y(y_) {}
+
+    /// The vector of the given length pointing at the given angle (ARGoS's CVector2(length, angle)).
+    static Vec2 polar(double length, double angle) { return {length * std::cos(angle), length * std::sin(angle)}; }
+
+    constexpr Vec2 operator+(Vec2 o) const { return {x + o.x, y + o.y}; }
+    constexpr Vec2 operator-(Vec2 o) const { return {x - o.x, y - o.y}; }
+    constexpr Vec2 operator-() const { return {-x, -y}; }
+    constexpr Vec2 operator*(double s) const { return {x * s, y * s}; }
+    constexpr Vec2 operator/(double s) const { return {x / s, y / s}; }
+    constexpr Vec2& operator+=(Vec2 o) {
+        x += o.x;
+        y += o.y;
+        return *this;
+    }
+    constexpr Vec2& operator-=(Vec2 o) {
+        x -= o.x;
+        y -= o.y;
+        return *this;
+    }
+    constexpr bool operator==(const Vec2&) const = default;
+
+    constexpr double dot(Vec2 o) const { return x * o.x + y * o.y; }
+    /// z component of the 3-D cross product: positive when o is counter-clockwise of this.
+    constexpr double cross(Vec2 o) const { return x * o.y - y * o.x; }
+    constexpr double squaredLength() const { return x * x + y * y; }
+    double length() const { return std::sqrt(squaredLength()); }
+    double angle() const { return std::atan2(y, x); }
+    /// Rotates by the angle whose cosine and sine are given (avoids recomputing them per point).
+    constexpr Vec2 rotated(double c, double s) const { return {c * x - s * y, s * x + c * y}; }
+    Vec2 rotated(double angle) const { return rotated(std::cos(angle), std::sin(angle)); }
+};
+
+constexpr Vec2 operator*(double s, Vec2 v) { return v * s; }
+
+/// Maps an angle to [-pi, pi].
+inline double normalizeAngle(double a) {
+    constexpr double pi = 3.14159265358979323846;
+    a = std::remainder(a, 2.0 * pi);
+    return a;
+}
+
+/// Squared distance from p to the segment [a, b].
+inline double squaredDistanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredLength();
+    double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    return (p - (a + ab * t)).squaredLength();
+}
+
+} // namespace dtf::sim

@@ -1,0 +1,86 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sim/physics/PhysicsWorld.h"
+
+#include <box2d/box2d.h>
+
+#include <cmath>
+
+namespace dtf::sim {
+
+namespace {
+constexpr double S = PhysicsWorld::kUnitsPerMetre;
+b2Vec2 toBox2d(Vec2 p) { return {static_cast<float>(p.x * S), static_cast<float>(p.y * S)}; }
+} // namespace
+
+PhysicsWorld::PhysicsWorld(const Arena& arena, int robotCount, double robotRadius, PhysicsSettings settings)
+    : world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))), settings_(settings) {
+    world_->SetAllowSleeping(false);
+    world_->SetContinuousPhysics(false); // 1.2 cm per step at most: no tunnelling through 3.5-cm bodies
+
+    b2BodyDef wallDef;
+    wallDef.type = b2_staticBody;
+    b2Body* walls = world_->CreateBody(&wallDef);
+    std::vector<b2Vec2> loop;
+    for (const Vec2& v : arena.vertices()) {
+        loop.push_back(toBox2d(v));
+    }
+    b2ChainShape chain;
+    chain.CreateLoop(loop.data(), static_cast<int32>(loop.size()));
+    b2FixtureDef wallFixture;
+    wallFixture.shape = &chain;
+    wallFixture.friction = 0.0f;
+    walls->CreateFixture(&wallFixture);
+
+    b2CircleShape disc;
+    disc.m_radius = static_cast<float>(robotRadius * S);
+    b2FixtureDef robotFixture;
+    robotFixture.shape = &disc;
+    robotFixture.density = 1.0f;
+    robotFixture.friction = 0.0f; // robots slide along each other and the walls, as in ARGoS's 2-D engine
+    robotFixture.restitution = 0.0f;
+    bodies_.reserve(static_cast<std::size_t>(robotCount));
+    for (int i = 0; i < robotCount; ++i) {
+        b2BodyDef def;
+        def.type = b2_dynamicBody;
+        def.position = toBox2d({0.0, 0.0});
+        def.userData.pointer = static_cast<uintptr_t>(i);
+        b2Body* body = world_->CreateBody(&def);
+        body->CreateFixture(&robotFixture);
+        bodies_.push_back(body);
+    }
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+void PhysicsWorld::setPose(int robot, Vec2 position, double heading) {
+    b2Body* b = bodies_[static_cast<std::size_t>(robot)];
+    b->SetTransform(toBox2d(position), static_cast<float>(heading));
+    b->SetLinearVelocity({0.0f, 0.0f});
+    b->SetAngularVelocity(0.0f);
+}
+
+void PhysicsWorld::setWheelSpeeds(int robot, double left, double right, double wheelDistance) {
+    b2Body* b = bodies_[static_cast<std::size_t>(robot)];
+    const double v = 0.5 * (left + right) * S;
+    const double omega = (right - left) / wheelDistance;
+    const float a = b->GetAngle();
+    b->SetLinearVelocity({static_cast<float>(v * std::cos(a)), static_cast<float>(v * std::sin(a))});
+    b->SetAngularVelocity(static_cast<float>(omega));
+}
+
+void PhysicsWorld::step(double dt) {
+    const float h = static_cast<float>(dt / settings_.substeps);
+    for (int i = 0; i < settings_.substeps; ++i) {
+        world_->Step(h, settings_.velocityIterations, settings_.positionIterations);
+    }
+}
+
+Vec2 PhysicsWorld::position(int robot) const {
+    const b2Vec2 p = bodies_[static_cast<std::size_t>(robot)]->GetPosition();
+    return {p.x / S, p.y / S};
+}
+
+double PhysicsWorld::heading(int robot) const { return bodies_[static_cast<std::size_t>(robot)]->GetAngle(); }
+
+} // namespace dtf::sim

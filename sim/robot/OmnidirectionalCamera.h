@@ -1,0 +1,48 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sim/arena/Arena.h"
+#include "sim/robot/Epuck.h"
+
+#include <cmath>
+#include <span>
+#include <vector>
+
+namespace dtf::sim {
+
+/// One lit LED seen by the camera.
+struct CameraBlob {
+    Colour colour = Colour::Off;
+    double distanceCm = 0.0; ///< Horizontal distance from the camera, cm (as the reference reports).
+    Vec2 direction;          ///< Unit vector towards the LED, robot frame.
+
+    double angle() const { return std::atan2(direction.y, direction.x); }
+};
+
+/// The omnidirectional camera (automode-reference.md §3.7): sees every lit LED of other robots and of
+/// wall blocks within 0.335 m (3-D distance from the camera, 12.2 cm high), unless another robot's body
+/// is in the line of sight; LEDs closer than 6 cm are dropped, as the modules drop them.
+///
+/// Line of sight is tested in the plane against the discs of robots other than the observer and the
+/// LED's owner: LEDs sit on the rim of their own robot and are visible all around it.
+class OmnidirectionalCamera {
+public:
+    static constexpr double kHeight = 0.122;
+    static constexpr double kRange = 0.335;
+    static constexpr double kMinimumDistance = 0.06;
+    /// Beyond this centre-to-centre distance no LED of another robot can be seen.
+    static constexpr double kRobotReach = kRange + epuck::kLedReach;
+
+    /// `near` must hold every robot within kRobotReach; blockColours the current colour of each block.
+    void capture(const RobotBody& self, std::span<const Neighbour> near, std::span<const RobotBody> robots,
+                 const Arena& arena, std::span<const Colour> blockColours, std::vector<CameraBlob>& out) const;
+
+    /// Largest horizontal distance at which an LED at the given height is seen.
+    static double horizontalRange(double ledHeight) {
+        const double dz = kHeight - ledHeight;
+        return std::sqrt(kRange * kRange - dz * dz);
+    }
+};
+
+} // namespace dtf::sim

@@ -1,0 +1,98 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sim/robot/ProximitySensor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dtf::sim {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+struct Directions {
+    std::array<double, ProximitySensor::kCount> angle;
+    std::array<Vec2, ProximitySensor::kCount> unit;
+};
+
+const Directions& sensorDirections() {
+    // The reference reports the angles as pi / k for these k (argos3-epuck control interface).
+    static const Directions d = [] {
+        Directions r{};
+        constexpr double divisors[ProximitySensor::kCount] = {10.5884, 3.5999, 2.0,    1.2,
+                                                              0.8571,  0.6667, 0.5806, 0.5247};
+        for (int i = 0; i < ProximitySensor::kCount; ++i) {
+            r.angle[i] = normalizeAngle(kPi / divisors[i]);
+            r.unit[i] = Vec2::polar(1.0, r.angle[i]);
+        }
+        return r;
+    }();
+    return d;
+}
+} // namespace
+
+const std::array<double, ProximitySensor::kCount>& ProximitySensor::angles() { return sensorDirections().angle; }
+
+const std::array<Vec2, ProximitySensor::kCount>& ProximitySensor::directions() { return sensorDirections().unit; }
+
+double ProximitySensor::valueAtDistance(double x) {
+    const double v = 298.701 * x * x - 36.8961 * x + 1.08212;
+    return std::clamp(v, 0.0, 1.0);
+}
+
+void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> near, const Arena& arena,
+                           RandomGenerator& rng, Readings& out) const {
+    const Directions& dirs = sensorDirections();
+    std::array<double, kCount> hit;
+    hit.fill(kRayLength + 1.0); // "no hit"
+
+    // Walls: the arena is convex, so from inside the first crossing of any wall line is the boundary.
+    for (const Wall& w : arena.walls()) {
+        const double centreDistance = w.signedDistance(self.position);
+        if (centreDistance > kRingRadius + kRayLength) {
+            continue;
+        }
+        for (int i = 0; i < kCount; ++i) {
+            const Vec2 u = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);
+            const double originDistance = centreDistance + kRingRadius * u.dot(w.inwardNormal);
+            const double approach = -u.dot(w.inwardNormal); // > 0 when the ray heads for the wall
+            if (originDistance <= 0.0) {
+                hit[i] = 0.0;
+            } else if (approach > 0.0) {
+                hit[i] = std::min(hit[i], originDistance / approach);
+            }
+        }
+    }
+    // Robots: ray against disc, origin-relative coordinates.
+    constexpr double r2 = epuck::kBodyRadius * epuck::kBodyRadius;
+    for (const Neighbour& n : near) {
+        if (n.distance > kRobotReach) {
+            continue;
+        }
+        for (int i = 0; i < kCount; ++i) {
+            const Vec2 u = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);
+            const Vec2 f = u * kRingRadius - n.offset; // ray origin minus disc centre
+            const double c = f.squaredLength() - r2;
+            if (c <= 0.0) {
+                hit[i] = 0.0;
+                continue;
+            }
+            const double b = f.dot(u);
+            const double disc = b * b - c;
+            if (b >= 0.0 || disc < 0.0) {
+                continue;
+            }
+            const double t = -b - std::sqrt(disc);
+            hit[i] = std::min(hit[i], t);
+        }
+    }
+    for (int i = 0; i < kCount; ++i) {
+        double v = hit[i] <= kRayLength ? valueAtDistance(hit[i]) : 0.0;
+        if (noise_ > 0.0) {
+            v += rng.uniform(-noise_, noise_);
+        }
+        out[i] = std::clamp(v, 0.0, 1.0);
+    }
+}
+
+} // namespace dtf::sim

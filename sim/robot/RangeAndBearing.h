@@ -1,0 +1,42 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sim/random/RandomGenerator.h"
+#include "sim/robot/Epuck.h"
+
+#include <span>
+#include <vector>
+
+namespace dtf::sim {
+
+/// One message received by the range-and-bearing board, as the reference reports it.
+struct RabPacket {
+    int sender = 0;       ///< The sender's robot index (byte 0 of its payload).
+    double rangeCm = 0.0; ///< Centre distance in cm minus 7 cm (two body radii), as the e-puck sensor reports.
+    double bearing = 0.0; ///< Direction of the sender in the receiver's frame, [-pi, pi].
+};
+
+/// The range-and-bearing board (automode-reference.md §3.6): every robot broadcasts each step; a robot
+/// within range is heard unless its packet is lost, independently per packet.
+class RangeAndBearing {
+public:
+    static constexpr double kDefaultRange = 0.5;
+    static constexpr double kDefaultLossProbability = 0.85;
+
+    explicit RangeAndBearing(double range = kDefaultRange, double lossProbability = kDefaultLossProbability);
+
+    double range() const { return range_; }
+    double lossProbability() const { return loss_; }
+
+    /// The packets `self` receives this step from the robots in `near` (in their order), appended to out.
+    void receive(const RobotBody& self, std::span<const Neighbour> near, RandomGenerator& rng,
+                 std::vector<RabPacket>& out) const;
+
+private:
+    double range_;
+    double loss_;
+    std::uint64_t keepThreshold_; // a packet is kept when 64 random bits fall below this
+};
+
+} // namespace dtf::sim
