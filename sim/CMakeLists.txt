@@ -2,6 +2,7 @@
 # sim: the arena, the e-puck and its sensors, RM3, controllers, physics. No Qt.
 add_library(dtf_sim STATIC
   arena/Arena.cpp
+  arena/FloorGrid.cpp
   arena/FloorPatch.cpp
   arena/WallSchedule.cpp
   control/RandomWalkController.cpp
@@ -19,3 +20,5 @@ add_library(dtf_sim STATIC
 target_include_directories(dtf_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dtf_sim PRIVATE box2d::box2d)
 dtf_configure_target(dtf_sim)
+# The hot path: no errno from math functions lets sqrt compile to one instruction.
+target_compile_options(dtf_sim PRIVATE -fno-math-errno)

@@ -26,8 +26,11 @@ Simulation::Simulation(Arena arena, SimulationSettings settings, const Controlle
     for (auto& list : neighbours_) {
         list.reserve(static_cast<std::size_t>(n));
     }
-    packetScratch_.reserve(static_cast<std::size_t>(n));
-    blobScratch_.reserve(64);
+    proximityReadings_.resize(static_cast<std::size_t>(n));
+    groundReadings_.resize(static_cast<std::size_t>(n));
+    packets_.resize(static_cast<std::size_t>(n));
+    cameraSummaries_.resize(static_cast<std::size_t>(n));
+    blobs_.resize(static_cast<std::size_t>(n));
     controllers_.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
         controllers_.push_back(controllers(i));
@@ -88,19 +91,42 @@ void Simulation::updateNeighbours() {
 }
 
 void Simulation::sense() {
-    ProximitySensor::Readings prox;
-    GroundSensor::Readings ground;
-    for (std::size_t i = 0; i < robots_.size(); ++i) {
-        const RobotBody& self = robots_[i];
-        const auto& near = neighbours_[i];
-        proximity_.read(self, near, arena_, rng_, prox);
-        ground_.read(self, arena_, rng_, ground);
-        packetScratch_.clear();
-        rab_.receive(self, near, rng_, packetScratch_);
-        blobScratch_.clear();
-        camera_.capture(self, near, robots_, arena_, blockColours_, blobScratch_);
-        rm3_[i].update(steps_, prox, ground, packetScratch_, blobScratch_);
+    const std::size_t n = robots_.size();
+    const bool timing = settings_.profile;
+    auto t = timing ? Clock::now() : Clock::time_point{};
+    auto lap = [&](double& into) {
+        if (timing) {
+            const auto now = Clock::now();
+            into += seconds(t, now);
+            t = now;
+        }
+    };
+    updateNeighbours();
+    lap(profile_.neighbours);
+    for (std::size_t i = 0; i < n; ++i) {
+        proximity_.read(robots_[i], neighbours_[i], arena_, rng_, proximityReadings_[i]);
     }
+    lap(profile_.proximity);
+    for (std::size_t i = 0; i < n; ++i) {
+        ground_.read(robots_[i], arena_, rng_, groundReadings_[i]);
+    }
+    lap(profile_.ground);
+    for (std::size_t i = 0; i < n; ++i) {
+        packets_[i].clear();
+        rab_.receive(robots_[i], neighbours_[i], rng_, packets_[i]);
+    }
+    lap(profile_.rangeAndBearing);
+    for (std::size_t i = 0; i < n; ++i) {
+        blobs_[i].clear();
+        camera_.capture(robots_[i], neighbours_[i], robots_, arena_, blockColours_, cameraSummaries_[i],
+                        settings_.keepCameraBlobs ? &blobs_[i] : nullptr);
+    }
+    lap(profile_.camera);
+    for (std::size_t i = 0; i < n; ++i) {
+        rm3_[i].update(steps_, proximityReadings_[i], groundReadings_[i], packets_[i], cameraSummaries_[i],
+                       blobs_[i]);
+    }
+    lap(profile_.referenceModel);
 }
 
 void Simulation::control() {
@@ -131,7 +157,8 @@ void Simulation::syncFromPhysics() {
     for (std::size_t i = 0; i < robots_.size(); ++i) {
         RobotBody& b = robots_[i];
         b.position = physics_.position(static_cast<int>(i));
-        b.setHeading(physics_.heading(static_cast<int>(i)));
+        const Vec2 direction = physics_.headingDirection(static_cast<int>(i));
+        b.setHeading(physics_.heading(static_cast<int>(i)), direction.x, direction.y);
     }
 }
 
@@ -139,7 +166,6 @@ void Simulation::step() {
     arena_.schedule().coloursAt(time(), blockColours_.data(), static_cast<int>(blockColours_.size()));
     if (settings_.profile) {
         const auto t0 = Clock::now();
-        updateNeighbours();
         sense();
         const auto t1 = Clock::now();
         control();
@@ -152,7 +178,6 @@ void Simulation::step() {
         profile_.physics += seconds(t2, t3);
         ++profile_.steps;
     } else {
-        updateNeighbours();
         sense();
         control();
         move();

@@ -37,6 +37,8 @@ struct SimulationSettings {
     double rabRange = RangeAndBearing::kDefaultRange;
     /// Robot positions are captured after these numbers of steps (the ends of the sub-missions).
     std::vector<int> captureSteps = {600, 1200};
+    /// Keep every camera blob in ReferenceModel3::blobs() (tests, views); the modules need only the sums.
+    bool keepCameraBlobs = false;
     /// Measure the time spent in physics, sensors and control (a few clock reads per step).
     bool profile = false;
 };
@@ -50,7 +52,13 @@ struct Capture {
 /// Seconds spent per phase, when SimulationSettings::profile is on.
 struct StepProfile {
     double physics = 0.0;
-    double sensors = 0.0;
+    double sensors = 0.0; ///< all of the following
+    double neighbours = 0.0;
+    double proximity = 0.0;
+    double ground = 0.0;
+    double rangeAndBearing = 0.0;
+    double camera = 0.0;
+    double referenceModel = 0.0;
     double control = 0.0;
     int steps = 0;
 };
@@ -129,8 +137,12 @@ private:
     std::vector<std::vector<Neighbour>> neighbours_;
     std::vector<Colour> blockColours_;
     std::vector<double> wheelSpeeds_; // left, right per robot
-    std::vector<RabPacket> packetScratch_;
-    std::vector<CameraBlob> blobScratch_;
+    // This step's readings, one per robot: each sensor runs over all robots in turn.
+    std::vector<ProximitySensor::Readings> proximityReadings_;
+    std::vector<GroundSensor::Readings> groundReadings_;
+    std::vector<std::vector<RabPacket>> packets_;
+    std::vector<CameraSummary> cameraSummaries_;
+    std::vector<std::vector<CameraBlob>> blobs_;
     std::vector<Capture> captures_;
     StepProfile profile_;
     SimulationObserver* observer_ = nullptr;

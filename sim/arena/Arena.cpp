@@ -43,7 +43,7 @@ Arena Arena::paperHexagon() {
 Arena::Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPatch> patches, WallSchedule schedule,
              double backgroundGrey)
     : vertices_(std::move(vertices)), patches_(std::move(patches)), schedule_(std::move(schedule)),
-      backgroundGrey_(backgroundGrey) {
+      backgroundGrey_(backgroundGrey), blocksPerWall_(blocksPerWall) {
     const std::size_t n = vertices_.size();
     if (n < 3) {
         throw std::invalid_argument("arena: needs at least 3 vertices");
@@ -74,6 +74,7 @@ Arena::Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPat
             blocks_.push_back(blk);
         }
     }
+    floorGrid_ = FloorGrid(patches_, backgroundGrey_, lower_, upper_);
 }
 
 double Arena::area() const {
@@ -92,14 +93,14 @@ double Arena::signedDistanceToWalls(Vec2 p) const {
     return d;
 }
 
-double Arena::floorGrey(Vec2 p) const {
-    double grey = backgroundGrey_;
-    for (const FloorPatch& patch : patches_) {
-        if (patch.contains(p)) {
-            grey = patch.grey();
+double Arena::floorGreyExact(Vec2 p) const {
+    // Later patches paint over earlier ones: the last one containing p decides.
+    for (auto it = patches_.rbegin(); it != patches_.rend(); ++it) {
+        if (it->contains(p)) {
+            return it->grey();
         }
     }
-    return grey;
+    return backgroundGrey_;
 }
 
 } // namespace dtf::sim

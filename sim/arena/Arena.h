@@ -3,6 +3,7 @@
 #pragma once
 
 #include "sim/arena/Colour.h"
+#include "sim/arena/FloorGrid.h"
 #include "sim/arena/FloorPatch.h"
 #include "sim/arena/WallSchedule.h"
 #include "sim/math/Vec2.h"
@@ -54,7 +55,9 @@ public:
 
     const std::vector<Vec2>& vertices() const { return vertices_; }
     const std::vector<Wall>& walls() const { return walls_; }
+    /// Blocks in wall order: wall w holds blocks [w * blocksPerWall(), (w + 1) * blocksPerWall()).
     const std::vector<WallBlock>& blocks() const { return blocks_; }
+    int blocksPerWall() const { return blocksPerWall_; }
     const std::vector<FloorPatch>& patches() const { return patches_; }
     const WallSchedule& schedule() const { return schedule_; }
     void setSchedule(WallSchedule s) { schedule_ = std::move(s); }
@@ -67,7 +70,12 @@ public:
     /// True when p is inside with at least `margin` metres to every wall.
     bool contains(Vec2 p, double margin = 0.0) const { return signedDistanceToWalls(p) >= margin; }
     /// Grey level of the floor at p, as the ground sensor reads it (0 black, 0.5 gray, 1 white).
-    double floorGrey(Vec2 p) const;
+    double floorGrey(Vec2 p) const {
+        const double g = floorGrid_.lookup(p);
+        return g >= 0.0 ? g : floorGreyExact(p);
+    }
+    /// The same from the patches alone (no cache).
+    double floorGreyExact(Vec2 p) const;
     /// Distance from p to patch i (0 inside).
     double distanceToPatch(int i, Vec2 p) const { return patches_[static_cast<std::size_t>(i)].distance(p); }
 
@@ -82,6 +90,8 @@ private:
     std::vector<FloorPatch> patches_;
     WallSchedule schedule_;
     double backgroundGrey_ = FloorPatch::kGray;
+    int blocksPerWall_ = 0;
+    FloorGrid floorGrid_;
     Vec2 lower_, upper_;
 };
 

@@ -31,6 +31,25 @@ FloorPatch FloorPatch::polygon(std::string name, std::vector<Vec2> vertices, dou
     p.name_ = std::move(name);
     p.vertices_ = std::move(vertices);
     p.grey_ = grey;
+    // Convex (either orientation): keep the inward half-plane of every edge.
+    const std::size_t n = p.vertices_.size();
+    double area2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        area2 += p.vertices_[i].cross(p.vertices_[(i + 1) % n]);
+    }
+    const double orientation = area2 >= 0.0 ? 1.0 : -1.0;
+    bool convex = true;
+    for (std::size_t i = 0; i < n && convex; ++i) {
+        const Vec2 a = p.vertices_[i], b = p.vertices_[(i + 1) % n], c = p.vertices_[(i + 2) % n];
+        convex = orientation * (b - a).cross(c - b) > 0.0;
+    }
+    if (convex) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec2 a = p.vertices_[i], b = p.vertices_[(i + 1) % n];
+            const Vec2 inward = Vec2{-(b - a).y, (b - a).x} * orientation;
+            p.edgeHalfPlanes_.emplace_back(inward, inward.dot(a));
+        }
+    }
     return p;
 }
 
@@ -55,6 +74,14 @@ bool FloorPatch::contains(Vec2 q) const {
     case Kind::HalfPlane:
         return normal_.dot(q) >= offset_;
     case Kind::Polygon: {
+        if (!edgeHalfPlanes_.empty()) {
+            for (const auto& [n, c] : edgeHalfPlanes_) {
+                if (n.dot(q) < c) {
+                    return false;
+                }
+            }
+            return true;
+        }
         // Crossing number; points on an edge count as inside through the distance test below.
         bool inside = false;
         const std::size_t n = vertices_.size();

@@ -38,6 +38,9 @@ public:
     Vec2 normal() const { return normal_; }                    ///< Half-plane only (unit length).
     double offset() const { return offset_; }                  ///< Half-plane only.
 
+    /// True for a convex polygon (contains() is then a few dot products).
+    bool isConvex() const { return !edgeHalfPlanes_.empty(); }
+
     bool contains(Vec2 p) const;
     /// Euclidean distance in metres from p to the patch, 0 inside it.
     double distance(Vec2 p) const;
@@ -51,6 +54,8 @@ private:
     Vec2 centre_;
     double radius_ = 0.0;
     std::vector<Vec2> vertices_;
+    // For convex polygons: one inward half-plane per edge (normal, offset), so contains() is a few dot products.
+    std::vector<std::pair<Vec2, double>> edgeHalfPlanes_;
     Vec2 normal_;
     double offset_ = 0.0;
 };

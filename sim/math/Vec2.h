@@ -47,6 +47,10 @@ struct Vec2 {
 
 constexpr Vec2 operator*(double s, Vec2 v) { return v * s; }
 
+/// Clamps to [0, 1] without branches: noise makes clamping branches unpredictable, and GCC keeps the
+/// branch for the ?: and std::min/max spellings but not for fmin/fmax.
+inline double clamp01(double v) { return std::fmin(std::fmax(v, 0.0), 1.0); }
+
 /// Maps an angle to [-pi, pi].
 inline double normalizeAngle(double a) {
     constexpr double pi = 3.14159265358979323846;

@@ -64,8 +64,8 @@ void PhysicsWorld::setWheelSpeeds(int robot, double left, double right, double w
     b2Body* b = bodies_[static_cast<std::size_t>(robot)];
     const double v = 0.5 * (left + right) * S;
     const double omega = (right - left) / wheelDistance;
-    const float a = b->GetAngle();
-    b->SetLinearVelocity({static_cast<float>(v * std::cos(a)), static_cast<float>(v * std::sin(a))});
+    const b2Rot& q = b->GetTransform().q;
+    b->SetLinearVelocity({static_cast<float>(v * q.c), static_cast<float>(v * q.s)});
     b->SetAngularVelocity(static_cast<float>(omega));
 }
 
@@ -79,6 +79,11 @@ void PhysicsWorld::step(double dt) {
 Vec2 PhysicsWorld::position(int robot) const {
     const b2Vec2 p = bodies_[static_cast<std::size_t>(robot)]->GetPosition();
     return {p.x / S, p.y / S};
+}
+
+Vec2 PhysicsWorld::headingDirection(int robot) const {
+    const b2Rot& q = bodies_[static_cast<std::size_t>(robot)]->GetTransform().q;
+    return {q.c, q.s};
 }
 
 double PhysicsWorld::heading(int robot) const { return bodies_[static_cast<std::size_t>(robot)]->GetAngle(); }

@@ -43,6 +43,8 @@ public:
 
     Vec2 position(int robot) const;
     double heading(int robot) const;
+    /// Cosine and sine of the heading, as Box2D keeps them (saves a sincos per robot and step).
+    Vec2 headingDirection(int robot) const;
 
 private:
     std::unique_ptr<b2World> world_;

@@ -44,9 +44,19 @@ public:
     }
 
     /// Uniform in [0, 1).
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+    // (Conversions go through int64_t: x86 has no direct unsigned 64-bit conversion and the compiler's
+    // branchy substitute costs more than the generator.)
+    double uniform() { return static_cast<double>(static_cast<std::int64_t>(next() >> 11)) * 0x1.0p-53; }
     /// Uniform in [lo, hi).
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+    /// Two independent uniforms in [0, 1) with 32-bit resolution from one draw: for sensor noise, where
+    /// 2^-32 is far below anything a sensor resolves and the draws are many.
+    void uniformPair(double& a, double& b) {
+        const std::uint64_t x = next();
+        a = static_cast<double>(static_cast<std::int64_t>(x >> 32)) * 0x1.0p-32;
+        b = static_cast<double>(static_cast<std::int64_t>(x & 0xFFFFFFFFu)) * 0x1.0p-32;
+    }
 
     /// Uniform integer in [lo, hi], both included, without modulo bias (Lemire's method).
     std::int64_t uniformInt(std::int64_t lo, std::int64_t hi) {

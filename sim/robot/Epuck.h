@@ -27,8 +27,12 @@ struct RobotBody {
     double cosHeading = 1.0;
     double sinHeading = 0.0;
     Colour led = Colour::Off;
+    /// The three LEDs relative to the centre, world frame (kept with the heading: every camera uses them).
+    Vec2 ledOffsets[3] = {epuck::kLedPositions[0], epuck::kLedPositions[1], epuck::kLedPositions[2]};
 
     void setHeading(double h);
+    /// Sets the heading with its cosine and sine already known.
+    void setHeading(double h, double c, double s);
     /// A point given in this robot's frame, in world coordinates.
     Vec2 toWorld(Vec2 local) const { return position + local.rotated(cosHeading, sinHeading); }
     /// A world direction expressed in this robot's frame.
@@ -42,10 +46,16 @@ struct Neighbour {
     double distance = 0.0;
 };
 
-inline void RobotBody::setHeading(double h) {
-    heading = normalizeAngle(h);
-    cosHeading = std::cos(heading);
-    sinHeading = std::sin(heading);
+inline void RobotBody::setHeading(double h) { setHeading(h, std::cos(h), std::sin(h)); }
+
+inline void RobotBody::setHeading(double h, double c, double s) {
+    constexpr double pi = 3.14159265358979323846;
+    heading = (h > pi || h < -pi) ? normalizeAngle(h) : h;
+    cosHeading = c;
+    sinHeading = s;
+    for (int i = 0; i < 3; ++i) {
+        ledOffsets[i] = epuck::kLedPositions[i].rotated(cosHeading, sinHeading);
+    }
 }
 
 } // namespace dtf::sim

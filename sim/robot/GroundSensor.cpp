@@ -8,11 +8,15 @@ namespace dtf::sim {
 
 void GroundSensor::read(const RobotBody& self, const Arena& arena, RandomGenerator& rng, Readings& out) const {
     for (int i = 0; i < kCount; ++i) {
-        double v = arena.floorGrey(self.toWorld(kPositions[i]));
-        if (noise_ > 0.0) {
-            v += rng.uniform(-noise_, noise_);
+        out[i] = arena.floorGrey(self.toWorld(kPositions[i]));
+    }
+    if (noise_ > 0.0) {
+        double u[4];
+        rng.uniformPair(u[0], u[1]);
+        rng.uniformPair(u[2], u[3]); // the fourth is not used: one draw more keeps the code simple
+        for (int i = 0; i < kCount; ++i) {
+            out[i] = clamp01(out[i] + noise_ * (2.0 * u[i] - 1.0));
         }
-        out[i] = std::clamp(v, 0.0, 1.0);
     }
 }
 

@@ -5,6 +5,7 @@
 #include "sim/arena/Arena.h"
 #include "sim/robot/Epuck.h"
 
+#include <array>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -18,6 +19,13 @@ struct CameraBlob {
     Vec2 direction;          ///< Unit vector towards the LED, robot frame.
 
     double angle() const { return std::atan2(direction.y, direction.x); }
+};
+
+/// What the modules need of the camera: per colour code, how many blobs (at 6 cm or more) and the sum of
+/// (1 / (d_cm + 1), blob angle) over them, robot frame.
+struct CameraSummary {
+    std::array<int, kColourCount> count{};
+    std::array<Vec2, kColourCount> vector{};
 };
 
 /// The omnidirectional camera (automode-reference.md §3.7): sees every lit LED of other robots and of
@@ -34,9 +42,11 @@ public:
     /// Beyond this centre-to-centre distance no LED of another robot can be seen.
     static constexpr double kRobotReach = kRange + epuck::kLedReach;
 
+    /// Sums what `self` sees into summary and, when blobs is not null, appends every blob to it.
     /// `near` must hold every robot within kRobotReach; blockColours the current colour of each block.
     void capture(const RobotBody& self, std::span<const Neighbour> near, std::span<const RobotBody> robots,
-                 const Arena& arena, std::span<const Colour> blockColours, std::vector<CameraBlob>& out) const;
+                 const Arena& arena, std::span<const Colour> blockColours, CameraSummary& summary,
+                 std::vector<CameraBlob>* blobs) const;
 
     /// Largest horizontal distance at which an LED at the given height is seen.
     static double horizontalRange(double ledHeight) {

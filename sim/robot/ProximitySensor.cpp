@@ -36,8 +36,7 @@ const std::array<double, ProximitySensor::kCount>& ProximitySensor::angles() { r
 const std::array<Vec2, ProximitySensor::kCount>& ProximitySensor::directions() { return sensorDirections().unit; }
 
 double ProximitySensor::valueAtDistance(double x) {
-    const double v = 298.701 * x * x - 36.8961 * x + 1.08212;
-    return std::clamp(v, 0.0, 1.0);
+    return clamp01(298.701 * x * x - 36.8961 * x + 1.08212);
 }
 
 void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> near, const Arena& arena,
@@ -45,6 +44,16 @@ void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> nea
     const Directions& dirs = sensorDirections();
     std::array<double, kCount> hit;
     hit.fill(kRayLength + 1.0); // "no hit"
+    std::array<Vec2, kCount> rays; // world directions, computed when something is within reach
+    bool raysReady = false;
+    auto prepareRays = [&] {
+        if (!raysReady) {
+            for (int i = 0; i < kCount; ++i) {
+                rays[i] = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);
+            }
+            raysReady = true;
+        }
+    };
 
     // Walls: the arena is convex, so from inside the first crossing of any wall line is the boundary.
     for (const Wall& w : arena.walls()) {
@@ -52,14 +61,14 @@ void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> nea
         if (centreDistance > kRingRadius + kRayLength) {
             continue;
         }
+        prepareRays();
         for (int i = 0; i < kCount; ++i) {
-            const Vec2 u = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);
-            const double originDistance = centreDistance + kRingRadius * u.dot(w.inwardNormal);
-            const double approach = -u.dot(w.inwardNormal); // > 0 when the ray heads for the wall
+            const double facing = rays[i].dot(w.inwardNormal);
+            const double originDistance = centreDistance + kRingRadius * facing;
             if (originDistance <= 0.0) {
                 hit[i] = 0.0;
-            } else if (approach > 0.0) {
-                hit[i] = std::min(hit[i], originDistance / approach);
+            } else if (facing < 0.0) { // the ray heads for the wall
+                hit[i] = std::min(hit[i], originDistance / -facing);
             }
         }
     }
@@ -69,8 +78,9 @@ void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> nea
         if (n.distance > kRobotReach) {
             continue;
         }
+        prepareRays();
         for (int i = 0; i < kCount; ++i) {
-            const Vec2 u = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);
+            const Vec2 u = rays[i];
             const Vec2 f = u * kRingRadius - n.offset; // ray origin minus disc centre
             const double c = f.squaredLength() - r2;
             if (c <= 0.0) {
@@ -82,16 +92,19 @@ void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> nea
             if (b >= 0.0 || disc < 0.0) {
                 continue;
             }
-            const double t = -b - std::sqrt(disc);
-            hit[i] = std::min(hit[i], t);
+            hit[i] = std::min(hit[i], -b - std::sqrt(disc));
         }
     }
     for (int i = 0; i < kCount; ++i) {
-        double v = hit[i] <= kRayLength ? valueAtDistance(hit[i]) : 0.0;
-        if (noise_ > 0.0) {
-            v += rng.uniform(-noise_, noise_);
+        out[i] = raysReady && hit[i] <= kRayLength ? valueAtDistance(hit[i]) : 0.0;
+    }
+    if (noise_ > 0.0) {
+        for (int i = 0; i < kCount; i += 2) {
+            double a, b;
+            rng.uniformPair(a, b);
+            out[i] = clamp01(out[i] + noise_ * (2.0 * a - 1.0));
+            out[i + 1] = clamp01(out[i + 1] + noise_ * (2.0 * b - 1.0));
         }
-        out[i] = std::clamp(v, 0.0, 1.0);
     }
 }
 

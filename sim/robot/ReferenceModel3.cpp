@@ -16,20 +16,21 @@ void ReferenceModel3::reset() {
     proximity_ = {};
     groundValue_ = 0.5;
     neighbourCount_ = 0;
-    colourCount_.fill(0);
-    colourVector_.fill({});
+    camera_ = {};
     proximityReadings_.fill(0.0);
     groundReadings_.fill(0.0);
     groundHistoryCount_ = 0;
     groundHistoryNext_ = 0;
+    groundBlack_ = 0;
+    groundWhite_ = 0;
     packets_.clear();
     blobs_.clear();
     messages_.clear();
 }
 
 void ReferenceModel3::update(int step, const ProximitySensor::Readings& proximity,
-                             const GroundSensor::Readings& ground, std::span<const RabPacket> packets,
-                             std::span<const CameraBlob> blobs) {
+                             const GroundSensor::Readings& ground, std::vector<RabPacket>& packets,
+                             const CameraSummary& camera, std::vector<CameraBlob>& blobs) {
     // Proximity vector.
     proximityReadings_ = proximity;
     const auto& units = ProximitySensor::directions();
@@ -42,37 +43,39 @@ void ReferenceModel3::update(int step, const ProximitySensor::Readings& proximit
 
     // Ground: majority over the last 5 steps of 3 sensors (more than 10 of 15 black or white).
     groundReadings_ = ground;
+    constexpr int capacity = static_cast<int>(std::tuple_size_v<decltype(groundHistory_)>);
     for (double g : ground) {
+        if (groundHistoryCount_ == capacity) { // forget the oldest reading
+            const double old = groundHistory_[groundHistoryNext_];
+            groundBlack_ -= old < 0.03;
+            groundWhite_ -= old > 0.85;
+        } else {
+            ++groundHistoryCount_;
+        }
         groundHistory_[groundHistoryNext_] = g;
-        groundHistoryNext_ = (groundHistoryNext_ + 1) % static_cast<int>(groundHistory_.size());
-        groundHistoryCount_ = std::min(groundHistoryCount_ + 1, static_cast<int>(groundHistory_.size()));
+        groundBlack_ += g < 0.03;
+        groundWhite_ += g > 0.85;
+        groundHistoryNext_ = groundHistoryNext_ + 1 == capacity ? 0 : groundHistoryNext_ + 1;
     }
-    int black = 0;
-    int white = 0;
-    for (int i = 0; i < groundHistoryCount_; ++i) {
-        black += groundHistory_[i] < 0.03;
-        white += groundHistory_[i] > 0.85;
-    }
+    const int black = groundBlack_;
+    const int white = groundWhite_;
     groundValue_ = black > 10 ? 0.0 : (white > 10 ? 1.0 : 0.5);
 
     // Range-and-bearing: the simulated board delivers at most one packet per sender and step, so the
     // number of packets is the number of distinct neighbours heard.
-    packets_.assign(packets.begin(), packets.end());
+    packets_.swap(packets);
     neighbourCount_ = static_cast<int>(packets_.size());
-    std::erase_if(messages_, [step](const BufferedMessage& m) { return step - m.step >= kMessageLifetimeSteps; });
+    // Messages are kept in arrival order, so the expired ones are a prefix.
+    const auto firstAlive = std::find_if(messages_.begin(), messages_.end(), [step](const BufferedMessage& m) {
+        return step - m.step < kMessageLifetimeSteps;
+    });
+    messages_.erase(messages_.begin(), firstAlive);
     for (const RabPacket& p : packets_) {
         messages_.push_back({step, p});
     }
 
-    // Camera, summed per colour.
-    blobs_.assign(blobs.begin(), blobs.end());
-    colourCount_.fill(0);
-    colourVector_.fill({});
-    for (const CameraBlob& b : blobs_) {
-        const int c = static_cast<int>(b.colour);
-        ++colourCount_[c];
-        colourVector_[c] += b.direction * (1.0 / (b.distanceCm + 1.0));
-    }
+    camera_ = camera;
+    blobs_.swap(blobs);
 }
 
 Vec2 ReferenceModel3::neighbourAttraction() const {

@@ -33,9 +33,11 @@ public:
     /// Forgets all history (a new run).
     void reset();
 
-    /// Takes in this step's readings. `step` counts control steps from 0.
+    /// Takes in this step's readings. `step` counts control steps from 0. The packet and blob lists are
+    /// swapped in (no copy): the caller gets last step's lists back, to clear and refill. The blob list
+    /// may be empty: the modules use only the summary.
     void update(int step, const ProximitySensor::Readings& proximity, const GroundSensor::Readings& ground,
-                std::span<const RabPacket> packets, std::span<const CameraBlob> blobs);
+                std::vector<RabPacket>& packets, const CameraSummary& camera, std::vector<CameraBlob>& blobs);
 
     // --- RM3 values, as the modules use them -------------------------------------------------------
     /// Sum of the eight (reading, angle) vectors, length clipped to 1; robot frame.
@@ -49,14 +51,15 @@ public:
     Vec2 neighbourAttraction() const;
     Light light() const { return {}; }
     /// Camera blobs of colour c at 6 cm or more (all blobs the camera reports are).
-    int colourBlobCount(Colour c) const { return colourCount_[static_cast<int>(c)]; }
+    int colourBlobCount(Colour c) const { return camera_.count[static_cast<std::size_t>(c)]; }
     /// Sum over those blobs of (1 / (d_cm + 1), blob angle), robot frame.
-    Vec2 colourVector(Colour c) const { return colourVector_[static_cast<int>(c)]; }
+    Vec2 colourVector(Colour c) const { return camera_.vector[static_cast<std::size_t>(c)]; }
 
     // --- raw readings of this step, for tests, recordings and views -------------------------------
     const ProximitySensor::Readings& proximityReadings() const { return proximityReadings_; }
     const GroundSensor::Readings& groundReadings() const { return groundReadings_; }
     std::span<const RabPacket> packets() const { return packets_; }
+    /// Every camera blob; empty unless SimulationSettings::keepCameraBlobs (the modules need only the sums).
     std::span<const CameraBlob> blobs() const { return blobs_; }
 
 private:
@@ -68,14 +71,15 @@ private:
     Vec2 proximity_;
     double groundValue_ = 0.5;
     int neighbourCount_ = 0;
-    std::array<int, kColourCount> colourCount_{};
-    std::array<Vec2, kColourCount> colourVector_{};
+    CameraSummary camera_;
 
     ProximitySensor::Readings proximityReadings_{};
     GroundSensor::Readings groundReadings_{};
     std::array<double, kGroundHistorySteps * GroundSensor::kCount> groundHistory_{};
     int groundHistoryCount_ = 0;
     int groundHistoryNext_ = 0;
+    int groundBlack_ = 0; // readings < 0.03 in the history
+    int groundWhite_ = 0; // readings > 0.85 in the history
     std::vector<RabPacket> packets_;
     std::vector<CameraBlob> blobs_;
     std::vector<BufferedMessage> messages_;

@@ -1,0 +1,194 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The simulator benchmark (issue 2): simulations per second on one core, the cost of bare Box2D stepping
+// of the same bodies and the ratio, the split between physics, sensors and control, and the cost per
+// robot-step for 1 to 100 robots. Prints CPU time beside wall time; ratios are measured within one run.
+//
+//   dtf_bench_simulation [--runs N]
+#include "sim/Simulation.h"
+#include "sim/control/RandomWalkController.h"
+#include "sim/physics/PhysicsWorld.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <vector>
+
+using namespace dtf::sim;
+
+namespace {
+
+struct Timing {
+    double wall = 0.0;
+    double cpu = 0.0;
+};
+
+double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+template <typename F>
+Timing timed(F&& f) {
+    const auto w0 = std::chrono::steady_clock::now();
+    const double c0 = threadCpuSeconds();
+    f();
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(), threadCpuSeconds() - c0};
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+SimulationSettings settingsFor(int robots, std::uint64_t seed) {
+    SimulationSettings s;
+    s.robotCount = robots;
+    s.seed = seed;
+    s.steps = 1200;
+    return s;
+}
+
+/// The wheel speeds a full simulation applied, step by step, and its start poses: replaying them in a
+/// bare PhysicsWorld makes Box2D do exactly the work it did inside the simulation.
+struct PhysicsTrace {
+    std::vector<Pose> start;
+    std::vector<double> wheels; // steps x robots x 2
+};
+
+class TraceRecorder final : public SimulationObserver {
+public:
+    explicit TraceRecorder(PhysicsTrace& t) : trace_(t) {}
+    void observe(const Simulation& s) override {
+        if (s.stepsDone() == 0) {
+            trace_.start = s.poses();
+            return;
+        }
+        const auto w = s.appliedWheelSpeeds();
+        trace_.wheels.insert(trace_.wheels.end(), w.begin(), w.end());
+    }
+
+private:
+    PhysicsTrace& trace_;
+};
+
+void replayPhysics(const PhysicsTrace& trace, int robots, int steps) {
+    const Arena arena = Arena::paperHexagon();
+    PhysicsWorld world(arena, robots, epuck::kBodyRadius, PhysicsSettings{});
+    for (int i = 0; i < robots; ++i) {
+        world.setPose(i, trace.start[static_cast<std::size_t>(i)].position, trace.start[static_cast<std::size_t>(i)].heading);
+    }
+    const double* w = trace.wheels.data();
+    for (int k = 0; k < steps; ++k) {
+        for (int i = 0; i < robots; ++i, w += 2) {
+            world.setWheelSpeeds(i, w[0], w[1], epuck::kWheelDistance);
+        }
+        world.step(Simulation::kControlStep);
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    int runs = 21;
+    for (int i = 1; i + 1 < argc; ++i) {
+        if (std::strcmp(argv[i], "--runs") == 0) {
+            runs = std::max(3, std::atoi(argv[i + 1]));
+        }
+    }
+    const Arena arena = Arena::paperHexagon();
+
+    std::printf("# DTF simulator benchmark: 20 e-pucks x 120 s (1,200 steps), all sensors, random-walk test "
+                "controller, one thread\n");
+    std::printf("# %d runs each, medians; wall and thread CPU time\n\n", runs);
+
+    // 1. Full simulations and the bare physics of the same runs, interleaved so load affects both alike.
+    std::vector<double> fullWall, fullCpu, bareWall, bareCpu;
+    for (int r = 0; r < runs; ++r) {
+        PhysicsTrace trace;
+        TraceRecorder recorder(trace);
+        const Timing full = timed([&] {
+            Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)),
+                           RandomWalkController::factory());
+            sim.run();
+        });
+        {
+            Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)), RandomWalkController::factory());
+            sim.setObserver(&recorder);
+            sim.run();
+        }
+        const Timing bare = timed([&] { replayPhysics(trace, 20, 1200); });
+        fullWall.push_back(full.wall);
+        fullCpu.push_back(full.cpu);
+        bareWall.push_back(bare.wall);
+        bareCpu.push_back(bare.cpu);
+    }
+    const double fw = median(fullWall), fc = median(fullCpu), bw = median(bareWall), bc = median(bareCpu);
+    std::printf("full simulation         : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s (cpu: %6.1f)\n",
+                1e3 * fw, 1e3 * fc, 1.0 / fw, 1.0 / fc);
+    std::printf("bare Box2D, same bodies : %8.2f ms wall %8.2f ms cpu per run\n", 1e3 * bw, 1e3 * bc);
+    std::printf("ratio full / bare       : %8.2f wall %8.2f cpu   (target <= 1.50; >= 50 simulations/s)\n\n", fw / bw,
+                fc / bc);
+
+    // 2. Where the time goes.
+    StepProfile total;
+    for (int r = 0; r < runs; ++r) {
+        SimulationSettings s = settingsFor(20, 2000 + static_cast<std::uint64_t>(r));
+        s.profile = true;
+        Simulation sim(arena, s, RandomWalkController::factory());
+        sim.run();
+        const StepProfile& p = sim.profile();
+        total.physics += p.physics;
+        total.sensors += p.sensors;
+        total.control += p.control;
+        total.neighbours += p.neighbours;
+        total.proximity += p.proximity;
+        total.ground += p.ground;
+        total.rangeAndBearing += p.rangeAndBearing;
+        total.camera += p.camera;
+        total.referenceModel += p.referenceModel;
+    }
+    const double sum = total.physics + total.sensors + total.control;
+    std::printf("time split (wall)       : physics %5.1f %%  sensors+RM3 %5.1f %%  control %5.1f %%\n\n",
+                100 * total.physics / sum, 100 * total.sensors / sum, 100 * total.control / sum);
+    const double perRobotStep = 1e9 / (runs * 1200.0 * 20.0);
+    std::printf("per robot-step (ns)     : physics %.0f | neighbours %.0f  proximity %.0f  ground %.0f  "
+                "range-and-bearing %.0f  camera %.0f  RM3 %.0f | control %.0f\n\n",
+                total.physics * perRobotStep, total.neighbours * perRobotStep, total.proximity * perRobotStep,
+                total.ground * perRobotStep, total.rangeAndBearing * perRobotStep, total.camera * perRobotStep,
+                total.referenceModel * perRobotStep, total.control * perRobotStep);
+
+    // 3. Scaling with the number of robots.
+    std::printf("robots  ms/run (wall)  ms/run (cpu)  ns per robot-step (cpu)  cost / cost(20)\n");
+    const int counts[] = {1, 10, 20, 50, 100};
+    double cost20 = 0.0;
+    std::vector<std::pair<int, double>> rows;
+    for (int n : counts) {
+        std::vector<double> w, c;
+        const int reps = std::max(3, runs / 3);
+        for (int r = 0; r < reps; ++r) {
+            const Timing t = timed([&] {
+                Simulation sim(arena, settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
+                               RandomWalkController::factory());
+                sim.run();
+            });
+            w.push_back(t.wall);
+            c.push_back(t.cpu);
+        }
+        const double mc = median(c);
+        if (n == 20) {
+            cost20 = mc;
+        }
+        rows.emplace_back(n, mc);
+        std::printf("%6d  %13.2f  %12.2f  %23.1f\n", n, 1e3 * median(w), 1e3 * mc, 1e9 * mc / (n * 1200.0));
+    }
+    for (auto [n, mc] : rows) {
+        std::printf("cost(%3d) / cost(20) = %5.2f%s\n", n, mc / cost20, n == 100 ? "   (target <= 6)" : "");
+    }
+    return 0;
+}
