@@ -163,8 +163,9 @@ int main(int argc, char** argv) {
                 total.ground * perRobotStep, total.rangeAndBearing * perRobotStep, total.camera * perRobotStep,
                 total.referenceModel * perRobotStep, total.control * perRobotStep);
 
-    // 3. Scaling with the number of robots.
-    std::printf("robots  ms/run (wall)  ms/run (cpu)  ns per robot-step (cpu)  cost / cost(20)\n");
+    // 3. Scaling with the number of robots (and where the time goes at each size).
+    std::printf("robots  ms/run (wall)  ms/run (cpu)  ns per robot-step (cpu)   split per robot-step (ns): "
+                "physics neighbours proximity ground rab camera rm3 control\n");
     const int counts[] = {1, 10, 20, 50, 100};
     double cost20 = 0.0;
     std::vector<std::pair<int, double>> rows;
@@ -180,12 +181,21 @@ int main(int argc, char** argv) {
             w.push_back(t.wall);
             c.push_back(t.cpu);
         }
+        SimulationSettings ps = settingsFor(n, 3000);
+        ps.profile = true;
+        Simulation profiled(arena, ps, RandomWalkController::factory());
+        profiled.run();
+        const StepProfile& p = profiled.profile();
+        const double k = 1e9 / (1200.0 * n);
         const double mc = median(c);
         if (n == 20) {
             cost20 = mc;
         }
         rows.emplace_back(n, mc);
-        std::printf("%6d  %13.2f  %12.2f  %23.1f\n", n, 1e3 * median(w), 1e3 * mc, 1e9 * mc / (n * 1200.0));
+        std::printf("%6d  %13.2f  %12.2f  %23.1f   %7.0f %10.0f %9.0f %6.0f %3.0f %6.0f %3.0f %7.0f\n", n,
+                    1e3 * median(w), 1e3 * mc, 1e9 * mc / (n * 1200.0), p.physics * k, p.neighbours * k,
+                    p.proximity * k, p.ground * k, p.rangeAndBearing * k, p.camera * k, p.referenceModel * k,
+                    p.control * k);
     }
     for (auto [n, mc] : rows) {
         std::printf("cost(%3d) / cost(20) = %5.2f%s\n", n, mc / cost20, n == 100 ? "   (target <= 6)" : "");

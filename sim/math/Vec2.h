@@ -3,6 +3,9 @@
 #pragma once
 
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace dtf::sim {
 
@@ -48,8 +51,15 @@ struct Vec2 {
 constexpr Vec2 operator*(double s, Vec2 v) { return v * s; }
 
 /// Clamps to [0, 1] without branches: noise makes clamping branches unpredictable, and GCC keeps the
-/// branch for the ?: and std::min/max spellings but not for fmin/fmax.
-inline double clamp01(double v) { return std::fmin(std::fmax(v, 0.0), 1.0); }
+/// branch for the ?: and std::min/max spellings. (NaN never reaches here.)
+inline double clamp01(double v) {
+#if defined(__SSE2__)
+    const __m128d x = _mm_set_sd(v);
+    return _mm_cvtsd_f64(_mm_min_sd(_mm_max_sd(x, _mm_setzero_pd()), _mm_set_sd(1.0)));
+#else
+    return std::fmin(std::fmax(v, 0.0), 1.0);
+#endif
+}
 
 /// Maps an angle to [-pi, pi].
 inline double normalizeAngle(double a) {

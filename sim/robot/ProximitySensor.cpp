@@ -41,27 +41,47 @@ double ProximitySensor::valueAtDistance(double x) {
 
 void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> near, const Arena& arena,
                            RandomGenerator& rng, Readings& out) const {
+    constexpr double reach = kRingRadius + kRayLength;
+    const std::vector<Wall>& walls = arena.walls();
+    // Most of the time nothing is within 8.6 cm: find out cheaply before casting any ray.
+    bool wallNear = false;
+    for (const Wall& w : walls) {
+        wallNear |= w.signedDistance(self.position) <= reach;
+    }
+    bool robotNear = false;
+    for (const Neighbour& n : near) {
+        robotNear |= n.distance <= kRobotReach;
+    }
+    if (!wallNear && !robotNear) {
+        out.fill(0.0);
+    } else {
+        castRays(self, near, walls, out);
+    }
+    if (noise_ > 0.0) {
+        for (int i = 0; i < kCount; i += 2) {
+            double a, b;
+            rng.uniformPair(a, b);
+            out[i] = clamp01(out[i] + noise_ * (2.0 * a - 1.0));
+            out[i + 1] = clamp01(out[i + 1] + noise_ * (2.0 * b - 1.0));
+        }
+    }
+}
+
+void ProximitySensor::castRays(const RobotBody& self, std::span<const Neighbour> near, const std::vector<Wall>& walls,
+                               Readings& out) {
     const Directions& dirs = sensorDirections();
     std::array<double, kCount> hit;
     hit.fill(kRayLength + 1.0); // "no hit"
-    std::array<Vec2, kCount> rays; // world directions, computed when something is within reach
-    bool raysReady = false;
-    auto prepareRays = [&] {
-        if (!raysReady) {
-            for (int i = 0; i < kCount; ++i) {
-                rays[i] = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);
-            }
-            raysReady = true;
-        }
-    };
-
+    std::array<Vec2, kCount> rays; // world directions
+    for (int i = 0; i < kCount; ++i) {
+        rays[i] = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);
+    }
     // Walls: the arena is convex, so from inside the first crossing of any wall line is the boundary.
-    for (const Wall& w : arena.walls()) {
+    for (const Wall& w : walls) {
         const double centreDistance = w.signedDistance(self.position);
         if (centreDistance > kRingRadius + kRayLength) {
             continue;
         }
-        prepareRays();
         for (int i = 0; i < kCount; ++i) {
             const double facing = rays[i].dot(w.inwardNormal);
             const double originDistance = centreDistance + kRingRadius * facing;
@@ -78,7 +98,6 @@ void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> nea
         if (n.distance > kRobotReach) {
             continue;
         }
-        prepareRays();
         for (int i = 0; i < kCount; ++i) {
             const Vec2 u = rays[i];
             const Vec2 f = u * kRingRadius - n.offset; // ray origin minus disc centre
@@ -96,15 +115,7 @@ void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> nea
         }
     }
     for (int i = 0; i < kCount; ++i) {
-        out[i] = raysReady && hit[i] <= kRayLength ? valueAtDistance(hit[i]) : 0.0;
-    }
-    if (noise_ > 0.0) {
-        for (int i = 0; i < kCount; i += 2) {
-            double a, b;
-            rng.uniformPair(a, b);
-            out[i] = clamp01(out[i] + noise_ * (2.0 * a - 1.0));
-            out[i + 1] = clamp01(out[i + 1] + noise_ * (2.0 * b - 1.0));
-        }
+        out[i] = hit[i] <= kRayLength ? valueAtDistance(hit[i]) : 0.0;
     }
 }
 

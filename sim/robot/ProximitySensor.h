@@ -8,6 +8,7 @@
 
 #include <array>
 #include <span>
+#include <vector>
 
 namespace dtf::sim {
 
@@ -43,6 +44,9 @@ public:
               Readings& out) const;
 
 private:
+    static void castRays(const RobotBody& self, std::span<const Neighbour> near, const std::vector<Wall>& walls,
+                         Readings& out);
+
     double noise_;
 };
 

@@ -23,8 +23,8 @@ void RangeAndBearing::receive(const RobotBody& self, std::span<const Neighbour> 
         if (keepThreshold_ != ~std::uint64_t{0} && rng.next() >= keepThreshold_) {
             continue;
         }
-        const Vec2 local = self.toLocalDirection(n.offset);
-        out.push_back({n.index, n.distance * 100.0 - 2.0 * epuck::kBodyRadius * 100.0, std::atan2(local.y, local.x)});
+        const Vec2 local = self.toLocalDirection(n.offset) * (1.0 / n.distance);
+        out.push_back({n.index, n.distance * 100.0 - 2.0 * epuck::kBodyRadius * 100.0, local});
     }
 }
 

@@ -5,6 +5,7 @@
 #include "sim/random/RandomGenerator.h"
 #include "sim/robot/Epuck.h"
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -14,7 +15,10 @@ namespace dtf::sim {
 struct RabPacket {
     int sender = 0;       ///< The sender's robot index (byte 0 of its payload).
     double rangeCm = 0.0; ///< Centre distance in cm minus 7 cm (two body radii), as the e-puck sensor reports.
-    double bearing = 0.0; ///< Direction of the sender in the receiver's frame, [-pi, pi].
+    Vec2 direction;       ///< Unit vector towards the sender, receiver's frame (what the modules sum).
+
+    /// Direction of the sender in the receiver's frame, [-pi, pi], as the reference reports it.
+    double bearing() const { return std::atan2(direction.y, direction.x); }
 };
 
 /// The range-and-bearing board (automode-reference.md §3.6): every robot broadcasts each step; a robot

@@ -81,7 +81,7 @@ void ReferenceModel3::update(int step, const ProximitySensor::Readings& proximit
 Vec2 ReferenceModel3::neighbourAttraction() const {
     Vec2 sum;
     for (const BufferedMessage& m : messages_) {
-        sum += Vec2::polar(1.0 / (1.0 + m.packet.rangeCm), m.packet.bearing);
+        sum += m.packet.direction * (1.0 / (1.0 + m.packet.rangeCm));
     }
     return sum;
 }
