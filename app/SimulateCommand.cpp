@@ -28,7 +28,8 @@ struct SimulateOptions {
 
 int runSimulate(const SimulateOptions& o) {
     if (!std::isfinite(o.duration) || o.duration <= 0.0 || o.duration > 1e6) {
-        std::cerr << "dtf simulate: --duration must be a number of seconds in (0, 1e6], got " << o.duration << "\n";
+        std::cerr << "dtf simulate: --duration must be a number of seconds in (0, 1e6], got " << o.duration
+                  << "\n";
         return 2;
     }
     sim::SimulationSettings settings;
@@ -45,7 +46,8 @@ int runSimulate(const SimulateOptions& o) {
             recorder.emplace(o.record);
         }
         const auto start = std::chrono::steady_clock::now();
-        sim::Simulation simulation(sim::Arena::paperHexagon(), settings, sim::RandomWalkController::factory());
+        sim::Simulation simulation(sim::Arena::paperHexagon(), settings,
+                                   sim::RandomWalkController::factory());
         if (recorder) {
             simulation.setObserver(&*recorder);
         }
@@ -76,9 +78,10 @@ int runSimulate(const SimulateOptions& o) {
 
 std::function<int()> addSimulateCommand(CLI::App& dtf) {
     auto options = std::make_shared<SimulateOptions>();
-    CLI::App* cmd = dtf.add_subcommand("simulate", "Run one simulation of the built-in test controller "
-                                                   "(random walk with obstacle avoidance) in the paper's arena "
-                                                   "and print the final positions");
+    CLI::App* cmd =
+        dtf.add_subcommand("simulate", "Run one simulation of the built-in test controller "
+                                       "(random walk with obstacle avoidance) in the paper's arena "
+                                       "and print the final positions");
     cmd->add_option("--seed", options->seed, "Random seed (a whole number); the same seed gives the same run")
         ->capture_default_str();
     cmd->add_option("--duration", options->duration, "Simulated time in seconds (100-ms steps)")

@@ -37,7 +37,8 @@ Timing timed(F&& f) {
     const auto w0 = std::chrono::steady_clock::now();
     const double c0 = threadCpuSeconds();
     f();
-    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(), threadCpuSeconds() - c0};
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(),
+            threadCpuSeconds() - c0};
 }
 
 double median(std::vector<double> v) {
@@ -81,7 +82,8 @@ void replayPhysics(const PhysicsTrace& trace, int robots, int steps) {
     const Arena arena = Arena::paperHexagon();
     PhysicsWorld world(arena, robots, epuck::kBodyRadius, PhysicsSettings{});
     for (int i = 0; i < robots; ++i) {
-        world.setPose(i, trace.start[static_cast<std::size_t>(i)].position, trace.start[static_cast<std::size_t>(i)].heading);
+        world.setPose(i, trace.start[static_cast<std::size_t>(i)].position,
+                      trace.start[static_cast<std::size_t>(i)].heading);
     }
     const double* w = trace.wheels.data();
     for (int k = 0; k < steps; ++k) {
@@ -118,7 +120,8 @@ int main(int argc, char** argv) {
             sim.run();
         });
         {
-            Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)), RandomWalkController::factory());
+            Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)),
+                           RandomWalkController::factory());
             sim.setObserver(&recorder);
             sim.run();
         }
@@ -129,11 +132,12 @@ int main(int argc, char** argv) {
         bareCpu.push_back(bare.cpu);
     }
     const double fw = median(fullWall), fc = median(fullCpu), bw = median(bareWall), bc = median(bareCpu);
-    std::printf("full simulation         : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s (cpu: %6.1f)\n",
-                1e3 * fw, 1e3 * fc, 1.0 / fw, 1.0 / fc);
+    std::printf(
+        "full simulation         : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s (cpu: %6.1f)\n",
+        1e3 * fw, 1e3 * fc, 1.0 / fw, 1.0 / fc);
     std::printf("bare Box2D, same bodies : %8.2f ms wall %8.2f ms cpu per run\n", 1e3 * bw, 1e3 * bc);
-    std::printf("ratio full / bare       : %8.2f wall %8.2f cpu   (target <= 1.50; >= 50 simulations/s)\n\n", fw / bw,
-                fc / bc);
+    std::printf("ratio full / bare       : %8.2f wall %8.2f cpu   (target <= 1.50; >= 50 simulations/s)\n\n",
+                fw / bw, fc / bc);
 
     // 2. Where the time goes.
     StepProfile total;
@@ -160,8 +164,9 @@ int main(int argc, char** argv) {
     std::printf("per robot-step (ns)     : physics %.0f | neighbours %.0f  proximity %.0f  ground %.0f  "
                 "range-and-bearing %.0f  camera %.0f  RM3 %.0f | control %.0f\n\n",
                 total.physics * perRobotStep, total.neighbours * perRobotStep, total.proximity * perRobotStep,
-                total.ground * perRobotStep, total.rangeAndBearing * perRobotStep, total.camera * perRobotStep,
-                total.referenceModel * perRobotStep, total.control * perRobotStep);
+                total.ground * perRobotStep, total.rangeAndBearing * perRobotStep,
+                total.camera * perRobotStep, total.referenceModel * perRobotStep,
+                total.control * perRobotStep);
 
     // 3. Scaling with the number of robots (and where the time goes at each size).
     std::printf("robots  ms/run (wall)  ms/run (cpu)  ns per robot-step (cpu)   split per robot-step (ns): "

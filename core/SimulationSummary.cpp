@@ -28,12 +28,14 @@ std::string SimulationSummary::text() const {
                   steps * sim::Simulation::kControlStep, static_cast<unsigned long long>(seed), wallSeconds);
     out += line;
     const sim::Capture& last = captures.back();
-    std::snprintf(line, sizeof line, "final poses at %.1f s:\n  robot        x (m)      y (m)  heading (rad)\n",
+    std::snprintf(line, sizeof line,
+                  "final poses at %.1f s:\n  robot        x (m)      y (m)  heading (rad)\n",
                   last.step * sim::Simulation::kControlStep);
     out += line;
     for (std::size_t i = 0; i < last.poses.size(); ++i) {
         const sim::Pose& p = last.poses[i];
-        std::snprintf(line, sizeof line, "  %5zu  %11.6f %10.6f %14.6f\n", i, p.position.x, p.position.y, p.heading);
+        std::snprintf(line, sizeof line, "  %5zu  %11.6f %10.6f %14.6f\n", i, p.position.x, p.position.y,
+                      p.heading);
         out += line;
     }
     return out;
@@ -46,7 +48,8 @@ nlohmann::json SimulationSummary::json() const {
         for (const sim::Pose& p : c.poses) {
             poses.push_back({p.position.x, p.position.y, p.heading});
         }
-        captureList.push_back({{"step", c.step}, {"time", c.step * sim::Simulation::kControlStep}, {"poses", poses}});
+        captureList.push_back(
+            {{"step", c.step}, {"time", c.step * sim::Simulation::kControlStep}, {"poses", poses}});
     }
     return {{"format", "dtf-simulation"},
             {"version", "1.0"},

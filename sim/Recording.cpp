@@ -33,7 +33,8 @@ T get(const std::string& in, std::size_t& at) {
 }
 } // namespace
 
-RecordingWriter::RecordingWriter(const std::string& path) : file_(path) {}
+RecordingWriter::RecordingWriter(const std::string& path) : file_(path) {
+}
 
 void RecordingWriter::observe(const Simulation& sim) {
     if (!headerWritten_) {
@@ -91,8 +92,8 @@ Recording Recording::load(const std::string& path) {
     r.blockCount = static_cast<int>(get<std::uint32_t>(data, at));
     r.controlStep = get<double>(data, at);
     r.seed = get<std::uint64_t>(data, at);
-    const std::size_t frameSize = 4 + static_cast<std::size_t>(r.blockCount) +
-                                  static_cast<std::size_t>(r.robotCount) * kRobotFrameSize;
+    const std::size_t frameSize =
+        4 + static_cast<std::size_t>(r.blockCount) + static_cast<std::size_t>(r.robotCount) * kRobotFrameSize;
     if (r.robotCount > 100000 || r.blockCount > 100000 || (data.size() - at) % frameSize != 0) {
         throw std::runtime_error(path + ": truncated or corrupt recording");
     }

@@ -9,7 +9,9 @@ namespace dtf::sim {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
 } // namespace
 
 Simulation::Simulation(Arena arena, SimulationSettings settings, const ControllerFactory& controllers)

@@ -51,8 +51,8 @@ std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double 
             }
             for (std::size_t j = 0; j < i; ++j) {
                 if ((poses_[i].position - poses_[j].position).length() < 2.0 * robotRadius) {
-                    throw std::invalid_argument("start poses " + std::to_string(j) + " and " + std::to_string(i) +
-                                                " overlap");
+                    throw std::invalid_argument("start poses " + std::to_string(j) + " and " +
+                                                std::to_string(i) + " overlap");
                 }
             }
         }
@@ -88,9 +88,9 @@ std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double 
             }
         }
         if (!placed) {
-            throw std::invalid_argument("could not place robot " + std::to_string(i) + " of " + std::to_string(count) +
-                                        " after " + std::to_string(kAttemptsPerRobot) +
-                                        " random tries: too many robots for the arena");
+            throw std::invalid_argument(
+                "could not place robot " + std::to_string(i) + " of " + std::to_string(count) + " after " +
+                std::to_string(kAttemptsPerRobot) + " random tries: too many robots for the arena");
         }
     }
     return poses;

@@ -33,15 +33,15 @@ Arena Arena::paperHexagon() {
     v[5] = {0.5, -kHalfSqrt3};
     std::vector<FloorPatch> patches;
     patches.push_back(FloorPatch::disc("white disc", {0.0, 0.0}, 0.65, FloorPatch::kWhite));
-    patches.push_back(FloorPatch::polygon("right triangle", {{0.5, -kHalfSqrt3}, {1.0, 0.0}, {0.5, kHalfSqrt3}},
-                                          FloorPatch::kBlack));
-    patches.push_back(FloorPatch::polygon("left triangle", {{-0.5, kHalfSqrt3}, {-1.0, 0.0}, {-0.5, -kHalfSqrt3}},
-                                          FloorPatch::kBlack));
+    patches.push_back(FloorPatch::polygon(
+        "right triangle", {{0.5, -kHalfSqrt3}, {1.0, 0.0}, {0.5, kHalfSqrt3}}, FloorPatch::kBlack));
+    patches.push_back(FloorPatch::polygon(
+        "left triangle", {{-0.5, kHalfSqrt3}, {-1.0, 0.0}, {-0.5, -kHalfSqrt3}}, FloorPatch::kBlack));
     return Arena(std::move(v), 4, std::move(patches), WallSchedule::redBlueSwitch(paperGreenBlocks(), 60.0));
 }
 
-Arena::Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPatch> patches, WallSchedule schedule,
-             double backgroundGrey)
+Arena::Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPatch> patches,
+             WallSchedule schedule, double backgroundGrey)
     : vertices_(std::move(vertices)), patches_(std::move(patches)), schedule_(std::move(schedule)),
       backgroundGrey_(backgroundGrey), blocksPerWall_(blocksPerWall) {
     const std::size_t n = vertices_.size();

@@ -16,7 +16,7 @@ namespace dtf::sim {
 /// One straight wall of the arena, from a to b with the arena on its left.
 struct Wall {
     Vec2 a, b;
-    Vec2 inwardNormal; ///< Unit normal pointing into the arena.
+    Vec2 inwardNormal;   ///< Unit normal pointing into the arena.
     double offset = 0.0; ///< inwardNormal.dot(p) - offset is the signed distance of p, positive inside.
 
     double signedDistance(Vec2 p) const { return inwardNormal.dot(p) - offset; }
@@ -50,8 +50,8 @@ public:
 
     /// vertices: a convex polygon, counter-clockwise; blocksPerWall blocks of equal length per wall.
     /// Later patches paint over earlier ones; the floor elsewhere has backgroundGrey.
-    Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPatch> patches, WallSchedule schedule,
-          double backgroundGrey = FloorPatch::kGray);
+    Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPatch> patches,
+          WallSchedule schedule, double backgroundGrey = FloorPatch::kGray);
 
     const std::vector<Vec2>& vertices() const { return vertices_; }
     const std::vector<Wall>& walls() const { return walls_; }

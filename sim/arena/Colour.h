@@ -41,7 +41,8 @@ constexpr Rgb rgb(Colour c) {
 }
 
 constexpr std::string_view colourName(Colour c) {
-    constexpr std::string_view names[kColourCount] = {"off", "green", "blue", "red", "yellow", "magenta", "cyan"};
+    constexpr std::string_view names[kColourCount] = {"off",    "green",   "blue", "red",
+                                                      "yellow", "magenta", "cyan"};
     return names[static_cast<int>(c)];
 }
 

@@ -40,7 +40,8 @@ Cover cover(const FloorPatch& patch, Vec2 lo, double size) {
             return Cover::Inside;
         }
         const Vec2 centre = lo + Vec2{0.5 * size, 0.5 * size};
-        return patch.distance(centre) > 0.5 * size * std::sqrt(2.0) * 1.0000001 ? Cover::Outside : Cover::Unknown;
+        return patch.distance(centre) > 0.5 * size * std::sqrt(2.0) * 1.0000001 ? Cover::Outside
+                                                                                : Cover::Unknown;
     }
     }
     return Cover::Unknown;
@@ -54,7 +55,8 @@ FloorGrid::FloorGrid(const std::vector<FloorPatch>& patches, double backgroundGr
     greys_.assign(columns_ * rows_, -1.0);
     for (std::size_t iy = 0; iy < rows_; ++iy) {
         for (std::size_t ix = 0; ix < columns_; ++ix) {
-            const Vec2 lo = origin_ + Vec2{static_cast<double>(ix) * kCellSize, static_cast<double>(iy) * kCellSize};
+            const Vec2 lo =
+                origin_ + Vec2{static_cast<double>(ix) * kCellSize, static_cast<double>(iy) * kCellSize};
             // The last patch that covers the cell wholly decides, unless a later one may cross it.
             double grey = backgroundGrey;
             bool known = true;

@@ -32,11 +32,11 @@ public:
     const std::string& name() const { return name_; }
     double grey() const { return grey_; }
 
-    Vec2 centre() const { return centre_; }                    ///< Disc only.
-    double radius() const { return radius_; }                  ///< Disc only.
+    Vec2 centre() const { return centre_; }                         ///< Disc only.
+    double radius() const { return radius_; }                       ///< Disc only.
     const std::vector<Vec2>& vertices() const { return vertices_; } ///< Polygon only.
-    Vec2 normal() const { return normal_; }                    ///< Half-plane only (unit length).
-    double offset() const { return offset_; }                  ///< Half-plane only.
+    Vec2 normal() const { return normal_; }                         ///< Half-plane only (unit length).
+    double offset() const { return offset_; }                       ///< Half-plane only.
 
     /// True for a convex polygon (contains() is then a few dot products).
     bool isConvex() const { return !edgeHalfPlanes_.empty(); }
@@ -54,7 +54,8 @@ private:
     Vec2 centre_;
     double radius_ = 0.0;
     std::vector<Vec2> vertices_;
-    // For convex polygons: one inward half-plane per edge (normal, offset), so contains() is a few dot products.
+    // For convex polygons: one inward half-plane per edge (normal, offset), so contains() is a few dot
+    // products.
     std::vector<std::pair<Vec2, double>> edgeHalfPlanes_;
     Vec2 normal_;
     double offset_ = 0.0;

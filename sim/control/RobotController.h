@@ -13,8 +13,8 @@ namespace dtf::sim {
 
 /// What a controller asks of the robot for the next 100 ms.
 struct Actuation {
-    double leftWheel = 0.0;  ///< m/s, clamped to +-12 cm/s by the robot
-    double rightWheel = 0.0; ///< m/s
+    double leftWheel = 0.0;   ///< m/s, clamped to +-12 cm/s by the robot
+    double rightWheel = 0.0;  ///< m/s
     Colour led = Colour::Off; ///< shown on all three RGB LEDs
 };
 

@@ -18,7 +18,9 @@ struct Vec2 {
     constexpr Vec2(double x_, double y_) : x(x_), y(y_) {}
 
     /// The vector of the given length pointing at the given angle (ARGoS's CVector2(length, angle)).
-    static Vec2 polar(double length, double angle) { return {length * std::cos(angle), length * std::sin(angle)}; }
+    static Vec2 polar(double length, double angle) {
+        return {length * std::cos(angle), length * std::sin(angle)};
+    }
 
     constexpr Vec2 operator+(Vec2 o) const { return {x + o.x, y + o.y}; }
     constexpr Vec2 operator-(Vec2 o) const { return {x - o.x, y - o.y}; }
@@ -48,7 +50,9 @@ struct Vec2 {
     Vec2 rotated(double angle) const { return rotated(std::cos(angle), std::sin(angle)); }
 };
 
-constexpr Vec2 operator*(double s, Vec2 v) { return v * s; }
+constexpr Vec2 operator*(double s, Vec2 v) {
+    return v * s;
+}
 
 /// Clamps to [0, 1] without branches: noise makes clamping branches unpredictable, and GCC keeps the
 /// branch for the ?: and std::min/max spellings. (NaN never reaches here.)

@@ -10,7 +10,9 @@ namespace dtf::sim {
 
 namespace {
 constexpr double S = PhysicsWorld::kUnitsPerMetre;
-b2Vec2 toBox2d(Vec2 p) { return {static_cast<float>(p.x * S), static_cast<float>(p.y * S)}; }
+b2Vec2 toBox2d(Vec2 p) {
+    return {static_cast<float>(p.x * S), static_cast<float>(p.y * S)};
+}
 } // namespace
 
 PhysicsWorld::PhysicsWorld(const Arena& arena, int robotCount, double robotRadius, PhysicsSettings settings)
@@ -86,6 +88,8 @@ Vec2 PhysicsWorld::headingDirection(int robot) const {
     return {q.c, q.s};
 }
 
-double PhysicsWorld::heading(int robot) const { return bodies_[static_cast<std::size_t>(robot)]->GetAngle(); }
+double PhysicsWorld::heading(int robot) const {
+    return bodies_[static_cast<std::size_t>(robot)]->GetAngle();
+}
 
 } // namespace dtf::sim

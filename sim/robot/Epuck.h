@@ -46,7 +46,9 @@ struct Neighbour {
     double distance = 0.0;
 };
 
-inline void RobotBody::setHeading(double h) { setHeading(h, std::cos(h), std::sin(h)); }
+inline void RobotBody::setHeading(double h) {
+    setHeading(h, std::cos(h), std::sin(h));
+}
 
 inline void RobotBody::setHeading(double h, double c, double s) {
     constexpr double pi = 3.14159265358979323846;

@@ -6,7 +6,8 @@
 
 namespace dtf::sim {
 
-void GroundSensor::read(const RobotBody& self, const Arena& arena, RandomGenerator& rng, Readings& out) const {
+void GroundSensor::read(const RobotBody& self, const Arena& arena, RandomGenerator& rng,
+                        Readings& out) const {
     for (int i = 0; i < kCount; ++i) {
         out[i] = arena.floorGrey(self.toWorld(kPositions[i]));
     }

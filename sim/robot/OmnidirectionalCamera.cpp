@@ -156,7 +156,8 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         const double d = std::sqrt(qq);
         const auto c = static_cast<std::size_t>(colour);
         summary.count[c] += seen;
-        summary.vector[c] += q * (static_cast<double>(seen) / (d * (100.0 * d + 1.0))); // unit(q) / (d_cm + 1)
+        summary.vector[c] +=
+            q * (static_cast<double>(seen) / (d * (100.0 * d + 1.0))); // unit(q) / (d_cm + 1)
         if (blobs != nullptr && seen) {
             blobs->push_back({colour, d * 100.0, self.toLocalDirection(q * (1.0 / d))});
         }

@@ -31,9 +31,13 @@ const Directions& sensorDirections() {
 }
 } // namespace
 
-const std::array<double, ProximitySensor::kCount>& ProximitySensor::angles() { return sensorDirections().angle; }
+const std::array<double, ProximitySensor::kCount>& ProximitySensor::angles() {
+    return sensorDirections().angle;
+}
 
-const std::array<Vec2, ProximitySensor::kCount>& ProximitySensor::directions() { return sensorDirections().unit; }
+const std::array<Vec2, ProximitySensor::kCount>& ProximitySensor::directions() {
+    return sensorDirections().unit;
+}
 
 double ProximitySensor::valueAtDistance(double x) {
     return clamp01(298.701 * x * x - 36.8961 * x + 1.08212);
@@ -67,11 +71,11 @@ void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> nea
     }
 }
 
-void ProximitySensor::castRays(const RobotBody& self, std::span<const Neighbour> near, const std::vector<Wall>& walls,
-                               Readings& out) {
+void ProximitySensor::castRays(const RobotBody& self, std::span<const Neighbour> near,
+                               const std::vector<Wall>& walls, Readings& out) {
     const Directions& dirs = sensorDirections();
     std::array<double, kCount> hit;
-    hit.fill(kRayLength + 1.0); // "no hit"
+    hit.fill(kRayLength + 1.0);    // "no hit"
     std::array<Vec2, kCount> rays; // world directions
     for (int i = 0; i < kCount; ++i) {
         rays[i] = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);

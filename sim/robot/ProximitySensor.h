@@ -40,12 +40,12 @@ public:
     static double valueAtDistance(double x);
 
     /// Reads the sensors of `self`; `near` must hold every robot within kRobotReach.
-    void read(const RobotBody& self, std::span<const Neighbour> near, const Arena& arena, RandomGenerator& rng,
-              Readings& out) const;
+    void read(const RobotBody& self, std::span<const Neighbour> near, const Arena& arena,
+              RandomGenerator& rng, Readings& out) const;
 
 private:
-    static void castRays(const RobotBody& self, std::span<const Neighbour> near, const std::vector<Wall>& walls,
-                         Readings& out);
+    static void castRays(const RobotBody& self, std::span<const Neighbour> near,
+                         const std::vector<Wall>& walls, Readings& out);
 
     double noise_;
 };

@@ -6,10 +6,11 @@
 
 namespace dtf::sim {
 
-RangeAndBearing::RangeAndBearing(double range, double lossProbability) : range_(range), loss_(lossProbability) {
+RangeAndBearing::RangeAndBearing(double range, double lossProbability)
+    : range_(range), loss_(lossProbability) {
     const double keep = 1.0 - lossProbability;
     // Compare raw bits against a threshold: one draw per packet, no conversion to double.
-    keepThreshold_ = keep >= 1.0 ? ~std::uint64_t{0}
+    keepThreshold_ = keep >= 1.0   ? ~std::uint64_t{0}
                      : keep <= 0.0 ? 0
                                    : static_cast<std::uint64_t>(std::ldexp(keep, 64));
 }

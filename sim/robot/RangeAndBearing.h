@@ -13,9 +13,10 @@ namespace dtf::sim {
 
 /// One message received by the range-and-bearing board, as the reference reports it.
 struct RabPacket {
-    int sender = 0;       ///< The sender's robot index (byte 0 of its payload).
-    double rangeCm = 0.0; ///< Centre distance in cm minus 7 cm (two body radii), as the e-puck sensor reports.
-    Vec2 direction;       ///< Unit vector towards the sender, receiver's frame (what the modules sum).
+    int sender = 0; ///< The sender's robot index (byte 0 of its payload).
+    double rangeCm =
+        0.0;        ///< Centre distance in cm minus 7 cm (two body radii), as the e-puck sensor reports.
+    Vec2 direction; ///< Unit vector towards the sender, receiver's frame (what the modules sum).
 
     /// Direction of the sender in the receiver's frame, [-pi, pi], as the reference reports it.
     double bearing() const { return std::atan2(direction.y, direction.x); }

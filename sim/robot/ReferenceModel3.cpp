@@ -66,9 +66,9 @@ void ReferenceModel3::update(int step, const ProximitySensor::Readings& proximit
     packets_.swap(packets);
     neighbourCount_ = static_cast<int>(packets_.size());
     // Messages are kept in arrival order, so the expired ones are a prefix.
-    const auto firstAlive = std::find_if(messages_.begin(), messages_.end(), [step](const BufferedMessage& m) {
-        return step - m.step < kMessageLifetimeSteps;
-    });
+    const auto firstAlive =
+        std::find_if(messages_.begin(), messages_.end(),
+                     [step](const BufferedMessage& m) { return step - m.step < kMessageLifetimeSteps; });
     messages_.erase(messages_.begin(), firstAlive);
     for (const RabPacket& p : packets_) {
         messages_.push_back({step, p});
