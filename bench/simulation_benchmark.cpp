@@ -55,11 +55,12 @@ SimulationSettings settingsFor(int robots, std::uint64_t seed) {
     return s;
 }
 
-/// The wheel speeds a full simulation applied, step by step, and its start poses: replaying them in a
+/// The velocities a full simulation applied, step by step, and its start poses: replaying them in a
 /// bare PhysicsWorld makes Box2D do exactly the work it did inside the simulation.
 struct PhysicsTrace {
     std::vector<Pose> start;
-    std::vector<double> wheels; // steps x robots x 2
+    std::vector<Vec2> velocities; // steps x robots
+    std::vector<double> angular;
 };
 
 class TraceRecorder final : public SimulationObserver {
@@ -70,8 +71,10 @@ public:
             trace_.start = s.poses();
             return;
         }
-        const auto w = s.appliedWheelSpeeds();
-        trace_.wheels.insert(trace_.wheels.end(), w.begin(), w.end());
+        const auto v = s.appliedVelocities();
+        const auto w = s.appliedAngularVelocities();
+        trace_.velocities.insert(trace_.velocities.end(), v.begin(), v.end());
+        trace_.angular.insert(trace_.angular.end(), w.begin(), w.end());
     }
 
 private:
@@ -85,10 +88,10 @@ void replayPhysics(const PhysicsTrace& trace, int robots, int steps) {
         world.setPose(i, trace.start[static_cast<std::size_t>(i)].position,
                       trace.start[static_cast<std::size_t>(i)].heading);
     }
-    const double* w = trace.wheels.data();
+    std::size_t at = 0;
     for (int k = 0; k < steps; ++k) {
-        for (int i = 0; i < robots; ++i, w += 2) {
-            world.setWheelSpeeds(i, w[0], w[1], epuck::kWheelDistance);
+        for (int i = 0; i < robots; ++i, ++at) {
+            world.setVelocity(i, trace.velocities[at], trace.angular[at]);
         }
         world.step(Simulation::kControlStep);
     }

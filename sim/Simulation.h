@@ -112,14 +112,17 @@ public:
     const std::vector<Capture>& captures() const { return captures_; }
     const StepProfile& profile() const { return profile_; }
 
-    /// The wheel speeds (m/s, after noise) applied in the last step; for replaying the physics alone.
-    std::span<const double> appliedWheelSpeeds() const { return wheelSpeeds_; }
+    /// The velocities (m/s world frame, rad/s) given to the physics in the last step; for replaying the
+    /// physics alone.
+    std::span<const Vec2> appliedVelocities() const { return velocities_; }
+    std::span<const double> appliedAngularVelocities() const { return angularVelocities_; }
 
 private:
     void updateNeighbours();
     void sense();
     void control();
     void move();
+    void limitApproach();
     void syncFromPhysics();
 
     Arena arena_;
@@ -137,6 +140,8 @@ private:
     std::vector<std::vector<Neighbour>> neighbours_;
     std::vector<Colour> blockColours_;
     std::vector<double> wheelSpeeds_; // left, right per robot
+    std::vector<Vec2> velocities_;    // linear velocity per robot for the next physics step
+    std::vector<double> angularVelocities_;
     // This step's readings, one per robot: each sensor runs over all robots in turn.
     std::vector<ProximitySensor::Readings> proximityReadings_;
     std::vector<GroundSensor::Readings> groundReadings_;

@@ -23,16 +23,17 @@ PhysicsWorld::PhysicsWorld(const Arena& arena, int robotCount, double robotRadiu
     b2BodyDef wallDef;
     wallDef.type = b2_staticBody;
     b2Body* walls = world_->CreateBody(&wallDef);
-    std::vector<b2Vec2> loop;
-    for (const Vec2& v : arena.vertices()) {
-        loop.push_back(toBox2d(v));
+    // Two-sided edges: Box2D 2.4's chain shapes collide on one side only, and a loop wound
+    // counter-clockwise lets robots out through the walls.
+    const auto& vertices = arena.vertices();
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        b2EdgeShape edge;
+        edge.SetTwoSided(toBox2d(vertices[i]), toBox2d(vertices[(i + 1) % vertices.size()]));
+        b2FixtureDef wallFixture;
+        wallFixture.shape = &edge;
+        wallFixture.friction = 0.0f;
+        walls->CreateFixture(&wallFixture);
     }
-    b2ChainShape chain;
-    chain.CreateLoop(loop.data(), static_cast<int32>(loop.size()));
-    b2FixtureDef wallFixture;
-    wallFixture.shape = &chain;
-    wallFixture.friction = 0.0f;
-    walls->CreateFixture(&wallFixture);
 
     b2CircleShape disc;
     disc.m_radius = static_cast<float>(robotRadius * S);
@@ -63,12 +64,14 @@ void PhysicsWorld::setPose(int robot, Vec2 position, double heading) {
 }
 
 void PhysicsWorld::setWheelSpeeds(int robot, double left, double right, double wheelDistance) {
+    const Vec2 d = headingDirection(robot);
+    setVelocity(robot, d * (0.5 * (left + right)), (right - left) / wheelDistance);
+}
+
+void PhysicsWorld::setVelocity(int robot, Vec2 velocity, double angularVelocity) {
     b2Body* b = bodies_[static_cast<std::size_t>(robot)];
-    const double v = 0.5 * (left + right) * S;
-    const double omega = (right - left) / wheelDistance;
-    const b2Rot& q = b->GetTransform().q;
-    b->SetLinearVelocity({static_cast<float>(v * q.c), static_cast<float>(v * q.s)});
-    b->SetAngularVelocity(static_cast<float>(omega));
+    b->SetLinearVelocity({static_cast<float>(velocity.x * S), static_cast<float>(velocity.y * S)});
+    b->SetAngularVelocity(static_cast<float>(angularVelocity));
 }
 
 void PhysicsWorld::step(double dt) {

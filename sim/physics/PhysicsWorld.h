@@ -38,6 +38,8 @@ public:
     void setPose(int robot, Vec2 position, double heading);
     /// Wheel speeds in m/s for the next step (differential drive, wheel distance given).
     void setWheelSpeeds(int robot, double left, double right, double wheelDistance);
+    /// Linear velocity (m/s, world frame) and angular velocity (rad/s) for the next step.
+    void setVelocity(int robot, Vec2 velocity, double angularVelocity);
     /// Advances by dt seconds (split into the configured substeps).
     void step(double dt);
 
