@@ -112,8 +112,10 @@ public:
     const std::vector<Capture>& captures() const { return captures_; }
     const StepProfile& profile() const { return profile_; }
 
-    /// The velocities (m/s world frame, rad/s) given to the physics in the last step; for replaying the
-    /// physics alone.
+    /// The wheel speeds (m/s, left and right per robot, after noise) of the last step.
+    std::span<const double> appliedWheelSpeeds() const { return wheelSpeeds_; }
+    /// The velocities (m/s world frame, rad/s) given to the physics in the last step, after the approach
+    /// limits; for replaying the physics alone.
     std::span<const Vec2> appliedVelocities() const { return velocities_; }
     std::span<const double> appliedAngularVelocities() const { return angularVelocities_; }
 

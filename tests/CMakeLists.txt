@@ -1,1 +1,26 @@
+# SPDX-FileCopyrightText: 2026 DTF Studio developers
+# SPDX-License-Identifier: GPL-3.0-or-later
+# tests: one QtTest class per file, run by ctest. `ctest --output-on-failure` in the build folder runs them all.
+find_package(Threads REQUIRED)
 
+# dtf_add_test(name source [libraries...]): a QtTest executable linked with Qt6::Test and the given
+# libraries, registered with ctest under its own name.
+function(dtf_add_test name source)
+  add_executable(${name} ${source})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE Qt6::Test ${ARGN})
+  dtf_configure_target(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen TIMEOUT 120)
+endfunction()
+
+dtf_add_test(tst_arena sim/tst_arena.cpp dtf_sim)
+dtf_add_test(tst_sensors sim/tst_sensors.cpp dtf_sim)
+dtf_add_test(tst_motion sim/tst_motion.cpp dtf_sim)
+dtf_add_test(tst_determinism sim/tst_determinism.cpp dtf_sim Threads::Threads)
+dtf_add_test(tst_recording sim/tst_recording.cpp dtf_sim)
+
+# The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim.
+dtf_add_test(tst_cli app/tst_cli.cpp dtf_sim)
+target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>")
+add_dependencies(tst_cli dtf)
