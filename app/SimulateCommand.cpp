@@ -27,9 +27,10 @@ struct SimulateOptions {
 };
 
 int runSimulate(const SimulateOptions& o) {
-    if (!std::isfinite(o.duration) || o.duration <= 0.0 || o.duration > 1e6) {
-        std::cerr << "dtf simulate: --duration must be a number of seconds in (0, 1e6], got " << o.duration
-                  << "\n";
+    // At least one 100-ms step: a shorter run would silently simulate nothing.
+    if (!std::isfinite(o.duration) || o.duration < 0.5 * sim::Simulation::kControlStep || o.duration > 1e6) {
+        std::cerr << "dtf simulate: --duration must be a number of seconds from 0.1 (one step) to 1e6, got "
+                  << o.duration << "\n";
         return 2;
     }
     sim::SimulationSettings settings;
@@ -83,8 +84,9 @@ std::function<int()> addSimulateCommand(CLI::App& dtf) {
                                        "(random walk with obstacle avoidance) in the paper's arena "
                                        "and print the final positions");
     cmd->add_option("--seed", options->seed, "Random seed (a whole number); the same seed gives the same run")
+        ->check(CLI::NonNegativeNumber) // a uint64 would silently wrap "-5"
         ->capture_default_str();
-    cmd->add_option("--duration", options->duration, "Simulated time in seconds (100-ms steps)")
+    cmd->add_option("--duration", options->duration, "Simulated time in seconds (100-ms steps, rounded)")
         ->capture_default_str();
     cmd->add_option("--robots", options->robots, "Number of e-pucks")->capture_default_str();
     cmd->add_option("--record", options->record,

@@ -14,7 +14,7 @@ static_assert(std::endian::native == std::endian::little, "recordings are writte
 
 namespace {
 constexpr char kMagic[8] = {'D', 'T', 'F', 'R', 'E', 'C', '\r', '\n'};
-constexpr std::size_t kHeaderSize = 8 + 2 + 2 + 4 + 4 + 8 + 8;
+constexpr std::size_t kHeaderSize = 8 + 2 + 2 + 4 + 4 + 4 + 8 + 8;
 constexpr std::size_t kRobotFrameSize = 4 * 3 + 1 + 1;
 
 template <typename T>
@@ -41,6 +41,7 @@ void RecordingWriter::observe(const Simulation& sim) {
         buffer_.append(kMagic, sizeof kMagic);
         put<std::uint16_t>(buffer_, Recording::kMajorVersion);
         put<std::uint16_t>(buffer_, Recording::kMinorVersion);
+        put<std::uint32_t>(buffer_, static_cast<std::uint32_t>(kHeaderSize));
         put<std::uint32_t>(buffer_, static_cast<std::uint32_t>(sim.robotCount()));
         put<std::uint32_t>(buffer_, static_cast<std::uint32_t>(sim.blockColours().size()));
         put<double>(buffer_, Simulation::kControlStep);
@@ -87,11 +88,16 @@ Recording Recording::load(const std::string& path) {
         throw std::runtime_error(path + ": recording format version " + std::to_string(major) +
                                  ".x is not supported (this program reads 1.x)");
     }
+    const auto headerSize = get<std::uint32_t>(data, at);
+    if (headerSize < kHeaderSize || headerSize > data.size()) {
+        throw std::runtime_error(path + ": corrupt recording header");
+    }
     Recording r;
     r.robotCount = static_cast<int>(get<std::uint32_t>(data, at));
     r.blockCount = static_cast<int>(get<std::uint32_t>(data, at));
     r.controlStep = get<double>(data, at);
     r.seed = get<std::uint64_t>(data, at);
+    at = headerSize; // fields a newer minor version appended
     const std::size_t frameSize =
         4 + static_cast<std::size_t>(r.blockCount) + static_cast<std::size_t>(r.robotCount) * kRobotFrameSize;
     if (r.robotCount > 100000 || r.blockCount > 100000 || (data.size() - at) % frameSize != 0) {

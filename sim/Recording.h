@@ -16,12 +16,12 @@ namespace dtf::sim {
 /// of every wall block.
 ///
 /// File format "DTF recording" 1.0, little-endian:
-///   header: 8 bytes "DTFREC\r\n", u16 major = 1, u16 minor = 0, u32 robots, u32 blocks,
-///           f64 control step (s), u64 seed;
+///   header: 8 bytes "DTFREC\r\n", u16 major = 1, u16 minor = 0, u32 header size in bytes (40),
+///           u32 robots, u32 blocks, f64 control step (s), u64 seed;
 ///   then one frame per observation (the start, then after each step):
 ///           i32 step, blocks x u8 colour code, robots x (f32 x, f32 y, f32 heading, u8 led, u8 state).
 /// Readers refuse another major version; a newer minor version may only append fields at the end of
-/// the header (none yet).
+/// the header, which readers skip using the header size.
 struct Recording {
     static constexpr std::uint16_t kMajorVersion = 1;
     static constexpr std::uint16_t kMinorVersion = 0;

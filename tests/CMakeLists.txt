@@ -24,3 +24,5 @@ dtf_add_test(tst_recording sim/tst_recording.cpp dtf_sim)
 dtf_add_test(tst_cli app/tst_cli.cpp dtf_sim)
 target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>")
 add_dependencies(tst_cli dtf)
+
+dtf_add_test(tst_colourpalette ui/tst_colourpalette.cpp dtf_ui)

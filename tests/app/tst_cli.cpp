@@ -1,0 +1,304 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The `dtf simulate` command line, run as a real process: output, exit statuses, one-line errors, repeatable
+// runs, JSON and recordings.
+
+#include "sim/Recording.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <vector>
+
+#ifndef DTF_EXECUTABLE
+#error "DTF_EXECUTABLE must name the dtf program"
+#endif
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    bool crashed = true;
+    QString out;
+    QString err;
+};
+
+Run runDtf(const QStringList& arguments) {
+    QProcess p;
+    p.setProgram(QStringLiteral(DTF_EXECUTABLE));
+    p.setArguments(arguments);
+    p.start();
+    Run r;
+    if (!p.waitForStarted(10000) || !p.waitForFinished(60000)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.crashed = p.exitStatus() != QProcess::NormalExit;
+    r.exitCode = p.exitCode();
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+struct PoseLine {
+    int robot;
+    double x, y, heading;
+};
+
+/// The robot table of the text output.
+std::vector<PoseLine> poseLines(const QString& out) {
+    static const QRegularExpression line(
+        QStringLiteral(R"(^\s+(\d+)\s+(-?\d+\.\d{6})\s+(-?\d+\.\d{6})\s+(-?\d+\.\d{6})$)"));
+    std::vector<PoseLine> poses;
+    for (const QString& l : out.split(QLatin1Char('\n'))) {
+        const QRegularExpressionMatch m = line.match(l);
+        if (m.hasMatch()) {
+            poses.push_back({m.captured(1).toInt(), m.captured(2).toDouble(), m.captured(3).toDouble(),
+                             m.captured(4).toDouble()});
+        }
+    }
+    return poses;
+}
+
+QString describe(const Run& r) {
+    return QStringLiteral("exit %1, stdout:\n%2\nstderr:\n%3").arg(r.exitCode).arg(r.out, r.err);
+}
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+
+private slots:
+    void simulatePrintsPoses();
+    void badInput_data();
+    void badInput();
+    void unwritableRecordingLeavesNothing();
+    void sameSeedSameOutput();
+    void otherSeedOtherOutput();
+    void noNoiseFlag();
+    void jsonOutput();
+    void jsonCapturesAtSubMissionEnds();
+    void recordingOfARun();
+    void version();
+};
+
+void TestCli::simulatePrintsPoses() {
+    const Run r = runDtf({QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("5"),
+                          QStringLiteral("--duration"), QStringLiteral("2")});
+    QVERIFY2(!r.crashed && r.exitCode == 0, qPrintable(describe(r)));
+    QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
+    const QStringList lines = r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QVERIFY(lines.size() >= 1);
+    QVERIFY2(
+        QRegularExpression(QStringLiteral(R"(^simulated 20 robots for 2\.0 s \(seed 5\) in \d+\.\d+ s$)"))
+            .match(lines[0])
+            .hasMatch(),
+        qPrintable(lines[0]));
+    const std::vector<PoseLine> poses = poseLines(r.out);
+    QCOMPARE(poses.size(), std::size_t{20});
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        QCOMPARE(poses[i].robot, static_cast<int>(i));
+        // Inside the hexagon, heading in [-pi, pi].
+        QVERIFY(std::abs(poses[i].x) < 1.0 && std::abs(poses[i].y) < 0.8661);
+        QVERIFY(std::abs(poses[i].heading) <= 3.141593);
+    }
+}
+
+void TestCli::badInput_data() {
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("named");
+    QTest::newRow("--seed abc") << QStringList{QStringLiteral("--seed"), QStringLiteral("abc")}
+                                << QStringLiteral("--seed");
+    QTest::newRow("--seed -5") << QStringList{QStringLiteral("--seed"), QStringLiteral("-5")}
+                               << QStringLiteral("--seed");
+    QTest::newRow("--duration 0.01") << QStringList{QStringLiteral("--duration"), QStringLiteral("0.01")}
+                                     << QStringLiteral("duration");
+    QTest::newRow("--robots -3") << QStringList{QStringLiteral("--robots"), QStringLiteral("-3")}
+                                 << QStringLiteral("-3");
+    QTest::newRow("--duration xyz") << QStringList{QStringLiteral("--duration"), QStringLiteral("xyz")}
+                                    << QStringLiteral("duration");
+    QTest::newRow("--duration -1") << QStringList{QStringLiteral("--duration"), QStringLiteral("-1")}
+                                   << QStringLiteral("duration");
+    QTest::newRow("--duration 0") << QStringList{QStringLiteral("--duration"), QStringLiteral("0")}
+                                  << QStringLiteral("duration");
+    QTest::newRow("--duration nan") << QStringList{QStringLiteral("--duration"), QStringLiteral("nan")}
+                                    << QStringLiteral("duration");
+    QTest::newRow("--robots 5000") << QStringList{QStringLiteral("--robots"), QStringLiteral("5000")}
+                                   << QStringLiteral("5000");
+    QTest::newRow("--robots abc") << QStringList{QStringLiteral("--robots"), QStringLiteral("abc")}
+                                  << QStringLiteral("--robots");
+    QTest::newRow("--record in a missing folder")
+        << QStringList{QStringLiteral("--duration"), QStringLiteral("1"), QStringLiteral("--record"),
+                       QStringLiteral("/nonexistent/dir/x.rec")}
+        << QStringLiteral("/nonexistent/dir/x.rec");
+    QTest::newRow("unknown option") << QStringList{QStringLiteral("--bogus")} << QStringLiteral("--bogus");
+}
+
+void TestCli::badInput() {
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, named);
+    const Run r = runDtf(QStringList{QStringLiteral("simulate")} + arguments);
+    QVERIFY2(!r.crashed, qPrintable(describe(r)));
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.out.isEmpty(), qPrintable(describe(r)));
+    // Exactly one line on stderr, naming the problem.
+    QVERIFY2(r.err.endsWith(QLatin1Char('\n')) && r.err.count(QLatin1Char('\n')) == 1,
+             qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(named), qPrintable(r.err));
+    QVERIFY(!QFile::exists(QStringLiteral("/nonexistent/dir/x.rec")));
+}
+
+void TestCli::unwritableRecordingLeavesNothing() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("missing/x.rec"));
+    const Run r = runDtf({QStringLiteral("simulate"), QStringLiteral("--duration"), QStringLiteral("1"),
+                          QStringLiteral("--record"), path});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(path) && r.err.count(QLatin1Char('\n')) == 1, qPrintable(r.err));
+    QVERIFY(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).isEmpty());
+}
+
+void TestCli::sameSeedSameOutput() {
+    const QStringList args = {QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("5"),
+                              QStringLiteral("--duration"), QStringLiteral("10")};
+    const Run a = runDtf(args);
+    const Run b = runDtf(args);
+    QCOMPARE(a.exitCode, 0);
+    QCOMPARE(b.exitCode, 0);
+    QStringList la = a.out.split(QLatin1Char('\n'));
+    QStringList lb = b.out.split(QLatin1Char('\n'));
+    QCOMPARE(la.size(), lb.size());
+    // The first line ends with the wall-clock time of the run; everything else is identical.
+    const QRegularExpression timing(QStringLiteral(R"( in \d+\.\d+ s$)"));
+    QVERIFY(timing.match(la[0]).hasMatch());
+    la[0].remove(timing);
+    lb[0].remove(timing);
+    QCOMPARE(la, lb);
+    QCOMPARE(poseLines(a.out).size(), std::size_t{20});
+}
+
+void TestCli::otherSeedOtherOutput() {
+    const Run a = runDtf({QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("5"),
+                          QStringLiteral("--duration"), QStringLiteral("2")});
+    const Run b = runDtf({QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("6"),
+                          QStringLiteral("--duration"), QStringLiteral("2")});
+    QCOMPARE(a.exitCode, 0);
+    QCOMPARE(b.exitCode, 0);
+    const std::vector<PoseLine> pa = poseLines(a.out), pb = poseLines(b.out);
+    QCOMPARE(pa.size(), std::size_t{20});
+    QCOMPARE(pb.size(), std::size_t{20});
+    int differ = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+        differ += pa[i].x != pb[i].x || pa[i].y != pb[i].y;
+    }
+    QCOMPARE(differ, 20);
+}
+
+void TestCli::noNoiseFlag() {
+    const QStringList base = {QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("5"),
+                              QStringLiteral("--duration"), QStringLiteral("5")};
+    const Run noisy = runDtf(base);
+    const Run quiet = runDtf(base + QStringList{QStringLiteral("--no-noise")});
+    const Run quiet2 = runDtf(base + QStringList{QStringLiteral("--no-noise")});
+    QCOMPARE(quiet.exitCode, 0);
+    const std::vector<PoseLine> pn = poseLines(noisy.out), pq = poseLines(quiet.out),
+                                pq2 = poseLines(quiet2.out);
+    QCOMPARE(pq.size(), std::size_t{20});
+    QCOMPARE(pq2.size(), std::size_t{20});
+    bool anyDifferent = false;
+    for (std::size_t i = 0; i < pq.size(); ++i) {
+        QCOMPARE(pq[i].x, pq2[i].x);
+        anyDifferent = anyDifferent || pq[i].x != pn[i].x;
+    }
+    QVERIFY(anyDifferent);
+}
+
+void TestCli::jsonOutput() {
+    const QStringList args = {QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("5"),
+                              QStringLiteral("--duration"), QStringLiteral("2")};
+    const Run r = runDtf(args + QStringList{QStringLiteral("--json")});
+    QCOMPARE(r.exitCode, 0);
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(r.out.toUtf8(), &error);
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+    QVERIFY(doc.isObject());
+    const QJsonObject o = doc.object();
+    QCOMPARE(o.value(QStringLiteral("format")).toString(), QStringLiteral("dtf-simulation"));
+    QCOMPARE(o.value(QStringLiteral("seed")).toInteger(), qint64{5});
+    QCOMPARE(o.value(QStringLiteral("robots")).toInt(), 20);
+    QCOMPARE(o.value(QStringLiteral("steps")).toInt(), 20);
+    const QJsonArray captures = o.value(QStringLiteral("captures")).toArray();
+    QVERIFY(!captures.isEmpty());
+    const QJsonObject last = captures.last().toObject();
+    QCOMPARE(last.value(QStringLiteral("step")).toInt(), 20);
+    QCOMPARE(last.value(QStringLiteral("time")).toDouble(), 2.0);
+    const QJsonArray poses = last.value(QStringLiteral("poses")).toArray();
+    QCOMPARE(poses.size(), qsizetype{20});
+
+    // The same numbers as the text table (printed to 6 decimals).
+    const std::vector<PoseLine> text = poseLines(runDtf(args).out);
+    QCOMPARE(text.size(), std::size_t{20});
+    for (qsizetype i = 0; i < poses.size(); ++i) {
+        const QJsonArray p = poses[i].toArray();
+        QCOMPARE(p.size(), qsizetype{3});
+        const auto& t = text[static_cast<std::size_t>(i)];
+        QVERIFY(std::abs(p[0].toDouble() - t.x) <= 5.1e-7);
+        QVERIFY(std::abs(p[1].toDouble() - t.y) <= 5.1e-7);
+        QVERIFY(std::abs(p[2].toDouble() - t.heading) <= 5.1e-7);
+    }
+}
+
+void TestCli::jsonCapturesAtSubMissionEnds() {
+    const Run r = runDtf({QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("3"),
+                          QStringLiteral("--duration"), QStringLiteral("120"), QStringLiteral("--json")});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonArray captures =
+        QJsonDocument::fromJson(r.out.toUtf8()).object().value(QStringLiteral("captures")).toArray();
+    QCOMPARE(captures.size(), qsizetype{2});
+    QCOMPARE(captures[0].toObject().value(QStringLiteral("step")).toInt(), 600);
+    QCOMPARE(captures[1].toObject().value(QStringLiteral("step")).toInt(), 1200);
+    QCOMPARE(captures[1].toObject().value(QStringLiteral("poses")).toArray().size(), qsizetype{20});
+}
+
+void TestCli::recordingOfARun() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("run.rec"));
+    const Run r =
+        runDtf({QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("5"),
+                QStringLiteral("--duration"), QStringLiteral("2"), QStringLiteral("--record"), path});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    QVERIFY2(r.out.contains(QStringLiteral("recording written to ") + path), qPrintable(r.out));
+    const dtf::sim::Recording rec = dtf::sim::Recording::load(path.toStdString());
+    QCOMPARE(rec.robotCount, 20);
+    QCOMPARE(rec.seed, std::uint64_t{5});
+    QCOMPARE(rec.frames.size(), std::size_t{21});
+    const std::vector<PoseLine> text = poseLines(r.out);
+    QCOMPARE(text.size(), std::size_t{20});
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        QVERIFY(std::abs(rec.frames.back().robots[i].x - text[i].x) < 1e-5);
+        QVERIFY(std::abs(rec.frames.back().robots[i].y - text[i].y) < 1e-5);
+    }
+    // Only the recording: no temporary file left beside it.
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("run.rec")});
+}
+
+void TestCli::version() {
+    const Run r = runDtf({QStringLiteral("--version")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.startsWith(QStringLiteral("dtf ")), qPrintable(r.out));
+}
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"

@@ -1,0 +1,323 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Differential drive and collisions: distances covered, turning rates, wheel noise, and a crowd pushing into
+// a corner that must stay inside the arena without robots overlapping.
+
+#include "SimTestSupport.h"
+#include "sim/Simulation.h"
+#include "sim/arena/Arena.h"
+#include "sim/control/RandomWalkController.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+using namespace dtf::sim;
+using dtf::test::drive;
+using dtf::test::kPi;
+using dtf::test::placedRobots;
+
+Q_DECLARE_METATYPE(dtf::sim::Vec2)
+
+namespace {
+
+constexpr double kV = epuck::kMaxWheelSpeed;
+
+/// Steers its robot at full speed towards a target point. It reads the robot's true pose from the
+/// simulation (a test device: real controllers only see RM3).
+class SeekController final : public RobotController {
+public:
+    SeekController(const Simulation* const* simulation, int index, Vec2 target)
+        : simulation_(simulation), index_(index), target_(target) {}
+
+    void reset() override {}
+    void step(const ReferenceModel3&, RandomGenerator&, Actuation& out) override {
+        const RobotBody& self = (*simulation_)->robot(index_);
+        const double error = normalizeAngle((target_ - self.position).angle() - self.heading);
+        const double forward = std::max(0.0, std::cos(error));
+        const double turn = std::clamp(2.0 * error, -1.0, 1.0);
+        double left = forward - turn;
+        double right = forward + turn;
+        const double scale = kV / std::max({std::abs(left), std::abs(right), 1e-9});
+        out.leftWheel = left * scale;
+        out.rightWheel = right * scale;
+        out.led = Colour::Yellow;
+    }
+
+private:
+    const Simulation* const* simulation_;
+    int index_;
+    Vec2 target_;
+};
+
+struct Crowding {
+    double worstWallPenetration = -1.0; ///< largest (radius - distance to the nearest wall), m
+    double worstOverlap = -1.0;         ///< largest (2 radius - centre distance), m
+    int badSteps = 0;                   ///< steps after which some robot broke the 1-mm tolerance
+    int firstBadStep = 0;
+};
+
+/// Steps `steps` times and checks after every step that no centre is closer than radius - 1 mm to a wall
+/// and no two centres are closer than 2 radius - 1 mm. Returns the worst values seen; warns once.
+Crowding checkCrowd(Simulation& sim, int steps) {
+    Crowding c;
+    const double r = epuck::kBodyRadius;
+    for (int s = 1; s <= steps; ++s) {
+        sim.step();
+        const auto robots = sim.robots();
+        bool bad = false;
+        for (std::size_t i = 0; i < robots.size(); ++i) {
+            const Vec2 p = robots[i].position;
+            const double wall = sim.arena().signedDistanceToWalls(p);
+            c.worstWallPenetration = std::max(c.worstWallPenetration, r - wall);
+            if (!sim.arena().contains(p, r - 0.001)) {
+                if (c.badSteps == 0 && !bad) {
+                    qWarning("first violation, step %d: robot %zu at (%.6f, %.6f) is %.2f mm from the walls",
+                             s, i, p.x, p.y, 1000.0 * wall);
+                }
+                bad = true;
+            }
+            for (std::size_t j = 0; j < i; ++j) {
+                const double d = (robots[j].position - p).length();
+                c.worstOverlap = std::max(c.worstOverlap, 2.0 * r - d);
+                if (d < 2.0 * r - 0.001) {
+                    if (c.badSteps == 0 && !bad) {
+                        qWarning("first violation, step %d: robots %zu and %zu are %.2f mm apart", s, j, i,
+                                 1000.0 * d);
+                    }
+                    bad = true;
+                }
+            }
+        }
+        if (bad) {
+            c.firstBadStep = c.badSteps == 0 ? s : c.firstBadStep;
+            ++c.badSteps;
+        }
+    }
+    return c;
+}
+
+} // namespace
+
+class TestMotion : public QObject {
+    Q_OBJECT
+
+private slots:
+    void driveStraight_data();
+    void driveStraight();
+    void wheelSpeedsAreClamped();
+    void spinInPlace();
+    void driveBackwards();
+    void wheelNoise();
+    void stopsAtWall_data();
+    void stopsAtWall();
+    void headOnRobotsDoNotOverlap();
+    void crowdInCorner_data();
+    void crowdInCorner();
+    void randomWalkStaysInside();
+};
+
+void TestMotion::driveStraight_data() {
+    QTest::addColumn<Vec2>("start");
+    QTest::addColumn<double>("heading");
+    QTest::newRow("along x") << Vec2{-0.6, 0.0} << 0.0;
+    QTest::newRow("up and left") << Vec2{0.3, -0.4} << 2.0;
+    QTest::newRow("down and left") << Vec2{0.5, 0.4} << -2.3;
+}
+
+void TestMotion::driveStraight() {
+    QFETCH(Vec2, start);
+    QFETCH(double, heading);
+    // 12 cm/s for 10 s (100 steps), noise off: 1.2 m.
+    Simulation sim(Arena::paperHexagon(), placedRobots({{start, heading}}), drive(kV, kV));
+    for (int s = 0; s < 100; ++s) {
+        sim.step();
+    }
+    const Vec2 end = sim.robot(0).position;
+    const double covered = (end - start).length();
+    qInfo("covered %.6f m in 10 s", covered);
+    DTF_VERIFY_NEAR(covered, 1.2, 0.06); // the acceptance bound, 5 %
+    DTF_VERIFY_NEAR(covered, 1.2, 1e-4); // what a rigid-body step should give
+    // Straight: no drift off the line, no turning.
+    const Vec2 u{std::cos(heading), std::sin(heading)};
+    DTF_VERIFY_NEAR(u.cross(end - start), 0.0, 1e-5);
+    DTF_VERIFY_NEAR(normalizeAngle(sim.robot(0).heading - heading), 0.0, 1e-6);
+    DTF_VERIFY_NEAR(sim.appliedWheelSpeeds()[0], kV, 0.0);
+    DTF_VERIFY_NEAR(sim.appliedWheelSpeeds()[1], kV, 0.0);
+}
+
+void TestMotion::wheelSpeedsAreClamped() {
+    // The robot clamps a controller's wheel speeds to +-12 cm/s.
+    Simulation sim(Arena::paperHexagon(), placedRobots({{{-0.3, 0.0}, 0.0}}), drive(1.0, 5.0));
+    for (int s = 0; s < 20; ++s) {
+        sim.step();
+    }
+    QCOMPARE(sim.appliedWheelSpeeds()[0], kV);
+    QCOMPARE(sim.appliedWheelSpeeds()[1], kV);
+    DTF_VERIFY_NEAR(sim.robot(0).position.x, -0.3 + 0.24, 1e-5);
+    Simulation back(Arena::paperHexagon(), placedRobots({{{0.3, 0.0}, 0.0}}), drive(-1.0, -1.0));
+    back.step();
+    QCOMPARE(back.appliedWheelSpeeds()[0], -kV);
+}
+
+void TestMotion::spinInPlace() {
+    // Wheels at -v and +v: omega = 2 v / 0.053 m = 4.528 rad/s, 0.4528 rad per step, no translation.
+    const Vec2 start{0.2, -0.1};
+    Simulation sim(Arena::paperHexagon(), placedRobots({{start, 0.0}}), drive(-kV, kV));
+    const double perStep = 2.0 * kV / epuck::kWheelDistance * Simulation::kControlStep;
+    double expected = 0.0;
+    for (int s = 0; s < 10; ++s) {
+        sim.step();
+        expected += perStep;
+        DTF_VERIFY_NEAR(normalizeAngle(sim.robot(0).heading - expected), 0.0, 1e-5);
+        DTF_VERIFY_NEAR((sim.robot(0).position - start).length(), 0.0, 1e-6);
+    }
+    QVERIFY(sim.robot(0).heading >= -kPi && sim.robot(0).heading <= kPi);
+    DTF_VERIFY_NEAR(perStep, 0.45283, 1e-5);
+}
+
+void TestMotion::driveBackwards() {
+    Simulation sim(Arena::paperHexagon(), placedRobots({{{0.3, 0.1}, kPi / 2}}), drive(-kV, -kV));
+    for (int s = 0; s < 30; ++s) {
+        sim.step();
+    }
+    DTF_VERIFY_NEAR(sim.robot(0).position.x, 0.3, 1e-5);
+    DTF_VERIFY_NEAR(sim.robot(0).position.y, 0.1 - 0.36, 1e-5);
+}
+
+void TestMotion::wheelNoise() {
+    // Each wheel speed v becomes v (1 + N(0, 0.05)): mean 12 cm/s, standard deviation 0.6 cm/s.
+    SimulationSettings settings = placedRobots({{{0.0, 0.0}, 0.0}}, NoiseModel{});
+    Simulation sim(Arena::paperHexagon(), std::move(settings), drive(-kV, kV));
+    std::vector<double> speeds;
+    for (int s = 0; s < 2000; ++s) {
+        sim.step();
+        QVERIFY(sim.appliedWheelSpeeds()[0] < 0.0 && sim.appliedWheelSpeeds()[1] > 0.0);
+        speeds.push_back(-sim.appliedWheelSpeeds()[0]);
+        speeds.push_back(sim.appliedWheelSpeeds()[1]);
+    }
+    double mean = 0.0;
+    for (double v : speeds) {
+        mean += v;
+    }
+    mean /= double(speeds.size());
+    double var = 0.0;
+    for (double v : speeds) {
+        var += (v - mean) * (v - mean);
+    }
+    const double sd = std::sqrt(var / double(speeds.size() - 1));
+    qInfo("wheel speeds with noise: mean %.5f m/s, standard deviation %.5f m/s", mean, sd);
+    DTF_VERIFY_NEAR(mean, kV, 0.0006);
+    DTF_VERIFY_NEAR(sd, 0.05 * kV, 0.0006);
+}
+
+void TestMotion::stopsAtWall_data() {
+    QTest::addColumn<Vec2>("start");
+    QTest::addColumn<double>("heading");
+    QTest::newRow("top wall, head-on") << Vec2{0.0, 0.0} << kPi / 2;
+    QTest::newRow("bottom wall, head-on") << Vec2{0.1, 0.0} << -kPi / 2;
+    QTest::newRow("right vertex") << Vec2{0.2, 0.0} << 0.0;
+    QTest::newRow("left vertex") << Vec2{0.0, 0.0} << kPi;
+    QTest::newRow("slanted wall, head-on") << Vec2{0.0, 0.0} << kPi / 6;
+    QTest::newRow("slanted wall, 30 deg off") << Vec2{0.0, 0.0} << 0.3;
+    QTest::newRow("upper left wall") << Vec2{-0.2, 0.3} << 5 * kPi / 6;
+}
+
+void TestMotion::stopsAtWall() {
+    QFETCH(Vec2, start);
+    QFETCH(double, heading);
+    // Full speed into a wall for 20 s (about 2.4 m of wheel travel): the robot ends up touching the wall and
+    // never sinks into it by more than 1 mm.
+    Simulation sim(Arena::paperHexagon(), placedRobots({{start, heading}}), drive(kV, kV));
+    double worst = -1.0;
+    for (int s = 0; s < 200; ++s) {
+        sim.step();
+        worst =
+            std::max(worst, epuck::kBodyRadius - sim.arena().signedDistanceToWalls(sim.robot(0).position));
+    }
+    const Vec2 end = sim.robot(0).position;
+    qInfo("ends at (%.4f, %.4f), %.2f mm from the walls; worst penetration %.2f mm", end.x, end.y,
+          1000.0 * sim.arena().signedDistanceToWalls(end), 1000.0 * worst);
+    QVERIFY2(sim.arena().contains(end, epuck::kBodyRadius - 0.001), "the robot is not inside the arena");
+    QVERIFY2(!sim.arena().contains(end, epuck::kBodyRadius + 0.002), "the robot did not reach the wall");
+    QVERIFY(worst <= 0.001);
+}
+
+void TestMotion::headOnRobotsDoNotOverlap() {
+    // Two robots 40 cm apart drive at each other at full speed and keep pushing (they may slide apart).
+    Simulation sim(Arena::paperHexagon(), placedRobots({{{-0.2, 0.0}, 0.0}, {{0.2, 0.0}, kPi}}),
+                   drive(kV, kV));
+    double worst = -1.0;
+    for (int s = 0; s < 60; ++s) {
+        sim.step();
+        worst = std::max(worst,
+                         2.0 * epuck::kBodyRadius - (sim.robot(0).position - sim.robot(1).position).length());
+    }
+    qInfo("worst overlap %.2f mm", 1000.0 * worst);
+    QVERIFY(worst <= 0.001);
+    QVERIFY(worst >= -0.001); // they did meet
+}
+
+void TestMotion::crowdInCorner_data() {
+    QTest::addColumn<bool>("steer");
+    QTest::addColumn<bool>("noise");
+    QTest::addColumn<int>("seed");
+    QTest::newRow("steering, noise, seed 1") << true << true << 1;
+    QTest::newRow("steering, noise, seed 2") << true << true << 2;
+    QTest::newRow("steering, no noise, seed 3") << true << false << 3;
+    QTest::newRow("straight at the corner, seed 4") << false << false << 4;
+}
+
+void TestMotion::crowdInCorner() {
+    QFETCH(bool, steer);
+    QFETCH(bool, noise);
+    QFETCH(int, seed);
+    // 20 robots at full speed towards the vertex (1, 0) for 1,000 steps.
+    const Vec2 corner{1.0, 0.0};
+    const Arena arena = Arena::paperHexagon();
+    RandomGenerator rng(static_cast<std::uint64_t>(seed));
+    std::vector<Pose> poses = StartDistribution{}.draw(arena, 20, epuck::kBodyRadius, rng);
+    for (Pose& p : poses) {
+        p.heading = (corner - p.position).angle();
+    }
+    SimulationSettings settings = placedRobots(poses, noise ? NoiseModel{} : NoiseModel::none());
+    settings.seed = static_cast<std::uint64_t>(seed);
+    const Simulation* simulation = nullptr;
+    ControllerFactory controllers = drive(kV, kV, Colour::Yellow);
+    if (steer) {
+        controllers = [&simulation, corner](int i) {
+            return std::make_unique<SeekController>(&simulation, i, corner);
+        };
+    }
+    Simulation sim(arena, std::move(settings), controllers);
+    simulation = &sim;
+    const Crowding c = checkCrowd(sim, 1000);
+    qInfo("worst wall penetration %.3f mm, worst overlap of two robots %.3f mm; %d of 1000 steps out of "
+          "tolerance (the first: %d)",
+          1000.0 * c.worstWallPenetration, 1000.0 * c.worstOverlap, c.badSteps, c.firstBadStep);
+    QCOMPARE(c.badSteps, 0);
+    // They did crowd: the robots ended up packed near the corner.
+    double meanDistance = 0.0;
+    for (const RobotBody& b : sim.robots()) {
+        meanDistance += (b.position - corner).length() / sim.robotCount();
+    }
+    QVERIFY2(meanDistance < 0.35, qPrintable(QString::number(meanDistance)));
+    QVERIFY(c.worstOverlap > -0.001); // some robots touched
+}
+
+void TestMotion::randomWalkStaysInside() {
+    SimulationSettings settings;
+    settings.seed = 99;
+    Simulation sim(Arena::paperHexagon(), settings, RandomWalkController::factory());
+    const Crowding c = checkCrowd(sim, 1200);
+    qInfo("random walk: worst wall penetration %.3f mm, worst overlap %.3f mm; %d of 1200 steps out of "
+          "tolerance",
+          1000.0 * c.worstWallPenetration, 1000.0 * c.worstOverlap, c.badSteps);
+    QCOMPARE(c.badSteps, 0);
+}
+
+QTEST_GUILESS_MAIN(TestMotion)
+#include "tst_motion.moc"
