@@ -63,6 +63,7 @@ Arena::Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPat
         Wall w{a, b, {-dir.y, dir.x}, 0.0};
         w.offset = w.inwardNormal.dot(a);
         walls_.push_back(w);
+        wallLeds_.emplace_back();
         lower_ = {std::min(lower_.x, a.x), std::min(lower_.y, a.y)};
         upper_ = {std::max(upper_.x, a.x), std::max(upper_.y, a.y)};
         for (int j = 0; j < blocksPerWall; ++j) {
@@ -71,6 +72,9 @@ Arena::Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPat
             blk.position = j;
             blk.centre = a + (b - a) * ((j + 0.5) / blocksPerWall);
             blk.leds = {blk.centre - dir * kLedOffset, blk.centre + dir * kLedOffset};
+            for (const Vec2& led : blk.leds) {
+                wallLeds_.back().push_back({led, (led - a).dot(dir), static_cast<int>(blocks_.size())});
+            }
             blocks_.push_back(blk);
         }
     }

@@ -30,6 +30,13 @@ struct WallBlock {
     std::array<Vec2, 2> leds;
 };
 
+/// One LED of a wall block, with its distance along its wall from the wall's start vertex.
+struct WallLed {
+    Vec2 position;
+    double along = 0.0;
+    int block = 0;
+};
+
 /// The arena: a convex polygon of walls made of RGB blocks, a painted floor and a wall colour schedule.
 ///
 /// All geometry questions (inside, distance to walls and patches, floor colour) are answered here,
@@ -58,6 +65,8 @@ public:
     /// Blocks in wall order: wall w holds blocks [w * blocksPerWall(), (w + 1) * blocksPerWall()).
     const std::vector<WallBlock>& blocks() const { return blocks_; }
     int blocksPerWall() const { return blocksPerWall_; }
+    /// The LEDs of wall w's blocks, in order along the wall.
+    const std::vector<WallLed>& wallLeds(int w) const { return wallLeds_[static_cast<std::size_t>(w)]; }
     const std::vector<FloorPatch>& patches() const { return patches_; }
     const WallSchedule& schedule() const { return schedule_; }
     void setSchedule(WallSchedule s) { schedule_ = std::move(s); }
@@ -87,6 +96,7 @@ private:
     std::vector<Vec2> vertices_;
     std::vector<Wall> walls_;
     std::vector<WallBlock> blocks_;
+    std::vector<std::vector<WallLed>> wallLeds_; // per wall
     std::vector<FloorPatch> patches_;
     WallSchedule schedule_;
     double backgroundGrey_ = FloorPatch::kGray;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/robot/OmnidirectionalCamera.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace dtf::sim {
@@ -179,11 +180,9 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         }
     }
 
-    // Wall blocks' LEDs: only on walls within range, and only blocks inside the stretch of wall that the
+    // Wall blocks' LEDs: only on walls within range, and only the LEDs inside the stretch of wall that the
     // range circle cuts.
     const auto& walls = arena.walls();
-    const auto& blocks = arena.blocks();
-    const auto perWall = static_cast<std::size_t>(arena.blocksPerWall());
     const double wallRange2 = wallLedRange * wallLedRange;
     for (std::size_t w = 0; w < walls.size(); ++w) {
         const Wall& wall = walls[w];
@@ -193,20 +192,16 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         }
         const Vec2 along{wall.inwardNormal.y, -wall.inwardNormal.x}; // unit vector from a to b
         const double s0 = (self.position - wall.a).dot(along);
-        const double window = std::sqrt(wallRange2 - h * h) + Arena::kLedOffset;
-        for (std::size_t j = 0; j < perWall; ++j) {
-            const std::size_t b = w * perWall + j;
-            const WallBlock& block = blocks[b];
-            const Colour colour = blockColours[b];
-            if (colour == Colour::Off || std::fabs((block.centre - wall.a).dot(along) - s0) > window) {
-                continue;
-            }
-            for (const Vec2& led : block.leds) {
-                const Vec2 q = led - self.position;
-                const double qq = q.squaredLength();
-                if (qq <= wallRange2 && qq >= min2 && occlusion.visible(q, qq, -1)) {
-                    addBlob(colour, q, qq, true);
-                }
+        const double window = std::sqrt(wallRange2 - h * h);
+        const auto& leds = arena.wallLeds(static_cast<int>(w));
+        const auto first = std::lower_bound(leds.begin(), leds.end(), s0 - window,
+                                            [](const WallLed& l, double x) { return l.along < x; });
+        for (auto it = first; it != leds.end() && it->along <= s0 + window; ++it) {
+            const Colour colour = blockColours[static_cast<std::size_t>(it->block)];
+            const Vec2 q = it->position - self.position;
+            const double qq = q.squaredLength();
+            if (colour != Colour::Off && qq <= wallRange2 && qq >= min2 && occlusion.visible(q, qq, -1)) {
+                addBlob(colour, q, qq, true);
             }
         }
     }
