@@ -142,6 +142,23 @@ int main(int argc, char** argv) {
     std::printf("ratio full / bare       : %8.2f wall %8.2f cpu   (target <= 1.50; >= 50 simulations/s)\n\n",
                 fw / bw, fc / bc);
 
+    // 1b. The same runs when the controller says it never reads the camera (the simulation then skips it).
+    {
+        std::vector<double> w, c;
+        for (int r = 0; r < runs; ++r) {
+            const Timing t = timed([&] {
+                Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)),
+                               RandomWalkController::factory(20, false));
+                sim.run();
+            });
+            w.push_back(t.wall);
+            c.push_back(t.cpu);
+        }
+        std::printf("camera skipped (unread)  : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s, "
+                    "%.2f x bare\n\n",
+                    1e3 * median(w), 1e3 * median(c), 1.0 / median(w), median(c) / bc);
+    }
+
     // 2. Where the time goes.
     StepProfile total;
     for (int r = 0; r < runs; ++r) {

@@ -122,8 +122,12 @@ void Simulation::sense() {
     lap(profile_.rangeAndBearing);
     for (std::size_t i = 0; i < n; ++i) {
         blobs_[i].clear();
-        camera_.capture(robots_[i], neighbours_[i], robots_, arena_, blockColours_, cameraSummaries_[i],
-                        settings_.keepCameraBlobs ? &blobs_[i] : nullptr);
+        if (settings_.keepCameraBlobs || controllers_[i]->readsCameraNextStep()) {
+            camera_.capture(robots_[i], neighbours_[i], robots_, arena_, blockColours_, cameraSummaries_[i],
+                            settings_.keepCameraBlobs ? &blobs_[i] : nullptr);
+        } else {
+            cameraSummaries_[i] = CameraSummary{};
+        }
     }
     lap(profile_.camera);
     for (std::size_t i = 0; i < n; ++i) {

@@ -27,8 +27,10 @@ void RandomWalkController::step(const ReferenceModel3& rm3, RandomGenerator& rng
     }
 }
 
-ControllerFactory RandomWalkController::factory(int maxTurnSteps) {
-    return [maxTurnSteps](int) { return std::make_unique<RandomWalkController>(maxTurnSteps); };
+ControllerFactory RandomWalkController::factory(int maxTurnSteps, bool readsCamera) {
+    return [maxTurnSteps, readsCamera](int) {
+        return std::make_unique<RandomWalkController>(maxTurnSteps, readsCamera);
+    };
 }
 
 } // namespace dtf::sim

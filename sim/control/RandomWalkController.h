@@ -11,16 +11,22 @@ namespace dtf::sim {
 /// LEDs show yellow while driving and cyan while turning, so cameras have something to see.
 class RandomWalkController final : public RobotController {
 public:
-    explicit RandomWalkController(int maxTurnSteps = 20) : maxTurnSteps_(maxTurnSteps) {}
+    /// readsCamera: declare that the camera is read every step (the default, so a benchmark of this
+    /// controller simulates every sensor), or that it is never read (it is not: the walk uses proximity
+    /// only).
+    explicit RandomWalkController(int maxTurnSteps = 20, bool readsCamera = true)
+        : maxTurnSteps_(maxTurnSteps), readsCamera_(readsCamera) {}
 
     void reset() override { turnStepsLeft_ = 0; }
     void step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) override;
     int stateIndex() const override { return turnStepsLeft_ > 0 ? 1 : 0; }
+    bool readsCameraNextStep() const override { return readsCamera_; }
 
-    static ControllerFactory factory(int maxTurnSteps = 20);
+    static ControllerFactory factory(int maxTurnSteps = 20, bool readsCamera = true);
 
 private:
     int maxTurnSteps_;
+    bool readsCamera_;
     int turnStepsLeft_ = 0;
     bool turnLeft_ = false;
 };

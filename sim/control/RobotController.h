@@ -29,6 +29,10 @@ public:
     virtual void step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) = 0;
     /// A small number describing the controller's state (a PFSM's current state), for recordings.
     virtual int stateIndex() const { return 0; }
+    /// Whether the next step() will read the camera (RM3's colour sums). The camera is the costliest
+    /// sensor and has no noise, so the simulation skips it for robots that will not read it: the run is
+    /// bit for bit the same. A controller that cannot tell keeps the default.
+    virtual bool readsCameraNextStep() const { return true; }
 };
 
 /// Makes the controller of robot `robotIndex`.

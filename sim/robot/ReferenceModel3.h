@@ -50,7 +50,8 @@ public:
     /// vector to neighbours for a unit gain; multiply by alpha for Attraction/Repulsion.
     Vec2 neighbourAttraction() const;
     Light light() const { return {}; }
-    /// Camera blobs of colour c at 6 cm or more (all blobs the camera reports are).
+    /// Camera blobs of colour c at 6 cm or more (all blobs the camera reports are). Zero on a step for which
+    /// the controller said it would not read the camera (RobotController::readsCameraNextStep()).
     int colourBlobCount(Colour c) const { return camera_.count[static_cast<std::size_t>(c)]; }
     /// Sum over those blobs of (1 / (d_cm + 1), blob angle), robot frame.
     Vec2 colourVector(Colour c) const { return camera_.vector[static_cast<std::size_t>(c)]; }

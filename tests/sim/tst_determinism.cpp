@@ -45,10 +45,10 @@ private:
     std::uint64_t hash_ = 0xcbf29ce484222325ull;
 };
 
-std::uint64_t runHash(std::uint64_t seed) {
+std::uint64_t runHash(std::uint64_t seed, bool readsCamera = true) {
     SimulationSettings settings;
     settings.seed = seed;
-    Simulation sim(Arena::paperHexagon(), settings, RandomWalkController::factory());
+    Simulation sim(Arena::paperHexagon(), settings, RandomWalkController::factory(20, readsCamera));
     Fnv1a hash;
     for (int s = 0; s < 1200; ++s) {
         sim.step();
@@ -108,6 +108,7 @@ private slots:
     void twoThreadsAtOnce();
     void goldenCrowdHash();
     void otherSeedsDiffer();
+    void skippingAnUnreadCameraChangesNothing();
     void runEqualsSteps();
     void capturesAtTheSubMissionEnds();
     void generatorMatchesReference();
@@ -160,6 +161,12 @@ void TestDeterminism::otherSeedsDiffer() {
     QVERIFY(h43 != kGoldenHashSeed42);
     QVERIFY(h1 != kGoldenHashSeed42);
     QVERIFY(h1 != h43);
+}
+
+void TestDeterminism::skippingAnUnreadCameraChangesNothing() {
+    // The camera has no noise: skipping it for controllers that do not read it leaves the run bit for bit
+    // the same.
+    QCOMPARE(runHash(42, false), kGoldenHashSeed42);
 }
 
 void TestDeterminism::runEqualsSteps() {
