@@ -193,9 +193,15 @@ int main(int argc, char** argv) {
                 "physics neighbours proximity ground rab camera rm3 control\n");
     const int counts[] = {1, 10, 20, 50, 100};
     double cost20 = 0.0;
-    std::vector<std::pair<int, double>> rows;
+    double unread20 = 0.0;
+    struct Row {
+        int robots;
+        double cost;
+        double costCameraUnread;
+    };
+    std::vector<Row> rows;
     for (int n : counts) {
-        std::vector<double> w, c;
+        std::vector<double> w, c, u;
         const int reps = std::max(3, runs / 3);
         for (int r = 0; r < reps; ++r) {
             const Timing t = timed([&] {
@@ -205,6 +211,12 @@ int main(int argc, char** argv) {
             });
             w.push_back(t.wall);
             c.push_back(t.cpu);
+            const Timing t2 = timed([&] {
+                Simulation sim(arena, settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
+                               RandomWalkController::factory(20, false));
+                sim.run();
+            });
+            u.push_back(t2.cpu);
         }
         SimulationSettings ps = settingsFor(n, 3000);
         ps.profile = true;
@@ -215,15 +227,18 @@ int main(int argc, char** argv) {
         const double mc = median(c);
         if (n == 20) {
             cost20 = mc;
+            unread20 = median(u);
         }
-        rows.emplace_back(n, mc);
+        rows.push_back({n, mc, median(u)});
         std::printf("%6d  %13.2f  %12.2f  %23.1f   %7.0f %10.0f %9.0f %6.0f %3.0f %6.0f %3.0f %7.0f\n", n,
                     1e3 * median(w), 1e3 * mc, 1e9 * mc / (n * 1200.0), p.physics * k, p.neighbours * k,
                     p.proximity * k, p.ground * k, p.rangeAndBearing * k, p.camera * k, p.referenceModel * k,
                     p.control * k);
     }
-    for (auto [n, mc] : rows) {
-        std::printf("cost(%3d) / cost(20) = %5.2f%s\n", n, mc / cost20, n == 100 ? "   (target <= 6)" : "");
+    for (const Row& row : rows) {
+        std::printf("cost(%3d) / cost(20) = %5.2f   with the camera unread: %5.2f%s\n", row.robots,
+                    row.cost / cost20, row.costCameraUnread / unread20,
+                    row.robots == 100 ? "   (target <= 6)" : "");
     }
     return 0;
 }
