@@ -63,11 +63,6 @@ void PhysicsWorld::setPose(int robot, Vec2 position, double heading) {
     b->SetAngularVelocity(0.0f);
 }
 
-void PhysicsWorld::setWheelSpeeds(int robot, double left, double right, double wheelDistance) {
-    const Vec2 d = headingDirection(robot);
-    setVelocity(robot, d * (0.5 * (left + right)), (right - left) / wheelDistance);
-}
-
 void PhysicsWorld::setVelocity(int robot, Vec2 velocity, double angularVelocity) {
     b2Body* b = bodies_[static_cast<std::size_t>(robot)];
     b->SetLinearVelocity({static_cast<float>(velocity.x * S), static_cast<float>(velocity.y * S)});

@@ -21,7 +21,8 @@ struct PhysicsSettings {
     int substeps = 1;
 };
 
-/// The robots as rigid discs in a Box2D world with the arena's walls, driven by two wheel speeds.
+/// The robots as rigid discs in a Box2D world with the arena's walls, driven by the velocities that the
+/// simulation derives from their wheel speeds.
 ///
 /// Box2D's tolerances are absolute (5 mm linear slop) and too coarse for 3.5-cm robots, so the world is
 /// scaled: one Box2D unit is 0.1 m. Nothing outside this class sees Box2D or the scale.
@@ -36,8 +37,6 @@ public:
 
     int robotCount() const { return static_cast<int>(bodies_.size()); }
     void setPose(int robot, Vec2 position, double heading);
-    /// Wheel speeds in m/s for the next step (differential drive, wheel distance given).
-    void setWheelSpeeds(int robot, double left, double right, double wheelDistance);
     /// Linear velocity (m/s, world frame) and angular velocity (rad/s) for the next step.
     void setVelocity(int robot, Vec2 velocity, double angularVelocity);
     /// Advances by dt seconds (split into the configured substeps).
