@@ -103,6 +103,33 @@ public:
         return true;
     }
 
+    /// hidden[i] = 1 when robot LED/point i (x, y, |.|^2, owner) is hidden, else 0. With few robots, one
+    /// robot at a time over all points, in packed arithmetic; with many, point by point through the bins.
+    void markHidden(const double* x, const double* y, const double* qq, const double* owner, int n,
+                    double* hidden) const {
+        for (int i = 0; i < n; ++i) {
+            hidden[i] = 0.0;
+        }
+        if (!direct_) {
+            for (int i = 0; i < n; ++i) {
+                hidden[i] = visible({x[i], y[i]}, qq[i], static_cast<int>(owner[i])) ? 0.0 : 1.0;
+            }
+            return;
+        }
+        for (int k = 0; k < count_; ++k) {
+            const double cx = x_[k], cy = y_[k], me = owner_[k];
+            for (int i = 0; i < n; ++i) {
+                const double ex = cx - x[i], ey = cy - y[i];
+                const double along = cx * x[i] + cy * y[i];
+                const double across = cx * y[i] - cy * x[i];
+                const bool inside =
+                    (along >= 0.0) & (along <= qq[i]) & (across * across < kBodyRadius2 * qq[i]);
+                const bool hit = (inside | (ex * ex + ey * ey < kBodyRadius2)) & (owner[i] != me);
+                hidden[i] = hit ? 1.0 : hidden[i];
+            }
+        }
+    }
+
 private:
     static constexpr int kMaxOccluders = 255;
 
@@ -116,14 +143,14 @@ private:
         const double across = cx * q.y - cy * q.x;
         // Bitwise, not logical, operators: the outcome is data-dependent, so branches would mispredict.
         const bool inside = (along >= 0.0) & (along <= qq) & (across * across < kBodyRadius2 * qq);
-        return (inside | (ex * ex + ey * ey < kBodyRadius2)) & (owner_[k] != owner);
+        return (inside | (ex * ex + ey * ey < kBodyRadius2)) & (owner_[k] != static_cast<double>(owner));
     }
 
     // Left uninitialised but for the counts: this is built for every robot at every step.
     double x_[kMaxOccluders];
     double y_[kMaxOccluders];
     double d_[kMaxOccluders];
-    int owner_[kMaxOccluders];
+    double owner_[kMaxOccluders]; // robot index as a double, to compare in the same lanes as positions
     std::uint8_t bins_[kBins][kPerBin];
     std::uint8_t everywhere_[kMaxOccluders];
     std::uint8_t binCount_[kBins] = {};
@@ -131,6 +158,31 @@ private:
     int everywhereCount_ = 0;
     bool overflow_ = false;
     bool direct_ = false;
+};
+} // namespace
+
+namespace {
+/// The LEDs in range of one observer (at the origin), before occlusion: structure of arrays, so the
+/// occlusion and weight loops below compile to packed arithmetic.
+struct Candidates {
+    static constexpr int kMax = 512; // 100 robots in range would be 300 LEDs, plus the walls'
+    double x[kMax];
+    double y[kMax];
+    double qq[kMax];
+    double owner[kMax]; // robot index, -1 for a wall block (a double so that every lane has one type)
+    double weight[kMax];
+    Colour colour[kMax];
+    int count = 0;
+
+    /// Appends the LED at q when it is within range (written either way: no branch on data).
+    void add(Vec2 q, double q2, double range2, double min2, Colour c, double ownerIndex) {
+        x[count] = q.x;
+        y[count] = q.y;
+        qq[count] = q2;
+        owner[count] = ownerIndex;
+        colour[count] = c;
+        count += static_cast<int>((q2 <= range2) & (q2 >= min2));
+    }
 };
 } // namespace
 
@@ -142,46 +194,22 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
     static const double wallLedRange = horizontalRange(Arena::kLedHeight);
     constexpr double min2 = kMinimumDistance * kMinimumDistance;
 
-    OcclusionMap occlusion;
-    for (const Neighbour& n : near) {
-        if (n.distance < kRobotReach + epuck::kBodyRadius) {
-            occlusion.add(n.index, n.offset, n.distance);
-        }
-    }
-    occlusion.prepare();
-
-    // Sums are kept in the world frame and turned into the robot frame once per colour at the end.
-    summary = CameraSummary{};
-    // Adds the LED at q when `seen`; computed either way, since whether an LED is seen is unpredictable.
-    auto addBlob = [&](Colour colour, Vec2 q, double qq, bool seen) {
-        const double d = std::sqrt(qq);
-        const auto c = static_cast<std::size_t>(colour);
-        summary.count[c] += seen;
-        summary.vector[c] +=
-            q * (static_cast<double>(seen) / (d * (100.0 * d + 1.0))); // unit(q) / (d_cm + 1)
-        if (blobs != nullptr && seen) {
-            blobs->push_back({colour, d * 100.0, self.toLocalDirection(q * (1.0 / d))});
-        }
-    };
-
-    // Robots' LEDs.
+    // 1. Every lit LED in range: the robots' ...
+    Candidates c;
     const double robotRange2 = robotLedRange * robotLedRange;
     for (const Neighbour& n : near) {
         const RobotBody& other = robots[static_cast<std::size_t>(n.index)];
-        if (n.distance > robotLedRange + epuck::kLedReach || other.led == Colour::Off) {
+        if (n.distance > robotLedRange + epuck::kLedReach || other.led == Colour::Off ||
+            c.count > Candidates::kMax - 3) {
             continue;
         }
         for (const Vec2& led : other.ledOffsets) {
             const Vec2 q = n.offset + led;
-            const double qq = q.squaredLength();
-            if (qq <= robotRange2 && qq >= min2 && occlusion.visible(q, qq, n.index)) {
-                addBlob(other.led, q, qq, true);
-            }
+            c.add(q, q.squaredLength(), robotRange2, min2, other.led, n.index);
         }
     }
-
-    // Wall blocks' LEDs: only on walls within range, and only the LEDs inside the stretch of wall that the
-    // range circle cuts.
+    // ... and the wall blocks': only on walls within range, and only those inside the stretch of wall that
+    // the range circle cuts.
     const auto& walls = arena.walls();
     const double wallRange2 = wallLedRange * wallLedRange;
     for (std::size_t w = 0; w < walls.size(); ++w) {
@@ -196,13 +224,40 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         const auto& leds = arena.wallLeds(static_cast<int>(w));
         const auto first = std::lower_bound(leds.begin(), leds.end(), s0 - window,
                                             [](const WallLed& l, double x) { return l.along < x; });
-        for (auto it = first; it != leds.end() && it->along <= s0 + window; ++it) {
+        for (auto it = first; it != leds.end() && it->along <= s0 + window && c.count < Candidates::kMax;
+             ++it) {
             const Colour colour = blockColours[static_cast<std::size_t>(it->block)];
             const Vec2 q = it->position - self.position;
-            const double qq = q.squaredLength();
-            if (colour != Colour::Off && qq <= wallRange2 && qq >= min2 && occlusion.visible(q, qq, -1)) {
-                addBlob(colour, q, qq, true);
-            }
+            c.add(q, colour == Colour::Off ? 1e9 : q.squaredLength(), wallRange2, min2, colour, -1.0);
+        }
+    }
+
+    // 2. Occlusion by the robots near enough to stand in a line of sight: weight 0 for a hidden LED.
+    OcclusionMap occlusion;
+    for (const Neighbour& n : near) {
+        if (n.distance < kRobotReach + epuck::kBodyRadius) {
+            occlusion.add(n.index, n.offset, n.distance);
+        }
+    }
+    occlusion.prepare();
+    occlusion.markHidden(c.x, c.y, c.qq, c.owner, c.count, c.weight);
+
+    // 3. Weights unit(q) / (d_cm + 1) of the LEDs seen, summed per colour in the world frame and turned
+    // into the robot frame once per colour at the end.
+    for (int i = 0; i < c.count; ++i) {
+        const double d = std::sqrt(c.qq[i]);
+        c.weight[i] = c.weight[i] == 0.0 ? 1.0 / (d * (100.0 * d + 1.0)) : 0.0;
+    }
+    summary = CameraSummary{};
+    for (int i = 0; i < c.count; ++i) {
+        const auto k = static_cast<std::size_t>(c.colour[i]);
+        const double w = c.weight[i];
+        summary.count[k] += w > 0.0;
+        summary.vector[k] += Vec2{c.x[i], c.y[i]} * w;
+        if (blobs != nullptr && w > 0.0) {
+            const double d = std::sqrt(c.qq[i]);
+            blobs->push_back(
+                {c.colour[i], d * 100.0, self.toLocalDirection(Vec2{c.x[i], c.y[i]} * (1.0 / d))});
         }
     }
     for (Vec2& v : summary.vector) {
