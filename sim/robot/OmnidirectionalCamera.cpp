@@ -78,17 +78,8 @@ private:
     }
 
 public:
-    /// True when no robot other than `owner` hides the point q. Tests every candidate without an early
-    /// exit: the candidates are few and a data-dependent exit would mispredict.
-    bool visible(Vec2 q, double qq, int owner) const {
-        if (direct_) {
-            for (int k = 0; k < count_; ++k) {
-                if (hides(k, q, qq, owner)) {
-                    return false;
-                }
-            }
-            return true;
-        }
+    /// True when no robot other than `owner` hides the point q; through the bins (the crowded case).
+    bool visibleThroughBins(Vec2 q, double qq, double owner) const {
         for (int i = 0; i < everywhereCount_; ++i) {
             if (hides(everywhere_[i], q, qq, owner)) {
                 return false;
@@ -112,20 +103,13 @@ public:
         }
         if (!direct_) {
             for (int i = 0; i < n; ++i) {
-                hidden[i] = visible({x[i], y[i]}, qq[i], static_cast<int>(owner[i])) ? 0.0 : 1.0;
+                hidden[i] = visibleThroughBins({x[i], y[i]}, qq[i], owner[i]) ? 0.0 : 1.0;
             }
             return;
         }
         for (int k = 0; k < count_; ++k) {
-            const double cx = x_[k], cy = y_[k], me = owner_[k];
             for (int i = 0; i < n; ++i) {
-                const double ex = cx - x[i], ey = cy - y[i];
-                const double along = cx * x[i] + cy * y[i];
-                const double across = cx * y[i] - cy * x[i];
-                const bool inside =
-                    (along >= 0.0) & (along <= qq[i]) & (across * across < kBodyRadius2 * qq[i]);
-                const bool hit = (inside | (ex * ex + ey * ey < kBodyRadius2)) & (owner[i] != me);
-                hidden[i] = hit ? 1.0 : hidden[i];
+                hidden[i] = hides(k, {x[i], y[i]}, qq[i], owner[i]) ? 1.0 : hidden[i];
             }
         }
     }
@@ -136,14 +120,14 @@ private:
     /// Whether the segment from the origin to q (|q|^2 = qq) passes through the disc of robot k: the disc
     /// holds q, or its centre projects inside the segment within a radius of it. (The origin itself is
     /// never inside another robot.) No division: this runs for every LED and nearby robot.
-    bool hides(int k, Vec2 q, double qq, int owner) const {
+    bool hides(int k, Vec2 q, double qq, double owner) const {
         const double cx = x_[k], cy = y_[k];
         const double ex = cx - q.x, ey = cy - q.y;
         const double along = cx * q.x + cy * q.y;
         const double across = cx * q.y - cy * q.x;
         // Bitwise, not logical, operators: the outcome is data-dependent, so branches would mispredict.
         const bool inside = (along >= 0.0) & (along <= qq) & (across * across < kBodyRadius2 * qq);
-        return (inside | (ex * ex + ey * ey < kBodyRadius2)) & (owner_[k] != static_cast<double>(owner));
+        return (inside | (ex * ex + ey * ey < kBodyRadius2)) & (owner_[k] != owner);
     }
 
     // Left uninitialised but for the counts: this is built for every robot at every step.
@@ -169,8 +153,8 @@ struct Candidates {
     double x[kMax];
     double y[kMax];
     double qq[kMax];
-    double owner[kMax]; // robot index, -1 for a wall block (a double so that every lane has one type)
-    double weight[kMax];
+    double owner[kMax];  // robot index, -1 for a wall block (a double so that every lane has one type)
+    double weight[kMax]; // first 1 for a hidden LED and 0 for a seen one, then the seen LED's weight
     Colour colour[kMax];
     int count = 0;
 
