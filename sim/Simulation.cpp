@@ -9,9 +9,23 @@ namespace dtf::sim {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds(Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-}
+
+/// Adds the time since the previous lap to a profile field; does nothing (reads no clock) when off.
+class PhaseTimer {
+public:
+    explicit PhaseTimer(bool on) : on_(on), last_(on ? Clock::now() : Clock::time_point{}) {}
+    void lap(double& into) {
+        if (on_) {
+            const auto now = Clock::now();
+            into += std::chrono::duration<double>(now - last_).count();
+            last_ = now;
+        }
+    }
+
+private:
+    bool on_;
+    Clock::time_point last_;
+};
 } // namespace
 
 Simulation::Simulation(Arena arena, SimulationSettings settings, const ControllerFactory& controllers)
@@ -96,30 +110,22 @@ void Simulation::updateNeighbours() {
 
 void Simulation::sense() {
     const std::size_t n = robots_.size();
-    const bool timing = settings_.profile;
-    auto t = timing ? Clock::now() : Clock::time_point{};
-    auto lap = [&](double& into) {
-        if (timing) {
-            const auto now = Clock::now();
-            into += seconds(t, now);
-            t = now;
-        }
-    };
+    PhaseTimer timer(settings_.profile);
     updateNeighbours();
-    lap(profile_.neighbours);
+    timer.lap(profile_.neighbours);
     for (std::size_t i = 0; i < n; ++i) {
         proximity_.read(robots_[i], neighbours_[i], arena_, rng_, proximityReadings_[i]);
     }
-    lap(profile_.proximity);
+    timer.lap(profile_.proximity);
     for (std::size_t i = 0; i < n; ++i) {
         ground_.read(robots_[i], arena_, rng_, groundReadings_[i]);
     }
-    lap(profile_.ground);
+    timer.lap(profile_.ground);
     for (std::size_t i = 0; i < n; ++i) {
         packets_[i].clear();
         rab_.receive(robots_[i], neighbours_[i], rng_, packets_[i]);
     }
-    lap(profile_.rangeAndBearing);
+    timer.lap(profile_.rangeAndBearing);
     for (std::size_t i = 0; i < n; ++i) {
         blobs_[i].clear();
         if (settings_.keepCameraBlobs || controllers_[i]->readsCameraNextStep()) {
@@ -129,12 +135,12 @@ void Simulation::sense() {
             cameraSummaries_[i] = CameraSummary{};
         }
     }
-    lap(profile_.camera);
+    timer.lap(profile_.camera);
     for (std::size_t i = 0; i < n; ++i) {
         rm3_[i].update(steps_, proximityReadings_[i], groundReadings_[i], packets_[i], cameraSummaries_[i],
                        blobs_[i]);
     }
-    lap(profile_.referenceModel);
+    timer.lap(profile_.referenceModel);
 }
 
 void Simulation::control() {
@@ -235,25 +241,15 @@ void Simulation::syncFromPhysics() {
 
 void Simulation::step() {
     arena_.schedule().coloursAt(time(), blockColours_.data(), static_cast<int>(blockColours_.size()));
-    if (settings_.profile) {
-        const auto t0 = Clock::now();
-        sense();
-        const auto t1 = Clock::now();
-        control();
-        const auto t2 = Clock::now();
-        move();
-        syncFromPhysics();
-        const auto t3 = Clock::now();
-        profile_.sensors += seconds(t0, t1);
-        profile_.control += seconds(t1, t2);
-        profile_.physics += seconds(t2, t3);
-        ++profile_.steps;
-    } else {
-        sense();
-        control();
-        move();
-        syncFromPhysics();
-    }
+    PhaseTimer timer(settings_.profile);
+    sense();
+    timer.lap(profile_.sensors);
+    control();
+    timer.lap(profile_.control);
+    move();
+    syncFromPhysics();
+    timer.lap(profile_.physics);
+    profile_.steps += settings_.profile;
     ++steps_;
     if (std::find(settings_.captureSteps.begin(), settings_.captureSteps.end(), steps_) !=
         settings_.captureSteps.end()) {
