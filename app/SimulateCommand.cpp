@@ -93,10 +93,7 @@ std::function<int()> addSimulateCommand(CLI::App& dtf) {
                     "Write every step (poses, LEDs, controller states, wall colours) to this recording file");
     cmd->add_flag("--json", options->json, "Print the result as JSON");
     cmd->add_flag("--no-noise", options->noNoise, "Turn off sensor, actuator and communication noise");
-    return [cmd, options]() -> int {
-        (void)cmd;
-        return runSimulate(*options);
-    };
+    return [options]() -> int { return runSimulate(*options); };
 }
 
 } // namespace dtf::app
