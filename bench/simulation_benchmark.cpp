@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -95,6 +96,80 @@ void replayPhysics(const PhysicsTrace& trace, int robots, int steps) {
         }
         world.step(Simulation::kControlStep);
     }
+}
+
+/// The paper's hexagon with every length scaled by s (blocks of the same length, floor patches scaled).
+Arena scaledHexagon(double s) {
+    const Arena paper = Arena::paperHexagon();
+    std::vector<Vec2> v;
+    for (const Vec2& p : paper.vertices()) {
+        v.push_back(p * s);
+    }
+    const double h = std::sqrt(3.0) / 2.0;
+    std::vector<FloorPatch> patches;
+    patches.push_back(FloorPatch::disc("white disc", {0.0, 0.0}, 0.65 * s, FloorPatch::kWhite));
+    patches.push_back(FloorPatch::polygon("right triangle", {{0.5 * s, -h * s}, {s, 0.0}, {0.5 * s, h * s}},
+                                          FloorPatch::kBlack));
+    patches.push_back(FloorPatch::polygon("left triangle", {{-0.5 * s, h * s}, {-s, 0.0}, {-0.5 * s, -h * s}},
+                                          FloorPatch::kBlack));
+    const int perWall = std::max(1, static_cast<int>(std::lround(4.0 * s)));
+    const int last = 6 * perWall - 1;
+    return Arena(std::move(v), perWall, std::move(patches),
+                 WallSchedule::redBlueSwitch({0, 1, last - 1, last}, 60.0));
+}
+
+struct ScalingRow {
+    double cost = 0.0; // cost(100) / cost(20)
+    double costCameraUnread = 0.0;
+};
+
+/// Prints cost per robot-step for 1 to 100 robots in arenaFor(n); returns the 100-robot ratios to 20.
+template <typename ArenaFor>
+ScalingRow scalingTable(ArenaFor arenaFor, int runs) {
+    std::printf("robots  ms/run (wall)  ms/run (cpu)  ns per robot-step (cpu)   split per robot-step (ns): "
+                "physics neighbours proximity ground rab camera rm3 control\n");
+    const int counts[] = {1, 10, 20, 50, 100};
+    double cost20 = 0.0, unread20 = 0.0, cost100 = 0.0, unread100 = 0.0;
+    for (int n : counts) {
+        const Arena arena = arenaFor(n);
+        std::vector<double> w, c, u;
+        const int reps = std::max(3, runs / 3);
+        for (int r = 0; r < reps; ++r) {
+            const Timing t = timed([&] {
+                Simulation sim(arena, settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
+                               RandomWalkController::factory());
+                sim.run();
+            });
+            w.push_back(t.wall);
+            c.push_back(t.cpu);
+            const Timing t2 = timed([&] {
+                Simulation sim(arena, settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
+                               RandomWalkController::factory(20, false));
+                sim.run();
+            });
+            u.push_back(t2.cpu);
+        }
+        SimulationSettings ps = settingsFor(n, 3000);
+        ps.profile = true;
+        Simulation profiled(arena, ps, RandomWalkController::factory());
+        profiled.run();
+        const StepProfile& p = profiled.profile();
+        const double k = 1e9 / (1200.0 * n);
+        const double mc = median(c);
+        if (n == 20) {
+            cost20 = mc;
+            unread20 = median(u);
+        }
+        if (n == 100) {
+            cost100 = mc;
+            unread100 = median(u);
+        }
+        std::printf("%6d  %13.2f  %12.2f  %23.1f   %7.0f %10.0f %9.0f %6.0f %3.0f %6.0f %3.0f %7.0f\n", n,
+                    1e3 * median(w), 1e3 * mc, 1e9 * mc / (n * 1200.0), p.physics * k, p.neighbours * k,
+                    p.proximity * k, p.ground * k, p.rangeAndBearing * k, p.camera * k, p.referenceModel * k,
+                    p.control * k);
+    }
+    return {cost100 / cost20, unread100 / unread20};
 }
 
 } // namespace
@@ -188,57 +263,16 @@ int main(int argc, char** argv) {
                 total.camera * perRobotStep, total.referenceModel * perRobotStep,
                 total.control * perRobotStep);
 
-    // 3. Scaling with the number of robots (and where the time goes at each size).
-    std::printf("robots  ms/run (wall)  ms/run (cpu)  ns per robot-step (cpu)   split per robot-step (ns): "
-                "physics neighbours proximity ground rab camera rm3 control\n");
-    const int counts[] = {1, 10, 20, 50, 100};
-    double cost20 = 0.0;
-    double unread20 = 0.0;
-    struct Row {
-        int robots;
-        double cost;
-        double costCameraUnread;
-    };
-    std::vector<Row> rows;
-    for (int n : counts) {
-        std::vector<double> w, c, u;
-        const int reps = std::max(3, runs / 3);
-        for (int r = 0; r < reps; ++r) {
-            const Timing t = timed([&] {
-                Simulation sim(arena, settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
-                               RandomWalkController::factory());
-                sim.run();
-            });
-            w.push_back(t.wall);
-            c.push_back(t.cpu);
-            const Timing t2 = timed([&] {
-                Simulation sim(arena, settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
-                               RandomWalkController::factory(20, false));
-                sim.run();
-            });
-            u.push_back(t2.cpu);
-        }
-        SimulationSettings ps = settingsFor(n, 3000);
-        ps.profile = true;
-        Simulation profiled(arena, ps, RandomWalkController::factory());
-        profiled.run();
-        const StepProfile& p = profiled.profile();
-        const double k = 1e9 / (1200.0 * n);
-        const double mc = median(c);
-        if (n == 20) {
-            cost20 = mc;
-            unread20 = median(u);
-        }
-        rows.push_back({n, mc, median(u)});
-        std::printf("%6d  %13.2f  %12.2f  %23.1f   %7.0f %10.0f %9.0f %6.0f %3.0f %6.0f %3.0f %7.0f\n", n,
-                    1e3 * median(w), 1e3 * mc, 1e9 * mc / (n * 1200.0), p.physics * k, p.neighbours * k,
-                    p.proximity * k, p.ground * k, p.rangeAndBearing * k, p.camera * k, p.referenceModel * k,
-                    p.control * k);
-    }
-    for (const Row& row : rows) {
-        std::printf("cost(%3d) / cost(20) = %5.2f   with the camera unread: %5.2f%s\n", row.robots,
-                    row.cost / cost20, row.costCameraUnread / unread20,
-                    row.robots == 100 ? "   (target <= 6)" : "");
-    }
+    // 3. Scaling with the number of robots, in the paper's arena and at the paper's density.
+    std::printf("scaling, paper arena (the density grows with the robot count):\n");
+    const ScalingRow paper100 = scalingTable([&](int) { return arena; }, runs);
+    std::printf("\nscaling at the paper's density (hexagon side scaled by sqrt(robots / 20)):\n");
+    const ScalingRow dense100 = scalingTable([](int n) { return scaledHexagon(std::sqrt(n / 20.0)); }, runs);
+    std::printf("\ncost(100) / cost(20), constant density: %5.2f  (target <= 6; camera unread: %.2f)\n",
+                dense100.cost, dense100.costCameraUnread);
+    std::printf(
+        "cost(100) / cost(20), paper arena     : %5.2f  (camera unread: %.2f): each robot has 5 x as many "
+        "robots in sensor range\n",
+        paper100.cost, paper100.costCameraUnread);
     return 0;
 }

@@ -9,6 +9,7 @@ add_library(dtf_sim STATIC
   io/AtomicFile.cpp
   physics/PhysicsWorld.cpp
   robot/GroundSensor.cpp
+  robot/NeighbourGrid.cpp
   robot/OmnidirectionalCamera.cpp
   robot/ProximitySensor.cpp
   robot/RangeAndBearing.cpp

@@ -32,7 +32,11 @@ Simulation::Simulation(Arena arena, SimulationSettings settings, const Controlle
     : arena_(std::move(arena)), settings_(std::move(settings)), rng_(settings_.seed),
       physics_(arena_, std::max(settings_.robotCount, 0), epuck::kBodyRadius, settings_.physics),
       proximity_(settings_.noise.proximity), ground_(settings_.noise.ground),
-      rab_(settings_.rabRange, settings_.noise.rabLoss) {
+      rab_(settings_.rabRange, settings_.noise.rabLoss),
+      // Every sensor that looks at other robots takes its neighbours from one list per robot.
+      neighbourGrid_(arena_.lowerCorner(), arena_.upperCorner(),
+                     std::max({settings_.rabRange, OmnidirectionalCamera::kRobotReach + epuck::kBodyRadius,
+                               ProximitySensor::kRobotReach})) {
     const int n = settings_.robotCount;
     const std::vector<Pose> start = settings_.start.draw(arena_, n, epuck::kBodyRadius, rng_);
     robots_.resize(static_cast<std::size_t>(n));
@@ -55,8 +59,6 @@ Simulation::Simulation(Arena arena, SimulationSettings settings, const Controlle
         controllers_.back()->reset();
         setPose(i, start[static_cast<std::size_t>(i)]);
     }
-    neighbourReach_ = std::max({settings_.rabRange, OmnidirectionalCamera::kRobotReach + epuck::kBodyRadius,
-                                ProximitySensor::kRobotReach});
     blockColours_.resize(arena_.blocks().size());
     arena_.schedule().coloursAt(0.0, blockColours_.data(), static_cast<int>(blockColours_.size()));
 }
@@ -87,25 +89,7 @@ std::vector<Pose> Simulation::poses() const {
 }
 
 void Simulation::updateNeighbours() {
-    const std::size_t n = robots_.size();
-    const double reach2 = neighbourReach_ * neighbourReach_;
-    for (auto& list : neighbours_) {
-        list.clear();
-    }
-    // All pairs: for the 20-100 robots of these arenas a flat loop beats any spatial index, and it keeps
-    // every list in index order, so results never depend on container order.
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec2 pi = robots_[i].position;
-        for (std::size_t j = i + 1; j < n; ++j) {
-            const Vec2 d = robots_[j].position - pi;
-            const double d2 = d.squaredLength();
-            if (d2 <= reach2) {
-                const double dist = std::sqrt(d2);
-                neighbours_[i].push_back({static_cast<int>(j), d, dist});
-                neighbours_[j].push_back({static_cast<int>(i), -d, dist});
-            }
-        }
-    }
+    neighbourGrid_.find(robots_, neighbours_);
 }
 
 void Simulation::sense() {

@@ -7,6 +7,7 @@
 #include "sim/control/RobotController.h"
 #include "sim/physics/PhysicsWorld.h"
 #include "sim/random/RandomGenerator.h"
+#include "sim/robot/NeighbourGrid.h"
 #include "sim/robot/ReferenceModel3.h"
 
 #include <cstdint>
@@ -135,6 +136,7 @@ private:
     GroundSensor ground_;
     RangeAndBearing rab_;
     OmnidirectionalCamera camera_;
+    NeighbourGrid neighbourGrid_;
 
     std::vector<RobotBody> robots_;
     std::vector<ReferenceModel3> rm3_;
@@ -153,7 +155,6 @@ private:
     std::vector<Capture> captures_;
     StepProfile profile_;
     SimulationObserver* observer_ = nullptr;
-    double neighbourReach_ = 0.0;
     int steps_ = 0;
 };
 

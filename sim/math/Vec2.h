@@ -68,8 +68,8 @@ inline double clamp01(double v) {
 /// Maps an angle to [-pi, pi].
 inline double normalizeAngle(double a) {
     constexpr double pi = 3.14159265358979323846;
-    a = std::remainder(a, 2.0 * pi);
-    return a;
+    // Most angles are already in range; remainder() would return them unchanged, only slower.
+    return (a >= -pi && a <= pi) ? a : std::remainder(a, 2.0 * pi);
 }
 
 /// Squared distance from p to the segment [a, b].

@@ -228,9 +228,9 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
 
     // 3. Weights unit(q) / (d_cm + 1) of the LEDs seen, summed per colour in the world frame and turned
     // into the robot frame once per colour at the end.
-    for (int i = 0; i < c.count; ++i) {
+    for (int i = 0; i < c.count; ++i) { // weight holds 1 for hidden, 0 for seen: no branch, packed
         const double d = std::sqrt(c.qq[i]);
-        c.weight[i] = c.weight[i] == 0.0 ? 1.0 / (d * (100.0 * d + 1.0)) : 0.0;
+        c.weight[i] = (1.0 - c.weight[i]) / (d * (100.0 * d + 1.0));
     }
     summary = CameraSummary{};
     for (int i = 0; i < c.count; ++i) {

@@ -8,6 +8,7 @@
 #include "sim/arena/Arena.h"
 #include "sim/control/RandomWalkController.h"
 #include "sim/robot/GroundSensor.h"
+#include "sim/robot/NeighbourGrid.h"
 #include "sim/robot/OmnidirectionalCamera.h"
 #include "sim/robot/ProximitySensor.h"
 #include "sim/robot/RangeAndBearing.h"
@@ -165,6 +166,10 @@ private slots:
     void rabInSimulation();
     void rabMessageBuffer();
 
+    // Neighbours.
+    void neighbourGridMatchesAllPairs_data();
+    void neighbourGridMatchesAllPairs();
+
     // Camera.
     void cameraConstants();
     void cameraSeesWallColourChangeAt60s();
@@ -180,6 +185,57 @@ private slots:
     void cameraSeesControllerLeds();
     void cameraSummaryMatchesBlobs();
 };
+
+// --- Neighbours --------------------------------------------------------------------------------------
+
+void TestSensors::neighbourGridMatchesAllPairs_data() {
+    QTest::addColumn<int>("robots");
+    QTest::addColumn<double>("halfWidth");
+    QTest::newRow("20 in the paper's box: all pairs") << 20 << 1.0;
+    QTest::newRow("100 at the paper's density: grid") << 100 << 2.24;
+    QTest::newRow("300 packed: grid") << 300 << 2.0;
+}
+
+void TestSensors::neighbourGridMatchesAllPairs() {
+    // The grid must give exactly the lists of a brute-force search, in index order, whichever path runs.
+    QFETCH(int, robots);
+    QFETCH(double, halfWidth);
+    constexpr double reach = 0.5;
+    RandomGenerator rng(7);
+    std::vector<RobotBody> bodies(static_cast<std::size_t>(robots));
+    for (RobotBody& b : bodies) {
+        b.position = {halfWidth * (2.0 * rng.uniform() - 1.0), halfWidth * (2.0 * rng.uniform() - 1.0)};
+    }
+    bodies[1].position = bodies[0].position + Vec2{reach, 0.0}; // exactly at the reach: included
+    NeighbourGrid grid({-halfWidth, -halfWidth}, {halfWidth, halfWidth}, reach);
+    std::vector<std::vector<Neighbour>> lists(bodies.size());
+    int total = 0;
+    for (int step = 0; step < 3; ++step) { // reused state must not leak between calls
+        grid.find(bodies, lists);
+        total = 0;
+        for (std::size_t i = 0; i < bodies.size(); ++i) {
+            std::vector<int> expected;
+            for (std::size_t j = 0; j < bodies.size(); ++j) {
+                if (j != i && (bodies[j].position - bodies[i].position).squaredLength() <= reach * reach) {
+                    expected.push_back(static_cast<int>(j));
+                }
+            }
+            QCOMPARE(lists[i].size(), expected.size());
+            for (std::size_t k = 0; k < expected.size(); ++k) {
+                const Neighbour& n = lists[i][k];
+                QCOMPARE(n.index, expected[k]);
+                const Vec2 d = bodies[static_cast<std::size_t>(n.index)].position - bodies[i].position;
+                QVERIFY(std::abs(n.offset.x - d.x) < 1e-15 && std::abs(n.offset.y - d.y) < 1e-15);
+                QVERIFY(std::abs(n.distance - d.length()) < 1e-15);
+            }
+            total += static_cast<int>(expected.size());
+        }
+        for (RobotBody& b : bodies) { // move everyone a little
+            b.position += Vec2{0.05 * (rng.uniform() - 0.5), 0.05 * (rng.uniform() - 0.5)};
+        }
+    }
+    QVERIFY(total > robots); // the case is not empty
+}
 
 // --- Ground ------------------------------------------------------------------------------------------
 
