@@ -44,15 +44,29 @@ public:
 
     /// Sums what `self` sees into summary and, when blobs is not null, appends every blob to it.
     /// `near` must hold every robot within kRobotReach; blockColours the current colour of each block.
+    /// Not const: it works in scratch space kept from call to call (one camera per simulation thread).
     void capture(const RobotBody& self, std::span<const Neighbour> near, std::span<const RobotBody> robots,
                  const Arena& arena, std::span<const Colour> blockColours, CameraSummary& summary,
-                 std::vector<CameraBlob>* blobs) const;
+                 std::vector<CameraBlob>* blobs);
 
     /// Largest horizontal distance at which an LED at the given height is seen.
     static double horizontalRange(double ledHeight) {
         const double dz = kHeight - ledHeight;
         return std::sqrt(kRange * kRange - dz * dz);
     }
+
+private:
+    struct Occluder {
+        Vec2 centre;
+        int index;
+    };
+
+    // Scratch space, kept from call to call. The LEDs in range are packed arrays (x, y, |q|^2, owner, weight,
+    // `stride_` doubles apart) so that the weights and sums compile to packed arithmetic.
+    std::vector<double> leds_;
+    std::vector<Colour> ledColours_;
+    std::vector<Occluder> occluders_;
+    std::size_t stride_ = 0;
 };
 
 } // namespace dtf::sim
