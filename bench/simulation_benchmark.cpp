@@ -124,50 +124,59 @@ struct ScalingRow {
 };
 
 /// Prints cost per robot-step for 1 to 100 robots in arenaFor(n); returns the 100-robot ratios to 20.
+/// The sizes are measured in turn within each repetition, so a slow spell of this shared machine
+/// weighs on all of them alike.
 template <typename ArenaFor>
 ScalingRow scalingTable(ArenaFor arenaFor, int runs) {
     std::printf("robots  ms/run (wall)  ms/run (cpu)  ns per robot-step (cpu)   split per robot-step (ns): "
                 "physics neighbours proximity ground rab camera rm3 control\n");
-    const int counts[] = {1, 10, 20, 50, 100};
-    double cost20 = 0.0, unread20 = 0.0, cost100 = 0.0, unread100 = 0.0;
+    const std::vector<int> counts = {1, 10, 20, 50, 100};
+    std::vector<Arena> arenas;
     for (int n : counts) {
-        const Arena arena = arenaFor(n);
-        std::vector<double> w, c, u;
-        const int reps = std::max(3, runs / 3);
-        for (int r = 0; r < reps; ++r) {
+        arenas.push_back(arenaFor(n));
+    }
+    std::vector<std::vector<double>> w(counts.size()), c(counts.size()), u(counts.size());
+    const int reps = std::max(3, runs / 3);
+    for (int r = 0; r < reps; ++r) {
+        for (std::size_t k = 0; k < counts.size(); ++k) {
+            const int n = counts[k];
             const Timing t = timed([&] {
-                Simulation sim(arena, settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
+                Simulation sim(arenas[k], settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
                                RandomWalkController::factory());
                 sim.run();
             });
-            w.push_back(t.wall);
-            c.push_back(t.cpu);
+            w[k].push_back(t.wall);
+            c[k].push_back(t.cpu);
             const Timing t2 = timed([&] {
-                Simulation sim(arena, settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
+                Simulation sim(arenas[k], settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
                                RandomWalkController::factory(20, false));
                 sim.run();
             });
-            u.push_back(t2.cpu);
+            u[k].push_back(t2.cpu);
         }
+    }
+    double cost20 = 0.0, unread20 = 0.0, cost100 = 0.0, unread100 = 0.0;
+    for (std::size_t k = 0; k < counts.size(); ++k) {
+        const int n = counts[k];
         SimulationSettings ps = settingsFor(n, 3000);
         ps.profile = true;
-        Simulation profiled(arena, ps, RandomWalkController::factory());
+        Simulation profiled(arenas[k], ps, RandomWalkController::factory());
         profiled.run();
         const StepProfile& p = profiled.profile();
-        const double k = 1e9 / (1200.0 * n);
-        const double mc = median(c);
+        const double per = 1e9 / (1200.0 * n);
+        const double mc = median(c[k]);
         if (n == 20) {
             cost20 = mc;
-            unread20 = median(u);
+            unread20 = median(u[k]);
         }
         if (n == 100) {
             cost100 = mc;
-            unread100 = median(u);
+            unread100 = median(u[k]);
         }
         std::printf("%6d  %13.2f  %12.2f  %23.1f   %7.0f %10.0f %9.0f %6.0f %3.0f %6.0f %3.0f %7.0f\n", n,
-                    1e3 * median(w), 1e3 * mc, 1e9 * mc / (n * 1200.0), p.physics * k, p.neighbours * k,
-                    p.proximity * k, p.ground * k, p.rangeAndBearing * k, p.camera * k, p.referenceModel * k,
-                    p.control * k);
+                    1e3 * median(w[k]), 1e3 * mc, 1e9 * mc / (n * 1200.0), p.physics * per,
+                    p.neighbours * per, p.proximity * per, p.ground * per, p.rangeAndBearing * per,
+                    p.camera * per, p.referenceModel * per, p.control * per);
     }
     return {cost100 / cost20, unread100 / unread20};
 }

@@ -43,7 +43,7 @@ int NeighbourGrid::cellOf(Vec2 p) const {
 }
 
 void NeighbourGrid::find(std::span<const RobotBody> robots, std::vector<std::vector<Neighbour>>& lists) {
-    if (columns_ * rows_ < kMinimumCells) {
+    if (static_cast<int>(robots.size()) < kMinimumRobots || columns_ * rows_ < kMinimumCells) {
         findAllPairs(robots, lists);
         return;
     }

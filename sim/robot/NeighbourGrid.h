@@ -11,7 +11,7 @@ namespace dtf::sim {
 
 /// Finds, for every robot, the other robots within a reach: a uniform grid of reach-sized cells over a
 /// bounding box, so each robot looks at the 3 x 3 cells around its own and the work grows with the number
-/// of robots in reach, not with the square of the swarm (small arenas: all pairs, see kMinimumCells).
+/// of robots in reach, not with the square of the swarm (for fewer than kMinimumRobots: all pairs).
 ///
 /// Each list comes out in robot index order, exactly as an all-pairs loop over i < j would build it, so
 /// sensors that draw random numbers per neighbour stay bit-identical whatever the grid.
@@ -23,9 +23,13 @@ public:
     void find(std::span<const RobotBody> robots, std::vector<std::vector<Neighbour>>& lists);
 
 private:
-    /// In an arena only a few reaches wide the 3 x 3 cells around a robot cover most of it, and a flat
-    /// loop over all pairs is faster (measured: 15 against 26 ns per robot for 20 robots in the paper's
-    /// arena, 4 x 4 cells; the grid wins, 27 against 53 ns, for 100 robots at the same density, 9 x 8).
+    /// A flat loop over all pairs is faster for the swarms of the experiments: its one branch is nearly
+    /// always "out of reach" and predicted, while the grid's scan of the 3 x 3 cells mispredicts about
+    /// every other test. Measured with the positions of random-walk runs at the paper's density (ns per
+    /// robot, grid against all pairs): 20 robots 12.5 / 11.3, 100 robots 102 / 43, 300 robots 135 / 133,
+    /// 1,000 robots 169 / 361. So the grid is used from 300 robots on, and only when the arena is at least
+    /// 5 x 5 cells (in a smaller one the 3 x 3 cells around a robot cover most of it anyway).
+    static constexpr int kMinimumRobots = 300;
     static constexpr int kMinimumCells = 25;
 
     void findAllPairs(std::span<const RobotBody> robots, std::vector<std::vector<Neighbour>>& lists) const;

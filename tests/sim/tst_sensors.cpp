@@ -192,8 +192,9 @@ void TestSensors::neighbourGridMatchesAllPairs_data() {
     QTest::addColumn<int>("robots");
     QTest::addColumn<double>("halfWidth");
     QTest::newRow("20 in the paper's box: all pairs") << 20 << 1.0;
-    QTest::newRow("100 at the paper's density: grid") << 100 << 2.24;
-    QTest::newRow("300 packed: grid") << 300 << 2.0;
+    QTest::newRow("100 at the paper's density: all pairs") << 100 << 2.24;
+    QTest::newRow("400 at the paper's density: grid") << 400 << 4.47;
+    QTest::newRow("400 packed: grid") << 400 << 2.0;
 }
 
 void TestSensors::neighbourGridMatchesAllPairs() {
