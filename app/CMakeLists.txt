@@ -2,6 +2,7 @@
 # app: main() functions and argument parsing only. `dtf` links no Qt, so it runs without a display.
 add_executable(dtf
   dtf_main.cpp
+  FsmCommand.cpp
   SimulateCommand.cpp
 )
 target_link_libraries(dtf PRIVATE dtf_core CLI11::CLI11)

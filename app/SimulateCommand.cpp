@@ -3,9 +3,12 @@
 #include "app/SimulateCommand.h"
 
 #include "core/SimulationSummary.h"
+#include "core/control/ControllerFile.h"
+#include "core/control/FsmString.h"
 #include "sim/Recording.h"
 #include "sim/Simulation.h"
 #include "sim/control/RandomWalkController.h"
+#include "sim/control/StateMachineController.h"
 
 #include <chrono>
 #include <cmath>
@@ -24,7 +27,28 @@ struct SimulateOptions {
     std::string record;
     bool json = false;
     bool noNoise = false;
+    std::string fsm;
+    std::string controller;
 };
+
+/// The controller every robot runs: the --fsm machine, the --controller file's, or the test controller.
+sim::ControllerFactory controllerFor(const SimulateOptions& o) {
+    if (!o.fsm.empty()) {
+        try {
+            return sim::StateMachineController::factory(core::parseFsmString(o.fsm));
+        } catch (const core::FsmStringError& e) {
+            throw std::invalid_argument(std::string("--fsm: ") + e.what());
+        }
+    }
+    if (!o.controller.empty()) {
+        try {
+            return core::ControllerDescription::load(o.controller).factory();
+        } catch (const core::ControllerFileError& e) {
+            throw std::invalid_argument(std::string("--controller ") + e.what());
+        }
+    }
+    return sim::RandomWalkController::factory();
+}
 
 int runSimulate(const SimulateOptions& o) {
     // At least one 100-ms step: a shorter run would silently simulate nothing.
@@ -41,14 +65,14 @@ int runSimulate(const SimulateOptions& o) {
         settings.noise = sim::NoiseModel::none();
     }
     try {
+        const sim::ControllerFactory controllers = controllerFor(o);
         // Open the recording first: a path that cannot be written fails before any work is done.
         std::optional<sim::RecordingWriter> recorder;
         if (!o.record.empty()) {
             recorder.emplace(o.record);
         }
         const auto start = std::chrono::steady_clock::now();
-        sim::Simulation simulation(sim::Arena::paperHexagon(), settings,
-                                   sim::RandomWalkController::factory());
+        sim::Simulation simulation(sim::Arena::paperHexagon(), settings, controllers);
         if (recorder) {
             simulation.setObserver(&*recorder);
         }
@@ -79,10 +103,10 @@ int runSimulate(const SimulateOptions& o) {
 
 std::function<int()> addSimulateCommand(CLI::App& dtf) {
     auto options = std::make_shared<SimulateOptions>();
-    CLI::App* cmd =
-        dtf.add_subcommand("simulate", "Run one simulation of the built-in test controller "
-                                       "(random walk with obstacle avoidance) in the paper's arena "
-                                       "and print the final positions");
+    CLI::App* cmd = dtf.add_subcommand(
+        "simulate", "Run one simulation in the paper's arena and print the final positions: "
+                    "of a finite-state machine (--fsm, --controller) or of the built-in "
+                    "test controller (random walk with obstacle avoidance)");
     cmd->add_option("--seed", options->seed, "Random seed (a whole number); the same seed gives the same run")
         ->check(CLI::NonNegativeNumber) // a uint64 would silently wrap "-5"
         ->capture_default_str();
@@ -92,6 +116,12 @@ std::function<int()> addSimulateCommand(CLI::App& dtf) {
     cmd->add_option("--record", options->record,
                     "Write every step (poses, LEDs, controller states, wall colours) to this recording file");
     cmd->add_flag("--json", options->json, "Print the result as JSON");
+    auto* fsm = cmd->add_option("--fsm", options->fsm,
+                                "Run this AutoMoDe finite-state machine on every robot, e.g. "
+                                "\"--nstates 1 --s0 0 --rwm0 50 --cle0 4\" (quoted, one argument)");
+    cmd->add_option("--controller", options->controller,
+                    "Run the controller of this file (a dtf-controller JSON: a machine or a switched pair)")
+        ->excludes(fsm);
     cmd->add_flag("--no-noise", options->noNoise, "Turn off sensor, actuator and communication noise");
     return [options]() -> int { return runSimulate(*options); };
 }

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // dtf: the command-line front of DTF Studio. Exit status 0 on success, 2 on bad input, 1 otherwise.
+#include "app/FsmCommand.h"
 #include "app/SimulateCommand.h"
 #include "core/Version.h"
 
@@ -9,15 +10,22 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
     CLI::App dtf{"DTF Studio command line: design robot swarms from demonstrations", "dtf"};
     dtf.set_version_flag("--version", std::string("dtf ") + std::string(dtf::core::programVersion()));
     dtf.require_subcommand(1);
     const auto simulate = dtf::app::addSimulateCommand(dtf);
+    const auto fsm = dtf::app::addFsmCommand(dtf);
 
+    const std::vector<std::string> arguments = dtf::app::protectFsmArguments(argc, argv);
+    std::vector<char*> pointers;
+    for (const std::string& a : arguments) {
+        pointers.push_back(const_cast<char*>(a.c_str()));
+    }
     try {
-        dtf.parse(argc, argv);
+        dtf.parse(static_cast<int>(pointers.size()), pointers.data());
     } catch (const CLI::CallForHelp& e) {
         return dtf.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
@@ -32,6 +40,9 @@ int main(int argc, char** argv) {
     try {
         if (dtf.got_subcommand("simulate")) {
             return simulate();
+        }
+        if (dtf.got_subcommand("fsm")) {
+            return fsm();
         }
     } catch (const std::exception& e) {
         std::cerr << "dtf: " << e.what() << "\n";

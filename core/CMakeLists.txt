@@ -4,6 +4,10 @@ configure_file(Version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp @ONLY)
 add_library(dtf_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
   SimulationSummary.cpp
+  control/ControllerFile.cpp
+  control/FsmExplanation.cpp
+  control/FsmString.cpp
+  control/ParameterSpace.cpp
 )
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dtf_core PUBLIC dtf_sim nlohmann_json::nlohmann_json)

@@ -5,7 +5,12 @@ add_library(dtf_sim STATIC
   arena/FloorGrid.cpp
   arena/FloorPatch.cpp
   arena/WallSchedule.cpp
+  control/Behaviour.cpp
+  control/Condition.cpp
   control/RandomWalkController.cpp
+  control/StateMachine.cpp
+  control/StateMachineController.cpp
+  control/SwitchedController.cpp
   io/AtomicFile.cpp
   physics/PhysicsWorld.cpp
   robot/GroundSensor.cpp

@@ -19,6 +19,7 @@ dtf_add_test(tst_sensors sim/tst_sensors.cpp dtf_sim)
 dtf_add_test(tst_motion sim/tst_motion.cpp dtf_sim)
 dtf_add_test(tst_determinism sim/tst_determinism.cpp dtf_sim Threads::Threads)
 dtf_add_test(tst_recording sim/tst_recording.cpp dtf_sim)
+dtf_add_test(tst_modules sim/tst_modules.cpp dtf_sim)
 
 # The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim.
 dtf_add_test(tst_cli app/tst_cli.cpp dtf_sim)
