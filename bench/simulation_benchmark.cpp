@@ -7,6 +7,7 @@
 //   dtf_bench_simulation [--runs N]
 #include "sim/Simulation.h"
 #include "sim/control/RandomWalkController.h"
+#include "sim/control/StateMachineController.h"
 #include "sim/physics/PhysicsWorld.h"
 
 #include <algorithm>
@@ -96,6 +97,49 @@ void replayPhysics(const PhysicsTrace& trace, int robots, int steps) {
         }
         world.step(Simulation::kControlStep);
     }
+}
+
+/// A 4-state TuttiFrutti machine that reads every sensor: exploration (proximity), attraction and
+/// repulsion (range-and-bearing), color-following (camera); floor, neighbour-count and colour conditions.
+StateMachine everySensorMachine() {
+    const auto behaviour = [](BehaviourType t, Colour led) {
+        Behaviour b;
+        b.type = t;
+        b.emitted = led;
+        return b;
+    };
+    const auto when = [](int to, ConditionType t, double p) {
+        Transition tr;
+        tr.destination = to;
+        tr.condition.type = t;
+        tr.condition.probability = p;
+        return tr;
+    };
+    StateMachine m;
+    Behaviour explore = behaviour(BehaviourType::Exploration, Colour::Yellow);
+    explore.randomWalkSteps = 30;
+    Transition crowd = when(2, ConditionType::NeighbourCount, 0.0);
+    crowd.condition.threshold = 3;
+    crowd.condition.steepness = 2.0;
+    m.states.push_back({explore, {when(1, ConditionType::BlackFloor, 0.5), crowd}});
+    Behaviour attract = behaviour(BehaviourType::Attraction, Colour::Magenta);
+    attract.attraction = 3.0;
+    Transition green = when(3, ConditionType::ColourDetection, 0.3);
+    green.condition.colour = Colour::Green;
+    m.states.push_back({attract, {green, when(0, ConditionType::WhiteFloor, 0.2)}});
+    Behaviour follow = behaviour(BehaviourType::ColourFollowing, Colour::Cyan);
+    follow.velocity = 1.0;
+    follow.colour = Colour::Green;
+    Transition alone = when(3, ConditionType::InvertedNeighbourCount, 0.0);
+    alone.condition.threshold = 2;
+    alone.condition.steepness = 5.0;
+    m.states.push_back({follow, {when(0, ConditionType::FixedProbability, 0.05), alone}});
+    Behaviour repel = behaviour(BehaviourType::Repulsion, Colour::Yellow);
+    repel.repulsion = 2.0;
+    Transition blue = when(2, ConditionType::ColourDetection, 0.5);
+    blue.condition.colour = Colour::Blue;
+    m.states.push_back({repel, {when(0, ConditionType::GrayFloor, 0.1), blue}});
+    return m;
 }
 
 /// The paper's hexagon with every length scaled by s (blocks of the same length, floor patches scaled).
@@ -225,6 +269,34 @@ int main(int argc, char** argv) {
     std::printf("bare Box2D, same bodies : %8.2f ms wall %8.2f ms cpu per run\n", 1e3 * bw, 1e3 * bc);
     std::printf("ratio full / bare       : %8.2f wall %8.2f cpu   (target <= 1.50; >= 50 simulations/s)\n\n",
                 fw / bw, fc / bc);
+
+    // 1a. The same with a 4-state TuttiFrutti machine that uses every sensor, against its own bare physics.
+    {
+        const ControllerFactory machine = StateMachineController::factory(everySensorMachine());
+        std::vector<double> mw, mc, bw2, bc2;
+        for (int r = 0; r < runs; ++r) {
+            PhysicsTrace trace;
+            TraceRecorder recorder(trace);
+            const Timing full = timed([&] {
+                Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)), machine);
+                sim.run();
+            });
+            {
+                Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)), machine);
+                sim.setObserver(&recorder);
+                sim.run();
+            }
+            const Timing bare = timed([&] { replayPhysics(trace, 20, 1200); });
+            mw.push_back(full.wall);
+            mc.push_back(full.cpu);
+            bw2.push_back(bare.wall);
+            bc2.push_back(bare.cpu);
+        }
+        std::printf("4-state TuttiFrutti PFSM  : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s "
+                    "(cpu: %6.1f), %.2f x its bare Box2D (target >= 50 simulations/s)\n\n",
+                    1e3 * median(mw), 1e3 * median(mc), 1.0 / median(mw), 1.0 / median(mc),
+                    median(mc) / median(bc2));
+    }
 
     // 1b. The same runs when the controller says it never reads the camera (the simulation then skips it).
     {

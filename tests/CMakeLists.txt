@@ -21,6 +21,8 @@ dtf_add_test(tst_determinism sim/tst_determinism.cpp dtf_sim Threads::Threads)
 dtf_add_test(tst_recording sim/tst_recording.cpp dtf_sim)
 dtf_add_test(tst_modules sim/tst_modules.cpp dtf_sim)
 
+dtf_add_test(tst_controlformats core/tst_controlformats.cpp dtf_core)
+
 # The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim.
 dtf_add_test(tst_cli app/tst_cli.cpp dtf_sim)
 target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>")

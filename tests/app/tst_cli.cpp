@@ -90,6 +90,11 @@ private slots:
     void jsonCapturesAtSubMissionEnds();
     void recordingOfARun();
     void version();
+    void simulateFsm();
+    void simulateControllerFile();
+    void fsmExplain();
+    void fsmExplainRejects();
+    void fsmRandomAndParameters();
 };
 
 void TestCli::simulatePrintsPoses() {
@@ -142,6 +147,19 @@ void TestCli::badInput_data() {
                        QStringLiteral("/nonexistent/dir/x.rec")}
         << QStringLiteral("/nonexistent/dir/x.rec");
     QTest::newRow("unknown option") << QStringList{QStringLiteral("--bogus")} << QStringLiteral("--bogus");
+    QTest::newRow("--fsm with an unknown behaviour")
+        << QStringList{QStringLiteral("--fsm"), QStringLiteral("--nstates 1 --s0 7")}
+        << QStringLiteral("--s0 7");
+    QTest::newRow("--fsm with 5 states")
+        << QStringList{QStringLiteral("--fsm"), QStringLiteral("--nstates 5 --s0 1")}
+        << QStringLiteral("--nstates 5");
+    QTest::newRow("--controller missing")
+        << QStringList{QStringLiteral("--controller"), QStringLiteral("/nonexistent/c.json")}
+        << QStringLiteral("/nonexistent/c.json");
+    QTest::newRow("--fsm and --controller")
+        << QStringList{QStringLiteral("--fsm"), QStringLiteral("--nstates 1 --s0 1"),
+                       QStringLiteral("--controller"), QStringLiteral("c.json")}
+        << QStringLiteral("--controller");
 }
 
 void TestCli::badInput() {
@@ -298,6 +316,106 @@ void TestCli::version() {
     const Run r = runDtf({QStringLiteral("--version")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.startsWith(QStringLiteral("dtf ")), qPrintable(r.out));
+}
+
+void TestCli::simulateFsm() {
+    // Everybody stops: the final poses are the start poses, whatever the seed's noise.
+    const QStringList base{QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("4"),
+                           QStringLiteral("--duration"), QStringLiteral("3")};
+    const Run stop =
+        runDtf(base + QStringList{QStringLiteral("--fsm"), QStringLiteral("--nstates 1 --s0 1 --cle0 4")});
+    QVERIFY2(stop.exitCode == 0, qPrintable(describe(stop)));
+    const Run start = runDtf({QStringLiteral("simulate"), QStringLiteral("--seed"), QStringLiteral("4"),
+                              QStringLiteral("--duration"), QStringLiteral("0.1"), QStringLiteral("--fsm"),
+                              QStringLiteral("--nstates 1 --s0 1")});
+    const auto a = poseLines(stop.out), b = poseLines(start.out);
+    QCOMPARE(a.size(), std::size_t{20});
+    QCOMPARE(b.size(), std::size_t{20});
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        QCOMPARE(a[i].x, b[i].x);
+        QCOMPARE(a[i].y, b[i].y);
+    }
+    // Exploring robots move.
+    const Run explore =
+        runDtf(base + QStringList{QStringLiteral("--fsm=--nstates 1 --s0 0 --rwm0 50 --cle0 4")});
+    QVERIFY2(explore.exitCode == 0, qPrintable(describe(explore)));
+    const auto c = poseLines(explore.out);
+    QCOMPARE(c.size(), std::size_t{20});
+    QVERIFY(c[0].x != b[0].x || c[0].y != b[0].y);
+}
+
+void TestCli::simulateControllerFile() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("baseline.json"));
+    {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"format": "dtf-controller", "version": 1, "kind": "switched", "modules": "chocolate",
+                    "first": "--nstates 1 --s0 1", "second": "--nstates 1 --s0 0 --rwm0 10"})");
+    }
+    const Run r = runDtf({QStringLiteral("simulate"), QStringLiteral("--duration"), QStringLiteral("70"),
+                          QStringLiteral("--controller"), path});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    QCOMPARE(poseLines(r.out).size(), std::size_t{20});
+    {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(
+            R"({"format": "dtf-controller", "version": 1, "kind": "switched", "first": "--nstates 1 --s0 1"})");
+    }
+    const Run bad = runDtf({QStringLiteral("simulate"), QStringLiteral("--controller"), path});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains(path) && bad.err.contains(QStringLiteral("\"second\": missing")),
+             qPrintable(bad.err));
+}
+
+void TestCli::fsmExplain() {
+    const QString text =
+        QStringLiteral("--nstates 2 --s0 4 --att0 3.5 --cle0 0 --n0 1 --n0x0 0 --c0x0 2 --p0x0 0.8 "
+                       "--s1 1 --cle1 5 --n1 1 --n1x0 0 --c1x0 5 --p1x0 0.1");
+    // Quoted as one argument, and AutoMoDe's way: the tokens after "--".
+    const Run quoted = runDtf({QStringLiteral("fsm"), QStringLiteral("explain"), text});
+    QStringList tokensArgs{QStringLiteral("fsm"), QStringLiteral("explain"), QStringLiteral("--")};
+    tokensArgs += text.split(QLatin1Char(' '));
+    const Run tokens = runDtf(tokensArgs);
+    for (const Run& r : {quoted, tokens}) {
+        QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+        QVERIFY2(r.out.contains(QStringLiteral("State 0: attraction to neighbours, alpha 3.5; LEDs off.")),
+                 qPrintable(r.out));
+        QVERIFY2(
+            r.out.contains(QStringLiteral("-> state 1 on a white floor, with probability 0.8 per step.")),
+            qPrintable(r.out));
+        QVERIFY(r.out.contains(QStringLiteral("State 1: stop; LEDs magenta.")));
+        QVERIFY(r.out.contains(QStringLiteral("Canonical string: ") + text));
+    }
+}
+
+void TestCli::fsmExplainRejects() {
+    const Run r = runDtf({QStringLiteral("fsm"), QStringLiteral("explain"),
+                          QStringLiteral("--nstates 2 --s0 1 --n0 1 --n0x0 1 --c0x0 5 --p0x0 1 --s1 1 --n1 1 "
+                                         "--n1x0 0 --c1x0 5 --p1x0 1")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+    QVERIFY2(r.err.contains(QStringLiteral("--n0x0 1")) &&
+                 r.err.contains(QStringLiteral("state 0, transition 0")),
+             qPrintable(r.err));
+}
+
+void TestCli::fsmRandomAndParameters() {
+    const Run r = runDtf({QStringLiteral("fsm"), QStringLiteral("random"), QStringLiteral("--count"),
+                          QStringLiteral("5"), QStringLiteral("--seed"), QStringLiteral("8")});
+    QCOMPARE(r.exitCode, 0);
+    const QStringList lines = r.out.trimmed().split(QLatin1Char('\n'));
+    QCOMPARE(lines.size(), 5);
+    for (const QString& l : lines) {
+        const Run e = runDtf({QStringLiteral("fsm"), QStringLiteral("explain"), l});
+        QVERIFY2(e.exitCode == 0, qPrintable(describe(e)));
+    }
+    const Run p = runDtf({QStringLiteral("fsm"), QStringLiteral("parameters"), QStringLiteral("--modules"),
+                          QStringLiteral("chocolate")});
+    QCOMPARE(p.exitCode, 0);
+    QVERIFY(p.out.contains(QStringLiteral("S0 \"--s0 \" c (0, 1, 2, 3, 4, 5) | NumStates > 0")));
 }
 
 QTEST_GUILESS_MAIN(TestCli)
