@@ -2,8 +2,16 @@
 # app: main() functions and argument parsing only. `dtf` links no Qt, so it runs without a display.
 add_executable(dtf
   dtf_main.cpp
+  ControllerChoice.cpp
   FsmCommand.cpp
+  MissionCommand.cpp
   SimulateCommand.cpp
 )
 target_link_libraries(dtf PRIVATE dtf_core CLI11::CLI11)
 dtf_configure_target(dtf)
+
+# The maintainer's tool that wrote missions/ (not installed): see its header for how the demonstrations
+# were made.
+add_executable(dtf-make-missions tools/make_paper_missions.cpp)
+target_link_libraries(dtf-make-missions PRIVATE dtf_core)
+dtf_configure_target(dtf-make-missions)

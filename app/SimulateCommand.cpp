@@ -2,13 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/SimulateCommand.h"
 
+#include "app/ControllerChoice.h"
 #include "core/SimulationSummary.h"
-#include "core/control/ControllerFile.h"
-#include "core/control/FsmString.h"
+#include "core/mission/MissionFile.h"
 #include "sim/Recording.h"
 #include "sim/Simulation.h"
 #include "sim/control/RandomWalkController.h"
-#include "sim/control/StateMachineController.h"
 
 #include <chrono>
 #include <cmath>
@@ -27,28 +26,10 @@ struct SimulateOptions {
     std::string record;
     bool json = false;
     bool noNoise = false;
-    std::string fsm;
-    std::string controller;
+    ControllerChoice controller;
+    std::string mission;
+    bool durationGiven = false;
 };
-
-/// The controller every robot runs: the --fsm machine, the --controller file's, or the test controller.
-sim::ControllerFactory controllerFor(const SimulateOptions& o) {
-    if (!o.fsm.empty()) {
-        try {
-            return sim::StateMachineController::factory(core::parseFsmString(o.fsm));
-        } catch (const core::FsmStringError& e) {
-            throw std::invalid_argument(std::string("--fsm: ") + e.what());
-        }
-    }
-    if (!o.controller.empty()) {
-        try {
-            return core::ControllerDescription::load(o.controller).factory();
-        } catch (const core::ControllerFileError& e) {
-            throw std::invalid_argument(std::string("--controller ") + e.what());
-        }
-    }
-    return sim::RandomWalkController::factory();
-}
 
 int runSimulate(const SimulateOptions& o) {
     // At least one 100-ms step: a shorter run would silently simulate nothing.
@@ -65,14 +46,32 @@ int runSimulate(const SimulateOptions& o) {
         settings.noise = sim::NoiseModel::none();
     }
     try {
-        const sim::ControllerFactory controllers = controllerFor(o);
+        // A mission gives the arena, the start and (unless --duration is given) the length, and captures
+        // the poses at the end of each sub-mission.
+        std::optional<core::Mission> mission;
+        if (!o.mission.empty()) {
+            try {
+                mission = core::MissionFile::load(o.mission);
+            } catch (const core::MissionFileError& e) {
+                throw std::invalid_argument(std::string("--mission ") + e.what());
+            }
+            settings.start = mission->start;
+            settings.captureSteps = mission->endSteps();
+            if (!o.durationGiven) {
+                settings.steps = mission->steps();
+            }
+        }
+        const sim::ControllerFactory controllers =
+            o.controller.given() ? o.controller.factory(mission ? &*mission : nullptr, o.mission)
+                                 : sim::RandomWalkController::factory();
         // Open the recording first: a path that cannot be written fails before any work is done.
         std::optional<sim::RecordingWriter> recorder;
         if (!o.record.empty()) {
             recorder.emplace(o.record);
         }
         const auto start = std::chrono::steady_clock::now();
-        sim::Simulation simulation(sim::Arena::paperHexagon(), settings, controllers);
+        sim::Simulation simulation(mission ? mission->arena() : sim::Arena::paperHexagon(), settings,
+                                   controllers);
         if (recorder) {
             simulation.setObserver(&*recorder);
         }
@@ -110,18 +109,28 @@ std::function<int()> addSimulateCommand(CLI::App& dtf) {
     cmd->add_option("--seed", options->seed, "Random seed (a whole number); the same seed gives the same run")
         ->check(CLI::NonNegativeNumber) // a uint64 would silently wrap "-5"
         ->capture_default_str();
-    cmd->add_option("--duration", options->duration, "Simulated time in seconds (100-ms steps, rounded)")
-        ->capture_default_str();
+    cmd->add_option("--duration", options->duration,
+                    "Simulated time in seconds (100-ms steps, rounded); default 120, or the mission's")
+        ->capture_default_str()
+        ->each([options](const std::string&) { options->durationGiven = true; });
     cmd->add_option("--robots", options->robots, "Number of e-pucks")->capture_default_str();
     cmd->add_option("--record", options->record,
                     "Write every step (poses, LEDs, controller states, wall colours) to this recording file");
     cmd->add_flag("--json", options->json, "Print the result as JSON");
-    auto* fsm = cmd->add_option("--fsm", options->fsm,
+    cmd->add_option("--mission", options->mission,
+                    "Run in this mission's arena, from its start, for its duration (a dtf-mission file)");
+    auto* fsm = cmd->add_option("--fsm", options->controller.fsm,
                                 "Run this AutoMoDe finite-state machine on every robot, e.g. "
                                 "\"--nstates 1 --s0 0 --rwm0 50 --cle0 4\" (quoted, one argument)");
-    cmd->add_option("--controller", options->controller,
-                    "Run the controller of this file (a dtf-controller JSON: a machine or a switched pair)")
-        ->excludes(fsm);
+    auto* file =
+        cmd->add_option(
+               "--controller", options->controller.controllerFile,
+               "Run the controller of this file (a dtf-controller JSON: a machine or a switched pair)")
+            ->excludes(fsm);
+    cmd->add_flag("--baseline", options->controller.baseline,
+                  "Run the manual baseline of the --mission (missions/baseline/ next to it)")
+        ->excludes(fsm)
+        ->excludes(file);
     cmd->add_flag("--no-noise", options->noNoise, "Turn off sensor, actuator and communication noise");
     return [options]() -> int { return runSimulate(*options); };
 }

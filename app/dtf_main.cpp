@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // dtf: the command-line front of DTF Studio. Exit status 0 on success, 2 on bad input, 1 otherwise.
 #include "app/FsmCommand.h"
+#include "app/MissionCommand.h"
 #include "app/SimulateCommand.h"
 #include "core/Version.h"
 
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
     dtf.require_subcommand(1);
     const auto simulate = dtf::app::addSimulateCommand(dtf);
     const auto fsm = dtf::app::addFsmCommand(dtf);
+    const auto mission = dtf::app::addMissionCommand(dtf);
+    const auto evaluate = dtf::app::addEvaluateCommand(dtf);
 
     const std::vector<std::string> arguments = dtf::app::protectFsmArguments(argc, argv);
     std::vector<char*> pointers;
@@ -43,6 +46,12 @@ int main(int argc, char** argv) {
         }
         if (dtf.got_subcommand("fsm")) {
             return fsm();
+        }
+        if (dtf.got_subcommand("mission")) {
+            return mission();
+        }
+        if (dtf.got_subcommand("evaluate")) {
+            return evaluate();
         }
     } catch (const std::exception& e) {
         std::cerr << "dtf: " << e.what() << "\n";

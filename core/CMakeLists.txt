@@ -8,7 +8,12 @@ add_library(dtf_core STATIC
   control/FsmExplanation.cpp
   control/FsmString.cpp
   control/ParameterSpace.cpp
+  evaluation/Evaluation.cpp
+  features/FeatureMap.cpp
+  mission/Mission.cpp
+  mission/MissionFile.cpp
 )
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dtf_core PUBLIC dtf_sim nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(dtf_core PUBLIC dtf_sim nlohmann_json::nlohmann_json Threads::Threads)
 dtf_configure_target(dtf_core)

@@ -25,6 +25,13 @@ StartDistribution StartDistribution::fixed(std::vector<Pose> poses) {
     return d;
 }
 
+StartDistribution StartDistribution::uniformIn(FloorPatch region, double clearance) {
+    StartDistribution d;
+    d.clearance_ = clearance;
+    d.region_ = std::move(region);
+    return d;
+}
+
 int StartDistribution::capacity(const Arena& arena, double robotRadius, double clearance) {
     // Discs of radius r + clearance/2 with centres at least r + clearance inside: hexagonal packing
     // density pi / sqrt(12) over the shrunk area is an upper bound.
@@ -67,12 +74,14 @@ std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double 
     poses.reserve(static_cast<std::size_t>(count));
     const Vec2 lo = arena.lowerCorner();
     const Vec2 hi = arena.upperCorner();
+    // A region may cover a small part of the bounding box: more draws, so that it fills as well.
+    const int attempts = region_ ? 50 * kAttemptsPerRobot : kAttemptsPerRobot;
     for (int i = 0; i < count; ++i) {
         bool placed = false;
-        for (int attempt = 0; attempt < kAttemptsPerRobot && !placed; ++attempt) {
+        for (int attempt = 0; attempt < attempts && !placed; ++attempt) {
             const Vec2 p{rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)};
             const double heading = rng.uniform(-kPi, kPi);
-            if (!arena.contains(p, wallMargin)) {
+            if (!arena.contains(p, wallMargin) || (region_ && !region_->contains(p))) {
                 continue;
             }
             bool clear = true;
@@ -90,7 +99,8 @@ std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double 
         if (!placed) {
             throw std::invalid_argument(
                 "could not place robot " + std::to_string(i) + " of " + std::to_string(count) + " after " +
-                std::to_string(kAttemptsPerRobot) + " random tries: too many robots for the arena");
+                std::to_string(attempts) + " random tries: too many robots for the " +
+                (region_ ? "start region" : "arena"));
         }
     }
     return poses;

@@ -3,8 +3,10 @@
 #pragma once
 
 #include "sim/arena/Arena.h"
+#include "sim/arena/FloorPatch.h"
 #include "sim/random/RandomGenerator.h"
 
+#include <optional>
 #include <vector>
 
 namespace dtf::sim {
@@ -20,7 +22,8 @@ struct Pose {
 ///
 /// Uniform: each robot in turn is drawn uniformly in the arena (rejection sampling: a point in the
 /// bounding box, heading uniform in [-pi, pi)) until it is at least `clearance` from every wall and from
-/// every robot already placed; at most kAttemptsPerRobot draws per robot. Fixed: the given poses.
+/// every robot already placed; at most kAttemptsPerRobot draws per robot. Uniform in a region: the same,
+/// keeping only points inside the region (a disc, polygon or half-plane) as well. Fixed: the given poses.
 class StartDistribution {
 public:
     static constexpr int kAttemptsPerRobot = 1000;
@@ -30,9 +33,11 @@ public:
     StartDistribution() = default;
     static StartDistribution uniform(double clearance = kDefaultClearance);
     static StartDistribution fixed(std::vector<Pose> poses);
+    static StartDistribution uniformIn(FloorPatch region, double clearance = kDefaultClearance);
 
     bool isFixed() const { return fixed_; }
     const std::vector<Pose>& poses() const { return poses_; }
+    const std::optional<FloorPatch>& region() const { return region_; }
     double clearance() const { return clearance_; }
 
     /// The most robots of this radius that the arena can hold with the clearance (a packing bound; random
@@ -47,6 +52,7 @@ private:
     bool fixed_ = false;
     double clearance_ = kDefaultClearance;
     std::vector<Pose> poses_;
+    std::optional<FloorPatch> region_;
 };
 
 } // namespace dtf::sim

@@ -22,6 +22,12 @@ dtf_add_test(tst_recording sim/tst_recording.cpp dtf_sim)
 dtf_add_test(tst_modules sim/tst_modules.cpp dtf_sim)
 
 dtf_add_test(tst_controlformats core/tst_controlformats.cpp dtf_core)
+dtf_add_test(tst_features core/tst_features.cpp dtf_core)
+dtf_add_test(tst_missionfile core/tst_missionfile.cpp dtf_core)
+dtf_add_test(tst_evaluation core/tst_evaluation.cpp dtf_core)
+foreach(t tst_features tst_missionfile tst_evaluation)
+  target_compile_definitions(${t} PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+endforeach()
 
 # The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim.
 dtf_add_test(tst_cli app/tst_cli.cpp dtf_sim)

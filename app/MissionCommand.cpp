@@ -1,0 +1,195 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/MissionCommand.h"
+
+#include "app/ControllerChoice.h"
+#include "core/evaluation/Evaluation.h"
+#include "core/features/FeatureMap.h"
+#include "core/mission/MissionFile.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace dtf::app {
+
+namespace {
+struct MissionOptions {
+    std::string file;
+    bool json = false;
+};
+
+int check(const MissionOptions& o) {
+    try {
+        const core::Mission m = core::MissionFile::load(o.file);
+        std::cout << o.file << ": a valid mission" << (m.name.empty() ? "" : " " + m.name) << ", "
+                  << m.duration << " s, " << m.subMissions.size() << " sub-mission"
+                  << (m.subMissions.size() == 1 ? "" : "s") << ":\n";
+        for (const core::SubMission& s : m.subMissions) {
+            std::cout << "  " << s.label << " until " << s.end << " s, " << s.demonstrations.size()
+                      << " demonstrations: " << s.description << "\n";
+        }
+        for (const std::string& w : core::MissionFile::warnings(m)) {
+            std::cout << "  warning: " << w << "\n";
+        }
+        return 0;
+    } catch (const core::MissionFileError& e) {
+        std::cerr << "dtf mission check: " << e.what() << "\n";
+        return 2;
+    }
+}
+
+int features(const MissionOptions& o) {
+    core::Mission m;
+    try {
+        m = core::MissionFile::load(o.file);
+    } catch (const core::MissionFileError& e) {
+        std::cerr << "dtf mission features: " << e.what() << "\n";
+        return 2;
+    }
+    const std::vector<std::string> labels = core::FeatureMap::labels(m.floor, core::Mission::kRobots);
+    if (o.json) {
+        nlohmann::json j;
+        j["labels"] = labels;
+        for (const core::SubMission& s : m.subMissions) {
+            nlohmann::json sub;
+            sub["label"] = s.label;
+            sub["target"] = core::demonstrationMean(m, s);
+            for (const core::Demonstration& d : s.demonstrations) {
+                sub["demonstrations"].push_back(core::demonstrationFeatures(m, d));
+            }
+            j["subMissions"].push_back(sub);
+        }
+        std::cout << j.dump(1) << "\n";
+        return 0;
+    }
+    for (const core::SubMission& s : m.subMissions) {
+        std::vector<std::vector<double>> demos;
+        for (const core::Demonstration& d : s.demonstrations) {
+            demos.push_back(core::demonstrationFeatures(m, d));
+        }
+        const std::vector<double> target = core::demonstrationMean(m, s);
+        std::printf("sub-mission %s: mu* (mean of %zu demonstrations) and each demonstration's features\n",
+                    s.label.c_str(), demos.size());
+        std::printf("%-18s %8s", "feature", "mu*");
+        for (std::size_t d = 0; d < demos.size(); ++d) {
+            std::printf("   demo %zu", d);
+        }
+        std::printf("\n");
+        for (std::size_t i = 0; i < target.size(); ++i) {
+            std::printf("%-18s %8.5f", labels[i].c_str(), target[i]);
+            for (const auto& phi : demos) {
+                std::printf(" %8.5f", phi[i]);
+            }
+            std::printf("\n");
+        }
+    }
+    return 0;
+}
+
+struct EvaluateOptions {
+    std::string mission;
+    ControllerChoice controller;
+    core::EvaluationSettings settings;
+    bool json = false;
+};
+
+int evaluate(const EvaluateOptions& o) {
+    core::Mission m;
+    try {
+        m = core::MissionFile::load(o.mission);
+    } catch (const core::MissionFileError& e) {
+        std::cerr << "dtf evaluate: --mission " << e.what() << "\n";
+        return 2;
+    }
+    sim::ControllerFactory factory;
+    try {
+        factory = o.controller.factory(&m, o.mission);
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "dtf evaluate: " << e.what() << "\n";
+        return 2;
+    }
+    const core::Evaluation e = core::evaluate(m, factory, o.settings);
+    if (o.json) {
+        nlohmann::json j;
+        j["mission"] = o.mission;
+        j["controller"] = o.controller.describe();
+        j["runs"] = o.settings.runs;
+        j["seed"] = o.settings.seed;
+        j["seeds"] = e.seeds;
+        j["L2"] = e.l2;
+        for (std::size_t s = 0; s < e.subMissions.size(); ++s) {
+            nlohmann::json sub;
+            sub["label"] = e.subMissions[s].label;
+            sub["d"] = e.subMissions[s].distance;
+            sub["mu"] = e.subMissions[s].mean;
+            sub["muTarget"] = e.subMissions[s].target;
+            nlohmann::json perRun = nlohmann::json::array();
+            for (const auto& run : e.runs) {
+                perRun.push_back(
+                    {{"features", run[s]}, {"d", core::featureDistance(run[s], e.subMissions[s].target)}});
+            }
+            sub["runs"] = perRun;
+            j["subMissions"].push_back(sub);
+        }
+        std::cout << j.dump(1) << "\n";
+        return 0;
+    }
+    std::cout << "mission " << (m.name.empty() ? o.mission : m.name) << ", " << o.controller.describe()
+              << ", " << o.settings.runs << " runs from seed " << o.settings.seed << " on " << e.threads
+              << " thread" << (e.threads == 1 ? "" : "s") << "\n";
+    for (std::size_t s = 0; s < e.subMissions.size(); ++s) {
+        std::printf("d%zu (%s) = %.6f\n", s + 1, e.subMissions[s].label.c_str(), e.subMissions[s].distance);
+    }
+    std::printf("L2     = %.6f\n", e.l2);
+    return 0;
+}
+} // namespace
+
+std::function<int()> addMissionCommand(CLI::App& dtf) {
+    auto o = std::make_shared<MissionOptions>();
+    CLI::App* mission = dtf.add_subcommand("mission", "Check mission files and show their features");
+    mission->require_subcommand(1);
+    CLI::App* chk = mission->add_subcommand("check", "Validate a mission file and say what is wrong");
+    chk->add_option("file", o->file, "Mission file (JSON)")->required();
+    CLI::App* feat =
+        mission->add_subcommand("features", "Print each sub-mission's mu* and the feature vector "
+                                            "of each demonstration");
+    feat->add_option("file", o->file, "Mission file (JSON)")->required();
+    feat->add_flag("--json", o->json, "Print as JSON");
+    return
+        [o, chk, feat]() -> int { return chk->parsed() ? check(*o) : (feat->parsed() ? features(*o) : 2); };
+}
+
+std::function<int()> addEvaluateCommand(CLI::App& dtf) {
+    auto o = std::make_shared<EvaluateOptions>();
+    CLI::App* cmd =
+        dtf.add_subcommand("evaluate", "Score a controller on a mission: d per sub-mission and L2 "
+                                       "(distance of the mean features of N runs to the demonstrations)");
+    cmd->add_option("--mission", o->mission, "Mission file, e.g. missions/AB.json")->required();
+    auto* fsm = cmd->add_option("--fsm", o->controller.fsm, "An AutoMoDe FSM string (quoted, one argument)");
+    auto* file = cmd->add_option("--controller", o->controller.controllerFile, "A dtf-controller file");
+    auto* base = cmd->add_flag("--baseline", o->controller.baseline,
+                               "The manual baseline (missions/baseline/ next to the mission file)");
+    fsm->excludes(file)->excludes(base);
+    file->excludes(base);
+    cmd->add_option("--runs", o->settings.runs, "Simulations")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    cmd->add_option("--seed", o->settings.seed, "Seed of the first run (each run gets its own)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--threads", o->settings.threads, "Threads (0: every core); results do not depend on it")
+        ->check(CLI::Range(0, 1024))
+        ->capture_default_str();
+    cmd->add_flag("--json", o->json, "Print as JSON, with mu per sub-mission and the per-run values");
+    return [o]() -> int {
+        if (!o->controller.given()) {
+            std::cerr << "dtf evaluate: give the controller: --fsm, --controller or --baseline\n";
+            return 2;
+        }
+        return evaluate(*o);
+    };
+}
+
+} // namespace dtf::app

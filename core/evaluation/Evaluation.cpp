@@ -1,0 +1,139 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/evaluation/Evaluation.h"
+
+#include "core/features/FeatureMap.h"
+#include "sim/Simulation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace dtf::core {
+
+std::uint64_t runSeed(std::uint64_t seed, int run) {
+    // splitmix64 of the pair: well-mixed, and run 0 of seed s differs from run 1 of seed s - 1.
+    std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(run) + 0x632BE59BD9B4E019ULL;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+std::vector<double> demonstrationFeatures(const Mission& mission, const Demonstration& d) {
+    return FeatureMap::of(d.robots, mission.floor);
+}
+
+std::vector<double> demonstrationMean(const Mission& mission, const SubMission& sub) {
+    std::vector<double> mean;
+    for (const Demonstration& d : sub.demonstrations) {
+        const std::vector<double> phi = demonstrationFeatures(mission, d);
+        if (mean.empty()) {
+            mean.assign(phi.size(), 0.0);
+        }
+        for (std::size_t i = 0; i < phi.size(); ++i) {
+            mean[i] += phi[i];
+        }
+    }
+    for (double& v : mean) {
+        v /= static_cast<double>(sub.demonstrations.size());
+    }
+    return mean;
+}
+
+std::vector<std::vector<double>> simulateFeatures(const Mission& mission, const sim::Arena& arena,
+                                                  const sim::ControllerFactory& controllers,
+                                                  std::uint64_t seed) {
+    sim::SimulationSettings s;
+    s.robotCount = Mission::kRobots;
+    s.steps = mission.steps();
+    s.seed = seed;
+    s.start = mission.start;
+    s.captureSteps = mission.endSteps();
+    sim::Simulation simulation(arena, s, controllers);
+    simulation.run();
+    std::vector<std::vector<double>> out;
+    for (const int step : s.captureSteps) {
+        const auto it = std::find_if(simulation.captures().begin(), simulation.captures().end(),
+                                     [step](const sim::Capture& c) { return c.step == step; });
+        if (it == simulation.captures().end()) {
+            throw std::logic_error("no capture at step " + std::to_string(step));
+        }
+        std::vector<sim::Vec2> positions;
+        for (const sim::Pose& p : it->poses) {
+            positions.push_back(p.position);
+        }
+        out.push_back(FeatureMap::of(positions, mission.floor));
+    }
+    return out;
+}
+
+Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& controllers,
+                    const EvaluationSettings& settings) {
+    if (settings.runs < 1) {
+        throw std::invalid_argument("an evaluation needs at least one run");
+    }
+    Evaluation e;
+    const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    e.threads = std::clamp(settings.threads > 0 ? settings.threads : cores, 1, settings.runs);
+    e.seeds.resize(static_cast<std::size_t>(settings.runs));
+    e.runs.resize(static_cast<std::size_t>(settings.runs));
+    for (int k = 0; k < settings.runs; ++k) {
+        e.seeds[static_cast<std::size_t>(k)] = runSeed(settings.seed, k);
+    }
+    const sim::Arena arena = mission.arena(); // built once: its floor cache costs as much as a short run
+
+    // Runs are handed out one at a time; each writes only its own slot, and the sums below go in run order.
+    std::atomic<int> next{0};
+    std::exception_ptr failure;
+    std::mutex failureLock;
+    const auto work = [&] {
+        for (int k = next++; k < settings.runs; k = next++) {
+            try {
+                e.runs[static_cast<std::size_t>(k)] =
+                    simulateFeatures(mission, arena, controllers, e.seeds[static_cast<std::size_t>(k)]);
+            } catch (...) {
+                const std::lock_guard<std::mutex> lock(failureLock);
+                failure = std::current_exception();
+                next = settings.runs;
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < e.threads; ++t) {
+        pool.emplace_back(work);
+    }
+    work();
+    for (std::thread& t : pool) {
+        t.join();
+    }
+    if (failure) {
+        std::rethrow_exception(failure);
+    }
+
+    double sum2 = 0.0;
+    for (std::size_t s = 0; s < mission.subMissions.size(); ++s) {
+        SubMissionScore score;
+        score.label = mission.subMissions[s].label;
+        score.target = demonstrationMean(mission, mission.subMissions[s]);
+        score.mean.assign(score.target.size(), 0.0);
+        for (const auto& run : e.runs) {
+            for (std::size_t i = 0; i < score.mean.size(); ++i) {
+                score.mean[i] += run[s][i];
+            }
+        }
+        for (double& v : score.mean) {
+            v /= settings.runs;
+        }
+        score.distance = featureDistance(score.mean, score.target);
+        sum2 += score.distance * score.distance;
+        e.subMissions.push_back(std::move(score));
+    }
+    e.l2 = std::sqrt(sum2);
+    return e;
+}
+
+} // namespace dtf::core

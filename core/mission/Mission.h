@@ -1,0 +1,55 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sim/StartDistribution.h"
+#include "sim/arena/Arena.h"
+
+#include <string>
+#include <vector>
+
+namespace dtf::core {
+
+/// One demonstration: where the 20 robots should be at the end of a sub-mission (metres).
+struct Demonstration {
+    std::vector<sim::Vec2> robots;
+    std::string note; ///< where it comes from or how it was made
+};
+
+/// A sub-mission: a label ("A"), what it asks for in one line, when it ends, and its demonstrations.
+struct SubMission {
+    std::string label;
+    std::string description;
+    double end = 0.0; ///< seconds from the start of the mission
+    std::vector<Demonstration> demonstrations;
+};
+
+/// A mission as the user specified it: the arena (floor patches and wall colours), where the robots start,
+/// how long it lasts, and its sub-missions in order. Read and written by MissionFile.
+struct Mission {
+    static constexpr int kRobots = 20;
+
+    std::string name;
+    std::string description;
+    std::string arenaKind = "paper-hexagon";
+    std::vector<sim::FloorPatch> floor;          ///< in order: later ones paint over earlier ones
+    std::vector<sim::WallSchedule::Event> walls; ///< wall-colour events
+    sim::StartDistribution start;                ///< uniform in the arena by default
+    double duration = 120.0;                     ///< seconds
+    std::vector<SubMission> subMissions;
+    std::string source; ///< free text: where the demonstrations come from
+
+    /// The simulated arena: the hexagon with this mission's floor and wall colours.
+    sim::Arena arena() const;
+    /// Control steps of the whole mission and at the end of each sub-mission.
+    int steps() const;
+    std::vector<int> endSteps() const;
+
+    /// The paper's arena and schedule, with no sub-missions yet (a template for the shipped missions).
+    static Mission paperTemplate();
+};
+
+/// The control step of every time in a mission file, rounded: 0.1 s.
+int stepsOf(double seconds);
+
+} // namespace dtf::core

@@ -1,0 +1,497 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/mission/MissionFile.h"
+
+#include "core/Version.h"
+#include "sim/io/AtomicFile.h"
+#include "sim/robot/Epuck.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace dtf::core {
+
+using nlohmann::json;
+using sim::Colour;
+using sim::FloorPatch;
+using sim::Vec2;
+
+namespace {
+
+/// A JSON value and where it is: every accessor checks the type and names the path when it is wrong.
+class Field {
+public:
+    Field(const json& value, std::string path, const std::string& source)
+        : value_(value), path_(std::move(path)), source_(source) {}
+
+    [[noreturn]] void fail(const std::string& problem) const {
+        throw MissionFileError(source_ + ": " + (path_.empty() ? "/" : path_) + ": " + problem);
+    }
+    const std::string& path() const { return path_; }
+    const json& raw() const { return value_; }
+
+    bool has(const std::string& key) const { return value_.is_object() && value_.contains(key); }
+    Field operator[](const std::string& key) const {
+        if (!value_.is_object()) {
+            fail("must be an object");
+        }
+        if (!value_.contains(key)) {
+            Field(value_, path_ + "/" + key, source_).fail("missing");
+        }
+        return Field(value_.at(key), path_ + "/" + key, source_);
+    }
+    Field operator[](std::size_t i) const {
+        return Field(value_.at(i), path_ + "/" + std::to_string(i), source_);
+    }
+
+    std::size_t size() const {
+        if (!value_.is_array()) {
+            fail("must be an array");
+        }
+        return value_.size();
+    }
+    std::string string() const {
+        if (!value_.is_string()) {
+            fail("must be a string");
+        }
+        return value_.get<std::string>();
+    }
+    double number() const {
+        if (!value_.is_number()) {
+            fail("must be a number");
+        }
+        const double v = value_.get<double>();
+        if (!std::isfinite(v)) {
+            fail("must be a finite number");
+        }
+        return v;
+    }
+    double numberIn(double lo, double hi, const char* range) const {
+        const double v = number();
+        if (v < lo || v > hi) {
+            fail("must be in " + std::string(range) + ", not " + format(v));
+        }
+        return v;
+    }
+    int integerIn(int lo, int hi) const {
+        const double v = number();
+        if (v != std::floor(v) || v < lo || v > hi) {
+            fail("must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not " +
+                 format(v));
+        }
+        return static_cast<int>(v);
+    }
+    Vec2 point() const {
+        if (size() != 2) {
+            fail("must be [x, y]");
+        }
+        return {(*this)[0].number(), (*this)[1].number()};
+    }
+    std::string optionalString(const std::string& key) const { return has(key) ? (*this)[key].string() : ""; }
+
+    static std::string format(double v) {
+        std::ostringstream s;
+        s << v;
+        return s.str();
+    }
+
+private:
+    const json& value_;
+    std::string path_;
+    const std::string& source_;
+};
+
+double greyOf(const Field& f) {
+    if (f.raw().is_string()) {
+        const std::string s = f.string();
+        if (s == "black") {
+            return FloorPatch::kBlack;
+        }
+        if (s == "gray" || s == "grey") {
+            return FloorPatch::kGray;
+        }
+        if (s == "white") {
+            return FloorPatch::kWhite;
+        }
+        f.fail("must be \"black\", \"gray\", \"white\" or a grey level in [0, 1], not \"" + s + "\"");
+    }
+    return f.numberIn(0.0, 1.0, "[0, 1]");
+}
+
+json greyJson(double g) {
+    if (g == FloorPatch::kBlack) {
+        return "black";
+    }
+    if (g == FloorPatch::kGray) {
+        return "gray";
+    }
+    if (g == FloorPatch::kWhite) {
+        return "white";
+    }
+    return g;
+}
+
+FloorPatch patchOf(const Field& f, bool withColour) {
+    const std::string kind = f["kind"].string();
+    const std::string name = f.optionalString("name");
+    const double grey = withColour ? greyOf(f["colour"]) : FloorPatch::kWhite;
+    if (kind == "disc") {
+        const Vec2 c = f["centre"].point();
+        const double r = f["radius"].number();
+        if (r <= 0.0) {
+            f["radius"].fail("must be positive");
+        }
+        return FloorPatch::disc(name, c, r, grey);
+    }
+    if (kind == "polygon") {
+        const Field v = f["vertices"];
+        if (v.size() < 3) {
+            v.fail("a polygon needs at least 3 vertices, not " + std::to_string(v.size()));
+        }
+        std::vector<Vec2> points;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            points.push_back(v[i].point());
+        }
+        try {
+            return FloorPatch::polygon(name, points, grey);
+        } catch (const std::invalid_argument& e) {
+            v.fail(e.what());
+        }
+    }
+    if (kind == "half-plane") {
+        const Vec2 n = f["normal"].point();
+        if (n.squaredLength() == 0.0) {
+            f["normal"].fail("must not be zero");
+        }
+        return FloorPatch::halfPlane(name, n, f["offset"].number(), grey);
+    }
+    f["kind"].fail("must be \"disc\", \"polygon\" or \"half-plane\", not \"" + kind + "\"");
+}
+
+json patchJson(const FloorPatch& p, bool withColour) {
+    json j;
+    switch (p.kind()) {
+    case FloorPatch::Kind::Disc:
+        j = {{"kind", "disc"}, {"centre", {p.centre().x, p.centre().y}}, {"radius", p.radius()}};
+        break;
+    case FloorPatch::Kind::Polygon: {
+        json v = json::array();
+        for (const Vec2& q : p.vertices()) {
+            v.push_back({q.x, q.y});
+        }
+        j = {{"kind", "polygon"}, {"vertices", v}};
+        break;
+    }
+    case FloorPatch::Kind::HalfPlane:
+        j = {{"kind", "half-plane"}, {"normal", {p.normal().x, p.normal().y}}, {"offset", p.offset()}};
+        break;
+    }
+    if (!p.name().empty()) {
+        j["name"] = p.name();
+    }
+    if (withColour) {
+        j["colour"] = greyJson(p.grey());
+    }
+    return j;
+}
+
+Colour colourOf(const Field& f) {
+    const std::string s = f.string();
+    if (const auto c = sim::colourFromName(s)) {
+        return *c;
+    }
+    f.fail("must be a colour: off, green, blue, red, yellow, magenta or cyan, not \"" + s + "\"");
+}
+
+void checkVersion(const Field& f) {
+    const std::string v = f.string();
+    int major = 0, minor = 0;
+    char dot = 0;
+    std::istringstream in(v);
+    if (!(in >> major >> dot >> minor) || dot != '.' || !in.eof() || major < 1) {
+        f.fail("must be a version \"major.minor\" such as \"1.0\", not \"" + v + "\"");
+    }
+    if (major > MissionFile::kMajorVersion) {
+        f.fail("version " + v + " is newer than this program reads (1.x): update DTF Studio");
+    }
+}
+
+} // namespace
+
+Mission MissionFile::fromJson(const json& j, const std::string& source) {
+    const Field root(j, "", source);
+    if (!j.is_object()) {
+        root.fail("a mission file is a JSON object");
+    }
+    if (root["format"].string() != "dtf-mission") {
+        root["format"].fail("must be \"dtf-mission\"");
+    }
+    checkVersion(root["version"]);
+    Mission m;
+    m.name = root.optionalString("name");
+    m.description = root.optionalString("description");
+    m.source = root.optionalString("source");
+
+    // Arena.
+    const Field arena = root["arena"];
+    m.arenaKind = arena["kind"].string();
+    if (m.arenaKind != "paper-hexagon") {
+        arena["kind"].fail("only \"paper-hexagon\" is known, not \"" + m.arenaKind + "\"");
+    }
+    const sim::Arena hexagon = sim::Arena::paperHexagon();
+    const int blocks = static_cast<int>(hexagon.blocks().size());
+    if (arena.has("floor")) {
+        const Field floor = arena["floor"];
+        for (std::size_t i = 0; i < floor.size(); ++i) {
+            m.floor.push_back(patchOf(floor[i], true));
+        }
+    }
+    if (arena.has("walls")) {
+        const Field walls = arena["walls"];
+        for (std::size_t i = 0; i < walls.size(); ++i) {
+            const Field e = walls[i];
+            const double from = e["from"].numberIn(0.0, 1e6, "[0, 1e6] seconds");
+            const Colour c = colourOf(e["colour"]);
+            const Field b = e["blocks"];
+            if (b.raw().is_string()) {
+                if (b.string() != "all") {
+                    b.fail("must be \"all\" or a list of block indices 0.." + std::to_string(blocks - 1));
+                }
+                m.walls.push_back({from, sim::WallSchedule::kAllBlocks, c});
+            } else {
+                for (std::size_t k = 0; k < b.size(); ++k) {
+                    m.walls.push_back({from, b[k].integerIn(0, blocks - 1), c});
+                }
+            }
+        }
+    }
+
+    // Duration, then start (fixed poses are checked against the arena).
+    m.duration = root["duration"].numberIn(0.1, 1e5, "[0.1, 100000] seconds");
+    const sim::Arena world = m.arena();
+    if (root.has("start")) {
+        const Field start = root["start"];
+        const std::string kind = start["kind"].string();
+        if (kind == "uniform") {
+            m.start = sim::StartDistribution::uniform();
+        } else if (kind == "region") {
+            m.start = sim::StartDistribution::uniformIn(patchOf(start["region"], false));
+        } else if (kind == "fixed") {
+            const Field poses = start["poses"];
+            if (poses.size() != Mission::kRobots) {
+                poses.fail("must hold " + std::to_string(Mission::kRobots) + " poses, not " +
+                           std::to_string(poses.size()));
+            }
+            std::vector<sim::Pose> list;
+            for (std::size_t i = 0; i < poses.size(); ++i) {
+                const Field p = poses[i];
+                if (p.size() != 3) {
+                    p.fail("must be [x, y, heading]");
+                }
+                const sim::Pose pose{{p[0].number(), p[1].number()}, p[2].number()};
+                if (!world.contains(pose.position, sim::epuck::kBodyRadius)) {
+                    p.fail("the robot is not inside the arena");
+                }
+                for (std::size_t k = 0; k < list.size(); ++k) {
+                    if ((list[k].position - pose.position).length() < 2.0 * sim::epuck::kBodyRadius) {
+                        p.fail("overlaps the robot of pose " + std::to_string(k));
+                    }
+                }
+                list.push_back(pose);
+            }
+            m.start = sim::StartDistribution::fixed(list);
+        } else {
+            start["kind"].fail("must be \"uniform\", \"region\" or \"fixed\", not \"" + kind + "\"");
+        }
+    }
+
+    // Sub-missions.
+    const Field subs = root["subMissions"];
+    if (subs.size() == 0) {
+        subs.fail("a mission needs at least one sub-mission");
+    }
+    std::set<std::string> labels;
+    double previousEnd = 0.0;
+    for (std::size_t s = 0; s < subs.size(); ++s) {
+        const Field f = subs[s];
+        SubMission sub;
+        sub.label = f["label"].string();
+        if (sub.label.empty()) {
+            f["label"].fail("must not be empty");
+        }
+        if (!labels.insert(sub.label).second) {
+            f["label"].fail("\"" + sub.label + "\" is the label of an earlier sub-mission");
+        }
+        sub.description = f.optionalString("description");
+        sub.end = f["end"].number();
+        if (sub.end <= previousEnd) {
+            f["end"].fail("must be later than " +
+                          (s == 0 ? std::string("0")
+                                  : "the previous sub-mission's end (" + Field::format(previousEnd) + " s)"));
+        }
+        if (sub.end > m.duration + 1e-9) {
+            f["end"].fail("is after the end of the mission (" + Field::format(m.duration) + " s)");
+        }
+        if (std::abs(sub.end / 0.1 - std::round(sub.end / 0.1)) > 1e-6) {
+            f["end"].fail("must be a whole number of 100-ms control steps");
+        }
+        previousEnd = sub.end;
+        const Field demos = f["demonstrations"];
+        if (demos.size() == 0) {
+            demos.fail("a sub-mission needs at least one demonstration");
+        }
+        for (std::size_t d = 0; d < demos.size(); ++d) {
+            const Field demo = demos[d];
+            const Field robots = demo["robots"];
+            if (robots.size() != Mission::kRobots) {
+                robots.fail("has " + std::to_string(robots.size()) + " robots, a demonstration shows " +
+                            std::to_string(Mission::kRobots));
+            }
+            Demonstration out;
+            out.note = demo.optionalString("note");
+            for (std::size_t r = 0; r < robots.size(); ++r) {
+                const Vec2 p = robots[r].point();
+                if (!world.contains(p)) {
+                    robots[r].fail("robot " + std::to_string(r) + " at (" + Field::format(p.x) + ", " +
+                                   Field::format(p.y) + ") is outside the arena");
+                }
+                for (std::size_t k = 0; k < out.robots.size(); ++k) {
+                    if ((out.robots[k] - p).length() < sim::epuck::kBodyRadius) {
+                        robots[r].fail("robot " + std::to_string(r) + " lies on top of robot " +
+                                       std::to_string(k) + " (centres " +
+                                       Field::format((out.robots[k] - p).length()) +
+                                       " m apart, less than a body radius)");
+                    }
+                }
+                out.robots.push_back(p);
+            }
+            sub.demonstrations.push_back(std::move(out));
+        }
+        m.subMissions.push_back(std::move(sub));
+    }
+    return m;
+}
+
+Mission MissionFile::parse(const std::string& text, const std::string& source) {
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::exception& e) {
+        // nlohmann's message carries the line and column (also for a number too large for a double).
+        throw MissionFileError(source + ": not valid JSON: " + std::string(e.what()));
+    }
+    try {
+        return fromJson(j, source);
+    } catch (const json::exception& e) { // a type the checks above did not foresee
+        throw MissionFileError(source + ": " + std::string(e.what()));
+    }
+}
+
+Mission MissionFile::load(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw MissionFileError(path + ": cannot be read");
+    }
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return parse(buffer.str(), path);
+}
+
+json MissionFile::toJson(const Mission& m) {
+    json j;
+    j["format"] = "dtf-mission";
+    j["version"] = std::to_string(kMajorVersion) + "." + std::to_string(kMinorVersion);
+    j["generator"] = "dtf " + std::string(programVersion());
+    if (!m.name.empty()) {
+        j["name"] = m.name;
+    }
+    if (!m.description.empty()) {
+        j["description"] = m.description;
+    }
+    if (!m.source.empty()) {
+        j["source"] = m.source;
+    }
+    json floor = json::array();
+    for (const FloorPatch& p : m.floor) {
+        floor.push_back(patchJson(p, true));
+    }
+    json walls = json::array();
+    for (const sim::WallSchedule::Event& e : m.walls) {
+        json w = {{"from", e.time}, {"colour", std::string(sim::colourName(e.colour))}};
+        if (e.block == sim::WallSchedule::kAllBlocks) {
+            w["blocks"] = "all";
+        } else {
+            w["blocks"] = json::array({e.block});
+        }
+        walls.push_back(w);
+    }
+    j["arena"] = {{"kind", m.arenaKind}, {"floor", floor}, {"walls", walls}};
+    if (m.start.isFixed()) {
+        json poses = json::array();
+        for (const sim::Pose& p : m.start.poses()) {
+            poses.push_back({p.position.x, p.position.y, p.heading});
+        }
+        j["start"] = {{"kind", "fixed"}, {"poses", poses}};
+    } else if (m.start.region()) {
+        j["start"] = {{"kind", "region"}, {"region", patchJson(*m.start.region(), false)}};
+    } else {
+        j["start"] = {{"kind", "uniform"}};
+    }
+    j["duration"] = m.duration;
+    json subs = json::array();
+    for (const SubMission& s : m.subMissions) {
+        json demos = json::array();
+        for (const Demonstration& d : s.demonstrations) {
+            json robots = json::array();
+            for (const Vec2& p : d.robots) {
+                robots.push_back({p.x, p.y});
+            }
+            json demo = {{"robots", robots}};
+            if (!d.note.empty()) {
+                demo["note"] = d.note;
+            }
+            demos.push_back(demo);
+        }
+        subs.push_back(
+            {{"label", s.label}, {"description", s.description}, {"end", s.end}, {"demonstrations", demos}});
+    }
+    j["subMissions"] = subs;
+    return j;
+}
+
+void MissionFile::save(const Mission& m, const std::string& path) {
+    sim::AtomicFile::writeAll(path, toJson(m).dump(1) + "\n");
+}
+
+std::vector<std::string> MissionFile::warnings(const Mission& m) {
+    std::vector<std::string> out;
+    const sim::Arena world = m.arena();
+    for (const SubMission& s : m.subMissions) {
+        for (std::size_t d = 0; d < s.demonstrations.size(); ++d) {
+            const auto& robots = s.demonstrations[d].robots;
+            int overlapping = 0, crossing = 0;
+            for (std::size_t i = 0; i < robots.size(); ++i) {
+                crossing += !world.contains(robots[i], sim::epuck::kBodyRadius);
+                for (std::size_t k = 0; k < i; ++k) {
+                    overlapping += (robots[i] - robots[k]).length() < 2.0 * sim::epuck::kBodyRadius;
+                }
+            }
+            const std::string where =
+                "sub-mission " + s.label + ", demonstration " + std::to_string(d) + ": ";
+            if (overlapping > 0) {
+                out.push_back(where + std::to_string(overlapping) +
+                              " pairs of robots closer than a body diameter");
+            }
+            if (crossing > 0) {
+                out.push_back(where + std::to_string(crossing) +
+                              (crossing == 1 ? " robot whose body crosses" : " robots whose bodies cross") +
+                              " a wall");
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace dtf::core

@@ -1,0 +1,150 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Evaluation (issue 4): d1, d2 and L2 reproducible whatever the thread count; the manual baseline beats a
+// random walk on every sub-mission.
+#include "core/control/ControllerFile.h"
+#include "core/control/FsmString.h"
+#include "core/evaluation/Evaluation.h"
+#include "core/features/FeatureMap.h"
+#include "core/mission/MissionFile.h"
+#include "sim/control/StateMachineController.h"
+#include "sim/control/SwitchedController.h"
+
+#include <QTest>
+
+#include <cstdio>
+#include <set>
+
+using namespace dtf;
+
+#ifndef DTF_MISSIONS_DIR
+#error "DTF_MISSIONS_DIR must name the shipped missions folder"
+#endif
+
+namespace {
+std::string shipped(const std::string& name) {
+    return std::string(DTF_MISSIONS_DIR) + "/" + name + ".json";
+}
+
+sim::StateMachine baseline(const std::string& label) {
+    return core::ControllerDescription::load(std::string(DTF_MISSIONS_DIR) + "/baseline/" + label + ".json")
+        .first;
+}
+
+const char* const kRandomWalk = "--nstates 1 --s0 0 --rwm0 50";
+} // namespace
+
+class TestEvaluation : public QObject {
+    Q_OBJECT
+
+private slots:
+    void runSeedsAreDistinct();
+    void sameSeedSameScoreWhateverTheThreads();
+    void otherSeedOtherScore();
+    void scoreIsDistanceOfMeans();
+    void baselineBeatsRandomWalk();
+    void baselineFilesAreChocolate();
+};
+
+void TestEvaluation::runSeedsAreDistinct() {
+    std::set<std::uint64_t> seeds;
+    for (std::uint64_t s = 0; s < 50; ++s) {
+        for (int k = 0; k < 50; ++k) {
+            seeds.insert(core::runSeed(s, k));
+        }
+    }
+    QCOMPARE(seeds.size(), std::size_t{2500});
+}
+
+void TestEvaluation::sameSeedSameScoreWhateverTheThreads() {
+    const core::Mission m = core::MissionFile::load(shipped("AB"));
+    const sim::ControllerFactory c = sim::SwitchedController::factory(baseline("A"), baseline("B"));
+    std::vector<core::Evaluation> results;
+    for (const int threads : {1, 2, 4}) {
+        core::EvaluationSettings s;
+        s.runs = 6;
+        s.seed = 3;
+        s.threads = threads;
+        results.push_back(core::evaluate(m, c, s));
+    }
+    for (const core::Evaluation& e : results) {
+        QCOMPARE(e.subMissions.size(), std::size_t{2});
+        QCOMPARE(e.l2, results[0].l2);
+        QCOMPARE(e.subMissions[0].distance, results[0].subMissions[0].distance);
+        QCOMPARE(e.subMissions[1].distance, results[0].subMissions[1].distance);
+        QCOMPARE(e.runs, results[0].runs);
+    }
+    QCOMPARE(results[2].threads, 4);
+    QVERIFY(results[0].l2 > 0.0);
+}
+
+void TestEvaluation::otherSeedOtherScore() {
+    const core::Mission m = core::MissionFile::load(shipped("C"));
+    const sim::ControllerFactory c = sim::StateMachineController::factory(core::parseFsmString(kRandomWalk));
+    core::EvaluationSettings s;
+    s.runs = 3;
+    const double a = core::evaluate(m, c, s).l2;
+    s.seed = 2;
+    QVERIFY(core::evaluate(m, c, s).l2 != a);
+}
+
+void TestEvaluation::scoreIsDistanceOfMeans() {
+    // d is the distance between the mean of the runs' features and the mean of the demonstrations, and
+    // L2 = sqrt(d1^2 + d2^2).
+    const core::Mission m = core::MissionFile::load(shipped("DE"));
+    const sim::ControllerFactory c = sim::StateMachineController::factory(core::parseFsmString(kRandomWalk));
+    core::EvaluationSettings s;
+    s.runs = 4;
+    const core::Evaluation e = core::evaluate(m, c, s);
+    for (std::size_t k = 0; k < 2; ++k) {
+        std::vector<double> mean(80, 0.0);
+        for (const auto& run : e.runs) {
+            QCOMPARE(run[k].size(), std::size_t{80});
+            for (std::size_t i = 0; i < 80; ++i) {
+                mean[i] += run[k][i] / 4.0;
+            }
+        }
+        const std::vector<double> target = core::demonstrationMean(m, m.subMissions[k]);
+        QVERIFY(std::abs(core::featureDistance(mean, target) - e.subMissions[k].distance) < 1e-12);
+    }
+    QVERIFY(std::abs(e.l2 - std::hypot(e.subMissions[0].distance, e.subMissions[1].distance)) < 1e-12);
+    // One run by hand gives the same features as the evaluation's first run.
+    QCOMPARE(core::simulateFeatures(m, m.arena(), c, e.seeds[0]), e.runs[0]);
+}
+
+void TestEvaluation::baselineBeatsRandomWalk() {
+    std::printf("sub-mission   d(baseline)   d(random walk)   (10 runs each, seed 1)\n");
+    for (const char* label : {"A", "B", "C", "D", "E"}) {
+        const core::Mission m = core::MissionFile::load(shipped(label));
+        core::EvaluationSettings s;
+        s.runs = 10;
+        const double base = core::evaluate(m, sim::StateMachineController::factory(baseline(label)), s).l2;
+        const double walk =
+            core::evaluate(m, sim::StateMachineController::factory(core::parseFsmString(kRandomWalk)), s).l2;
+        std::printf("%11s   %11.3f   %14.3f\n", label, base, walk);
+        QVERIFY2(base < walk,
+                 qPrintable(QString("%1: baseline %2, random walk %3").arg(label).arg(base).arg(walk)));
+    }
+}
+
+void TestEvaluation::baselineFilesAreChocolate() {
+    for (const char* label : {"A", "B", "C", "D", "E"}) {
+        const core::ControllerDescription d =
+            core::ControllerDescription::load(std::string(DTF_MISSIONS_DIR) + "/baseline/" + label + ".json");
+        QCOMPARE(d.modules, std::string("chocolate"));
+        QVERIFY(!d.switched());
+        QVERIFY(d.first.states.size() <= 4);
+        QVERIFY(!d.note.empty()); // the rationale
+        for (const sim::State& st : d.first.states) {
+            QCOMPARE(st.behaviour.emitted, sim::Colour::Off);
+            QVERIFY(!st.behaviour.readsCamera());
+            QVERIFY(static_cast<int>(st.behaviour.type) <= 5);
+            for (const sim::Transition& t : st.transitions) {
+                QVERIFY(static_cast<int>(t.condition.type) <= 5);
+            }
+        }
+    }
+}
+
+QTEST_GUILESS_MAIN(TestEvaluation)
+#include "tst_evaluation.moc"
