@@ -79,7 +79,7 @@ public:
         if (words.empty()) {
             fail("empty: expected \"--nstates N --s0 ...\"");
         }
-        for (std::size_t k = 0; k < words.size(); ++k) {
+        for (std::size_t k = 0; k < words.size(); k += 2) { // flag, value
             const std::string& w = words[k];
             if (!w.starts_with("--") || w.size() == 2) {
                 fail("unexpected '" + w + "': expected a flag such as --s0");
@@ -95,7 +95,6 @@ public:
                 fail(w + " is given twice");
             }
             tokens_[flag] = {flag, words[k + 1]};
-            ++k;
         }
     }
 

@@ -95,6 +95,13 @@ private slots:
     void fsmExplain();
     void fsmExplainRejects();
     void fsmRandomAndParameters();
+    void evaluateBaseline();
+    void evaluateJson();
+    void evaluateBadInput_data();
+    void evaluateBadInput();
+    void missionCheck();
+    void missionFeatures();
+    void simulateMission();
 };
 
 void TestCli::simulatePrintsPoses() {
@@ -416,6 +423,126 @@ void TestCli::fsmRandomAndParameters() {
                           QStringLiteral("chocolate")});
     QCOMPARE(p.exitCode, 0);
     QVERIFY(p.out.contains(QStringLiteral("S0 \"--s0 \" c (0, 1, 2, 3, 4, 5) | NumStates > 0")));
+}
+
+namespace {
+QString mission(const char* name) {
+    return QStringLiteral(DTF_MISSIONS_DIR "/") + QString::fromLatin1(name) + ".json";
+}
+
+QStringList scoreLines(const QString& out) {
+    QStringList lines;
+    for (const QString& l : out.split(QLatin1Char('\n'))) {
+        if (l.startsWith(QStringLiteral("d")) || l.startsWith(QStringLiteral("L2"))) {
+            lines << l;
+        }
+    }
+    return lines;
+}
+} // namespace
+
+void TestCli::evaluateBaseline() {
+    const QStringList args{QStringLiteral("evaluate"),   QStringLiteral("--mission"), mission("AB"),
+                           QStringLiteral("--baseline"), QStringLiteral("--runs"),    QStringLiteral("4")};
+    const Run one = runDtf(args + QStringList{QStringLiteral("--threads"), QStringLiteral("1")});
+    const Run two = runDtf(args + QStringList{QStringLiteral("--threads"), QStringLiteral("2")});
+    QVERIFY2(one.exitCode == 0, qPrintable(describe(one)));
+    QVERIFY2(two.exitCode == 0, qPrintable(describe(two)));
+    const QStringList lines = scoreLines(one.out);
+    QCOMPARE(lines.size(), 3);
+    QVERIFY(lines[0].startsWith(QStringLiteral("d1 (A) = ")));
+    QVERIFY(lines[1].startsWith(QStringLiteral("d2 (B) = ")));
+    QCOMPARE(scoreLines(two.out), lines); // the same scores on any number of threads
+    QVERIFY(two.out.contains(QStringLiteral("on 2 threads")));
+}
+
+void TestCli::evaluateJson() {
+    const Run r = runDtf({QStringLiteral("evaluate"), QStringLiteral("--mission"), mission("C"),
+                          QStringLiteral("--fsm"), QStringLiteral("--nstates 1 --s0 5 --rep0 5"),
+                          QStringLiteral("--runs"), QStringLiteral("3"), QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(j.value(QStringLiteral("runs")).toInt(), 3);
+    const QJsonArray subs = j.value(QStringLiteral("subMissions")).toArray();
+    QCOMPARE(subs.size(), 1);
+    const QJsonObject c = subs[0].toObject();
+    QCOMPARE(c.value(QStringLiteral("mu")).toArray().size(), 80);
+    QCOMPARE(c.value(QStringLiteral("muTarget")).toArray().size(), 80);
+    QCOMPARE(c.value(QStringLiteral("runs")).toArray().size(), 3);
+    QCOMPARE(j.value(QStringLiteral("L2")).toDouble(), c.value(QStringLiteral("d")).toDouble());
+}
+
+void TestCli::evaluateBadInput_data() {
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("named");
+    QTest::newRow("no controller") << QStringList{QStringLiteral("--mission"), mission("A")}
+                                   << QStringLiteral("--baseline");
+    QTest::newRow("missing mission") << QStringList{QStringLiteral("--mission"),
+                                                    QStringLiteral("/nonexistent/m.json"),
+                                                    QStringLiteral("--baseline")}
+                                     << QStringLiteral("/nonexistent/m.json");
+    QTest::newRow("bad fsm") << QStringList{QStringLiteral("--mission"), mission("A"),
+                                            QStringLiteral("--fsm"), QStringLiteral("--nstates 1 --s0 0")}
+                             << QStringLiteral("--rwm0");
+    QTest::newRow("zero runs") << QStringList{QStringLiteral("--mission"), mission("A"),
+                                              QStringLiteral("--baseline"), QStringLiteral("--runs"),
+                                              QStringLiteral("0")}
+                               << QStringLiteral("--runs");
+}
+
+void TestCli::evaluateBadInput() {
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, named);
+    const Run r = runDtf(QStringList{QStringLiteral("evaluate")} + arguments);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+    QVERIFY2(r.err.contains(named), qPrintable(r.err));
+}
+
+void TestCli::missionCheck() {
+    const Run ok = runDtf({QStringLiteral("mission"), QStringLiteral("check"), mission("DE")});
+    QVERIFY2(ok.exitCode == 0, qPrintable(describe(ok)));
+    QVERIFY(ok.out.contains(QStringLiteral("a valid mission DE, 120 s, 2 sub-missions")));
+    QVERIFY(ok.out.contains(
+        QStringLiteral("D until 60 s, 5 demonstrations: aggregate in the left black triangle")));
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.json"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "dtf-mission", "version": "1.0", "arena": {"kind": "paper-hexagon"}, "duration": 60,
+                "subMissions": []})");
+    f.close();
+    const Run r = runDtf({QStringLiteral("mission"), QStringLiteral("check"), bad});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(bad + QStringLiteral(": /subMissions: a mission needs at least one sub-mission")),
+             qPrintable(r.err));
+}
+
+void TestCli::missionFeatures() {
+    const Run r = runDtf(
+        {QStringLiteral("mission"), QStringLiteral("features"), mission("E"), QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(j.value(QStringLiteral("labels")).toArray().size(), 80);
+    const QJsonObject e = j.value(QStringLiteral("subMissions")).toArray()[0].toObject();
+    QCOMPARE(e.value(QStringLiteral("demonstrations")).toArray().size(), 5);
+    // E's robots all stand in the right triangle: its 20 features are 1 in every demonstration.
+    QCOMPARE(e.value(QStringLiteral("target")).toArray()[20].toDouble(), 1.0);
+    QCOMPARE(e.value(QStringLiteral("target")).toArray()[39].toDouble(), 1.0);
+    const Run text = runDtf({QStringLiteral("mission"), QStringLiteral("features"), mission("E")});
+    QVERIFY(text.out.contains(QStringLiteral("right triangle 20")));
+}
+
+void TestCli::simulateMission() {
+    const Run r = runDtf({QStringLiteral("simulate"), QStringLiteral("--mission"), mission("CD"),
+                          QStringLiteral("--baseline"), QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    const QJsonArray captures =
+        QJsonDocument::fromJson(r.out.toUtf8()).object().value(QStringLiteral("captures")).toArray();
+    QVERIFY(captures.size() >= 2);
+    QCOMPARE(captures[0].toObject().value(QStringLiteral("step")).toInt(), 600);
+    QCOMPARE(captures[1].toObject().value(QStringLiteral("step")).toInt(), 1200);
 }
 
 QTEST_GUILESS_MAIN(TestCli)
