@@ -12,8 +12,14 @@ add_library(dtf_core STATIC
   features/FeatureMap.cpp
   mission/Mission.cpp
   mission/MissionFile.cpp
+  tuning/Expression.cpp
+  tuning/IteratedRace.cpp
+  tuning/Statistics.cpp
+  tuning/TuningSpace.cpp
 )
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED) # header-only Boost.Math: the distributions of the race's tests
 target_link_libraries(dtf_core PUBLIC dtf_sim nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(dtf_core PRIVATE Boost::headers)
 dtf_configure_target(dtf_core)

@@ -23,6 +23,8 @@ dtf_add_test(tst_modules sim/tst_modules.cpp dtf_sim)
 
 dtf_add_test(tst_controlformats core/tst_controlformats.cpp dtf_core)
 dtf_add_test(tst_features core/tst_features.cpp dtf_core)
+dtf_add_test(tst_statistics core/tst_statistics.cpp dtf_core)
+dtf_add_test(tst_tuning core/tst_tuning.cpp dtf_core)
 dtf_add_test(tst_missionfile core/tst_missionfile.cpp dtf_core)
 dtf_add_test(tst_evaluation core/tst_evaluation.cpp dtf_core)
 foreach(t tst_features tst_missionfile tst_evaluation)

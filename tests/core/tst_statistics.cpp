@@ -1,0 +1,115 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The statistics of the race (issue 5) against values computed by hand and by R.
+#include "core/tuning/Statistics.h"
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace dtf::core::tuning;
+
+namespace {
+BlockDesign design(int columns, std::vector<std::vector<double>> rows) {
+    BlockDesign d;
+    d.columns = columns;
+    d.rows = static_cast<int>(rows.size());
+    for (const auto& r : rows) {
+        d.costs.insert(d.costs.end(), r.begin(), r.end());
+    }
+    return d;
+}
+} // namespace
+
+class TestStatistics : public QObject {
+    Q_OBJECT
+
+private slots:
+    void ranksWithTies();
+    void friedmanByHand();
+    void friedmanWithTies();
+    void conoverPostHoc();
+    void allTiesDiscardNothing();
+    void wilcoxonExact();
+    void wilcoxonNormalApproximation();
+};
+
+void TestStatistics::ranksWithTies() {
+    QCOMPARE(ranks(std::vector<double>{3.0, 1.0, 2.0}), (std::vector<double>{3.0, 1.0, 2.0}));
+    QCOMPARE(ranks(std::vector<double>{5.0, 1.0, 5.0, 0.0}), (std::vector<double>{3.5, 2.0, 3.5, 1.0}));
+    QCOMPARE(ranks(std::vector<double>{2.0, 2.0, 2.0}), (std::vector<double>{2.0, 2.0, 2.0}));
+}
+
+void TestStatistics::friedmanByHand() {
+    // Rank sums 5, 8, 11 over 4 rows of 3: T = 12 * 18 / 48 = 4.5, p = exp(-4.5 / 2) (chi^2 with 2 df).
+    const FriedmanResult f = friedman(design(3, {{1, 2, 3}, {1, 3, 2}, {1, 2, 3}, {2, 1, 3}}));
+    QCOMPARE(f.rankSums, (std::vector<double>{5, 8, 11}));
+    QVERIFY(std::abs(f.statistic - 4.5) < 1e-12);
+    QVERIFY(std::abs(f.pValue - std::exp(-2.25)) < 1e-12);
+    QCOMPARE(f.survivors, (std::vector<int>{0, 1, 2})); // p = 0.105 > 0.05: nobody goes
+    QCOMPARE(f.criticalDifference, 0.0);
+}
+
+void TestStatistics::friedmanWithTies() {
+    // One row with a tie: ranks 1.5 1.5 3 and a tie term of 2^3 - 2 = 6 in the denominator.
+    const FriedmanResult f = friedman(design(3, {{1, 1, 2}, {1, 2, 3}, {1, 2, 3}}));
+    QCOMPARE(f.rankSums, (std::vector<double>{3.5, 5.5, 9}));
+    // 12 * ((3.5-6)^2 + (5.5-6)^2 + (9-6)^2) / (3*3*4 - 6/2) = 12 * 15.5 / 33.
+    QVERIFY(std::abs(f.statistic - 12.0 * 15.5 / 33.0) < 1e-12);
+    QVERIFY(std::abs(f.pValue - std::exp(-f.statistic / 2.0)) < 1e-12);
+}
+
+void TestStatistics::conoverPostHoc() {
+    // Five rows 1 2 3 and one 2 1 3: R = 7, 11, 18; T = 12 * 62 / 72; A = 84; n A - sum R^2 = 10;
+    // D = t(0.975, 10) sqrt(2 * 10 / 10) = 2.2281388519649385 * sqrt(2).
+    const FriedmanResult f =
+        friedman(design(3, {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {2, 1, 3}}));
+    QVERIFY(std::abs(f.statistic - 12.0 * 62.0 / 72.0) < 1e-12);
+    QVERIFY(f.pValue < 0.05);
+    QVERIFY(std::abs(f.criticalDifference - 2.2281388519649385 * std::sqrt(2.0)) < 1e-9);
+    QCOMPARE(f.survivors, (std::vector<int>{0})); // 11 - 7 = 4 > D = 3.151
+    // With more rows where the second is close to the first, it survives.
+    const FriedmanResult g = friedman(
+        design(3, {{1, 2, 3}, {2, 1, 3}, {1, 2, 3}, {2, 1, 3}, {1, 2, 3}, {2, 1, 3}, {1, 2, 3}, {1, 2, 3}}));
+    QVERIFY(g.pValue < 0.05);
+    QCOMPARE(g.survivors, (std::vector<int>{0, 1}));
+}
+
+void TestStatistics::allTiesDiscardNothing() {
+    const FriedmanResult f = friedman(design(3, {{1, 1, 1}, {2, 2, 2}}));
+    QVERIFY(std::isnan(f.pValue));
+    QCOMPARE(f.survivors, (std::vector<int>{0, 1, 2}));
+}
+
+void TestStatistics::wilcoxonExact() {
+    // R's ?wilcox.test example (Hollander & Wolfe, depression scale): V = 40, one-sided p = 0.01953,
+    // so two-sided 0.03906.
+    const std::vector<double> x{1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
+    const std::vector<double> y{0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
+    const WilcoxonResult w = wilcoxonPaired(x, y);
+    QVERIFY(w.exact);
+    QCOMPARE(w.statistic, 40.0);
+    QVERIFY2(std::abs(w.pValue - 0.0390625) < 1e-9, qPrintable(QString::number(w.pValue, 'g', 10)));
+    QVERIFY(w.pseudoMedian > 0.0); // x is larger
+    const WilcoxonResult back = wilcoxonPaired(y, x);
+    QCOMPARE(back.statistic, 5.0);
+    QVERIFY(std::abs(back.pValue - w.pValue) < 1e-12);
+    QVERIFY(back.pseudoMedian < 0.0);
+}
+
+void TestStatistics::wilcoxonNormalApproximation() {
+    // Ties among the differences: R uses the normal approximation with continuity and tie corrections.
+    // wilcox.test(c(1,2,3,4,5,6), c(0,0,1,1,2,8), paired = TRUE, exact = FALSE): differences 1 2 2 3 3 -2,
+    // V = 19, p-value = 0.1148 (R 4.2).
+    const WilcoxonResult w =
+        wilcoxonPaired(std::vector<double>{1, 2, 3, 4, 5, 6}, std::vector<double>{0, 0, 1, 1, 2, 8});
+    QVERIFY(!w.exact);
+    QCOMPARE(w.statistic, 18.0);
+    // Ranks of |d| = 1 2 2 3 3 2: 1, 3, 3, 5.5, 5.5, 3 -> V = 1 + 3 + 3 + 5.5 + 5.5 = 18; sd with ties:
+    // sqrt(6*7*13/24 - ((27 - 3) + (8 - 2)) / 48) = sqrt(22.75 - 0.625); z = (18 - 10.5 - 0.5) / sd.
+    const double z = 7.0 / std::sqrt(22.75 - 30.0 / 48.0);
+    QVERIFY(std::abs(w.pValue - std::erfc(z / std::sqrt(2.0))) < 1e-12);
+}
+
+QTEST_GUILESS_MAIN(TestStatistics)
+#include "tst_statistics.moc"
