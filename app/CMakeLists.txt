@@ -6,6 +6,7 @@ add_executable(dtf
   FsmCommand.cpp
   MissionCommand.cpp
   SimulateCommand.cpp
+  TuneCommand.cpp
 )
 target_link_libraries(dtf PRIVATE dtf_core CLI11::CLI11)
 dtf_configure_target(dtf)

@@ -4,6 +4,7 @@
 #include "app/FsmCommand.h"
 #include "app/MissionCommand.h"
 #include "app/SimulateCommand.h"
+#include "app/TuneCommand.h"
 #include "core/Version.h"
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     const auto fsm = dtf::app::addFsmCommand(dtf);
     const auto mission = dtf::app::addMissionCommand(dtf);
     const auto evaluate = dtf::app::addEvaluateCommand(dtf);
+    const auto tune = dtf::app::addTuneCommand(dtf);
 
     const std::vector<std::string> arguments = dtf::app::protectFsmArguments(argc, argv);
     std::vector<char*> pointers;
@@ -52,6 +54,9 @@ int main(int argc, char** argv) {
         }
         if (dtf.got_subcommand("evaluate")) {
             return evaluate();
+        }
+        if (dtf.got_subcommand("tune")) {
+            return tune();
         }
     } catch (const std::exception& e) {
         std::cerr << "dtf: " << e.what() << "\n";

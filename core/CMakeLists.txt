@@ -14,7 +14,9 @@ add_library(dtf_core STATIC
   mission/MissionFile.cpp
   tuning/Expression.cpp
   tuning/IteratedRace.cpp
+  tuning/ScenarioFile.cpp
   tuning/Statistics.cpp
+  tuning/TargetRunner.cpp
   tuning/TuningSpace.cpp
 )
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -34,7 +34,8 @@ endforeach()
 # The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim.
 dtf_add_test(tst_cli app/tst_cli.cpp dtf_sim)
 target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>"
-                                           DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+                                           DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
+                                           DTF_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(tst_cli dtf)
 
 dtf_add_test(tst_colourpalette ui/tst_colourpalette.cpp dtf_ui)

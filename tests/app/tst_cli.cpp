@@ -102,6 +102,10 @@ private slots:
     void missionCheck();
     void missionFeatures();
     void simulateMission();
+    void tuneScenario();
+    void tuneKilledAndResumed();
+    void tuneBadInput_data();
+    void tuneBadInput();
 };
 
 void TestCli::simulatePrintsPoses() {
@@ -543,6 +547,121 @@ void TestCli::simulateMission() {
     QVERIFY(captures.size() >= 2);
     QCOMPARE(captures[0].toObject().value(QStringLiteral("step")).toInt(), 600);
     QCOMPARE(captures[1].toObject().value(QStringLiteral("step")).toInt(), 1200);
+}
+
+namespace {
+QString tuneData(const char* name) {
+    return QStringLiteral(DTF_TESTS_DIR "/data/tune/") + QString::fromLatin1(name);
+}
+
+QString readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+} // namespace
+
+void TestCli::tuneScenario() {
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("run.log"));
+    const Run r = runDtf({QStringLiteral("tune"), QStringLiteral("--scenario"), tuneData("scenario.txt"),
+                          QStringLiteral("--log"), log, QStringLiteral("--quiet"), QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    const QJsonObject j = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QVERIFY(j.value(QStringLiteral("experiments")).toInt() <= 400);
+    const QJsonArray elites = j.value(QStringLiteral("elites")).toArray();
+    QVERIFY(!elites.isEmpty());
+    const QJsonObject best = elites[0].toObject().value(QStringLiteral("values")).toObject();
+    QCOMPARE(best.value(QStringLiteral("algo")).toString(),
+             QStringLiteral("b")); // the 2-point penalty is found
+    QVERIFY(std::abs(best.value(QStringLiteral("n")).toString().toDouble() - 7.0) <= 2.0);
+    // The log holds every experiment, one JSON line each.
+    QCOMPARE(readAll(log).count(QLatin1Char('\n')), j.value(QStringLiteral("experiments")).toInt());
+    // The text output is irace's.
+    const Run text = runDtf({QStringLiteral("tune"), QStringLiteral("--scenario"), tuneData("scenario.txt"),
+                             QStringLiteral("--log"), dir.filePath(QStringLiteral("text.log")),
+                             QStringLiteral("--quiet")});
+    QVERIFY(text.out.contains(
+        QStringLiteral("# Best configurations as commandlines (first number is the configuration ID")));
+}
+
+void TestCli::tuneKilledAndResumed() {
+    QTemporaryDir dir;
+    const QString whole = dir.filePath(QStringLiteral("whole.log"));
+    const QString cut = dir.filePath(QStringLiteral("cut.log"));
+    const QStringList base{QStringLiteral("tune"),    QStringLiteral("--scenario"), tuneData("scenario.txt"),
+                           QStringLiteral("--quiet"), QStringLiteral("--json"),     QStringLiteral("--log")};
+    const Run a = runDtf(base + QStringList{whole});
+    QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
+    QProcess p;
+    p.setProgram(QStringLiteral(DTF_EXECUTABLE));
+    p.setArguments(base + QStringList{cut});
+    p.start();
+    QVERIFY(p.waitForStarted());
+    for (int i = 0; i < 600 && readAll(cut).count(QLatin1Char('\n')) < 150; ++i) {
+        QTest::qWait(10);
+    }
+    p.kill(); // SIGKILL, in the middle of the run
+    p.waitForFinished();
+    const int before = readAll(cut).count(QLatin1Char('\n'));
+    const int total = QJsonDocument::fromJson(a.out.toUtf8()).object().value(QStringLiteral("experiments")).toInt();
+    QVERIFY2(before >= 150 && before < total, qPrintable(QString("%1 of %2").arg(before).arg(total)));
+    const Run again = runDtf(base + QStringList{cut});
+    QCOMPARE(again.exitCode, 2); // the log exists: resuming must be asked for
+    QVERIFY(again.err.contains(QStringLiteral("--resume")));
+    const Run b = runDtf(base + QStringList{cut, QStringLiteral("--resume")});
+    QVERIFY2(b.exitCode == 0, qPrintable(describe(b)));
+    const QJsonObject ja = QJsonDocument::fromJson(a.out.toUtf8()).object();
+    const QJsonObject jb = QJsonDocument::fromJson(b.out.toUtf8()).object();
+    QCOMPARE(jb.value(QStringLiteral("elites")), ja.value(QStringLiteral("elites")));
+    QCOMPARE(readAll(cut), readAll(whole));
+}
+
+void TestCli::tuneBadInput_data() {
+    QTest::addColumn<QString>("scenario");
+    QTest::addColumn<QString>("parameters");
+    QTest::addColumn<QString>("named");
+    const QString params = readAll(tuneData("parameters.txt"));
+    QTest::newRow("scenario syntax") << QStringLiteral("parameterFile \"p.txt\"\n") << params
+                                     << QStringLiteral("scenario.txt:1: expected `name = value`");
+    QTest::newRow("no budget") << QStringLiteral("parameterFile = \"p.txt\"\ntargetRunner = \"r\"\n")
+                               << params << QStringLiteral("no maxExperiments");
+    QTest::newRow("parameter syntax")
+        << QString() << QStringLiteral("x \"--x \" r (-5, 5)\nn \"--n\" i 0 20\n")
+        << QStringLiteral("p.txt:2: expected the domain");
+    QTest::newRow("unknown parameter")
+        << QString() << QStringLiteral("x \"--x \" r (-5, 5) | algo == \"b\"\n")
+        << QStringLiteral("p.txt:1: parameter x: \"algo\"");
+    QTest::newRow("empty domain") << QString() << QStringLiteral("x \"--x \" c ()\n")
+                                  << QStringLiteral("p.txt:1: parameter x: empty domain");
+    QTest::newRow("budget too small")
+        << QStringLiteral("parameterFile = \"p.txt\"\ntargetRunner = \"r\"\ntrainInstancesFile = "
+                          "\"i.txt\"\nmaxExperiments = 50\n")
+        << params << QStringLiteral("too small");
+}
+
+void TestCli::tuneBadInput() {
+    QFETCH(QString, scenario);
+    QFETCH(QString, parameters);
+    QFETCH(QString, named);
+    QTemporaryDir dir;
+    const auto write = [&](const QString& name, const QString& text) {
+        QFile f(dir.filePath(name));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(text.toUtf8());
+    };
+    write(QStringLiteral("scenario.txt"),
+          scenario.isEmpty()
+              ? QStringLiteral(
+                    "parameterFile = \"p.txt\"\ntargetRunner = \"r\"\ntrainInstancesFile = \"i.txt\"\n"
+                    "maxExperiments = 500\n")
+              : scenario);
+    write(QStringLiteral("p.txt"), parameters);
+    write(QStringLiteral("i.txt"), QStringLiteral("a\nb\n"));
+    const Run r = runDtf(
+        {QStringLiteral("tune"), QStringLiteral("--scenario"), dir.filePath(QStringLiteral("scenario.txt"))});
+    QCOMPARE(r.exitCode, 2);
+    QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+    QVERIFY2(r.err.contains(named), qPrintable(r.err));
 }
 
 QTEST_GUILESS_MAIN(TestCli)

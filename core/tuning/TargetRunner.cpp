@@ -1,0 +1,114 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/tuning/TargetRunner.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace dtf::core::tuning {
+
+TargetRunner::TargetRunner(std::string runner, std::string execDir, std::vector<std::string> instances,
+                           const TuningSpace& space, int digits)
+    : runner_(std::move(runner)), execDir_(std::move(execDir)), instances_(std::move(instances)),
+      space_(space), digits_(digits) {
+}
+
+std::vector<std::string> TargetRunner::arguments(const Configuration& c, int id, int instance,
+                                                 std::uint64_t seed) const {
+    std::vector<std::string> args{runner_, std::to_string(id), std::to_string(instance + 1),
+                                  std::to_string(seed), instances_.at(static_cast<std::size_t>(instance))};
+    // irace glues each switch to its value and hands the line to a shell, which splits it at spaces.
+    std::istringstream words(space_.commandLine(c, digits_));
+    for (std::string w; words >> w;) {
+        args.push_back(w);
+    }
+    return args;
+}
+
+double TargetRunner::operator()(const Configuration& c, int id, int instance, std::uint64_t seed) const {
+    const std::vector<std::string> args = arguments(c, id, instance, seed);
+    std::string call;
+    for (const std::string& a : args) {
+        call += (call.empty() ? "" : " ") + a;
+    }
+    int pipefd[2];
+    if (pipe2(pipefd, O_CLOEXEC) != 0) {
+        throw TargetRunnerError("cannot start the target runner: " + std::string(std::strerror(errno)));
+    }
+    std::vector<char*> argv;
+    for (const std::string& a : args) {
+        argv.push_back(const_cast<char*>(a.c_str()));
+    }
+    argv.push_back(nullptr);
+    const pid_t child = fork();
+    if (child < 0) {
+        throw TargetRunnerError("cannot start the target runner: " + std::string(std::strerror(errno)));
+    }
+    if (child == 0) { // only async-signal-safe calls from here on
+        dup2(pipefd[1], STDOUT_FILENO);
+        dup2(pipefd[1], STDERR_FILENO);
+        if (chdir(execDir_.c_str()) != 0) {
+            _exit(126);
+        }
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    close(pipefd[1]);
+    std::string output;
+    char buffer[4096];
+    for (ssize_t n; (n = read(pipefd[0], buffer, sizeof buffer)) != 0;) {
+        if (n < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            break;
+        }
+        output.append(buffer, static_cast<std::size_t>(n));
+    }
+    close(pipefd[0]);
+    int status = 0;
+    while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+    const auto fail = [&](const std::string& why) {
+        std::string shown = output.substr(0, 300);
+        for (char& ch : shown) {
+            ch = ch == '\n' ? ' ' : ch;
+        }
+        throw TargetRunnerError("target runner " + why + ": `" + call + "`" +
+                                (shown.empty() ? "" : " printed \"" + shown + "\""));
+    };
+    if (!WIFEXITED(status)) {
+        fail("was killed by signal " + std::to_string(WTERMSIG(status)));
+    }
+    if (WEXITSTATUS(status) == 127) {
+        fail("could not be executed (missing, or not executable)");
+    }
+    if (WEXITSTATUS(status) != 0) {
+        fail("exited with status " + std::to_string(WEXITSTATUS(status)));
+    }
+    std::istringstream tokens(output);
+    std::vector<double> numbers;
+    for (std::string t; tokens >> t;) {
+        if (t == "Inf" || t == "inf") {
+            numbers.push_back(INFINITY);
+            continue;
+        }
+        std::istringstream one(t);
+        double v = 0.0;
+        if (!(one >> v) || !one.eof()) {
+            fail("printed something that is not a number");
+        }
+        numbers.push_back(v);
+    }
+    if (numbers.empty() || numbers.size() > 2) {
+        fail(numbers.empty() ? "printed no cost" : "printed more than two numbers");
+    }
+    return numbers[0];
+}
+
+} // namespace dtf::core::tuning
