@@ -14,6 +14,8 @@
 #include <iostream>
 #include <memory>
 
+#include <sys/resource.h>
+
 namespace dtf::app {
 
 namespace {
@@ -87,6 +89,11 @@ int tune(const TuneOptions& o) {
         j["experiments"] = result.used;
         j["iterations"] = result.iterations;
         j["seconds"] = seconds;
+        // The tuner's own CPU time, without the target runs (they are child processes).
+        rusage self{};
+        getrusage(RUSAGE_SELF, &self);
+        j["cpuSecondsSelf"] = static_cast<double>(self.ru_utime.tv_sec + self.ru_stime.tv_sec) +
+                              1e-6 * static_cast<double>(self.ru_utime.tv_usec + self.ru_stime.tv_usec);
         j["log"] = log;
         for (int id : result.elites) {
             const Configuration& c = result.configurations[static_cast<std::size_t>(id - 1)];

@@ -2,3 +2,8 @@
 add_executable(dtf_bench_simulation simulation_benchmark.cpp)
 target_link_libraries(dtf_bench_simulation PRIVATE dtf_sim)
 dtf_configure_target(dtf_bench_simulation)
+
+add_executable(dtf_bench_tuning tuning_benchmark.cpp)
+target_link_libraries(dtf_bench_tuning PRIVATE dtf_core)
+target_compile_definitions(dtf_bench_tuning PRIVATE DTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+dtf_configure_target(dtf_bench_tuning)

@@ -408,9 +408,18 @@ void IteratedRace::commitStep(int iteration, int step) {
                              .c_str());
         }
         std::fflush(f);
-        fsync(fileno(f));
+        // The log survives a killed process once flushed; reaching the disk (against a power cut) is
+        // asked for at most once a second, since a sync per race step would cost more than the race.
+        if (const double t = now(); t - lastSync_ >= 1.0) {
+            fsync(fileno(f));
+            lastSync_ = t;
+        }
         std::fclose(f);
     }
+    if (now() - lastCheckpoint_ < 1.0 && step != 0) {
+        return; // the log is the state; the checkpoint only says how far it got, refreshed once a second
+    }
+    lastCheckpoint_ = now();
     const nlohmann::json checkpoint = {{"format", "dtf-tuning-checkpoint"},
                                        {"version", 1},
                                        {"experiments", logged_},
@@ -818,6 +827,7 @@ TuningResult IteratedRace::run(const TargetFunction& target) {
         elites_ = elites;
         completed = j;
     }
+    commitStep(completed, 0); // the final checkpoint, whatever the time since the last
     TuningResult out;
     out.elites = elites_;
     out.configurations = configurations_;

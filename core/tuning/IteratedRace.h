@@ -80,9 +80,10 @@ using TargetFunction =
 ///
 /// Deterministic: the same seed gives the same experiments and elites whatever Scenario::parallel, since
 /// every random draw happens on the calling thread and results are taken in configuration order.
-/// Resumable: with a log file, every experiment is appended to it (flushed to disk after each race
-/// step, with a checkpoint file beside it written atomically); a run given an existing log replays it
-/// (no target run for what the log holds) and continues exactly where it stopped.
+/// Resumable: with a log file, every experiment is appended to it and flushed after each race step (so
+/// a killed process loses nothing; synced to disk at most once a second), with a checkpoint file beside
+/// it, replaced atomically, that says how far the run got; a run given an existing log replays it (no
+/// target run for what the log holds) and continues exactly where it stopped.
 class IteratedRace {
 public:
     IteratedRace(TuningSpace space, Scenario scenario, int instanceCount);
@@ -164,6 +165,8 @@ private:
     std::stop_token stop_;
     bool cancelled_ = false;
     double startSeconds_ = 0.0;
+    double lastSync_ = 0.0;
+    double lastCheckpoint_ = 0.0;
 };
 
 } // namespace dtf::core::tuning

@@ -1,0 +1,109 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The tuner's own cost per experiment (issue 5): Iterated F-race on the peer space of iterated-frace.md
+// with an in-process target that costs nothing, so all the time is sampling, racing, tests and
+// bookkeeping; with and without the experiment log. irace's own figure for the same measurement is
+// about 0.5 ms per experiment (iterated-frace.md §2.6, in-process R target).
+//
+//   dtf_bench_tuning [--runs N] [--budget B] [--parameters FILE]
+#include "core/tuning/IteratedRace.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace dtf::core::tuning;
+
+namespace {
+double cpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+/// The peer target's formula (iterated-frace.md §2.2) with noise from the seed: a cost that takes no time.
+double peerCost(const TuningSpace& s, const Configuration& c, int instance, std::uint64_t seed) {
+    const auto num = [&](const char* n) {
+        const Value& v = c[static_cast<std::size_t>(s.indexOf(n))];
+        return v.isNa() ? 0.0 : v.number;
+    };
+    const auto text = [&](const char* n) { return c[static_cast<std::size_t>(s.indexOf(n))].text; };
+    const double k = instance + 1;
+    double cost = std::pow(num("att") - 3.2, 2) + 2 * std::pow(num("alpha") - 0.3 - 0.02 * k, 2) +
+                  0.5 * std::abs(num("nstates") - 3);
+    cost += text("mode") == "low" ? 0.4 : (text("mode") == "high" ? 0.2 : 0.0);
+    const std::string a = text("algo");
+    cost += a == "exploration" ? 0.1 + std::pow((num("rwm") - 42) / 50, 2) : (a == "attraction" ? 0.6 : 0.9);
+    dtf::sim::RandomGenerator noise(seed);
+    return cost + 0.05 * k + 0.15 * noise.normal();
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    int runs = 5;
+    long long budget = 2000;
+    std::string parameters = std::string(DTF_SOURCE_DIR) + "/bench/irace/parameters.txt";
+    for (int i = 1; i + 1 < argc; ++i) {
+        if (std::strcmp(argv[i], "--runs") == 0) {
+            runs = std::max(1, std::atoi(argv[i + 1]));
+        } else if (std::strcmp(argv[i], "--budget") == 0) {
+            budget = std::atoll(argv[i + 1]);
+        } else if (std::strcmp(argv[i], "--parameters") == 0) {
+            parameters = argv[i + 1];
+        }
+    }
+    const TuningSpace space = TuningSpace::load(parameters);
+    std::printf(
+        "# DTF tuner benchmark: Iterated F-race on %s (d = %d), budget %lld, in-process target of no cost,\n",
+        std::filesystem::path(parameters).filename().c_str(), space.freeCount(), budget);
+    std::printf("# one thread, %d runs (seeds 1..%d), medians; process CPU time\n\n", runs, runs);
+    const std::string log = (std::filesystem::temp_directory_path() / "dtf_bench_tuning.log").string();
+    std::vector<double> bare, logged, experiments, iterations;
+    for (int r = 1; r <= runs; ++r) {
+        for (const bool withLog : {false, true}) {
+            std::filesystem::remove(log);
+            std::filesystem::remove(log + ".checkpoint");
+            Scenario sc;
+            sc.maxExperiments = budget;
+            sc.seed = static_cast<std::uint64_t>(r);
+            sc.digits = 4;
+            IteratedRace race(space, sc, 10);
+            if (withLog) {
+                race.setLog(log);
+            }
+            const double c0 = cpuSeconds();
+            const TuningResult result = race.run([&](const Configuration& c, int, int i, std::uint64_t seed) {
+                return peerCost(space, c, i, seed);
+            });
+            const double perExperiment = (cpuSeconds() - c0) / static_cast<double>(result.used);
+            (withLog ? logged : bare).push_back(perExperiment);
+            if (!withLog) {
+                experiments.push_back(static_cast<double>(result.used));
+                iterations.push_back(result.iterations);
+            }
+        }
+    }
+    std::filesystem::remove(log);
+    std::filesystem::remove(log + ".checkpoint");
+    std::printf("experiments used        : %.0f of %lld (median), %.0f iterations\n", median(experiments),
+                budget, median(iterations));
+    std::printf(
+        "tuner CPU per experiment: %8.2f us without a log, %8.2f us with the experiment log and checkpoint\n",
+        1e6 * median(bare), 1e6 * median(logged));
+    std::printf(
+        "against irace 3.5       : %8.3f %% and %.3f %% of its 500 us per experiment (target < 1 %%)\n",
+        100.0 * median(bare) / 500e-6, 100.0 * median(logged) / 500e-6);
+    return 0;
+}
