@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstring>
 #include <fcntl.h>
+#include <spawn.h>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 
 namespace dtf::core::tuning {
 
@@ -45,18 +48,21 @@ double TargetRunner::operator()(const Configuration& c, int id, int instance, st
         argv.push_back(const_cast<char*>(a.c_str()));
     }
     argv.push_back(nullptr);
-    const pid_t child = fork();
-    if (child < 0) {
-        throw TargetRunnerError("cannot start the target runner: " + std::string(std::strerror(errno)));
-    }
-    if (child == 0) { // only async-signal-safe calls from here on
-        dup2(pipefd[1], STDOUT_FILENO);
-        dup2(pipefd[1], STDERR_FILENO);
-        if (chdir(execDir_.c_str()) != 0) {
-            _exit(126);
-        }
-        execv(argv[0], argv.data());
-        _exit(127);
+    // posix_spawn, not fork: it does not copy the tuner's address space, which would cost more per
+    // experiment than all of the tuner's own work.
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, pipefd[1], STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, pipefd[1], STDERR_FILENO);
+    posix_spawn_file_actions_addchdir_np(&actions, execDir_.c_str());
+    pid_t child = 0;
+    const int spawned = posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0) {
+        close(pipefd[0]);
+        close(pipefd[1]);
+        throw TargetRunnerError("target runner could not be executed (" +
+                                std::string(std::strerror(spawned)) + "): `" + call + "`");
     }
     close(pipefd[1]);
     std::string output;
@@ -84,9 +90,6 @@ double TargetRunner::operator()(const Configuration& c, int id, int instance, st
     };
     if (!WIFEXITED(status)) {
         fail("was killed by signal " + std::to_string(WTERMSIG(status)));
-    }
-    if (WEXITSTATUS(status) == 127) {
-        fail("could not be executed (missing, or not executable)");
     }
     if (WEXITSTATUS(status) != 0) {
         fail("exited with status " + std::to_string(WEXITSTATUS(status)));
