@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fcntl.h>
 #include <fstream>
 #include <limits>
 #include <mutex>
@@ -67,6 +68,15 @@ IteratedRace::IteratedRace(TuningSpace space, Scenario scenario, int instanceCou
     minimumSurvivors_ =
         scenario_.minNbSurvival > 0 ? scenario_.minNbSurvival : defaultIterations(freeParameters_);
     muPrime_ = std::max(scenario_.mu, scenario_.firstTest);
+}
+
+IteratedRace::~IteratedRace() {
+    if (log_ != nullptr) {
+        std::fclose(log_);
+    }
+    if (checkpoint_ >= 0) {
+        close(checkpoint_);
+    }
 }
 
 int IteratedRace::defaultIterations(int d) {
@@ -388,46 +398,84 @@ void IteratedRace::commitStep(int iteration, int step) {
     if (logPath_.empty()) {
         return;
     }
-    // Append what this step added, flush it to disk, then record the count in the checkpoint.
+    // Append what this step added and flush it: from then on a killed process loses none of it.
     if (logged_ < experiments_.size()) {
-        std::FILE* f = std::fopen(logPath_.c_str(), "a");
-        if (f == nullptr) {
+        if (log_ == nullptr && (log_ = std::fopen(logPath_.c_str(), "a")) == nullptr) {
             throw std::runtime_error(logPath_ + ": cannot be written");
         }
         for (; logged_ < experiments_.size(); ++logged_) {
             const Experiment& x = experiments_[logged_];
-            std::fprintf(f,
+            // The switches of a configuration go with its first experiment only: formatting them for every
+            // one would cost more than the rest of the tuner's work.
+            std::string switches;
+            if (x.configuration > switchesLogged_) {
+                switchesLogged_ = x.configuration;
+                switches = ", \"switches\": " +
+                           nlohmann::json(space_.commandLine(
+                                              configurations_[static_cast<std::size_t>(x.configuration - 1)],
+                                              scenario_.digits))
+                               .dump();
+            }
+            std::fprintf(log_,
                          "{\"configuration\": %d, \"entry\": %d, \"instance\": %d, \"seed\": %llu, \"cost\": "
-                         "%.17g, \"switches\": %s}\n",
+                         "%.17g%s}\n",
                          x.configuration, x.entry, x.instance, static_cast<unsigned long long>(x.seed),
-                         x.cost,
-                         nlohmann::json(space_.commandLine(
-                                            configurations_[static_cast<std::size_t>(x.configuration - 1)],
-                                            scenario_.digits))
-                             .dump()
-                             .c_str());
+                         x.cost, switches.c_str());
         }
-        std::fflush(f);
-        // The log survives a killed process once flushed; reaching the disk (against a power cut) is
-        // asked for at most once a second, since a sync per race step would cost more than the race.
-        if (const double t = now(); t - lastSync_ >= 1.0) {
-            fsync(fileno(f));
-            lastSync_ = t;
+        std::fflush(log_);
+    }
+    // Reaching the disk (against a power cut) is asked for at most once a second, and at the end: a sync
+    // per race step would cost more than the race.
+    const bool durable = step == 0 || now() - lastSync_ >= 1.0;
+    if (durable && log_ != nullptr) {
+        fsync(fileno(log_));
+    }
+    // The checkpoint: how far the run got (the log is the state). After every race step it is
+    // overwritten in place by one write of a fixed-size record, which a kill cannot cut in two; at the
+    // end it is replaced, durably, with the final elites.
+    nlohmann::json checkpoint = {{"format", "dtf-tuning-checkpoint"},
+                                 {"version", 1},
+                                 {"experiments", logged_},
+                                 {"iteration", iteration},
+                                 {"raceStep", step},
+                                 {"seed", scenario_.seed},
+                                 {"budget", scenario_.maxExperiments}};
+    const std::string path = logPath_ + ".checkpoint";
+    if (step == 0) {
+        for (int e : elites_) {
+            checkpoint["elites"].push_back(
+                {{"id", e},
+                 {"commandLine",
+                  space_.commandLine(configurations_[static_cast<std::size_t>(e - 1)], scenario_.digits)}});
         }
-        std::fclose(f);
+        if (checkpoint_ >= 0) {
+            close(checkpoint_);
+            checkpoint_ = -1;
+        }
+        sim::AtomicFile::writeAll(path, checkpoint.dump() + "\n");
+        if (log_ != nullptr) {
+            std::fclose(log_);
+            log_ = nullptr;
+        }
+        lastSync_ = now();
+        return;
     }
-    if (now() - lastCheckpoint_ < 1.0 && step != 0) {
-        return; // the log is the state; the checkpoint only says how far it got, refreshed once a second
+    constexpr std::size_t kRecord = 256;
+    std::string record = checkpoint.dump();
+    record.resize(kRecord - 1, ' ');
+    record += '\n';
+    if (checkpoint_ < 0) {
+        sim::AtomicFile::writeAll(path, record); // created complete, then overwritten in place
+        checkpoint_ = open(path.c_str(), O_WRONLY | O_CLOEXEC);
     }
-    lastCheckpoint_ = now();
-    const nlohmann::json checkpoint = {{"format", "dtf-tuning-checkpoint"},
-                                       {"version", 1},
-                                       {"experiments", logged_},
-                                       {"iteration", iteration},
-                                       {"raceStep", step},
-                                       {"seed", scenario_.seed},
-                                       {"budget", scenario_.maxExperiments}};
-    sim::AtomicFile::writeAll(logPath_ + ".checkpoint", checkpoint.dump() + "\n");
+    if (checkpoint_ < 0 ||
+        pwrite(checkpoint_, record.data(), record.size(), 0) != static_cast<ssize_t>(record.size())) {
+        throw std::runtime_error(path + ": cannot be written");
+    }
+    if (durable) {
+        fsync(checkpoint_);
+        lastSync_ = now();
+    }
 }
 
 std::vector<Experiment> IteratedRace::readLog(const std::string& path) {
@@ -675,6 +723,7 @@ TuningResult IteratedRace::run(const TargetFunction& target) {
         const std::vector<Experiment> old = readLog(logPath_);
         for (const Experiment& x : old) {
             known_[{x.configuration, x.entry}] = x.cost;
+            switchesLogged_ = std::max(switchesLogged_, x.configuration);
         }
         // Keep exactly the complete records (a kill may have cut the last line short).
         std::string kept;

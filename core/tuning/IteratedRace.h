@@ -6,6 +6,7 @@
 #include "sim/random/RandomGenerator.h"
 
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <stop_token>
@@ -81,12 +82,16 @@ using TargetFunction =
 /// Deterministic: the same seed gives the same experiments and elites whatever Scenario::parallel, since
 /// every random draw happens on the calling thread and results are taken in configuration order.
 /// Resumable: with a log file, every experiment is appended to it and flushed after each race step (so
-/// a killed process loses nothing; synced to disk at most once a second), with a checkpoint file beside
-/// it, replaced atomically, that says how far the run got; a run given an existing log replays it (no
-/// target run for what the log holds) and continues exactly where it stopped.
+/// a killed process loses nothing; synced to disk at most once a second), and a checkpoint file beside
+/// it, written after every race step in one write that a kill cannot cut, says how far the run got; a
+/// run given an existing log replays it (no target run for what the log holds) and continues exactly
+/// where it stopped.
 class IteratedRace {
 public:
     IteratedRace(TuningSpace space, Scenario scenario, int instanceCount);
+    ~IteratedRace();
+    IteratedRace(const IteratedRace&) = delete;
+    IteratedRace& operator=(const IteratedRace&) = delete;
 
     void onProgress(std::function<void(const TuningProgress&)> callback) { progress_ = std::move(callback); }
     /// Checked between race steps; a stopped run returns with `cancelled` and can be resumed from its log.
@@ -160,13 +165,15 @@ private:
     // Resuming: what the log already holds, and what is still to be written.
     std::map<std::pair<int, int>, double> known_;
     std::size_t logged_ = 0;
+    int switchesLogged_ = 0; ///< configurations whose switches the log holds
     std::string logPath_;
     std::function<void(const TuningProgress&)> progress_;
     std::stop_token stop_;
     bool cancelled_ = false;
     double startSeconds_ = 0.0;
     double lastSync_ = 0.0;
-    double lastCheckpoint_ = 0.0;
+    std::FILE* log_ = nullptr; ///< the experiment log, open while running
+    int checkpoint_ = -1;      ///< the checkpoint, open while running
 };
 
 } // namespace dtf::core::tuning

@@ -47,11 +47,11 @@ void AtomicFile::write(const void* data, std::size_t size) {
     }
 }
 
-void AtomicFile::commit() {
+void AtomicFile::commit(bool durable) {
     if (file_ == nullptr) {
         throw std::runtime_error("'" + path_ + "' was already written");
     }
-    const bool ok = !failed_ && std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+    const bool ok = !failed_ && std::fflush(file_) == 0 && (!durable || ::fsync(::fileno(file_)) == 0);
     const int err = errno;
     std::fclose(file_);
     file_ = nullptr;
@@ -62,10 +62,10 @@ void AtomicFile::commit() {
     }
 }
 
-void AtomicFile::writeAll(const std::string& path, std::string_view content) {
+void AtomicFile::writeAll(const std::string& path, std::string_view content, bool durable) {
     AtomicFile f(path);
     f.write(content);
-    f.commit();
+    f.commit(durable);
 }
 
 } // namespace dtf::sim

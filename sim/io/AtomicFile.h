@@ -24,12 +24,15 @@ public:
     void write(const void* data, std::size_t size);
     void write(std::string_view text) { write(text.data(), text.size()); }
     /// Makes the new content visible under the target path; throws std::runtime_error on failure.
-    void commit();
+    /// Renames the complete file over the target. With `durable` (the default) it first syncs it to
+    /// disk, so that it survives a power cut too; without, it is atomic against a killed process only
+    /// (for files rewritten many times a second, such as a tuner's checkpoint).
+    void commit(bool durable = true);
 
     const std::string& path() const { return path_; }
 
     /// Writes the whole content atomically in one call.
-    static void writeAll(const std::string& path, std::string_view content);
+    static void writeAll(const std::string& path, std::string_view content, bool durable = true);
 
 private:
     std::string path_;
