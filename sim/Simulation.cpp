@@ -48,11 +48,6 @@ Simulation::Simulation(Arena arena, SimulationSettings settings, const Controlle
     for (auto& list : neighbours_) {
         list.reserve(static_cast<std::size_t>(n));
     }
-    proximityReadings_.resize(static_cast<std::size_t>(n));
-    groundReadings_.resize(static_cast<std::size_t>(n));
-    packets_.resize(static_cast<std::size_t>(n));
-    cameraSummaries_.resize(static_cast<std::size_t>(n));
-    blobs_.resize(static_cast<std::size_t>(n));
     controllers_.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
         controllers_.push_back(controllers(i));
@@ -98,31 +93,30 @@ void Simulation::sense() {
     updateNeighbours();
     timer.lap(profile_.neighbours);
     for (std::size_t i = 0; i < n; ++i) {
-        proximity_.read(robots_[i], neighbours_[i], arena_, rng_, proximityReadings_[i]);
+        proximity_.read(robots_[i], neighbours_[i], arena_, rng_, rm3_[i].proximityInput());
     }
     timer.lap(profile_.proximity);
     for (std::size_t i = 0; i < n; ++i) {
-        ground_.read(robots_[i], arena_, rng_, groundReadings_[i]);
+        ground_.read(robots_[i], arena_, rng_, rm3_[i].groundInput());
     }
     timer.lap(profile_.ground);
     for (std::size_t i = 0; i < n; ++i) {
-        packets_[i].clear();
-        rab_.receive(robots_[i], neighbours_[i], rng_, packets_[i]);
+        rm3_[i].packetInput().clear();
+        rab_.receive(robots_[i], neighbours_[i], rng_, rm3_[i].packetInput());
     }
     timer.lap(profile_.rangeAndBearing);
     for (std::size_t i = 0; i < n; ++i) {
-        blobs_[i].clear();
+        rm3_[i].blobInput().clear();
         if (settings_.keepCameraBlobs || controllers_[i]->readsCameraNextStep()) {
-            camera_.capture(robots_[i], neighbours_[i], robots_, arena_, blockColours_, cameraSummaries_[i],
-                            settings_.keepCameraBlobs ? &blobs_[i] : nullptr);
+            camera_.capture(robots_[i], neighbours_[i], robots_, arena_, blockColours_, rm3_[i].cameraInput(),
+                            settings_.keepCameraBlobs ? &rm3_[i].blobInput() : nullptr);
         } else {
-            cameraSummaries_[i] = CameraSummary{};
+            rm3_[i].cameraInput() = CameraSummary{};
         }
     }
     timer.lap(profile_.camera);
     for (std::size_t i = 0; i < n; ++i) {
-        rm3_[i].update(steps_, proximityReadings_[i], groundReadings_[i], packets_[i], cameraSummaries_[i],
-                       blobs_[i]);
+        rm3_[i].process(steps_);
     }
     timer.lap(profile_.referenceModel);
 }

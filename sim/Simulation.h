@@ -146,12 +146,6 @@ private:
     std::vector<double> wheelSpeeds_; // left, right per robot
     std::vector<Vec2> velocities_;    // linear velocity per robot for the next physics step
     std::vector<double> angularVelocities_;
-    // This step's readings, one per robot: each sensor runs over all robots in turn.
-    std::vector<ProximitySensor::Readings> proximityReadings_;
-    std::vector<GroundSensor::Readings> groundReadings_;
-    std::vector<std::vector<RabPacket>> packets_;
-    std::vector<CameraSummary> cameraSummaries_;
-    std::vector<std::vector<CameraBlob>> blobs_;
     std::vector<Capture> captures_;
     StepProfile profile_;
     SimulationObserver* observer_ = nullptr;

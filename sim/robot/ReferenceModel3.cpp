@@ -31,20 +31,27 @@ void ReferenceModel3::reset() {
 void ReferenceModel3::update(int step, const ProximitySensor::Readings& proximity,
                              const GroundSensor::Readings& ground, std::vector<RabPacket>& packets,
                              const CameraSummary& camera, std::vector<CameraBlob>& blobs) {
-    // Proximity vector.
     proximityReadings_ = proximity;
+    groundReadings_ = ground;
+    packets_.swap(packets);
+    camera_ = camera;
+    blobs_.swap(blobs);
+    process(step);
+}
+
+void ReferenceModel3::process(int step) {
+    // Proximity vector.
     const auto& units = ProximitySensor::directions();
     Vec2 sum;
     for (int i = 0; i < ProximitySensor::kCount; ++i) {
-        sum += units[i] * proximity[i];
+        sum += units[i] * proximityReadings_[i];
     }
     const double len = sum.length();
     proximity_ = len > 1.0 ? sum / len : sum;
 
     // Ground: majority over the last 5 steps of 3 sensors (more than 10 of 15 black or white).
-    groundReadings_ = ground;
     constexpr int capacity = static_cast<int>(std::tuple_size_v<decltype(groundHistory_)>);
-    for (double g : ground) {
+    for (double g : groundReadings_) {
         if (groundHistoryCount_ == capacity) { // forget the oldest reading
             const double old = groundHistory_[groundHistoryNext_];
             groundBlack_ -= old < 0.03;
@@ -57,13 +64,10 @@ void ReferenceModel3::update(int step, const ProximitySensor::Readings& proximit
         groundWhite_ += g > 0.85;
         groundHistoryNext_ = groundHistoryNext_ + 1 == capacity ? 0 : groundHistoryNext_ + 1;
     }
-    const int black = groundBlack_;
-    const int white = groundWhite_;
-    groundValue_ = black > 10 ? 0.0 : (white > 10 ? 1.0 : 0.5);
+    groundValue_ = groundBlack_ > 10 ? 0.0 : (groundWhite_ > 10 ? 1.0 : 0.5);
 
     // Range-and-bearing: the simulated board delivers at most one packet per sender and step, so the
     // number of packets is the number of distinct neighbours heard.
-    packets_.swap(packets);
     neighbourCount_ = static_cast<int>(packets_.size());
     // Messages are kept in arrival order, so the expired ones are a prefix.
     const auto firstAlive =
@@ -73,9 +77,6 @@ void ReferenceModel3::update(int step, const ProximitySensor::Readings& proximit
     for (const RabPacket& p : packets_) {
         messages_.push_back({step, p});
     }
-
-    camera_ = camera;
-    blobs_.swap(blobs);
 }
 
 Vec2 ReferenceModel3::neighbourAttraction() const {

@@ -39,6 +39,15 @@ public:
     void update(int step, const ProximitySensor::Readings& proximity, const GroundSensor::Readings& ground,
                 std::vector<RabPacket>& packets, const CameraSummary& camera, std::vector<CameraBlob>& blobs);
 
+    // The simulation's path, without copies: the sensors write this step's readings straight into the
+    // inputs (packets and blobs cleared first), then process() makes RM3's values of them.
+    ProximitySensor::Readings& proximityInput() { return proximityReadings_; }
+    GroundSensor::Readings& groundInput() { return groundReadings_; }
+    std::vector<RabPacket>& packetInput() { return packets_; }
+    CameraSummary& cameraInput() { return camera_; }
+    std::vector<CameraBlob>& blobInput() { return blobs_; }
+    void process(int step);
+
     // --- RM3 values, as the modules use them -------------------------------------------------------
     /// Sum of the eight (reading, angle) vectors, length clipped to 1; robot frame.
     Vec2 proximityVector() const { return proximity_; }
