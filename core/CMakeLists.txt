@@ -10,6 +10,7 @@ add_library(dtf_core STATIC
   control/ParameterSpace.cpp
   evaluation/Evaluation.cpp
   features/FeatureMap.cpp
+  learning/MaxMarginStep.cpp
   mission/Mission.cpp
   mission/MissionFile.cpp
   tuning/Expression.cpp
@@ -23,5 +24,9 @@ target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED) # header-only Boost.Math: the distributions of the race's tests
 target_link_libraries(dtf_core PUBLIC dtf_sim nlohmann_json::nlohmann_json Threads::Threads)
-target_link_libraries(dtf_core PRIVATE Boost::headers)
+# libsvm has no CMake package in Debian: the library and its header, found directly.
+find_library(LIBSVM svm REQUIRED)
+find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
+target_include_directories(dtf_core SYSTEM PRIVATE ${LIBSVM_INCLUDE})
+target_link_libraries(dtf_core PRIVATE Boost::headers ${LIBSVM})
 dtf_configure_target(dtf_core)
