@@ -225,6 +225,35 @@ ScalingRow scalingTable(ArenaFor arenaFor, int runs) {
     return {cost100 / cost20, unread100 / unread20};
 }
 
+/// Medians of full simulations of 20 robots with `controllers` and of the bare physics of the very same
+/// runs (their velocities replayed), interleaved so that the machine's load weighs on both alike.
+struct AgainstBare {
+    double fullWall = 0.0, fullCpu = 0.0, bareWall = 0.0, bareCpu = 0.0;
+};
+
+AgainstBare againstBare(const Arena& arena, const ControllerFactory& controllers, int runs) {
+    std::vector<double> fw, fc, bw, bc;
+    for (int r = 0; r < runs; ++r) {
+        PhysicsTrace trace;
+        TraceRecorder recorder(trace);
+        const Timing full = timed([&] {
+            Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)), controllers);
+            sim.run();
+        });
+        {
+            Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)), controllers);
+            sim.setObserver(&recorder);
+            sim.run();
+        }
+        const Timing bare = timed([&] { replayPhysics(trace, 20, 1200); });
+        fw.push_back(full.wall);
+        fc.push_back(full.cpu);
+        bw.push_back(bare.wall);
+        bc.push_back(bare.cpu);
+    }
+    return {median(fw), median(fc), median(bw), median(bc)};
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -240,29 +269,9 @@ int main(int argc, char** argv) {
                 "controller, one thread\n");
     std::printf("# %d runs each, medians; wall and thread CPU time\n\n", runs);
 
-    // 1. Full simulations and the bare physics of the same runs, interleaved so load affects both alike.
-    std::vector<double> fullWall, fullCpu, bareWall, bareCpu;
-    for (int r = 0; r < runs; ++r) {
-        PhysicsTrace trace;
-        TraceRecorder recorder(trace);
-        const Timing full = timed([&] {
-            Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)),
-                           RandomWalkController::factory());
-            sim.run();
-        });
-        {
-            Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)),
-                           RandomWalkController::factory());
-            sim.setObserver(&recorder);
-            sim.run();
-        }
-        const Timing bare = timed([&] { replayPhysics(trace, 20, 1200); });
-        fullWall.push_back(full.wall);
-        fullCpu.push_back(full.cpu);
-        bareWall.push_back(bare.wall);
-        bareCpu.push_back(bare.cpu);
-    }
-    const double fw = median(fullWall), fc = median(fullCpu), bw = median(bareWall), bc = median(bareCpu);
+    // 1. Full simulations and the bare physics of the same runs.
+    const AgainstBare walk = againstBare(arena, RandomWalkController::factory(), runs);
+    const double fw = walk.fullWall, fc = walk.fullCpu, bw = walk.bareWall, bc = walk.bareCpu;
     std::printf(
         "full simulation         : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s (cpu: %6.1f)\n",
         1e3 * fw, 1e3 * fc, 1.0 / fw, 1.0 / fc);
@@ -272,30 +281,11 @@ int main(int argc, char** argv) {
 
     // 1a. The same with a 4-state TuttiFrutti machine that uses every sensor, against its own bare physics.
     {
-        const ControllerFactory machine = StateMachineController::factory(everySensorMachine());
-        std::vector<double> mw, mc, bw2, bc2;
-        for (int r = 0; r < runs; ++r) {
-            PhysicsTrace trace;
-            TraceRecorder recorder(trace);
-            const Timing full = timed([&] {
-                Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)), machine);
-                sim.run();
-            });
-            {
-                Simulation sim(arena, settingsFor(20, 1000 + static_cast<std::uint64_t>(r)), machine);
-                sim.setObserver(&recorder);
-                sim.run();
-            }
-            const Timing bare = timed([&] { replayPhysics(trace, 20, 1200); });
-            mw.push_back(full.wall);
-            mc.push_back(full.cpu);
-            bw2.push_back(bare.wall);
-            bc2.push_back(bare.cpu);
-        }
+        const AgainstBare m = againstBare(arena, StateMachineController::factory(everySensorMachine()), runs);
         std::printf("4-state TuttiFrutti PFSM  : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s "
                     "(cpu: %6.1f), %.2f x its bare Box2D (target >= 50 simulations/s)\n\n",
-                    1e3 * median(mw), 1e3 * median(mc), 1.0 / median(mw), 1.0 / median(mc),
-                    median(mc) / median(bc2));
+                    1e3 * m.fullWall, 1e3 * m.fullCpu, 1.0 / m.fullWall, 1.0 / m.fullCpu,
+                    m.fullCpu / m.bareCpu);
     }
 
     // 1b. The same runs when the controller says it never reads the camera (the simulation then skips it).
