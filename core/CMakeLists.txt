@@ -10,6 +10,7 @@ add_library(dtf_core STATIC
   control/ParameterSpace.cpp
   evaluation/Evaluation.cpp
   features/FeatureMap.cpp
+  learning/ApprenticeshipLearning.cpp
   learning/MaxMarginStep.cpp
   mission/Mission.cpp
   mission/MissionFile.cpp

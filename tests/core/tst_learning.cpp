@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The max-margin step of apprenticeship learning (issue 6) on hand-made feature vectors.
+#include "core/learning/ApprenticeshipLearning.h"
 #include "core/learning/MaxMarginStep.h"
 
 #include <QTest>
@@ -17,6 +18,7 @@ private slots:
     void twoEarlierPolicies();
     void weightsPointTowardsTheExpert();
     void badInput();
+    void loopOnAToyProblem();
 };
 
 void TestLearning::oneEarlierPolicy() {
@@ -64,6 +66,71 @@ void TestLearning::weightsPointTowardsTheExpert() {
 void TestLearning::badInput() {
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, maxMarginStep(std::vector<double>{1.0}, {}));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, maxMarginStep(std::vector<double>{1.0}, {{1.0, 2.0}}));
+}
+
+void TestLearning::loopOnAToyProblem() {
+    // A toy world where a "controller" is its own feature vector (two sub-missions of 3 features, written
+    // as text), and the designer steps from the last controller a fixed distance along the learned w (and
+    // a little aside). The
+    // loop must add one mu per iteration, learn w that changes, and return the controller of least L2.
+    const std::vector<std::vector<double>> expert{{1.0, 0.0, 0.5}, {0.0, 1.0, 0.5}};
+    const auto encode = [](const std::vector<std::vector<double>>& v) {
+        QString s;
+        for (const auto& sub : v) {
+            for (double x : sub) {
+                s += QString::number(x, 'g', 17) + " ";
+            }
+        }
+        return s.toStdString();
+    };
+    const auto decode = [](const std::string& s) {
+        const QStringList parts = QString::fromStdString(s).split(' ', Qt::SkipEmptyParts);
+        std::vector<std::vector<double>> v(2);
+        for (int i = 0; i < parts.size(); ++i) {
+            v[static_cast<std::size_t>(i / 3)].push_back(parts[i].toDouble());
+        }
+        return v;
+    };
+    std::vector<std::vector<double>> last{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    int designs = 0;
+    ApprenticeshipLearning loop(
+        expert, [&](const std::string& c) { return decode(c); },
+        [&](const std::vector<std::vector<double>>& w, int iteration) {
+            ++designs;
+            [&] { QCOMPARE(iteration, designs); }();
+            for (std::size_t k = 0; k < 2; ++k) {
+                for (std::size_t i = 0; i < 3; ++i) {
+                    last[k][i] += 0.3 * w[k][i];
+                }
+                last[k][static_cast<std::size_t>(iteration) % 3] += 0.05; // off the line, as real designs are
+            }
+            return encode(last);
+        });
+    std::vector<int> seen;
+    const std::vector<LearningIteration> history =
+        loop.run(encode(last), 5, [&](const LearningIteration& it) { seen.push_back(it.iteration); });
+    QCOMPARE(history.size(), std::size_t{6});
+    QCOMPARE(seen, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+    QCOMPARE(designs, 5);
+    QVERIFY(history[0].weights.empty());
+    for (std::size_t i = 1; i < history.size(); ++i) {
+        QCOMPARE(history[i].weights.size(), std::size_t{2});
+        QCOMPARE(history[i].margins.size(), std::size_t{2});
+        QVERIFY(std::abs(history[i].l2 - std::hypot(history[i].distances[0], history[i].distances[1])) <
+                1e-12);
+    }
+    // w changes from one iteration to the next, as new policies join the history.
+    double change = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+        change += std::abs(history[2].weights[0][i] - history[1].weights[0][i]);
+    }
+    QVERIFY(change > 1e-6);
+    // Walking along w brings the toy controller nearer the demonstrations at first.
+    QVERIFY(history[1].l2 < history[0].l2);
+    const LearningIteration& b = ApprenticeshipLearning::best(history);
+    for (const LearningIteration& h : history) {
+        QVERIFY(b.l2 <= h.l2);
+    }
 }
 
 QTEST_GUILESS_MAIN(TestLearning)
