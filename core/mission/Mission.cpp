@@ -13,8 +13,10 @@ int stepsOf(double seconds) {
 }
 
 sim::Arena Mission::arena() const {
-    const sim::Arena hexagon = sim::Arena::paperHexagon();
-    return sim::Arena(hexagon.vertices(), hexagon.blocksPerWall(), floor, sim::WallSchedule(walls));
+    // Built straight from the hexagon's geometry: an Arena builds its floor cache, so a throwaway paper
+    // arena here would double the cost of every mission's arena.
+    return sim::Arena(sim::Arena::paperHexagonVertices(), sim::Arena::kPaperBlocksPerWall, floor,
+                      sim::WallSchedule(walls));
 }
 
 int Mission::steps() const {

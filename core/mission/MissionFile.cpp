@@ -240,8 +240,8 @@ Mission MissionFile::fromJson(const json& j, const std::string& source) {
     if (m.arenaKind != "paper-hexagon") {
         arena["kind"].fail("only \"paper-hexagon\" is known, not \"" + m.arenaKind + "\"");
     }
-    const sim::Arena hexagon = sim::Arena::paperHexagon();
-    const int blocks = static_cast<int>(hexagon.blocks().size());
+    const int blocks =
+        static_cast<int>(sim::Arena::paperHexagonVertices().size()) * sim::Arena::kPaperBlocksPerWall;
     if (arena.has("floor")) {
         const Field floor = arena["floor"];
         for (std::size_t i = 0; i < floor.size(); ++i) {

@@ -10,7 +10,6 @@
 namespace dtf::sim {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfSqrt3 = 0.86602540378443864676;
 } // namespace
 
@@ -20,24 +19,21 @@ std::vector<int> Arena::paperGreenBlocks() {
     return {0, 1, 22, 23};
 }
 
-Arena Arena::paperHexagon() {
-    std::vector<Vec2> v;
-    for (int k = 0; k < 6; ++k) {
-        v.push_back(k == 0 ? Vec2{1.0, 0.0} : Vec2::polar(1.0, k * kPi / 3.0));
-    }
+std::vector<Vec2> Arena::paperHexagonVertices() {
     // Exact values, so the floor patches and walls meet where the spec says.
-    v[1] = {0.5, kHalfSqrt3};
-    v[2] = {-0.5, kHalfSqrt3};
-    v[3] = {-1.0, 0.0};
-    v[4] = {-0.5, -kHalfSqrt3};
-    v[5] = {0.5, -kHalfSqrt3};
+    return {{1.0, 0.0},  {0.5, kHalfSqrt3},   {-0.5, kHalfSqrt3},
+            {-1.0, 0.0}, {-0.5, -kHalfSqrt3}, {0.5, -kHalfSqrt3}};
+}
+
+Arena Arena::paperHexagon() {
     std::vector<FloorPatch> patches;
     patches.push_back(FloorPatch::disc("white disc", {0.0, 0.0}, 0.65, FloorPatch::kWhite));
     patches.push_back(FloorPatch::polygon(
         "right triangle", {{0.5, -kHalfSqrt3}, {1.0, 0.0}, {0.5, kHalfSqrt3}}, FloorPatch::kBlack));
     patches.push_back(FloorPatch::polygon(
         "left triangle", {{-0.5, kHalfSqrt3}, {-1.0, 0.0}, {-0.5, -kHalfSqrt3}}, FloorPatch::kBlack));
-    return Arena(std::move(v), 4, std::move(patches), WallSchedule::redBlueSwitch(paperGreenBlocks(), 60.0));
+    return Arena(paperHexagonVertices(), kPaperBlocksPerWall, std::move(patches),
+                 WallSchedule::redBlueSwitch(paperGreenBlocks(), 60.0));
 }
 
 Arena::Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPatch> patches,

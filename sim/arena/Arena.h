@@ -52,6 +52,10 @@ public:
     /// white disc r = 0.65 m, black triangles at x >= 0.5 and x <= -0.5, four green blocks at the right
     /// vertex and the other twenty red before 60 s and blue after.
     static Arena paperHexagon();
+    /// Its walls alone (counter-clockwise from (1, 0)) and blocks per wall, for arenas with other floors
+    /// or schedules on the same hexagon.
+    static std::vector<Vec2> paperHexagonVertices();
+    static constexpr int kPaperBlocksPerWall = 4;
     /// Indices of the four blocks nearest the vertex (1, 0) of paperHexagon().
     static std::vector<int> paperGreenBlocks();
 
