@@ -2,14 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/evaluation/Evaluation.h"
 
+#include "core/ParallelFor.h"
 #include "core/features/FeatureMap.h"
 #include "sim/Simulation.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -86,33 +84,10 @@ Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& contro
     }
     const sim::Arena arena = mission.arena(); // built once: its floor cache costs as much as a short run
 
-    // Runs are handed out one at a time; each writes only its own slot, and the sums below go in run order.
-    std::atomic<int> next{0};
-    std::exception_ptr failure;
-    std::mutex failureLock;
-    const auto work = [&] {
-        for (int k = next++; k < settings.runs; k = next++) {
-            try {
-                e.runs[static_cast<std::size_t>(k)] =
-                    simulateFeatures(mission, arena, controllers, e.seeds[static_cast<std::size_t>(k)]);
-            } catch (...) {
-                const std::lock_guard<std::mutex> lock(failureLock);
-                failure = std::current_exception();
-                next = settings.runs;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < e.threads; ++t) {
-        pool.emplace_back(work);
-    }
-    work();
-    for (std::thread& t : pool) {
-        t.join();
-    }
-    if (failure) {
-        std::rethrow_exception(failure);
-    }
+    // Each run writes only its own slot, and the sums below go in run order.
+    parallelFor(static_cast<std::size_t>(settings.runs), e.threads, [&](std::size_t k) {
+        e.runs[k] = simulateFeatures(mission, arena, controllers, e.seeds[k]);
+    });
 
     double sum2 = 0.0;
     for (std::size_t s = 0; s < mission.subMissions.size(); ++s) {

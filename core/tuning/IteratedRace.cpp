@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/tuning/IteratedRace.h"
 
+#include "core/ParallelFor.h"
 #include "core/tuning/Statistics.h"
 #include "sim/io/AtomicFile.h"
 
@@ -9,17 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fcntl.h>
 #include <fstream>
 #include <limits>
-#include <mutex>
 #include <numeric>
 #include <stdexcept>
-#include <thread>
 #include <unistd.h>
 
 namespace dtf::core::tuning {
@@ -351,37 +349,7 @@ void IteratedRace::runStep(const std::vector<int>& ids, int entry, const TargetF
     const auto evaluate = [&](std::size_t k) {
         costs[k] = target(configurations_[static_cast<std::size_t>(ids[k] - 1)], ids[k], e.instance, e.seed);
     };
-    const int threads = std::min<int>(std::max(1, scenario_.parallel), static_cast<int>(pending.size()));
-    if (threads <= 1) {
-        for (std::size_t k : pending) {
-            evaluate(k);
-        }
-    } else {
-        std::atomic<std::size_t> next{0};
-        std::exception_ptr failure;
-        std::mutex lock;
-        const auto work = [&] {
-            for (std::size_t n = next++; n < pending.size(); n = next++) {
-                try {
-                    evaluate(pending[n]);
-                } catch (...) {
-                    const std::lock_guard<std::mutex> guard(lock);
-                    failure = std::current_exception();
-                }
-            }
-        };
-        std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t) {
-            pool.emplace_back(work);
-        }
-        work();
-        for (auto& t : pool) {
-            t.join();
-        }
-        if (failure) {
-            std::rethrow_exception(failure);
-        }
-    }
+    parallelFor(pending.size(), scenario_.parallel, [&](std::size_t n) { evaluate(pending[n]); });
     // In configuration order, never in order of arrival.
     for (std::size_t k = 0; k < ids.size(); ++k) {
         auto& r = results_[static_cast<std::size_t>(ids[k] - 1)];
