@@ -330,6 +330,20 @@ int IteratedRace::addConfiguration(Configuration c, int parent) {
     return static_cast<int>(configurations_.size());
 }
 
+BlockDesign IteratedRace::blockDesign(const std::vector<int>& ids, const std::vector<int>& rows) const {
+    BlockDesign d;
+    d.rows = static_cast<int>(rows.size());
+    d.columns = static_cast<int>(ids.size());
+    for (int e : rows) {
+        for (int id : ids) {
+            const double v = result(id, e);
+            d.costs.push_back(std::isnan(v) ? std::numeric_limits<double>::infinity()
+                                            : v); // not run ranks last
+        }
+    }
+    return d;
+}
+
 double IteratedRace::result(int id, int entry) const {
     const auto& r = results_[static_cast<std::size_t>(id - 1)];
     return static_cast<std::size_t>(entry) < r.size() ? r[static_cast<std::size_t>(entry)] : kNaN;
@@ -615,15 +629,7 @@ std::vector<int> IteratedRace::race(std::vector<int> ids, long long budget, int 
                     }
                 }
             } else {
-                BlockDesign d;
-                d.rows = static_cast<int>(rows.size());
-                d.columns = static_cast<int>(alive.size());
-                for (int e : rows) {
-                    for (int id : alive) {
-                        d.costs.push_back(result(id, e));
-                    }
-                }
-                const FriedmanResult f = friedman(d, scenario_.confidence);
+                const FriedmanResult f = friedman(blockDesign(alive, rows), scenario_.confidence);
                 for (int k : f.survivors) {
                     keep.push_back(alive[static_cast<std::size_t>(k)]);
                 }
@@ -647,23 +653,7 @@ std::vector<int> IteratedRace::race(std::vector<int> ids, long long budget, int 
     }
     // Rank the survivors by their rank sums over the rows of this race (all of them have run every row).
     if (alive.size() > 1 && !rows.empty()) {
-        BlockDesign d;
-        d.rows = static_cast<int>(rows.size());
-        d.columns = static_cast<int>(alive.size());
-        for (int e : rows) {
-            for (int id : alive) {
-                const double v = result(id, e);
-                d.costs.push_back(std::isnan(v) ? std::numeric_limits<double>::infinity() : v);
-            }
-        }
-        std::vector<double> sums(alive.size(), 0.0);
-        for (int r = 0; r < d.rows; ++r) {
-            const std::vector<double> rk = ranks(std::span<const double>(
-                d.costs.data() + static_cast<std::size_t>(r * d.columns), alive.size()));
-            for (std::size_t k = 0; k < alive.size(); ++k) {
-                sums[k] += rk[k];
-            }
-        }
+        const std::vector<double> sums = friedman(blockDesign(alive, rows), scenario_.confidence).rankSums;
         std::vector<std::size_t> idx(alive.size());
         std::iota(idx.begin(), idx.end(), 0);
         std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/tuning/Statistics.h"
 #include "core/tuning/TuningSpace.h"
 #include "sim/random/RandomGenerator.h"
 
@@ -140,6 +141,8 @@ private:
                           const TargetFunction& target);
     void runStep(const std::vector<int>& ids, int entry, const TargetFunction& target);
     double result(int id, int entry) const;
+    /// The costs of configurations `ids` (columns) on entries `rows`, for the race's tests and ranking.
+    BlockDesign blockDesign(const std::vector<int>& ids, const std::vector<int>& rows) const;
     void commitStep(int iteration, int step);
     void report(int iteration, int step, const std::vector<int>& alive);
 
