@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/tuning/ScenarioFile.h"
 
+#include "core/tuning/TextLines.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -12,30 +14,6 @@
 namespace dtf::core::tuning {
 
 namespace fs = std::filesystem;
-
-namespace {
-std::string trim(const std::string& s) {
-    const auto a = s.find_first_not_of(" \t\r");
-    if (a == std::string::npos) {
-        return "";
-    }
-    return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
-
-std::string withoutComment(const std::string& line) {
-    char quote = 0;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        if (quote != 0) {
-            quote = line[i] == quote ? 0 : quote;
-        } else if (line[i] == '"' || line[i] == '\'') {
-            quote = line[i];
-        } else if (line[i] == '#') {
-            return line.substr(0, i);
-        }
-    }
-    return line;
-}
-} // namespace
 
 ScenarioFile ScenarioFile::load(const std::string& path) {
     std::ifstream in(path);

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/tuning/TuningSpace.h"
 
+#include "core/tuning/TextLines.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -113,36 +115,11 @@ public:
         return s_.substr(i_);
     }
 
-    static std::string trim(const std::string& s) {
-        const auto a = s.find_first_not_of(" \t");
-        if (a == std::string::npos) {
-            return "";
-        }
-        const auto b = s.find_last_not_of(" \t");
-        return s.substr(a, b - a + 1);
-    }
-
 private:
     const std::string& s_;
     std::string where_;
     std::size_t i_ = 0;
 };
-
-/// The line without its comment (a # outside quotes).
-std::string withoutComment(const std::string& line) {
-    char quote = 0;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (quote != 0) {
-            quote = c == quote ? 0 : quote;
-        } else if (c == '"' || c == '\'') {
-            quote = c;
-        } else if (c == '#') {
-            return line.substr(0, i);
-        }
-    }
-    return line;
-}
 
 std::string unquote(const std::string& s) {
     if (s.size() >= 2 && (s.front() == '"' || s.front() == '\'') && s.back() == s.front()) {
@@ -260,7 +237,7 @@ TuningSpace TuningSpace::parse(const std::string& text, const std::string& sourc
                 r.fail("parameter " + p.name + ": unexpected \"" + tail +
                        "\" after the domain (a condition starts with |)");
             }
-            tail = LineReader::trim(tail.substr(1));
+            tail = trim(tail.substr(1));
             if (tail.empty()) {
                 r.fail("parameter " + p.name + ": empty condition after |");
             }
