@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/Recording.h"
 
+#include "sim/io/ReadFile.h"
+
 #include <bit>
 #include <cstring>
 #include <fstream>
@@ -73,11 +75,11 @@ void RecordingWriter::finish() {
 }
 
 Recording Recording::load(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    const std::optional<std::string> file = readFile(path);
+    if (!file) {
         throw std::runtime_error(path + ": cannot open the recording");
     }
-    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string& data = *file;
     if (data.size() < kHeaderSize || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0) {
         throw std::runtime_error(path + ": not a DTF recording");
     }

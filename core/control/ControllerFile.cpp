@@ -6,6 +6,7 @@
 #include "sim/control/StateMachineController.h"
 #include "sim/control/SwitchedController.h"
 #include "sim/io/AtomicFile.h"
+#include "sim/io/ReadFile.h"
 
 #include <fstream>
 #include <sstream>
@@ -103,16 +104,14 @@ ControllerDescription ControllerDescription::fromJson(const nlohmann::json& j, c
 }
 
 ControllerDescription ControllerDescription::load(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    const std::optional<std::string> text = sim::readFile(path);
+    if (!text) {
         throw ControllerFileError(path + ": cannot be read");
     }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(buffer.str());
-    } catch (const nlohmann::json::parse_error& e) {
+        j = nlohmann::json::parse(*text);
+    } catch (const nlohmann::json::exception& e) { // a syntax error, or a number too large for a double
         throw ControllerFileError(path + ": not valid JSON (" + e.what() + ")");
     }
     return fromJson(j, path);

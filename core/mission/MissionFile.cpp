@@ -4,6 +4,7 @@
 
 #include "core/Version.h"
 #include "sim/io/AtomicFile.h"
+#include "sim/io/ReadFile.h"
 #include "sim/robot/Epuck.h"
 
 #include <cmath>
@@ -390,13 +391,11 @@ Mission MissionFile::parse(const std::string& text, const std::string& source) {
 }
 
 Mission MissionFile::load(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    const std::optional<std::string> text = sim::readFile(path);
+    if (!text) {
         throw MissionFileError(path + ": cannot be read");
     }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return parse(buffer.str(), path);
+    return parse(*text, path);
 }
 
 json MissionFile::toJson(const Mission& m) {

@@ -3,6 +3,7 @@
 #include "core/tuning/TuningSpace.h"
 
 #include "core/tuning/TextLines.h"
+#include "sim/io/ReadFile.h"
 
 #include <algorithm>
 #include <cctype>
@@ -301,13 +302,11 @@ TuningSpace TuningSpace::parse(const std::string& text, const std::string& sourc
 }
 
 TuningSpace TuningSpace::load(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) {
+    const std::optional<std::string> text = sim::readFile(path);
+    if (!text) {
         throw ParameterFileError(path + ": cannot be read");
     }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return parse(buffer.str(), path);
+    return parse(*text, path);
 }
 
 int TuningSpace::indexOf(const std::string& name) const {

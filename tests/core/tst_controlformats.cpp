@@ -362,6 +362,8 @@ void TestControlFormats::controllerFileErrors_data() {
     QTest::addColumn<QString>("culprit");
     QTest::newRow("not JSON") << "{nope"
                               << "not valid JSON";
+    QTest::newRow("number too large") << R"({"format": "dtf-controller", "version": 1e999})"
+                                      << "not valid JSON";
     QTest::newRow("not an object") << "[1]"
                                    << "JSON object";
     QTest::newRow("wrong format") << R"({"format": "x", "version": 1})"
