@@ -3,12 +3,16 @@
 add_executable(dtf
   dtf_main.cpp
   ControllerChoice.cpp
+  DesignCommand.cpp
+  ExperimentCommand.cpp
   FsmCommand.cpp
   MissionCommand.cpp
   SimulateCommand.cpp
+  TerminalProgress.cpp
   TuneCommand.cpp
 )
 target_link_libraries(dtf PRIVATE dtf_core CLI11::CLI11)
+target_compile_definitions(dtf PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf)
 
 # The maintainer's tool that wrote missions/ (not installed): see its header for how the demonstrations

@@ -1,6 +1,8 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // dtf: the command-line front of DTF Studio. Exit status 0 on success, 2 on bad input, 1 otherwise.
+#include "app/DesignCommand.h"
+#include "app/ExperimentCommand.h"
 #include "app/FsmCommand.h"
 #include "app/MissionCommand.h"
 #include "app/SimulateCommand.h"
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
     const auto mission = dtf::app::addMissionCommand(dtf);
     const auto evaluate = dtf::app::addEvaluateCommand(dtf);
     const auto tune = dtf::app::addTuneCommand(dtf);
+    const auto design = dtf::app::addDesignCommand(dtf);
+    const auto experiment = dtf::app::addExperimentCommand(dtf);
 
     const std::vector<std::string> arguments = dtf::app::protectFsmArguments(argc, argv);
     std::vector<char*> pointers;
@@ -57,6 +61,12 @@ int main(int argc, char** argv) {
         }
         if (dtf.got_subcommand("tune")) {
             return tune();
+        }
+        if (dtf.got_subcommand("design")) {
+            return design();
+        }
+        if (dtf.got_subcommand("experiment")) {
+            return experiment();
         }
     } catch (const std::exception& e) {
         std::cerr << "dtf: " << e.what() << "\n";

@@ -8,7 +8,13 @@ add_library(dtf_core STATIC
   control/FsmExplanation.cpp
   control/FsmString.cpp
   control/ParameterSpace.cpp
+  design/DemonstrationDesign.cpp
+  design/DesignMethod.cpp
+  design/DesignSettings.cpp
+  design/ManualBaseline.cpp
+  design/RaceDesigner.cpp
   evaluation/Evaluation.cpp
+  experiment/ExperimentProtocol.cpp
   features/FeatureMap.cpp
   learning/ApprenticeshipLearning.cpp
   learning/MaxMarginStep.cpp

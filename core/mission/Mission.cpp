@@ -4,7 +4,9 @@
 
 #include "sim/Simulation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace dtf::core {
 
@@ -29,6 +31,23 @@ std::vector<int> Mission::endSteps() const {
         out.push_back(stepsOf(s.end));
     }
     return out;
+}
+
+Mission Mission::alone(std::size_t k) const {
+    if (k >= subMissions.size()) {
+        throw std::out_of_range("mission " + name + " has no sub-mission " + std::to_string(k + 1));
+    }
+    const double from = k == 0 ? 0.0 : subMissions[k - 1].end;
+    Mission m = *this;
+    m.name = name + "/" + subMissions[k].label;
+    m.duration = subMissions[k].end - from;
+    m.subMissions = {subMissions[k]};
+    m.subMissions[0].end = m.duration;
+    // Every event up to the start holds from time 0 on, in its order; later ones move by the start.
+    for (sim::WallSchedule::Event& e : m.walls) {
+        e.time = std::max(0.0, e.time - from);
+    }
+    return m;
 }
 
 Mission Mission::paperTemplate() {

@@ -45,6 +45,11 @@ struct Mission {
     int steps() const;
     std::vector<int> endSteps() const;
 
+    /// Sub-mission k as a mission of its own, as DTF-2SO designs for it: from the end of the sub-mission
+    /// before (or 0) to its own end, with the walls as they are over that stretch (times shifted to start at
+    /// 0), a fresh start and only its own demonstrations.
+    Mission alone(std::size_t k) const;
+
     /// The paper's arena and schedule, with no sub-missions yet (a template for the shipped missions).
     static Mission paperTemplate();
 };

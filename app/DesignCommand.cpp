@@ -1,0 +1,163 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/DesignCommand.h"
+
+#include "app/TerminalProgress.h"
+#include "core/design/DemonstrationDesign.h"
+#include "core/mission/MissionFile.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace dtf::app {
+
+namespace {
+struct DesignOptions {
+    std::string mission;
+    std::string method;
+    int iterations = 15;
+    long long budget = 100'000;
+    int raceIterations = 0;
+    long long seed = 1;
+    int threads = 0;
+    int estimationRuns = 10;
+    int scoreRuns = 10;
+    std::string baselineFolder;
+    std::string out;
+    std::string resume;
+    bool quiet = false;
+};
+
+/// "DTF-MO on AB, seed 1: L2 0.834 (d1 0.512, d2 0.658) on 10 fresh runs, best of iteration 3; ..."
+std::string summary(const nlohmann::json& r, const std::string& folder, double seconds) {
+    std::string s = r.value("methodLabel", "?") + " on " + r.value("mission", "?") + ", seed " +
+                    std::to_string(r.value("seed", 0ULL)) + ": ";
+    char text[256];
+    const nlohmann::json& score = r["score"];
+    std::snprintf(text, sizeof text, "L2 %.4f (", score.value("l2", 0.0));
+    s += text;
+    for (std::size_t k = 0; k < score["distances"].size(); ++k) {
+        std::snprintf(text, sizeof text, "%sd%zu %.4f", k ? ", " : "", k + 1,
+                      score["distances"][k].get<double>());
+        s += text;
+    }
+    s += ") on " + std::to_string(score.value("runs", 0)) + " fresh runs";
+    for (const nlohmann::json& b : r["best"]) {
+        s += ", loop " + std::to_string(b.value("loop", 0)) + " best at iteration " +
+             std::to_string(b.value("iteration", 0));
+    }
+    s += "; " + std::to_string(r.value("experiments", 0LL)) + " experiments";
+    if (seconds > 0) {
+        s += " in " + formatDuration(seconds);
+    }
+    return s + " -> " + folder + "/controller.json";
+}
+
+int design(const DesignOptions& o) {
+    using namespace core::design;
+    std::unique_ptr<DemonstrationDesign> run;
+    try {
+        if (!o.resume.empty()) {
+            if (!o.out.empty() || !o.mission.empty() || !o.method.empty()) {
+                std::cerr << "dtf design: --resume DIR takes its settings from DIR/settings.json: give no "
+                             "--mission, --method or --out with it\n";
+                return 2;
+            }
+            run = std::make_unique<DemonstrationDesign>(DemonstrationDesign::open(o.resume));
+        } else {
+            if (o.mission.empty() || o.method.empty() || o.out.empty()) {
+                std::cerr << "dtf design: needs --mission FILE, --method mo|2so|mo-rank|manual and --out DIR "
+                             "(or --resume DIR)\n";
+                return 2;
+            }
+            const auto method = methodFromKey(o.method);
+            if (!method) {
+                std::cerr << "dtf design: --method: unknown method \"" << o.method
+                          << "\" (known: mo, 2so, mo-rank, manual)\n";
+                return 2;
+            }
+            const core::Mission mission = core::MissionFile::load(o.mission);
+            DesignSettings s;
+            s.missionPath = o.mission;
+            s.method = *method;
+            s.iterations = o.iterations;
+            s.budget = o.budget;
+            s.raceIterations = o.raceIterations;
+            s.seed = static_cast<std::uint64_t>(o.seed);
+            s.estimationRuns = o.estimationRuns;
+            s.scoreRuns = o.scoreRuns;
+            s.baselineFolder = o.baselineFolder;
+            run = std::make_unique<DemonstrationDesign>(DemonstrationDesign::create(o.out, s, mission));
+        }
+    } catch (const core::MissionFileError& e) {
+        std::cerr << "dtf design: " << e.what() << "\n";
+        return 2;
+    } catch (const DesignSettingsError& e) {
+        std::cerr << "dtf design: " << e.what() << "\n";
+        return 2;
+    } catch (const RunFolderError& e) {
+        std::cerr << "dtf design: " << e.what() << "\n";
+        return 2;
+    }
+    run->setThreads(o.threads);
+    const std::string folder = run->folder();
+    TerminalProgress progress(std::string(methodLabel(run->settings().method)) + " " + run->mission().name +
+                              ": ");
+    if (!o.quiet) {
+        run->onProgress([&](const DesignProgress& p) { progress.show(p); });
+    }
+    StopOnSignal stop;
+    run->setStopToken(stop.token());
+    const auto start = std::chrono::steady_clock::now();
+    nlohmann::json result;
+    try {
+        result = run->run();
+    } catch (const core::ControllerFileError& e) {
+        progress.done();
+        std::cerr << "dtf design: " << e.what() << "\n";
+        return 2;
+    }
+    progress.done();
+    if (result.is_null()) {
+        std::cerr << "dtf design: stopped; what is done is in " << folder << ": dtf design --resume "
+                  << folder << " continues it\n";
+        return 130;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << summary(result, folder, seconds) << "\n";
+    return 0;
+}
+} // namespace
+
+std::function<int()> addDesignCommand(CLI::App& dtf) {
+    auto o = std::make_shared<DesignOptions>();
+    CLI::App* cmd = dtf.add_subcommand(
+        "design", "Design control software from a mission's demonstrations (apprenticeship learning with "
+                  "Iterated F-race), into a run folder that --resume continues");
+    cmd->add_option("--mission", o->mission, "The mission file (dtf-mission JSON)");
+    cmd->add_option("--method", o->method, "mo (DTF-MO), 2so (DTF-2SO), mo-rank (DTF-MO-rank) or manual");
+    cmd->add_option("--iterations", o->iterations, "Apprenticeship-learning iterations (default 15)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--budget", o->budget, "Experiments per Iterated F-race run (default 100000)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--race-iterations", o->raceIterations,
+                    "irace's nbIterations per race (default: irace's, from the number of parameters)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--seed", o->seed, "Seed of the whole design (default 1)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threads", o->threads, "Simulations at a time (default: every core)")
+        ->check(CLI::Range(1, 4096));
+    cmd->add_option("--estimation-runs", o->estimationRuns, "Simulations per estimate of mu (default 10)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--score-runs", o->scoreRuns, "Fresh-seed simulations scoring the result (default 10)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--baseline-folder", o->baselineFolder,
+                    "manual: the hand-made machines (default: baseline/ beside the mission file)");
+    cmd->add_option("--out", o->out, "The run folder to create (must not exist or be empty)");
+    cmd->add_option("--resume", o->resume, "Continue the run in this folder (after a kill or a stop)");
+    cmd->add_flag("--quiet", o->quiet, "No progress line on standard error");
+    return [o]() -> int { return design(*o); };
+}
+
+} // namespace dtf::app

@@ -1,0 +1,46 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/design/DesignMethod.h"
+
+#include <array>
+
+namespace dtf::core::design {
+
+namespace {
+struct Names {
+    DesignMethod method;
+    std::string_view key;
+    std::string_view label;
+};
+constexpr std::array kNames{
+    Names{DesignMethod::Mo, "mo", "DTF-MO"},
+    Names{DesignMethod::TwoSo, "2so", "DTF-2SO"},
+    Names{DesignMethod::MoRank, "mo-rank", "DTF-MO-rank"},
+    Names{DesignMethod::Manual, "manual", "manual"},
+};
+} // namespace
+
+std::string_view methodKey(DesignMethod m) {
+    return kNames[static_cast<std::size_t>(m)].key;
+}
+
+std::string_view methodLabel(DesignMethod m) {
+    return kNames[static_cast<std::size_t>(m)].label;
+}
+
+std::optional<DesignMethod> methodFromKey(std::string_view key) {
+    for (const Names& n : kNames) {
+        if (n.key == key) {
+            return n.method;
+        }
+    }
+    return std::nullopt;
+}
+
+const std::vector<DesignMethod>& allMethods() {
+    static const std::vector<DesignMethod> all{DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::MoRank,
+                                               DesignMethod::Manual};
+    return all;
+}
+
+} // namespace dtf::core::design

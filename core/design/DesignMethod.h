@@ -1,0 +1,28 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dtf::core::design {
+
+/// The ways of getting control software for a composite mission (spec README "Methods").
+enum class DesignMethod {
+    Mo,     ///< DTF-MO: one PFSM for the whole mission, the race on the weighted sum of both rewards
+    TwoSo,  ///< DTF-2SO: one PFSM per sub-mission (own loop, own 60-s mission), joined by the switch
+    MoRank, ///< DTF-MO-rank: one PFSM, each sub-mission its own race instance, compared by rank
+    Manual, ///< the manual baseline: the hand-made Chocolate machines, joined by the switch
+};
+
+/// The command-line name: "mo", "2so", "mo-rank", "manual".
+std::string_view methodKey(DesignMethod m);
+/// The paper's name: "DTF-MO", "DTF-2SO", "DTF-MO-rank", "manual".
+std::string_view methodLabel(DesignMethod m);
+std::optional<DesignMethod> methodFromKey(std::string_view key);
+/// Every method, in the order tables list them.
+const std::vector<DesignMethod>& allMethods();
+
+} // namespace dtf::core::design

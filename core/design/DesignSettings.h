@@ -1,0 +1,49 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/design/DesignMethod.h"
+#include "core/mission/Mission.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace dtf::core::design {
+
+/// A design's settings that cannot be used; what() names the setting and the problem.
+class DesignSettingsError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+/// Everything that decides a design's result (the number of threads does not: the same settings give
+/// the same design on any number of threads or processes).
+struct DesignSettings {
+    static constexpr int kVersion = 1;
+
+    std::string missionPath; ///< as given; the run directory keeps its own copy of the mission
+    DesignMethod method = DesignMethod::Mo;
+    int iterations = 15;        ///< apprenticeship-learning iterations (each one Iterated F-race)
+    long long budget = 100'000; ///< experiments per race
+    int raceIterations = 0;     ///< irace's nbIterations; 0: irace's default for the space
+    std::uint64_t seed = 1;
+    int estimationRuns = 10;    ///< simulations per estimate of mu(pi)
+    int scoreRuns = 10;         ///< fresh-seed simulations that score the final controller
+    std::string baselineFolder; ///< manual: the folder of the hand-made machines (default: baseline/ beside
+                                ///< the mission)
+
+    nlohmann::json json() const;
+    /// `source` names the file in messages.
+    static DesignSettings fromJson(const nlohmann::json& j, const std::string& source);
+
+    /// Throws DesignSettingsError naming the problem when these settings cannot design for `mission`: a
+    /// composite method on a mission that does not have two sub-missions, a budget below one race, ...
+    void check(const Mission& mission) const;
+    /// The smallest budget one race of this method accepts.
+    long long minimumBudget() const;
+};
+
+} // namespace dtf::core::design

@@ -1,0 +1,34 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/design/ManualBaseline.h"
+
+#include <filesystem>
+
+namespace dtf::core::design {
+
+std::string defaultBaselineFolder(const std::string& missionPath) {
+    return (std::filesystem::path(missionPath).parent_path() / "baseline").string();
+}
+
+ControllerDescription manualBaseline(const Mission& mission, const std::string& folder) {
+    if (mission.subMissions.empty() || mission.subMissions.size() > 2) {
+        throw ControllerFileError("the manual baseline joins one or two sub-missions; mission " +
+                                  mission.name + " has " + std::to_string(mission.subMissions.size()));
+    }
+    std::vector<sim::StateMachine> machines;
+    for (const SubMission& s : mission.subMissions) {
+        machines.push_back(
+            ControllerDescription::load((std::filesystem::path(folder) / (s.label + ".json")).string())
+                .first);
+    }
+    ControllerDescription d;
+    d.first = machines[0];
+    if (machines.size() == 2) {
+        d.second = machines[1];
+    }
+    d.modules = "chocolate";
+    d.note = "manual baseline of mission " + mission.name + " (" + folder + ")";
+    return d;
+}
+
+} // namespace dtf::core::design

@@ -1,0 +1,64 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/mission/Mission.h"
+#include "core/tuning/IteratedRace.h"
+
+#include <functional>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+namespace dtf::core::design {
+
+/// One Iterated F-race that designs a TuttiFrutti PFSM for learned rewards on a mission: each experiment
+/// is one simulation with the seed the race gives it, its cost the negated reward of the swarm's
+/// positions at the end of each sub-mission.
+///
+/// - Weighted sum (DTF-MO, and DTF-2SO on a one-sub-mission mission): one instance, the mission; cost
+///   -(w1 . phi1 + ... + wK . phiK) / K.
+/// - By rank (DTF-MO-rank): instance i is sub-mission i mod K of simulation i / K, whose seed all K
+///   instances share; cost -wk . phik. The race then compares candidates by their ranks per sub-mission.
+class RaceDesigner {
+public:
+    enum class Objective { WeightedSum, ByRank };
+
+    RaceDesigner(Mission mission, tuning::Scenario scenario, Objective objective);
+
+    /// The TuttiFrutti space, as irace reads it from ParameterSpace::tuttiFrutti().iraceParameterFile().
+    static const tuning::TuningSpace& space();
+    /// The scenario settings of the public Demo-Fruit code for each objective (automode-reference.md §5).
+    static tuning::Scenario scenarioFor(Objective objective);
+    /// The instances the race gets (K x the pairs the budget can use, for ByRank).
+    int instanceCount() const;
+    long long minimumBudget() const;
+
+    /// The experiment log and its checkpoint (resumed when the log exists).
+    void setLog(std::string path) { log_ = std::move(path); }
+    void onProgress(std::function<void(const tuning::TuningProgress&)> f) { progress_ = std::move(f); }
+    void setStopToken(std::stop_token t) { stop_ = std::move(t); }
+
+    struct Outcome {
+        std::string fsm; ///< the best of the last iteration's elites, as an AutoMoDe FSM string
+        long long used = 0;
+        bool cancelled = false;
+    };
+    /// weights[k]: w of sub-mission k (each the length of a feature vector).
+    Outcome design(const std::vector<std::vector<double>>& weights);
+
+    /// The cost of one experiment, as the race sees it (exposed for tests).
+    double cost(const std::string& fsm, const std::vector<std::vector<double>>& weights, int instance,
+                std::uint64_t seed) const;
+
+private:
+    Mission mission_;
+    sim::Arena arena_;
+    tuning::Scenario scenario_;
+    Objective objective_;
+    std::string log_;
+    std::function<void(const tuning::TuningProgress&)> progress_;
+    std::stop_token stop_;
+};
+
+} // namespace dtf::core::design

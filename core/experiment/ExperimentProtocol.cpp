@@ -1,0 +1,311 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/experiment/ExperimentProtocol.h"
+
+#include "core/mission/MissionFile.h"
+#include "sim/io/AtomicFile.h"
+#include "sim/io/ReadFile.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+namespace dtf::core::experiment {
+
+namespace fs = std::filesystem;
+using design::DesignMethod;
+
+const std::vector<std::string>& ProtocolPreset::paperMissions() {
+    static const std::vector<std::string> all{"AB", "BA", "CB", "BC", "CD", "DC",
+                                              "EA", "AE", "BE", "EB", "DE", "ED"};
+    return all;
+}
+
+std::optional<ProtocolPreset> ProtocolPreset::named(const std::string& name) {
+    ProtocolPreset p;
+    p.name = name;
+    p.missions = paperMissions();
+    if (name == "paper") {
+        return p; // the defaults are the paper's
+    }
+    if (name == "quick") {
+        // 12 missions x 5 designs x (DTF-MO + DTF-2SO) x 4 x 2,500 experiments: about 4 hours on 2 cores.
+        p.designs = 5;
+        p.iterations = 4;
+        p.budget = 2'500;
+        return p;
+    }
+    if (name == "smoke") {
+        // One design per mission and method on two short races: a few minutes for all 12 missions.
+        p.designs = 1;
+        p.iterations = 2;
+        p.budget = 300;
+        p.raceIterations = 2;
+        p.estimationRuns = 5;
+        p.scoreRuns = 5;
+        return p;
+    }
+    return std::nullopt;
+}
+
+nlohmann::json ProtocolPreset::json() const {
+    nlohmann::json methodKeys = nlohmann::json::array();
+    for (DesignMethod m : methods) {
+        methodKeys.push_back(std::string(design::methodKey(m)));
+    }
+    return {{"protocol", name},
+            {"iterations", iterations},
+            {"budget", budget},
+            {"raceIterations", raceIterations},
+            {"estimationRuns", estimationRuns},
+            {"scoreRuns", scoreRuns},
+            {"methods", methodKeys}};
+}
+
+ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missionsFolder, std::string out)
+    : preset_(std::move(preset)), missions_(std::move(missionsFolder)), out_(std::move(out)) {
+    const fs::path marker = fs::path(out_) / "protocol.json";
+    nlohmann::json mine = preset_.json();
+    mine["format"] = "dtf-experiment";
+    mine["version"] = 1;
+    if (fs::exists(marker)) {
+        const std::optional<std::string> text = sim::readFile(marker.string());
+        nlohmann::json theirs = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
+        if (theirs != mine) {
+            throw std::invalid_argument(out_ + " holds an experiment of other settings (" + marker.string() +
+                                        ": protocol " +
+                                        (theirs.is_object() ? theirs.value("protocol", "?") : "unreadable") +
+                                        "): choose another --out");
+        }
+    } else if (fs::exists(out_) && !(fs::is_directory(out_) && fs::is_empty(out_))) {
+        throw std::invalid_argument(out_ + " exists and holds no experiment: choose another --out");
+    }
+    for (const std::string& m : preset_.missions) {
+        const fs::path file = fs::path(missions_) / (m + ".json");
+        if (!fs::exists(file)) {
+            throw std::invalid_argument("--missions: no mission " + m + " (" + file.string() +
+                                        " is missing)");
+        }
+    }
+    for (int n = 1; n <= preset_.designs; ++n) {
+        for (const std::string& m : preset_.missions) {
+            for (DesignMethod method : preset_.methods) {
+                entries_.push_back({m, method, n,
+                                    (fs::path(out_) / "runs" / m / std::string(design::methodKey(method)) /
+                                     ("design-" + std::to_string(n)))
+                                        .string()});
+            }
+        }
+    }
+    std::error_code ec;
+    fs::create_directories(out_, ec);
+    if (ec) {
+        throw std::invalid_argument(out_ + ": cannot create the folder (" + ec.message() + ")");
+    }
+    sim::AtomicFile::writeAll(marker.string(), mine.dump(2) + "\n");
+}
+
+bool ExperimentProtocol::run() {
+    std::map<std::string, Mission> missions;
+    int index = 0;
+    for (const ExperimentEntry& e : entries_) {
+        ++index;
+        if (fs::exists(fs::path(e.folder) / "result.json")) {
+            continue;
+        }
+        if (start_) {
+            start_(e, index, static_cast<int>(entries_.size()));
+        }
+        const std::string missionPath = (fs::path(missions_) / (e.mission + ".json")).string();
+        std::optional<design::DemonstrationDesign> d;
+        if (fs::exists(fs::path(e.folder) / "settings.json")) {
+            d.emplace(design::DemonstrationDesign::open(e.folder));
+        } else {
+            if (!missions.count(e.mission)) {
+                missions.emplace(e.mission, MissionFile::load(missionPath));
+            }
+            design::DesignSettings s;
+            s.missionPath = missionPath;
+            s.method = e.method;
+            s.iterations = preset_.iterations;
+            s.budget = preset_.budget;
+            s.raceIterations = preset_.raceIterations;
+            s.seed = static_cast<std::uint64_t>(e.design);
+            s.estimationRuns = preset_.estimationRuns;
+            s.scoreRuns = preset_.scoreRuns;
+            s.baselineFolder = (fs::path(missions_) / "baseline").string();
+            d.emplace(design::DemonstrationDesign::create(e.folder, s, missions.at(e.mission)));
+        }
+        d->setThreads(threads_);
+        d->setStopToken(stop_);
+        if (progress_) {
+            d->onProgress(progress_);
+        }
+        if (d->run().is_null()) {
+            return false;
+        }
+        writeResults(out_);
+    }
+    writeResults(out_);
+    return true;
+}
+
+nlohmann::json ExperimentProtocol::collect(const std::string& out) {
+    nlohmann::json designs = nlohmann::json::array();
+    const fs::path runs = fs::path(out) / "runs";
+    if (!fs::exists(runs)) {
+        return {{"designs", designs}};
+    }
+    std::vector<fs::path> folders;
+    for (const auto& f : fs::recursive_directory_iterator(runs)) {
+        if (f.is_regular_file() && f.path().filename() == "result.json") {
+            folders.push_back(f.path().parent_path());
+        }
+    }
+    std::sort(folders.begin(), folders.end());
+    for (const fs::path& folder : folders) {
+        const nlohmann::json r = design::DemonstrationDesign::readResult(folder.string());
+        nlohmann::json d;
+        d["mission"] = r["mission"];
+        d["method"] = r["method"];
+        d["design"] = r["seed"];
+        d["folder"] = fs::relative(folder, out).string();
+        d["score"] = r["score"];
+        d["best"] = r["best"];
+        nlohmann::json its = nlohmann::json::array();
+        for (const nlohmann::json& it : design::DemonstrationDesign::readIterations(folder.string())) {
+            its.push_back({{"loop", it["loop"]},
+                           {"iteration", it["iteration"]},
+                           {"weights", it["weights"]},
+                           {"margins", it["margins"]},
+                           {"distances", it["distances"]},
+                           {"l2", it["l2"]}});
+        }
+        d["iterations"] = its;
+        designs.push_back(d);
+    }
+    nlohmann::json all;
+    const std::optional<std::string> marker = sim::readFile((fs::path(out) / "protocol.json").string());
+    all["protocol"] = marker ? nlohmann::json::parse(*marker, nullptr, false) : nlohmann::json();
+    all["designs"] = designs;
+    return all;
+}
+
+std::string ExperimentProtocol::csv(const nlohmann::json& results) {
+    // One row per design ("final": the fresh-seed score) and per apprenticeship iteration ("iteration":
+    // what the design saw). DTF-2SO's loop 1 fills the sub-mission-1 columns, loop 2 those of 2.
+    constexpr int kFeatures = 80;
+    std::string s = "mission,method,design,row,loop,iteration,d1,d2,l2,t1,t2";
+    for (int k = 1; k <= 2; ++k) {
+        for (int i = 1; i <= kFeatures; ++i) {
+            s += ",w" + std::to_string(k) + "_" + std::to_string(i);
+        }
+    }
+    s += "\n";
+    const auto number = [](double v) {
+        char t[32];
+        std::snprintf(t, sizeof t, "%.9g", v);
+        return std::string(t);
+    };
+    for (const nlohmann::json& d : results["designs"]) {
+        const std::string head = d["mission"].get<std::string>() + "," + d["method"].get<std::string>() +
+                                 "," + std::to_string(d["design"].get<long long>()) + ",";
+        const nlohmann::json& score = d["score"];
+        std::string row = head + "final,,,";
+        for (int k = 0; k < 2; ++k) {
+            row +=
+                (k < static_cast<int>(score["distances"].size()) ? number(score["distances"][k]) : "") + ",";
+        }
+        row += number(score["l2"]) + ",,";
+        row += std::string(2 * kFeatures, ',');
+        s += row + "\n";
+        for (const nlohmann::json& it : d["iterations"]) {
+            const int loop = it["loop"];
+            const bool twoLoops = d["method"] == "2so";
+            // Which sub-mission columns this iteration's vectors go in.
+            const int first = twoLoops ? loop - 1 : 0;
+            std::string dcol[2], tcol[2], wcol[2];
+            for (std::size_t k = 0; k < it["distances"].size(); ++k) {
+                const std::size_t c = static_cast<std::size_t>(first) + k;
+                if (c > 1) {
+                    break;
+                }
+                dcol[c] = number(it["distances"][k]);
+                if (k < it["margins"].size()) {
+                    tcol[c] = number(it["margins"][k]);
+                }
+            }
+            for (std::size_t k = 0; k < it["weights"].size(); ++k) {
+                const std::size_t c = static_cast<std::size_t>(first) + k;
+                if (c > 1) {
+                    break;
+                }
+                for (const nlohmann::json& w : it["weights"][k]) {
+                    wcol[c] += ',';
+                    wcol[c] += number(w);
+                }
+            }
+            for (std::string& w : wcol) {
+                if (w.empty()) {
+                    w = std::string(kFeatures, ',');
+                }
+            }
+            s += head + "iteration," + std::to_string(loop) + "," +
+                 std::to_string(it["iteration"].get<int>()) + "," + dcol[0] + "," + dcol[1] + "," +
+                 (twoLoops ? "" : number(it["l2"])) + "," + tcol[0] + "," + tcol[1] + wcol[0] + wcol[1] +
+                 "\n";
+        }
+    }
+    return s;
+}
+
+void ExperimentProtocol::writeResults(const std::string& out) {
+    const nlohmann::json r = collect(out);
+    sim::AtomicFile::writeAll((fs::path(out) / "results.json").string(), r.dump(1) + "\n");
+    sim::AtomicFile::writeAll((fs::path(out) / "results.csv").string(), csv(r));
+}
+
+std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
+    std::map<std::string, std::map<std::string, std::vector<double>>> l2; // mission -> method -> L2s
+    std::vector<std::string> missionOrder;
+    for (const nlohmann::json& d : results["designs"]) {
+        const std::string m = d["mission"];
+        if (!l2.count(m)) {
+            missionOrder.push_back(m);
+        }
+        l2[m][d["method"].get<std::string>()].push_back(d["score"]["l2"].get<double>());
+    }
+    const auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    };
+    std::string s = "median L2 on fresh seeds (designs)\nmission";
+    const std::vector<DesignMethod>& methods = design::allMethods();
+    for (DesignMethod m : methods) {
+        char t[64];
+        std::snprintf(t, sizeof t, " %16s", std::string(design::methodLabel(m)).c_str());
+        s += t;
+    }
+    s += "\n";
+    for (const std::string& m : missionOrder) {
+        char t[64];
+        std::snprintf(t, sizeof t, "%-7s", m.c_str());
+        s += t;
+        for (DesignMethod method : methods) {
+            const auto it = l2[m].find(std::string(design::methodKey(method)));
+            if (it == l2[m].end()) {
+                std::snprintf(t, sizeof t, " %16s", "-");
+            } else {
+                std::snprintf(t, sizeof t, " %11.3f (%2zu)", median(it->second), it->second.size());
+            }
+            s += t;
+        }
+        s += "\n";
+    }
+    return s;
+}
+
+} // namespace dtf::core::experiment

@@ -1,0 +1,84 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/design/DemonstrationDesign.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <optional>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+namespace dtf::core::experiment {
+
+/// The budgets of a protocol: how many designs of each method per mission, and each design's settings.
+struct ProtocolPreset {
+    std::string name;
+    std::vector<std::string> missions; ///< by default
+    int designs = 10;
+    int iterations = 15;
+    long long budget = 100'000;
+    int raceIterations = 0;
+    int estimationRuns = 10;
+    int scoreRuns = 10;
+    std::vector<design::DesignMethod> methods{design::DesignMethod::Mo, design::DesignMethod::TwoSo,
+                                              design::DesignMethod::Manual};
+
+    /// paper: the paper's protocol (12 missions x 10 designs, 15 iterations of 100,000 experiments); quick:
+    /// the same shape in a few hours on a 2-core machine; smoke: a few minutes, to see that all works.
+    static std::optional<ProtocolPreset> named(const std::string& name);
+    static const std::vector<std::string>& paperMissions();
+    nlohmann::json json() const;
+};
+
+/// One design of an experiment, as the results file lists it.
+struct ExperimentEntry {
+    std::string mission;
+    design::DesignMethod method = design::DesignMethod::Mo;
+    int design = 0; ///< 1 ...
+    std::string folder;
+};
+
+/// The experimental protocol of the paper on the command line: every mission x method x design in its
+/// own run folder under `out`/runs/, skipped when finished and resumed when begun, so rerunning the same
+/// command after a kill continues where it stopped; after each design the results are written again to
+/// `out`/results.json and `out`/results.csv.
+class ExperimentProtocol {
+public:
+    /// Throws std::invalid_argument when `out` holds an experiment of other settings, or a mission is
+    /// not in missionsFolder.
+    ExperimentProtocol(ProtocolPreset preset, std::string missionsFolder, std::string out);
+
+    const std::vector<ExperimentEntry>& entries() const { return entries_; }
+    void setThreads(int t) { threads_ = t; }
+    void onDesignStart(std::function<void(const ExperimentEntry&, int index, int count)> f) {
+        start_ = std::move(f);
+    }
+    void onProgress(std::function<void(const design::DesignProgress&)> f) { progress_ = std::move(f); }
+    void setStopToken(std::stop_token t) { stop_ = std::move(t); }
+
+    /// Runs what is not done yet; false when stopped by the stop token.
+    bool run();
+
+    /// The results of every finished design under `out` (JSON and CSV), written atomically.
+    static nlohmann::json collect(const std::string& out);
+    static void writeResults(const std::string& out);
+    static std::string csv(const nlohmann::json& results);
+    /// Median fresh-seed L2 per mission and method, as a text table.
+    static std::string medianTable(const nlohmann::json& results);
+
+private:
+    ProtocolPreset preset_;
+    std::string missions_;
+    std::string out_;
+    std::vector<ExperimentEntry> entries_;
+    int threads_ = 0;
+    std::function<void(const ExperimentEntry&, int, int)> start_;
+    std::function<void(const design::DesignProgress&)> progress_;
+    std::stop_token stop_;
+};
+
+} // namespace dtf::core::experiment

@@ -1,0 +1,344 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Designs from demonstrations (issue 6): settings that cannot work are refused before anything is
+// written; the same seed gives the same design on 1 or 2 threads; a run stopped in its second iteration
+// resumes to the same result file; the result is the iteration of smallest L2; the experiment protocol
+// skips what is done and writes its results. (tst_rewardlearning checks what the rewards learn.)
+#include "core/control/FsmString.h"
+#include "core/design/DemonstrationDesign.h"
+#include "core/design/ManualBaseline.h"
+#include "core/experiment/ExperimentProtocol.h"
+#include "core/mission/MissionFile.h"
+#include "sim/io/AtomicFile.h"
+#include "sim/io/ReadFile.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <filesystem>
+#include <stop_token>
+
+using namespace dtf;
+using namespace dtf::core::design;
+namespace fs = std::filesystem;
+
+#ifndef DTF_MISSIONS_DIR
+#error "DTF_MISSIONS_DIR must name the shipped missions folder"
+#endif
+
+namespace {
+std::string shipped(const std::string& name) {
+    return std::string(DTF_MISSIONS_DIR) + "/" + name + ".json";
+}
+
+std::string text(const std::string& path) {
+    return sim::readFile(path).value_or("<missing " + path + ">");
+}
+
+/// Mission DE at a tenth of its length (6 s + 6 s, the walls switching at 6 s): the same design code at a
+/// tenth of the cost.
+core::Mission shortDE() {
+    core::Mission m = core::MissionFile::load(shipped("DE"));
+    m.duration = 12.0;
+    m.subMissions[0].end = 6.0;
+    m.subMissions[1].end = 12.0;
+    for (auto& e : m.walls) {
+        if (e.time > 0.0) {
+            e.time = 6.0;
+        }
+    }
+    return m;
+}
+
+/// Two iterations of one-iteration races of 60 experiments.
+DesignSettings tiny(DesignMethod method) {
+    DesignSettings s;
+    s.missionPath = shipped("DE");
+    s.method = method;
+    s.iterations = 2;
+    s.budget = 60;
+    s.raceIterations = 1;
+    s.seed = 7;
+    s.estimationRuns = 2;
+    s.scoreRuns = 2;
+    return s;
+}
+
+nlohmann::json runIn(const std::string& folder, const DesignSettings& s, const core::Mission& m,
+                     int threads) {
+    DemonstrationDesign d = DemonstrationDesign::create(folder, s, m);
+    d.setThreads(threads);
+    return d.run();
+}
+
+} // namespace
+
+class TestDesign : public QObject {
+    Q_OBJECT
+
+private slots:
+    void subMissionAlone();
+    void refusedSettings_data();
+    void refusedSettings();
+    void occupiedFolderIsNotOverwritten();
+    void sameSeedSameDesignOnOneOrTwoThreads_data();
+    void sameSeedSameDesignOnOneOrTwoThreads();
+    void stoppedInSecondIterationResumesToSameResult();
+    void manualBaselineIsTheShippedMachines();
+    void protocolSkipsWhatIsDoneAndWritesResults();
+};
+
+void TestDesign::subMissionAlone() {
+    const core::Mission ab = core::MissionFile::load(shipped("AB"));
+    for (std::size_t k = 0; k < 2; ++k) {
+        const core::Mission one = ab.alone(k);
+        QCOMPARE(one.subMissions.size(), std::size_t{1});
+        QCOMPARE(one.subMissions[0].label, ab.subMissions[k].label);
+        QCOMPARE(one.duration, 60.0);
+        QCOMPARE(one.subMissions[0].end, 60.0);
+        QCOMPARE(one.subMissions[0].demonstrations.size(), ab.subMissions[k].demonstrations.size());
+        // Walls red (then blue) except the green corner, from the first step of each.
+        const sim::Arena arena = one.arena();
+        std::vector<sim::Colour> at0(arena.blocks().size()), at59(arena.blocks().size());
+        arena.schedule().coloursAt(0.0, at0.data(), static_cast<int>(at0.size()));
+        arena.schedule().coloursAt(59.9, at59.data(), static_cast<int>(at59.size()));
+        QVERIFY(at0 == at59);
+        const sim::Colour other = k == 0 ? sim::Colour::Red : sim::Colour::Blue;
+        QCOMPARE(std::count(at0.begin(), at0.end(), sim::Colour::Green), std::ptrdiff_t{4});
+        QCOMPARE(std::count(at0.begin(), at0.end(), other), std::ptrdiff_t{20});
+    }
+    QVERIFY_THROWS_EXCEPTION(std::out_of_range, ab.alone(2));
+}
+
+void TestDesign::refusedSettings_data() {
+    QTest::addColumn<QString>("mission");
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<int>("iterations");
+    QTest::addColumn<long long>("budget");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("composite method, one sub-mission") << "A"
+                                                       << "mo" << 15 << 100000LL << "has 1";
+    QTest::newRow("2so, one sub-mission") << "A"
+                                          << "2so" << 15 << 100000LL << "two sub-missions";
+    QTest::newRow("budget below one race") << "AB"
+                                           << "mo" << 15 << 1000LL << "at least 1350";
+    QTest::newRow("rank budget below one race") << "AB"
+                                                << "mo-rank" << 15 << 5000LL << "below one race";
+    QTest::newRow("no iterations") << "AB"
+                                   << "2so" << 0 << 100000LL << "--iterations";
+}
+
+void TestDesign::refusedSettings() {
+    QFETCH(QString, mission);
+    QFETCH(QString, method);
+    QFETCH(int, iterations);
+    QFETCH(long long, budget);
+    QFETCH(QString, message);
+    QTemporaryDir tmp;
+    const std::string folder = (fs::path(tmp.path().toStdString()) / "run").string();
+    DesignSettings s;
+    s.missionPath = shipped(mission.toStdString());
+    s.method = *methodFromKey(method.toStdString());
+    s.iterations = iterations;
+    s.budget = budget;
+    try {
+        DemonstrationDesign::create(folder, s, core::MissionFile::load(s.missionPath));
+        QFAIL("accepted");
+    } catch (const DesignSettingsError& e) {
+        QVERIFY2(std::string(e.what()).find(message.toStdString()) != std::string::npos, e.what());
+    }
+    QVERIFY(!fs::exists(folder)); // nothing written
+}
+
+void TestDesign::occupiedFolderIsNotOverwritten() {
+    QTemporaryDir tmp;
+    const std::string folder = tmp.path().toStdString() + "/run";
+    const core::Mission m = shortDE();
+    DemonstrationDesign::create(folder, tiny(DesignMethod::Mo), m);
+    const std::string before = text(folder + "/settings.json");
+    DesignSettings other = tiny(DesignMethod::TwoSo);
+    other.seed = 99;
+    try {
+        DemonstrationDesign::create(folder, other, m);
+        QFAIL("accepted");
+    } catch (const RunFolderError& e) {
+        QVERIFY2(std::string(e.what()).find("holds another run") != std::string::npos, e.what());
+    }
+    QCOMPARE(text(folder + "/settings.json"), before);
+    // A folder with anything else in it is not a place for a run either.
+    const std::string stranger = tmp.path().toStdString() + "/stranger";
+    fs::create_directories(stranger);
+    sim::AtomicFile::writeAll(stranger + "/notes.txt", "mine\n");
+    QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::create(stranger, other, m));
+    QCOMPARE(text(stranger + "/notes.txt"), std::string("mine\n"));
+    QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::open(stranger));
+}
+
+void TestDesign::sameSeedSameDesignOnOneOrTwoThreads_data() {
+    QTest::addColumn<QString>("method");
+    QTest::newRow("DTF-MO") << "mo";
+    QTest::newRow("DTF-2SO") << "2so";
+    QTest::newRow("DTF-MO-rank") << "mo-rank";
+}
+
+void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
+    QFETCH(QString, method);
+    QTemporaryDir tmp;
+    const core::Mission m = shortDE();
+    DesignSettings s = tiny(*methodFromKey(method.toStdString()));
+    if (s.method == DesignMethod::MoRank) {
+        s.budget = 200; // its race tests first after 10 entries
+    }
+    const std::string one = tmp.path().toStdString() + "/one", two = tmp.path().toStdString() + "/two";
+    const nlohmann::json r1 = runIn(one, s, m, 1);
+    const nlohmann::json r2 = runIn(two, s, m, 2);
+    QCOMPARE(text(one + "/result.json"), text(two + "/result.json"));
+    QCOMPARE(text(one + "/iterations.jsonl"), text(two + "/iterations.jsonl"));
+    QCOMPARE(text(one + "/controller.json"), text(two + "/controller.json"));
+
+    // Every loop has its iterations 0..2, each learned iteration with one w per sub-mission it designs
+    // for, w changing from iteration to iteration; the result is the iteration of smallest L2.
+    const auto lines = DemonstrationDesign::readIterations(one);
+    const int loops = s.method == DesignMethod::TwoSo ? 2 : 1;
+    QCOMPARE(static_cast<int>(lines.size()), loops * (s.iterations + 1));
+    QCOMPARE(static_cast<int>(r1["best"].size()), loops);
+    for (int loop = 1; loop <= loops; ++loop) {
+        std::vector<nlohmann::json> its;
+        for (const auto& l : lines) {
+            if (l["loop"] == loop) {
+                its.push_back(l);
+            }
+        }
+        QCOMPARE(static_cast<int>(its.size()), s.iterations + 1);
+        QVERIFY(its[0]["weights"].empty());
+        QCOMPARE(its[1]["weights"].size(), std::size_t(loops == 2 ? 1 : 2));
+        QVERIFY(its[1]["weights"] != its[2]["weights"]);
+        std::size_t best = 0;
+        for (std::size_t i = 0; i < its.size(); ++i) {
+            if (its[i]["l2"].get<double>() < its[best]["l2"].get<double>()) {
+                best = i;
+            }
+        }
+        const nlohmann::json& b = r1["best"][static_cast<std::size_t>(loop - 1)];
+        QCOMPARE(b["iteration"].get<int>(), static_cast<int>(best));
+        QVERIFY(b["controller"] == its[best]["controller"]);
+    }
+    // The controller file holds the best machine(s), joined by the switch for DTF-2SO.
+    const core::ControllerDescription c = core::ControllerDescription::load(one + "/controller.json");
+    QCOMPARE(c.switched(), loops == 2);
+    QCOMPARE(core::formatFsmString(c.first),
+             core::formatFsmString(core::parseFsmString(r1["best"][0]["controller"].get<std::string>())));
+    QCOMPARE(r1["score"]["distances"].size(), std::size_t{2});
+    QVERIFY(r1["score"]["l2"].get<double>() > 0.0);
+    // Another seed, another design.
+    s.seed = 8;
+    const nlohmann::json r3 = runIn(tmp.path().toStdString() + "/three", s, m, 2);
+    QVERIFY(r3["score"] != r1["score"]);
+}
+
+void TestDesign::stoppedInSecondIterationResumesToSameResult() {
+    QTemporaryDir tmp;
+    const core::Mission m = shortDE();
+    const DesignSettings s = tiny(DesignMethod::TwoSo);
+    const std::string whole = tmp.path().toStdString() + "/whole", cut = tmp.path().toStdString() + "/cut";
+    runIn(whole, s, m, 2);
+
+    std::stop_source stop;
+    {
+        DemonstrationDesign d = DemonstrationDesign::create(cut, s, m);
+        d.setThreads(2);
+        d.setStopToken(stop.get_token());
+        // Stop in the middle of the second iteration's race of the first loop.
+        d.onProgress([&](const DesignProgress& p) {
+            if (p.loop == 1 && p.iteration == 2 && p.race.used >= 10) {
+                stop.request_stop();
+            }
+        });
+        QVERIFY(d.run().is_null());
+    }
+    QVERIFY(!fs::exists(cut + "/result.json"));
+    QCOMPARE(DemonstrationDesign::readIterations(cut).size(), std::size_t{2}); // iterations 0 and 1
+    QVERIFY(fs::exists(cut + "/races/loop-1-iteration-2.jsonl.checkpoint"));
+    {
+        DemonstrationDesign d = DemonstrationDesign::open(cut);
+        d.setThreads(1);
+        QVERIFY(!d.run().is_null());
+    }
+    QCOMPARE(text(cut + "/result.json"), text(whole + "/result.json"));
+    QCOMPARE(text(cut + "/iterations.jsonl"), text(whole + "/iterations.jsonl"));
+    // A finished run resumed again changes nothing.
+    DemonstrationDesign again = DemonstrationDesign::open(cut);
+    QVERIFY(again.finished());
+    QVERIFY(again.run() == DemonstrationDesign::readResult(whole));
+}
+
+void TestDesign::manualBaselineIsTheShippedMachines() {
+    QTemporaryDir tmp;
+    const core::Mission m = shortDE();
+    DesignSettings s = tiny(DesignMethod::Manual);
+    const nlohmann::json r = runIn(tmp.path().toStdString() + "/manual", s, m, 2);
+    const core::ControllerDescription c = manualBaseline(m, defaultBaselineFolder(shipped("DE")));
+    QVERIFY(c.switched());
+    QVERIFY(r["controller"] == c.json());
+    QCOMPARE(r["iterations"].get<int>(), 0);
+    QVERIFY(DemonstrationDesign::readIterations(tmp.path().toStdString() + "/manual").empty());
+    // A missing machine is named.
+    s.baselineFolder = tmp.path().toStdString() + "/nowhere";
+    try {
+        runIn(tmp.path().toStdString() + "/manual2", s, m, 1);
+        QFAIL("accepted");
+    } catch (const core::ControllerFileError& e) {
+        QVERIFY2(std::string(e.what()).find("nowhere/D.json") != std::string::npos, e.what());
+    }
+}
+
+void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {
+    QTemporaryDir tmp;
+    const std::string missions = tmp.path().toStdString() + "/missions";
+    fs::create_directories(missions + "/baseline");
+    core::MissionFile::save(shortDE(), missions + "/DE.json");
+    for (const char* label : {"D", "E"}) {
+        fs::copy_file(std::string(DTF_MISSIONS_DIR) + "/baseline/" + label + ".json",
+                      missions + "/baseline/" + label + ".json");
+    }
+    core::experiment::ProtocolPreset p;
+    p.name = "test";
+    p.missions = {"DE"};
+    p.designs = 2;
+    p.iterations = 1;
+    p.budget = 60;
+    p.raceIterations = 1;
+    p.estimationRuns = 2;
+    p.scoreRuns = 2;
+    const std::string out = tmp.path().toStdString() + "/experiment";
+    core::experiment::ExperimentProtocol first(p, missions, out);
+    QCOMPARE(first.entries().size(), std::size_t{6});
+    int started = 0;
+    first.onDesignStart([&](const auto&, int, int) { ++started; });
+    QVERIFY(first.run());
+    QCOMPARE(started, 6);
+    const std::string json = text(out + "/results.json"), csv = text(out + "/results.csv");
+    const nlohmann::json r = nlohmann::json::parse(json);
+    QCOMPARE(r["designs"].size(), std::size_t{6});
+    // 6 final rows, and per design iterations 0..1 (DTF-2SO: two loops; manual: none): header + 6 + 2*(2 +
+    // 4).
+    QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), std::ptrdiff_t{1 + 6 + 2 * (2 + 4)});
+    QVERIFY(csv.rfind("mission,method,design,row,loop,iteration,d1,d2,l2,t1,t2,w1_1,", 0) == 0);
+    QVERIFY(csv.find("\nDE,manual,2,final,,,") != std::string::npos);
+    const std::string table = core::experiment::ExperimentProtocol::medianTable(r);
+    QVERIFY2(table.find("DE") != std::string::npos && table.find("( 2)") != std::string::npos, table.c_str());
+
+    // Rerun: nothing left to do, the same results.
+    core::experiment::ExperimentProtocol again(p, missions, out);
+    started = 0;
+    again.onDesignStart([&](const auto&, int, int) { ++started; });
+    QVERIFY(again.run());
+    QCOMPARE(started, 0);
+    QCOMPARE(text(out + "/results.json"), json);
+    // Other settings in the same folder are refused.
+    p.budget = 80;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::experiment::ExperimentProtocol(p, missions, out));
+}
+
+QTEST_GUILESS_MAIN(TestDesign)
+#include "tst_design.moc"
