@@ -4,10 +4,9 @@
 
 #include "core/control/ControllerFile.h"
 #include "core/control/FsmString.h"
+#include "core/design/ManualBaseline.h"
 #include "sim/control/StateMachineController.h"
-#include "sim/control/SwitchedController.h"
 
-#include <filesystem>
 #include <stdexcept>
 
 namespace dtf::app {
@@ -41,25 +40,13 @@ sim::ControllerFactory ControllerChoice::factory(const core::Mission* mission,
     if (!baseline || mission == nullptr) {
         throw std::invalid_argument("no controller given: use --fsm, --controller or --baseline");
     }
-    // missions/AB.json -> missions/baseline/A.json and B.json.
-    const std::filesystem::path folder = std::filesystem::path(missionPath).parent_path() / "baseline";
-    std::vector<sim::StateMachine> machines;
-    for (const core::SubMission& s : mission->subMissions) {
-        const std::string file = (folder / (s.label + ".json")).string();
-        try {
-            machines.push_back(core::ControllerDescription::load(file).first);
-        } catch (const core::ControllerFileError& e) {
-            throw std::invalid_argument(std::string("--baseline: ") + e.what());
-        }
+    // missions/AB.json -> missions/baseline/A.json and B.json, joined by the switch.
+    try {
+        return core::design::manualBaseline(*mission, core::design::defaultBaselineFolder(missionPath))
+            .factory();
+    } catch (const core::ControllerFileError& e) {
+        throw std::invalid_argument(std::string("--baseline: ") + e.what());
     }
-    if (machines.size() == 1) {
-        return sim::StateMachineController::factory(machines[0]);
-    }
-    if (machines.size() == 2) {
-        return sim::SwitchedController::factory(machines[0], machines[1]);
-    }
-    throw std::invalid_argument("--baseline: the switch joins two sub-missions; this mission has " +
-                                std::to_string(machines.size()));
 }
 
 } // namespace dtf::app

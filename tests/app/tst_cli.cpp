@@ -7,6 +7,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -106,6 +107,11 @@ private slots:
     void tuneKilledAndResumed();
     void tuneBadInput_data();
     void tuneBadInput();
+    void designBadInput_data();
+    void designBadInput();
+    void designRefusesAFolderHoldingAnotherRun();
+    void designKilledInSecondIterationResumes();
+    void experimentSmokeOnOneMission();
 };
 
 void TestCli::simulatePrintsPoses() {
@@ -603,7 +609,8 @@ void TestCli::tuneKilledAndResumed() {
     p.kill(); // SIGKILL, in the middle of the run
     p.waitForFinished();
     const int before = readAll(cut).count(QLatin1Char('\n'));
-    const int total = QJsonDocument::fromJson(a.out.toUtf8()).object().value(QStringLiteral("experiments")).toInt();
+    const int total =
+        QJsonDocument::fromJson(a.out.toUtf8()).object().value(QStringLiteral("experiments")).toInt();
     QVERIFY2(before >= 150 && before < total, qPrintable(QString("%1 of %2").arg(before).arg(total)));
     const Run again = runDtf(base + QStringList{cut});
     QCOMPARE(again.exitCode, 2); // the log exists: resuming must be asked for
@@ -662,6 +669,211 @@ void TestCli::tuneBadInput() {
     QCOMPARE(r.exitCode, 2);
     QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
     QVERIFY2(r.err.contains(named), qPrintable(r.err));
+}
+
+namespace {
+/// Mission DE at a tenth of its length (6 s + 6 s, the walls switching at 6 s), written to `path`.
+void writeShortDE(const QString& path) {
+    QJsonObject m =
+        QJsonDocument::fromJson(readAll(QStringLiteral(DTF_MISSIONS_DIR "/DE.json")).toUtf8()).object();
+    m[QStringLiteral("duration")] = 12.0;
+    QJsonArray subs = m[QStringLiteral("subMissions")].toArray();
+    for (int k = 0; k < 2; ++k) {
+        QJsonObject sub = subs[k].toObject();
+        sub[QStringLiteral("end")] = 6.0 * (k + 1);
+        subs[k] = sub;
+    }
+    m[QStringLiteral("subMissions")] = subs;
+    QJsonObject arena = m[QStringLiteral("arena")].toObject();
+    QJsonArray walls = arena[QStringLiteral("walls")].toArray();
+    for (int i = 0; i < walls.size(); ++i) {
+        QJsonObject e = walls[i].toObject();
+        if (e[QStringLiteral("from")].toDouble() > 0.0) {
+            e[QStringLiteral("from")] = 6.0;
+        }
+        walls[i] = e;
+    }
+    arena[QStringLiteral("walls")] = walls;
+    m[QStringLiteral("arena")] = arena;
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(QJsonDocument(m).toJson());
+}
+
+QStringList tinyDesign(const QString& mission, const QString& method, const QString& out) {
+    return {QStringLiteral("design"),
+            QStringLiteral("--mission"),
+            mission,
+            QStringLiteral("--method"),
+            method,
+            QStringLiteral("--iterations"),
+            QStringLiteral("2"),
+            QStringLiteral("--budget"),
+            QStringLiteral("60"),
+            QStringLiteral("--race-iterations"),
+            QStringLiteral("1"),
+            QStringLiteral("--estimation-runs"),
+            QStringLiteral("2"),
+            QStringLiteral("--score-runs"),
+            QStringLiteral("2"),
+            QStringLiteral("--threads"),
+            QStringLiteral("2"),
+            QStringLiteral("--out"),
+            out};
+}
+} // namespace
+
+void TestCli::designBadInput_data() {
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("named");
+    const QString ab = QStringLiteral(DTF_MISSIONS_DIR "/AB.json");
+    const QString a = QStringLiteral(DTF_MISSIONS_DIR "/A.json");
+    const auto design = [](const QString& mission, const QString& method, const QStringList& more = {}) {
+        return QStringList{QStringLiteral("design"), QStringLiteral("--mission"), mission,
+                           QStringLiteral("--method"), method} +
+               more;
+    };
+    QTest::newRow("unknown method") << design(ab, QStringLiteral("mo2"))
+                                    << QStringLiteral("unknown method \"mo2\"");
+    QTest::newRow("one sub-mission, composite method")
+        << design(a, QStringLiteral("2so")) << QStringLiteral("mission A has 1");
+    QTest::newRow("budget below one race")
+        << design(ab, QStringLiteral("mo"), {QStringLiteral("--budget"), QStringLiteral("1000")})
+        << QStringLiteral("below one race");
+    QTest::newRow("no mission") << QStringList{QStringLiteral("design"), QStringLiteral("--method"),
+                                               QStringLiteral("mo")}
+                                << QStringLiteral("needs --mission");
+    QTest::newRow("missing mission file")
+        << design(QStringLiteral("/nonexistent/XY.json"), QStringLiteral("mo"))
+        << QStringLiteral("/nonexistent/XY.json");
+    QTest::newRow("resume of nothing") << QStringList{QStringLiteral("design"), QStringLiteral("--resume"),
+                                                      QStringLiteral("/nonexistent/run")}
+                                       << QStringLiteral("holds no design run");
+    QTest::newRow("bad budget") << design(ab, QStringLiteral("mo"),
+                                          {QStringLiteral("--budget"), QStringLiteral("lots")})
+                                << QStringLiteral("--budget");
+}
+
+void TestCli::designBadInput() {
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, named);
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("run"));
+    if (!arguments.contains(QStringLiteral("--resume"))) {
+        arguments << QStringLiteral("--out") << out;
+    }
+    const Run r = runDtf(arguments);
+    QVERIFY2(r.exitCode == 2, qPrintable(describe(r)));
+    QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
+    QVERIFY2(r.err.contains(named), qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(out)); // nothing written
+}
+
+void TestCli::designRefusesAFolderHoldingAnotherRun() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("run"));
+    const QString de = QStringLiteral(DTF_MISSIONS_DIR "/DE.json");
+    const Run first =
+        runDtf({QStringLiteral("design"), QStringLiteral("--mission"), de, QStringLiteral("--method"),
+                QStringLiteral("manual"), QStringLiteral("--score-runs"), QStringLiteral("2"),
+                QStringLiteral("--out"), out});
+    QVERIFY2(first.exitCode == 0, qPrintable(describe(first)));
+    QVERIFY2(first.out.startsWith(QStringLiteral("manual on DE, seed 1: L2 ")), qPrintable(first.out));
+    const QString result = readAll(out + QStringLiteral("/result.json"));
+    const Run second =
+        runDtf({QStringLiteral("design"), QStringLiteral("--mission"), de, QStringLiteral("--method"),
+                QStringLiteral("mo"), QStringLiteral("--out"), out});
+    QCOMPARE(second.exitCode, 2);
+    QVERIFY2(second.err.contains(QStringLiteral("holds another run")) &&
+                 second.err.contains(QStringLiteral("--resume")),
+             qPrintable(second.err));
+    QCOMPARE(readAll(out + QStringLiteral("/result.json")), result);
+    // Resuming a finished run prints its summary again and changes nothing.
+    const Run again = runDtf({QStringLiteral("design"), QStringLiteral("--resume"), out});
+    QVERIFY2(again.exitCode == 0 && again.out.startsWith(QStringLiteral("manual on DE")),
+             qPrintable(describe(again)));
+    QCOMPARE(readAll(out + QStringLiteral("/result.json")), result);
+}
+
+void TestCli::designKilledInSecondIterationResumes() {
+    QTemporaryDir dir;
+    const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
+    writeShortDE(mission);
+    const QString whole = dir.filePath(QStringLiteral("whole")), cut = dir.filePath(QStringLiteral("cut"));
+    const Run a = runDtf(tinyDesign(mission, QStringLiteral("mo"), whole));
+    QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
+    QVERIFY2(a.out.startsWith(QStringLiteral("DTF-MO on DE, seed 1: L2 ")), qPrintable(a.out));
+    QVERIFY2(a.err.contains(QStringLiteral("iteration 2/2")) && a.err.contains(QStringLiteral("experiments")),
+             qPrintable(a.err)); // the progress line
+
+    QProcess p;
+    p.setProgram(QStringLiteral(DTF_EXECUTABLE));
+    p.setArguments(tinyDesign(mission, QStringLiteral("mo"), cut));
+    p.start();
+    QVERIFY(p.waitForStarted());
+    // Kill once the second iteration's race has run a few experiments.
+    const QString race = cut + QStringLiteral("/races/loop-1-iteration-2.jsonl");
+    for (int i = 0; i < 3000 && readAll(race).count(QLatin1Char('\n')) < 12; ++i) {
+        QTest::qWait(10);
+    }
+    p.kill(); // SIGKILL
+    p.waitForFinished();
+    QVERIFY(!QFileInfo::exists(cut + QStringLiteral("/result.json")));
+    QCOMPARE(readAll(cut + QStringLiteral("/iterations.jsonl")).count(QLatin1Char('\n')),
+             2); // iterations 0, 1
+    const Run b = runDtf({QStringLiteral("design"), QStringLiteral("--resume"), cut,
+                          QStringLiteral("--threads"), QStringLiteral("1")});
+    QVERIFY2(b.exitCode == 0, qPrintable(describe(b)));
+    QCOMPARE(readAll(cut + QStringLiteral("/result.json")), readAll(whole + QStringLiteral("/result.json")));
+    QCOMPARE(readAll(cut + QStringLiteral("/iterations.jsonl")),
+             readAll(whole + QStringLiteral("/iterations.jsonl")));
+    QCOMPARE(readAll(cut + QStringLiteral("/controller.json")),
+             readAll(whole + QStringLiteral("/controller.json")));
+}
+
+void TestCli::experimentSmokeOnOneMission() {
+    // The experiment command on a folder of its own missions: one design of each method, results written,
+    // a rerun skips everything, a wrong protocol is refused.
+    QTemporaryDir dir;
+    QDir().mkpath(dir.filePath(QStringLiteral("missions/baseline")));
+    writeShortDE(dir.filePath(QStringLiteral("missions/DE.json")));
+    for (const char* label : {"D", "E"}) {
+        QFile::copy(QStringLiteral(DTF_MISSIONS_DIR "/baseline/") + QLatin1String(label) +
+                        QStringLiteral(".json"),
+                    dir.filePath(QStringLiteral("missions/baseline/")) + QLatin1String(label) +
+                        QStringLiteral(".json"));
+    }
+    const QString out = dir.filePath(QStringLiteral("experiment"));
+    const QStringList args{QStringLiteral("experiment"),
+                           QStringLiteral("--protocol"),
+                           QStringLiteral("smoke"),
+                           QStringLiteral("--missions"),
+                           QStringLiteral("DE"),
+                           QStringLiteral("--missions-dir"),
+                           dir.filePath(QStringLiteral("missions")),
+                           QStringLiteral("--out"),
+                           out};
+    const Run a = runDtf(args);
+    QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
+    QVERIFY2(a.out.contains(QStringLiteral("3 of 3 designs done")) &&
+                 a.out.contains(QStringLiteral("DTF-2SO")),
+             qPrintable(a.out));
+    const QString csv = readAll(out + QStringLiteral("/results.csv"));
+    QVERIFY(csv.startsWith(QStringLiteral("mission,method,design,row,loop,iteration,d1,d2,l2,t1,t2,w1_1,")));
+    QCOMPARE(csv.count(QStringLiteral(",final,")), 3);
+    const Run b = runDtf(args);
+    QVERIFY2(b.exitCode == 0 && !b.err.contains(QStringLiteral("# design")), qPrintable(describe(b)));
+    QCOMPARE(readAll(out + QStringLiteral("/results.csv")), csv);
+    const Run c =
+        runDtf({QStringLiteral("experiment"), QStringLiteral("--protocol"), QStringLiteral("quick"),
+                QStringLiteral("--missions"), QStringLiteral("DE"), QStringLiteral("--missions-dir"),
+                dir.filePath(QStringLiteral("missions")), QStringLiteral("--out"), out});
+    QCOMPARE(c.exitCode, 2);
+    QVERIFY2(c.err.contains(QStringLiteral("other settings")), qPrintable(c.err));
+    const Run d = runDtf({QStringLiteral("experiment"), QStringLiteral("--protocol"), QStringLiteral("huge"),
+                          QStringLiteral("--out"), dir.filePath(QStringLiteral("x"))});
+    QCOMPARE(d.exitCode, 2);
+    QVERIFY2(d.err.contains(QStringLiteral("unknown protocol \"huge\"")), qPrintable(d.err));
 }
 
 QTEST_GUILESS_MAIN(TestCli)
