@@ -9,7 +9,6 @@
 #include "core/design/RaceDesigner.h"
 #include "core/evaluation/Evaluation.h"
 #include "core/mission/MissionFile.h"
-#include "sim/control/StateMachineController.h"
 #include "sim/io/AtomicFile.h"
 #include "sim/io/ReadFile.h"
 
@@ -154,6 +153,8 @@ std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, 
     const Mission mission = loopMission(loop);
     const int threads =
         threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    SimulationPool& pool = *using_;
+    const int missionId = pool.addMission(mission);
     std::vector<std::vector<double>> expert;
     for (const SubMission& s : mission.subMissions) {
         expert.push_back(demonstrationMean(mission, s));
@@ -162,9 +163,9 @@ std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, 
         EvaluationSettings es;
         es.runs = settings_.estimationRuns;
         es.seed = runSeed(settings_.seed, kEstimateStream + loop);
-        es.threads = threads;
-        const Evaluation ev =
-            evaluate(mission, sim::StateMachineController::factory(parseFsmString(fsm)), es);
+        ControllerDescription c;
+        c.first = parseFsmString(fsm);
+        const Evaluation ev = evaluate(pool, missionId, mission, c.json().dump(), es);
         std::vector<std::vector<double>> mu;
         for (const SubMissionScore& s : ev.subMissions) {
             mu.push_back(s.mean);
@@ -180,7 +181,7 @@ std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, 
         scenario.nbIterations = settings_.raceIterations;
         scenario.seed = runSeed(settings_.seed, kRaceStream + 100 * loop + iteration);
         scenario.parallel = threads;
-        RaceDesigner race(mission, scenario, objective);
+        RaceDesigner race(pool, missionId, mission, scenario, objective);
         race.setLog(path("races/loop-" + std::to_string(loop) + "-iteration-" + std::to_string(iteration) +
                          ".jsonl"));
         race.setStopToken(stop_);
@@ -232,8 +233,8 @@ nlohmann::json DemonstrationDesign::finish(const ControllerDescription& controll
     EvaluationSettings es;
     es.runs = settings_.scoreRuns;
     es.seed = runSeed(settings_.seed, kScoreStream);
-    es.threads = threads_;
-    const Evaluation ev = evaluate(mission_, controller.factory(), es);
+    SimulationPool& pool = *using_;
+    const Evaluation ev = evaluate(pool, pool.addMission(mission_), mission_, controller.json().dump(), es);
     nlohmann::json score;
     score["runs"] = es.runs;
     for (const SubMissionScore& s : ev.subMissions) {
@@ -272,6 +273,11 @@ nlohmann::json DemonstrationDesign::run() {
         return readResult(folder_);
     }
     start_ = seconds();
+    std::unique_ptr<LocalSimulationPool> local;
+    if (pool_ == nullptr) {
+        local = std::make_unique<LocalSimulationPool>(threads_);
+    }
+    using_ = pool_ != nullptr ? pool_ : local.get();
     lines_.clear();
     used_ = 0;
     runHere_ = 0;

@@ -4,12 +4,14 @@
 
 #include "core/control/ControllerFile.h"
 #include "core/design/DesignSettings.h"
+#include "core/evaluation/SimulationPool.h"
 #include "core/learning/ApprenticeshipLearning.h"
 #include "core/tuning/IteratedRace.h"
 
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <stop_token>
 #include <string>
@@ -62,6 +64,8 @@ public:
     bool finished() const;
 
     void setThreads(int threads) { threads_ = threads; }
+    /// Where the simulations run (default: threads of this process, setThreads of them). Not owned.
+    void setPool(SimulationPool* pool) { pool_ = pool; }
     void onProgress(std::function<void(const DesignProgress&)> f) { progress_ = std::move(f); }
     /// Called after each apprenticeship iteration, with its loop (1 ...).
     void onIteration(std::function<void(int, const learning::LearningIteration&)> f) {
@@ -89,6 +93,8 @@ private:
     DesignSettings settings_;
     Mission mission_;
     int threads_ = 0;
+    SimulationPool* pool_ = nullptr;
+    SimulationPool* using_ = nullptr; ///< pool_, or a local pool while run() runs
     std::function<void(const DesignProgress&)> progress_;
     std::function<void(int, const learning::LearningIteration&)> iteration_;
     std::stop_token stop_;

@@ -2,18 +2,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/design/RaceDesigner.h"
 
+#include "core/control/ControllerFile.h"
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
 #include "core/evaluation/Evaluation.h"
-#include "sim/control/StateMachineController.h"
 
 #include <numeric>
 #include <stdexcept>
 
 namespace dtf::core::design {
 
-RaceDesigner::RaceDesigner(Mission mission, tuning::Scenario scenario, Objective objective)
-    : mission_(std::move(mission)), arena_(mission_.arena()), scenario_(scenario), objective_(objective) {
+RaceDesigner::RaceDesigner(SimulationPool& pool, int missionId, Mission mission, tuning::Scenario scenario,
+                           Objective objective)
+    : pool_(pool), missionId_(missionId), mission_(std::move(mission)), scenario_(scenario),
+      objective_(objective) {
     if (mission_.subMissions.empty()) {
         throw std::invalid_argument("mission " + mission_.name + " has no sub-mission to design for");
     }
@@ -53,18 +55,20 @@ long long RaceDesigner::minimumBudget() const {
     return tuning::IteratedRace(space(), scenario_, instanceCount()).minimumBudget();
 }
 
-double RaceDesigner::cost(const std::string& fsm, const std::vector<std::vector<double>>& weights,
-                          int instance, std::uint64_t seed) const {
-    const std::size_t k = mission_.subMissions.size();
-    const bool byRank = objective_ == Objective::ByRank;
-    const std::uint64_t simulationSeed =
-        byRank ? runSeed(scenario_.seed, instance / static_cast<int>(k)) : seed;
-    const auto phi = simulateFeatures(
-        mission_, arena_, sim::StateMachineController::factory(parseFsmString(fsm)), simulationSeed);
+std::uint64_t RaceDesigner::simulationSeed(int instance, std::uint64_t raceSeed) const {
+    if (objective_ == Objective::ByRank) {
+        return runSeed(scenario_.seed, instance / static_cast<int>(mission_.subMissions.size()));
+    }
+    return raceSeed;
+}
+
+double RaceDesigner::cost(Objective objective, const RunFeatures& phi,
+                          const std::vector<std::vector<double>>& weights, int instance) {
+    const std::size_t k = phi.size();
     const auto reward = [&](std::size_t s) {
         return std::inner_product(weights[s].begin(), weights[s].end(), phi[s].begin(), 0.0);
     };
-    if (byRank) {
+    if (objective == Objective::ByRank) {
         return -reward(static_cast<std::size_t>(instance) % k);
     }
     double sum = 0.0;
@@ -91,9 +95,20 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
     const tuning::TuningSpace& sp = space();
     const int digits = scenario_.digits;
     const tuning::TuningResult r =
-        race.run([&](const tuning::Configuration& c, int, int instance, std::uint64_t seed) {
-            return cost(sp.commandLine(c, digits), weights, instance, seed);
-        });
+        race.run(tuning::BatchTargetFunction([&](const std::vector<tuning::ExperimentRequest>& requests) {
+            std::vector<SimulationJob> jobs;
+            for (const tuning::ExperimentRequest& q : requests) {
+                ControllerDescription c;
+                c.first = parseFsmString(sp.commandLine(*q.configuration, digits));
+                jobs.push_back({missionId_, c.json().dump(), simulationSeed(q.instance, q.seed)});
+            }
+            const std::vector<RunFeatures> phi = pool_.run(jobs);
+            std::vector<double> costs;
+            for (std::size_t n = 0; n < requests.size(); ++n) {
+                costs.push_back(cost(objective_, phi[n], weights, requests[n].instance));
+            }
+            return costs;
+        }));
     Outcome out;
     out.used = r.used;
     out.cancelled = r.cancelled;

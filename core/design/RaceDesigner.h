@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/evaluation/SimulationPool.h"
 #include "core/mission/Mission.h"
 #include "core/tuning/IteratedRace.h"
 
@@ -24,7 +25,9 @@ class RaceDesigner {
 public:
     enum class Objective { WeightedSum, ByRank };
 
-    RaceDesigner(Mission mission, tuning::Scenario scenario, Objective objective);
+    /// The race's simulations run in `pool`, which knows the mission as `missionId`.
+    RaceDesigner(SimulationPool& pool, int missionId, Mission mission, tuning::Scenario scenario,
+                 Objective objective);
 
     /// The TuttiFrutti space, as irace reads it from ParameterSpace::tuttiFrutti().iraceParameterFile().
     static const tuning::TuningSpace& space();
@@ -47,13 +50,16 @@ public:
     /// weights[k]: w of sub-mission k (each the length of a feature vector).
     Outcome design(const std::vector<std::vector<double>>& weights);
 
-    /// The cost of one experiment, as the race sees it (exposed for tests).
-    double cost(const std::string& fsm, const std::vector<std::vector<double>>& weights, int instance,
-                std::uint64_t seed) const;
+    /// The cost of an experiment from its simulation's feature vectors (exposed for tests).
+    static double cost(Objective objective, const RunFeatures& phi,
+                       const std::vector<std::vector<double>>& weights, int instance);
+    /// The seed of the simulation of an experiment: the race's, or for ByRank the one its sub-missions share.
+    std::uint64_t simulationSeed(int instance, std::uint64_t raceSeed) const;
 
 private:
+    SimulationPool& pool_;
+    int missionId_;
     Mission mission_;
-    sim::Arena arena_;
     tuning::Scenario scenario_;
     Objective objective_;
     std::string log_;

@@ -69,45 +69,70 @@ std::vector<std::vector<double>> simulateFeatures(const Mission& mission, const 
     return out;
 }
 
-Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& controllers,
-                    const EvaluationSettings& settings) {
+namespace {
+/// The seeds of an evaluation's runs, checked.
+std::vector<std::uint64_t> seedsOf(const EvaluationSettings& settings) {
     if (settings.runs < 1) {
         throw std::invalid_argument("an evaluation needs at least one run");
     }
-    Evaluation e;
-    const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-    e.threads = std::clamp(settings.threads > 0 ? settings.threads : cores, 1, settings.runs);
-    e.seeds.resize(static_cast<std::size_t>(settings.runs));
-    e.runs.resize(static_cast<std::size_t>(settings.runs));
+    std::vector<std::uint64_t> seeds(static_cast<std::size_t>(settings.runs));
     for (int k = 0; k < settings.runs; ++k) {
-        e.seeds[static_cast<std::size_t>(k)] = runSeed(settings.seed, k);
+        seeds[static_cast<std::size_t>(k)] = runSeed(settings.seed, k);
     }
-    const sim::Arena arena = mission.arena(); // built once: its floor cache costs as much as a short run
+    return seeds;
+}
 
-    // Each run writes only its own slot, and the sums below go in run order.
-    parallelFor(static_cast<std::size_t>(settings.runs), e.threads, [&](std::size_t k) {
-        e.runs[k] = simulateFeatures(mission, arena, controllers, e.seeds[k]);
-    });
-
+/// d per sub-mission and L2 from the runs' feature vectors; the sums go in run order.
+void score(const Mission& mission, Evaluation& e) {
     double sum2 = 0.0;
     for (std::size_t s = 0; s < mission.subMissions.size(); ++s) {
-        SubMissionScore score;
-        score.label = mission.subMissions[s].label;
-        score.target = demonstrationMean(mission, mission.subMissions[s]);
-        score.mean.assign(score.target.size(), 0.0);
+        SubMissionScore sub;
+        sub.label = mission.subMissions[s].label;
+        sub.target = demonstrationMean(mission, mission.subMissions[s]);
+        sub.mean.assign(sub.target.size(), 0.0);
         for (const auto& run : e.runs) {
-            for (std::size_t i = 0; i < score.mean.size(); ++i) {
-                score.mean[i] += run[s][i];
+            for (std::size_t i = 0; i < sub.mean.size(); ++i) {
+                sub.mean[i] += run[s][i];
             }
         }
-        for (double& v : score.mean) {
-            v /= settings.runs;
+        for (double& v : sub.mean) {
+            v /= static_cast<double>(e.runs.size());
         }
-        score.distance = featureDistance(score.mean, score.target);
-        sum2 += score.distance * score.distance;
-        e.subMissions.push_back(std::move(score));
+        sub.distance = featureDistance(sub.mean, sub.target);
+        sum2 += sub.distance * sub.distance;
+        e.subMissions.push_back(std::move(sub));
     }
     e.l2 = std::sqrt(sum2);
+}
+} // namespace
+
+Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& controllers,
+                    const EvaluationSettings& settings) {
+    Evaluation e;
+    e.seeds = seedsOf(settings);
+    const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    e.threads = std::clamp(settings.threads > 0 ? settings.threads : cores, 1, settings.runs);
+    e.runs.resize(e.seeds.size());
+    const sim::Arena arena = mission.arena(); // built once: its floor cache costs as much as a short run
+    // Each run writes only its own slot.
+    parallelFor(e.seeds.size(), e.threads, [&](std::size_t k) {
+        e.runs[k] = simulateFeatures(mission, arena, controllers, e.seeds[k]);
+    });
+    score(mission, e);
+    return e;
+}
+
+Evaluation evaluate(SimulationPool& pool, int missionId, const Mission& mission,
+                    const std::string& controller, const EvaluationSettings& settings) {
+    Evaluation e;
+    e.seeds = seedsOf(settings);
+    std::vector<SimulationJob> jobs;
+    for (const std::uint64_t seed : e.seeds) {
+        jobs.push_back({missionId, controller, seed});
+    }
+    e.runs = pool.run(jobs);
+    e.threads = 0;
+    score(mission, e);
     return e;
 }
 

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/evaluation/SimulationPool.h"
 #include "core/mission/Mission.h"
 #include "sim/control/RobotController.h"
 
@@ -52,5 +53,10 @@ std::vector<std::vector<double>> simulateFeatures(const Mission& mission, const 
 /// seed gives the same result, bit for bit, whatever the number of threads.
 Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& controllers,
                     const EvaluationSettings& settings);
+
+/// The same through a pool, for a controller given as dtf-controller JSON text and a mission the pool
+/// knows as `missionId` (settings.threads is the pool's business).
+Evaluation evaluate(SimulationPool& pool, int missionId, const Mission& mission,
+                    const std::string& controller, const EvaluationSettings& settings);
 
 } // namespace dtf::core

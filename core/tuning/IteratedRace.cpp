@@ -349,7 +349,7 @@ double IteratedRace::result(int id, int entry) const {
     return static_cast<std::size_t>(entry) < r.size() ? r[static_cast<std::size_t>(entry)] : kNaN;
 }
 
-void IteratedRace::runStep(const std::vector<int>& ids, int entry, const TargetFunction& target) {
+void IteratedRace::runStep(const std::vector<int>& ids, int entry, const BatchTargetFunction& target) {
     const Entry& e = entries_[static_cast<std::size_t>(entry)];
     std::vector<double> costs(ids.size(), kNaN);
     std::vector<std::size_t> pending;
@@ -360,10 +360,21 @@ void IteratedRace::runStep(const std::vector<int>& ids, int entry, const TargetF
             pending.push_back(k);
         }
     }
-    const auto evaluate = [&](std::size_t k) {
-        costs[k] = target(configurations_[static_cast<std::size_t>(ids[k] - 1)], ids[k], e.instance, e.seed);
-    };
-    parallelFor(pending.size(), scenario_.parallel, [&](std::size_t n) { evaluate(pending[n]); });
+    std::vector<ExperimentRequest> requests;
+    for (const std::size_t k : pending) {
+        requests.push_back(
+            {&configurations_[static_cast<std::size_t>(ids[k] - 1)], ids[k], e.instance, e.seed});
+    }
+    if (!requests.empty()) {
+        const std::vector<double> got = target(requests);
+        if (got.size() != requests.size()) {
+            throw std::logic_error("the target returned " + std::to_string(got.size()) + " costs for " +
+                                   std::to_string(requests.size()) + " experiments");
+        }
+        for (std::size_t n = 0; n < pending.size(); ++n) {
+            costs[pending[n]] = got[n];
+        }
+    }
     // In configuration order, never in order of arrival.
     for (std::size_t k = 0; k < ids.size(); ++k) {
         auto& r = results_[static_cast<std::size_t>(ids[k] - 1)];
@@ -516,7 +527,7 @@ void IteratedRace::report(int iteration, int step, const std::vector<int>& alive
 }
 
 std::vector<int> IteratedRace::race(std::vector<int> ids, long long budget, int iteration,
-                                    const TargetFunction& target) {
+                                    const BatchTargetFunction& target) {
     const int te = scenario_.eachTest;
     // The order of entries: in iteration 1, from the first unused one on; later (elitist), the new ones
     // first, then every entry seen before (shuffled), then further unused ones.
@@ -669,6 +680,18 @@ std::vector<int> IteratedRace::race(std::vector<int> ids, long long budget, int 
 }
 
 TuningResult IteratedRace::run(const TargetFunction& target) {
+    const int threads = scenario_.parallel;
+    return run(BatchTargetFunction([&target, threads](const std::vector<ExperimentRequest>& requests) {
+        std::vector<double> costs(requests.size());
+        parallelFor(requests.size(), threads, [&](std::size_t n) {
+            const ExperimentRequest& r = requests[n];
+            costs[n] = target(*r.configuration, r.configurationId, r.instance, r.seed);
+        });
+        return costs;
+    }));
+}
+
+TuningResult IteratedRace::run(const BatchTargetFunction& target) {
     startSeconds_ = now();
     const long long budget = scenario_.maxExperiments;
     if (budget < minimumBudget()) {

@@ -76,6 +76,17 @@ struct TuningResult {
 using TargetFunction =
     std::function<double(const Configuration&, int configurationId, int instance, std::uint64_t seed)>;
 
+/// One experiment of a race step, for a target that runs a whole step at once (on MPI ranks, say).
+struct ExperimentRequest {
+    const Configuration* configuration = nullptr;
+    int configurationId = 0;
+    int instance = 0;
+    std::uint64_t seed = 0;
+};
+
+/// The costs of a race step's experiments, element i for request i.
+using BatchTargetFunction = std::function<std::vector<double>(const std::vector<ExperimentRequest>&)>;
+
 /// Iterated F-race as irace 3.5 does it (iterated-frace.md §1): iterations that each sample
 /// configurations around the elites and race them with the Friedman test, elites carried from race to
 /// race with their results.
@@ -100,7 +111,10 @@ public:
     /// The experiment log (JSON lines); `path + ".checkpoint"` is the checkpoint.
     void setLog(std::string path) { logPath_ = std::move(path); }
 
+    /// Runs the target on Scenario::parallel threads.
     TuningResult run(const TargetFunction& target);
+    /// Hands each race step's experiments to `target` at once (Scenario::parallel is then its business).
+    TuningResult run(const BatchTargetFunction& target);
 
     /// irace's numbers, exposed for tests: N^iter and N^min for d free parameters; the minimum budget;
     /// and N_j, the configurations of iteration j given its budget B_j and the T_old entries seen so far.
@@ -138,8 +152,8 @@ private:
     int addConfiguration(Configuration c, int parent);
     /// One race over `race` (ids); returns the alive ones ranked, best first.
     std::vector<int> race(std::vector<int> race, long long budget, int iteration,
-                          const TargetFunction& target);
-    void runStep(const std::vector<int>& ids, int entry, const TargetFunction& target);
+                          const BatchTargetFunction& target);
+    void runStep(const std::vector<int>& ids, int entry, const BatchTargetFunction& target);
     double result(int id, int entry) const;
     /// The costs of configurations `ids` (columns) on entries `rows`, for the race's tests and ranking.
     BlockDesign blockDesign(const std::vector<int>& ids, const std::vector<int>& rows) const;

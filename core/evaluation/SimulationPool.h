@@ -1,0 +1,62 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/mission/Mission.h"
+
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace dtf::core {
+
+/// One simulation to run: a registered mission, a controller (a dtf-controller JSON text) and a seed.
+struct SimulationJob {
+    int mission = 0;
+    std::string controller;
+    std::uint64_t seed = 0;
+};
+
+/// What one simulation yields: the feature vector at the end of each sub-mission.
+using RunFeatures = std::vector<std::vector<double>>;
+
+/// Where simulations run: threads of this process, or the worker ranks of an MPI job. Everything that
+/// simulates a batch (the race steps, the estimates of mu, the fresh-seed scoring) goes through one, and
+/// results come back in job order whatever the order of completion, so a design does not depend on
+/// where its simulations ran.
+class SimulationPool {
+public:
+    virtual ~SimulationPool() = default;
+    /// Makes a mission known to the pool (and to its workers); jobs name it by the id returned.
+    virtual int addMission(const Mission& mission) = 0;
+    /// Runs every job; element i of the result is job i's.
+    virtual std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs) = 0;
+    /// "2 threads", "MPI: 2 worker ranks x 1 thread".
+    virtual std::string describe() const = 0;
+};
+
+/// Runs one simulation of a job's controller on a mission (what every pool does in the end).
+RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena, const std::string& controller,
+                        std::uint64_t seed);
+
+/// The simulations on threads of this process.
+class LocalSimulationPool final : public SimulationPool {
+public:
+    /// threads <= 0: every core.
+    explicit LocalSimulationPool(int threads = 0);
+    int addMission(const Mission& mission) override;
+    std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs) override;
+    std::string describe() const override;
+    int threads() const { return threads_; }
+
+private:
+    struct Entry {
+        Mission mission;
+        sim::Arena arena; // built once: its floor cache costs as much as a short run
+    };
+    int threads_;
+    std::deque<Entry> missions_;
+};
+
+} // namespace dtf::core
