@@ -2,6 +2,7 @@
 # app: main() functions and argument parsing only. `dtf` links no Qt, so it runs without a display.
 add_executable(dtf
   dtf_main.cpp
+  Cluster.cpp
   ControllerChoice.cpp
   DesignCommand.cpp
   ExperimentCommand.cpp
@@ -12,6 +13,9 @@ add_executable(dtf
   TuneCommand.cpp
 )
 target_link_libraries(dtf PRIVATE dtf_core CLI11::CLI11)
+if(TARGET dtf_mpi)
+  target_link_libraries(dtf PRIVATE dtf_mpi)
+endif()
 target_compile_definitions(dtf PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf)
 

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/DesignCommand.h"
 
+#include "app/Cluster.h"
 #include "app/TerminalProgress.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/mission/MissionFile.h"
@@ -102,6 +103,9 @@ int design(const DesignOptions& o) {
         return 2;
     }
     run->setThreads(o.threads);
+    if (Cluster* c = Cluster::current()) {
+        run->setPool(c->pool(o.threads)); // null unless this is rank 0 of an MPI job
+    }
     const std::string folder = run->folder();
     TerminalProgress progress(std::string(methodLabel(run->settings().method)) + " " + run->mission().name +
                               ": ");
@@ -110,6 +114,16 @@ int design(const DesignOptions& o) {
     }
     StopOnSignal stop;
     run->setStopToken(stop.token());
+    if (Cluster* c = Cluster::current()) {
+        c->setInterruption([&stop] { return stop.stopped(); });
+    }
+    const struct Forget { // the check refers to `stop`, which ends with this function
+        ~Forget() {
+            if (Cluster* c = Cluster::current()) {
+                c->setInterruption({});
+            }
+        }
+    } forget;
     const auto start = std::chrono::steady_clock::now();
     nlohmann::json result;
     try {
@@ -118,6 +132,11 @@ int design(const DesignOptions& o) {
         progress.done();
         std::cerr << "dtf design: " << e.what() << "\n";
         return 2;
+    } catch (const std::runtime_error& e) {
+        progress.done();
+        std::cerr << "dtf design: " << e.what() << "; what is done is in " << folder
+                  << ": dtf design --resume " << folder << " continues it (with or without mpirun)\n";
+        return 1;
     }
     progress.done();
     if (result.is_null()) {

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/ExperimentCommand.h"
 
+#include "app/Cluster.h"
 #include "app/TerminalProgress.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
@@ -68,6 +69,9 @@ int experiment(const ExperimentOptions& o) {
         return 2;
     }
     protocol->setThreads(o.threads);
+    if (Cluster* c = Cluster::current()) {
+        protocol->setPool(c->pool(o.threads));
+    }
     std::unique_ptr<TerminalProgress> line;
     protocol->onDesignStart([&](const core::experiment::ExperimentEntry& e, int index, int count) {
         line.reset();
@@ -87,6 +91,16 @@ int experiment(const ExperimentOptions& o) {
     }
     StopOnSignal stop;
     protocol->setStopToken(stop.token());
+    if (Cluster* c = Cluster::current()) {
+        c->setInterruption([&stop] { return stop.stopped(); });
+    }
+    const struct Forget { // the check refers to `stop`, which ends with this function
+        ~Forget() {
+            if (Cluster* c = Cluster::current()) {
+                c->setInterruption({});
+            }
+        }
+    } forget;
     const auto start = std::chrono::steady_clock::now();
     bool complete = false;
     try {
@@ -100,6 +114,9 @@ int experiment(const ExperimentOptions& o) {
     } catch (const core::design::RunFolderError& e) {
         std::cerr << "dtf experiment: " << e.what() << "\n";
         return 2;
+    } catch (const std::runtime_error& e) {
+        std::cerr << "dtf experiment: " << e.what() << "; the same command continues it\n";
+        return 1;
     }
     line.reset();
     const nlohmann::json results = ExperimentProtocol::collect(o.out);

@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-
 #include <sys/resource.h>
 
 namespace dtf::app {

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // dtf: the command-line front of DTF Studio. Exit status 0 on success, 2 on bad input, 1 otherwise.
+#include "app/Cluster.h"
 #include "app/DesignCommand.h"
 #include "app/ExperimentCommand.h"
 #include "app/FsmCommand.h"
@@ -17,6 +18,11 @@
 #include <vector>
 
 int main(int argc, char** argv) {
+    // Under mpirun every rank starts here; all but rank 0 only simulate (see app/Cluster.h).
+    dtf::app::Cluster cluster(argc, argv);
+    if (cluster.isWorker()) {
+        return cluster.serve();
+    }
     CLI::App dtf{"DTF Studio command line: design robot swarms from demonstrations", "dtf"};
     dtf.set_version_flag("--version", std::string("dtf ") + std::string(dtf::core::programVersion()));
     dtf.require_subcommand(1);

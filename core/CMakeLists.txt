@@ -38,3 +38,16 @@ find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
 target_include_directories(dtf_core SYSTEM PRIVATE ${LIBSVM_INCLUDE})
 target_link_libraries(dtf_core PRIVATE Boost::headers ${LIBSVM})
 dtf_configure_target(dtf_core)
+
+# The MPI back end (cluster runs): a library of its own, built when MPI is found, so that the rest of
+# the core and the program build and run without it.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_library(dtf_mpi STATIC mpi/MpiSimulationPool.cpp)
+  target_link_libraries(dtf_mpi PUBLIC dtf_core MPI::MPI_CXX)
+  target_compile_definitions(dtf_mpi PUBLIC DTF_HAVE_MPI=1)
+  dtf_configure_target(dtf_mpi)
+  message(STATUS "MPI found: building the MPI back end (dtf_mpi)")
+else()
+  message(STATUS "MPI not found: dtf runs on threads only")
+endif()

@@ -41,5 +41,9 @@ target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>"
                                            DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                                            DTF_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
 add_dependencies(tst_cli dtf)
+if(TARGET dtf_mpi AND MPIEXEC_EXECUTABLE)
+  # The MPI back end is built: run designs under mpirun as well.
+  target_compile_definitions(tst_cli PRIVATE DTF_MPIRUN="${MPIEXEC_EXECUTABLE}")
+endif()
 
 dtf_add_test(tst_colourpalette ui/tst_colourpalette.cpp dtf_ui)

@@ -139,6 +139,7 @@ bool ExperimentProtocol::run() {
             d.emplace(design::DemonstrationDesign::create(e.folder, s, missions.at(e.mission)));
         }
         d->setThreads(threads_);
+        d->setPool(pool_);
         d->setStopToken(stop_);
         if (progress_) {
             d->onProgress(progress_);

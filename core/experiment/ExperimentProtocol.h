@@ -54,6 +54,8 @@ public:
 
     const std::vector<ExperimentEntry>& entries() const { return entries_; }
     void setThreads(int t) { threads_ = t; }
+    /// Where the designs' simulations run (default: threads here). Not owned.
+    void setPool(SimulationPool* pool) { pool_ = pool; }
     void onDesignStart(std::function<void(const ExperimentEntry&, int index, int count)> f) {
         start_ = std::move(f);
     }
@@ -76,6 +78,7 @@ private:
     std::string out_;
     std::vector<ExperimentEntry> entries_;
     int threads_ = 0;
+    SimulationPool* pool_ = nullptr;
     std::function<void(const ExperimentEntry&, int, int)> start_;
     std::function<void(const design::DesignProgress&)> progress_;
     std::stop_token stop_;

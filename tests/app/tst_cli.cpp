@@ -12,11 +12,15 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
+#include <csignal>
+#include <memory>
+#include <sys/types.h>
 #include <vector>
 
 #ifndef DTF_EXECUTABLE
@@ -112,6 +116,10 @@ private slots:
     void designRefusesAFolderHoldingAnotherRun();
     void designKilledInSecondIterationResumes();
     void experimentSmokeOnOneMission();
+#ifdef DTF_MPIRUN
+    void mpiDesignIsIdenticalToLocal();
+    void mpiWorkerKilledStopsTheRunAndItResumes();
+#endif
 };
 
 void TestCli::simulatePrintsPoses() {
@@ -875,6 +883,95 @@ void TestCli::experimentSmokeOnOneMission() {
     QCOMPARE(d.exitCode, 2);
     QVERIFY2(d.err.contains(QStringLiteral("unknown protocol \"huge\"")), qPrintable(d.err));
 }
+
+#ifdef DTF_MPIRUN
+namespace {
+/// `mpirun -np N --oversubscribe dtf ...`. These machines and CI run as root, which OpenMPI refuses
+/// unless both of these say it is meant; --oversubscribe lets 3 ranks share 2 cores.
+QProcess* startMpi(int ranks, const QStringList& arguments) {
+    auto* p = new QProcess;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT"), QStringLiteral("1"));
+    env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"), QStringLiteral("1"));
+    p->setProcessEnvironment(env);
+    p->setProgram(QStringLiteral(DTF_MPIRUN));
+    p->setArguments(QStringList{QStringLiteral("-np"), QString::number(ranks),
+                                QStringLiteral("--oversubscribe"), QStringLiteral(DTF_EXECUTABLE)} +
+                    arguments);
+    p->start();
+    return p;
+}
+
+/// The pid of MPI rank `rank` among the children of mpirun (they carry OMPI_COMM_WORLD_RANK).
+qint64 rankPid(qint64 mpirun, int rank) {
+    const QString wanted = QStringLiteral("OMPI_COMM_WORLD_RANK=%1").arg(rank);
+    for (const QString& entry : QDir(QStringLiteral("/proc")).entryList(QDir::Dirs)) {
+        bool number = false;
+        const qint64 pid = entry.toLongLong(&number);
+        if (!number) {
+            continue;
+        }
+        const QStringList stat = readAll(QStringLiteral("/proc/%1/stat").arg(pid)).split(QLatin1Char(' '));
+        if (stat.size() < 4 || stat[3].toLongLong() != mpirun) {
+            continue;
+        }
+        QFile environ(QStringLiteral("/proc/%1/environ").arg(pid));
+        if (environ.open(QIODevice::ReadOnly) && environ.readAll().split('\0').contains(wanted.toUtf8())) {
+            return pid;
+        }
+    }
+    return -1;
+}
+} // namespace
+
+void TestCli::mpiDesignIsIdenticalToLocal() {
+    QTemporaryDir dir;
+    const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
+    writeShortDE(mission);
+    const QString local = dir.filePath(QStringLiteral("local")),
+                  cluster = dir.filePath(QStringLiteral("mpi"));
+    QStringList arguments = tinyDesign(mission, QStringLiteral("2so"), local);
+    const Run a = runDtf(arguments);
+    QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
+    arguments.last() = cluster;
+    arguments[arguments.indexOf(QStringLiteral("--threads")) + 1] = QStringLiteral("1"); // per worker rank
+    std::unique_ptr<QProcess> p(startMpi(3, arguments));
+    QVERIFY(p->waitForFinished(120000));
+    QVERIFY2(p->exitCode() == 0, p->readAllStandardError().constData());
+    QCOMPARE(readAll(cluster + QStringLiteral("/result.json")),
+             readAll(local + QStringLiteral("/result.json")));
+    QCOMPARE(readAll(cluster + QStringLiteral("/iterations.jsonl")),
+             readAll(local + QStringLiteral("/iterations.jsonl")));
+}
+
+void TestCli::mpiWorkerKilledStopsTheRunAndItResumes() {
+    QTemporaryDir dir;
+    const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
+    writeShortDE(mission);
+    const QString whole = dir.filePath(QStringLiteral("whole")), cut = dir.filePath(QStringLiteral("cut"));
+    const Run a = runDtf(tinyDesign(mission, QStringLiteral("mo"), whole));
+    QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
+    QStringList arguments = tinyDesign(mission, QStringLiteral("mo"), cut);
+    arguments[arguments.indexOf(QStringLiteral("--threads")) + 1] = QStringLiteral("1");
+    std::unique_ptr<QProcess> p(startMpi(3, arguments));
+    QVERIFY(p->waitForStarted());
+    const QString race = cut + QStringLiteral("/races/loop-1-iteration-2.jsonl");
+    for (int i = 0; i < 6000 && readAll(race).count(QLatin1Char('\n')) < 12; ++i) {
+        QTest::qWait(10);
+    }
+    const qint64 worker = rankPid(p->processId(), 1);
+    QVERIFY(worker > 0);
+    QVERIFY(::kill(static_cast<pid_t>(worker), SIGKILL) == 0);
+    QVERIFY(p->waitForFinished(60000));
+    QVERIFY(p->exitCode() != 0);
+    const QString err = QString::fromUtf8(p->readAllStandardError());
+    QVERIFY2(err.contains(QStringLiteral("rank 1")), qPrintable(err));
+    QVERIFY(!QFileInfo::exists(cut + QStringLiteral("/result.json")));
+    const Run b = runDtf({QStringLiteral("design"), QStringLiteral("--resume"), cut});
+    QVERIFY2(b.exitCode == 0, qPrintable(describe(b)));
+    QCOMPARE(readAll(cut + QStringLiteral("/result.json")), readAll(whole + QStringLiteral("/result.json")));
+}
+#endif
 
 QTEST_GUILESS_MAIN(TestCli)
 #include "tst_cli.moc"

@@ -1,0 +1,244 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/mpi/MpiSimulationPool.h"
+
+#include "core/mission/MissionFile.h"
+
+#include <mpi.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <deque>
+#include <stdexcept>
+#include <thread>
+
+namespace dtf::core::mpi {
+
+namespace {
+enum Tag : int { kConfig = 1, kMission, kJobs, kResults, kError, kStop };
+
+double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Waits for a message without spinning: a blocking MPI receive polls a core at 100 %, which on a
+/// machine with as many ranks as cores would take it from the simulations.
+MPI_Status waitFor(int source, int tag, const std::function<bool()>& interrupted = {}) {
+    MPI_Status status{};
+    int flag = 0;
+    while (true) {
+        MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &status);
+        if (flag) {
+            return status;
+        }
+        if (interrupted && interrupted()) {
+            status.MPI_TAG = -1;
+            return status;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+}
+
+std::string receiveText(const MPI_Status& status) {
+    int count = 0;
+    MPI_Get_count(&status, MPI_CHAR, &count);
+    std::string text(static_cast<std::size_t>(count), '\0');
+    MPI_Recv(text.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    return text;
+}
+
+std::vector<double> receiveNumbers(const MPI_Status& status) {
+    int count = 0;
+    MPI_Get_count(&status, MPI_DOUBLE, &count);
+    std::vector<double> v(static_cast<std::size_t>(count));
+    MPI_Recv(v.data(), count, MPI_DOUBLE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    return v;
+}
+
+void sendText(const std::string& text, int to, int tag) {
+    MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
+}
+
+bool launchedByMpi() {
+    // mpirun (OpenMPI, MPICH) and Slurm's srun set these in every rank's environment.
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"}) {
+        if (std::getenv(v) != nullptr) {
+            return true;
+        }
+    }
+    return false;
+}
+} // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+    if (!launchedByMpi()) {
+        return;
+    }
+    int provided = 0;
+    // Serialized: rank 0 may run a design on a thread other than main() (the desktop program does).
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+    active_ = true;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() {
+    if (active_) {
+        MPI_Finalize();
+    }
+}
+
+int MpiSession::serve() {
+    MPI_Status status = waitFor(0, kConfig);
+    const nlohmann::json config = nlohmann::json::parse(receiveText(status));
+    LocalSimulationPool pool(config.value("threads", 0));
+    const int threads = pool.threads();
+    MPI_Send(&threads, 1, MPI_INT, 0, kConfig, MPI_COMM_WORLD);
+    while (true) {
+        status = waitFor(0, MPI_ANY_TAG);
+        if (status.MPI_TAG == kStop) {
+            MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            return 0;
+        }
+        const std::string text = receiveText(status);
+        try {
+            if (status.MPI_TAG == kMission) {
+                pool.addMission(MissionFile::parse(text, "the mission rank 0 sent"));
+                continue;
+            }
+            // Jobs: [[index, mission, seed, controller], ...]; results: per job index, then per
+            // sub-mission its length and values.
+            const nlohmann::json j = nlohmann::json::parse(text);
+            std::vector<SimulationJob> jobs;
+            std::vector<double> indices;
+            for (const nlohmann::json& job : j) {
+                indices.push_back(job[0].get<double>());
+                jobs.push_back({job[1].get<int>(), job[3].get<std::string>(), job[2].get<std::uint64_t>()});
+            }
+            const std::vector<RunFeatures> features = pool.run(jobs);
+            std::vector<double> out;
+            for (std::size_t n = 0; n < jobs.size(); ++n) {
+                out.push_back(indices[n]);
+                out.push_back(static_cast<double>(features[n].size()));
+                for (const std::vector<double>& phi : features[n]) {
+                    out.push_back(static_cast<double>(phi.size()));
+                    out.insert(out.end(), phi.begin(), phi.end());
+                }
+            }
+            MPI_Send(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, 0, kResults, MPI_COMM_WORLD);
+        } catch (const std::exception& e) {
+            sendText(e.what(), 0, kError);
+        }
+    }
+}
+
+MpiSimulationPool::MpiSimulationPool(const MpiSession& session, int threadsPerRank)
+    : workers_(session.size() - 1), threadsPerRank_(threadsPerRank) {
+    if (session.rank() != 0 || workers_ < 1) {
+        throw std::logic_error("an MPI pool lives on rank 0 of a job of two ranks or more");
+    }
+    const std::string config = nlohmann::json{{"threads", threadsPerRank}}.dump();
+    int total = 0;
+    for (int w = 1; w <= workers_; ++w) {
+        sendText(config, w, kConfig);
+        int threads = 0;
+        waitFor(w, kConfig);
+        MPI_Recv(&threads, 1, MPI_INT, w, kConfig, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        total += threads;
+    }
+    threadsPerRank_ = total / workers_;
+}
+
+MpiSimulationPool::~MpiSimulationPool() {
+    for (int w = 1; w <= workers_; ++w) {
+        MPI_Send(nullptr, 0, MPI_CHAR, w, kStop, MPI_COMM_WORLD);
+    }
+}
+
+int MpiSimulationPool::addMission(const Mission& mission) {
+    const double t0 = now();
+    const std::string text = MissionFile::toJson(mission).dump();
+    for (int w = 1; w <= workers_; ++w) {
+        sendText(text, w, kMission);
+    }
+    overhead_ += now() - t0;
+    return missions_++;
+}
+
+std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>& jobs) {
+    std::vector<RunFeatures> out(jobs.size());
+    // Chunks of a rank's thread count, two in flight per rank so that none waits for the next.
+    const std::size_t chunk = static_cast<std::size_t>(std::max(1, threadsPerRank_));
+    std::size_t next = 0, done = 0;
+    std::vector<int> inFlight(static_cast<std::size_t>(workers_) + 1, 0);
+    double busy = 0.0; // time in MPI calls and (de)serialisation, not waiting
+    const auto send = [&](int w) {
+        const double t0 = now();
+        nlohmann::json batch = nlohmann::json::array();
+        for (std::size_t n = 0; n < chunk && next < jobs.size(); ++n, ++next) {
+            const SimulationJob& j = jobs[next];
+            batch.push_back({static_cast<double>(next), j.mission, j.seed, j.controller});
+        }
+        sendText(batch.dump(), w, kJobs);
+        ++inFlight[static_cast<std::size_t>(w)];
+        busy += now() - t0;
+    };
+    for (int round = 0; round < 2; ++round) {
+        for (int w = 1; w <= workers_ && next < jobs.size(); ++w) {
+            send(w);
+        }
+    }
+    while (done < jobs.size()) {
+        const MPI_Status status = waitFor(MPI_ANY_SOURCE, MPI_ANY_TAG, interrupted_);
+        if (status.MPI_TAG == -1) {
+            std::string ranks;
+            for (int w = 1; w <= workers_; ++w) {
+                if (inFlight[static_cast<std::size_t>(w)] > 0) {
+                    ranks += (ranks.empty() ? "" : ", ") + std::to_string(w);
+                }
+            }
+            throw std::runtime_error("stopped while waiting for MPI rank(s) " + ranks +
+                                     " (when mpirun stops a job, a rank has died: its message names it)");
+        }
+        const double t0 = now();
+        if (status.MPI_TAG == kError) {
+            throw std::runtime_error("MPI rank " + std::to_string(status.MPI_SOURCE) + ": " +
+                                     receiveText(status));
+        }
+        if (status.MPI_TAG != kResults) {
+            throw std::logic_error("unexpected MPI message, tag " + std::to_string(status.MPI_TAG));
+        }
+        const std::vector<double> v = receiveNumbers(status);
+        for (std::size_t p = 0; p < v.size();) {
+            const auto index = static_cast<std::size_t>(v[p++]);
+            const auto subs = static_cast<std::size_t>(v[p++]);
+            RunFeatures f(subs);
+            for (std::vector<double>& phi : f) {
+                const auto len = static_cast<std::size_t>(v[p++]);
+                phi.assign(v.begin() + static_cast<std::ptrdiff_t>(p),
+                           v.begin() + static_cast<std::ptrdiff_t>(p + len));
+                p += len;
+            }
+            out[index] = std::move(f);
+            ++done;
+        }
+        --inFlight[static_cast<std::size_t>(status.MPI_SOURCE)];
+        busy += now() - t0;
+        if (next < jobs.size()) {
+            send(status.MPI_SOURCE);
+        }
+    }
+    overhead_ += busy;
+    jobs_ += static_cast<long long>(jobs.size());
+    return out;
+}
+
+std::string MpiSimulationPool::describe() const {
+    return "MPI: " + std::to_string(workers_) + " worker rank" + (workers_ == 1 ? "" : "s") + " x " +
+           std::to_string(threadsPerRank_) + (threadsPerRank_ == 1 ? " thread" : " threads");
+}
+
+} // namespace dtf::core::mpi

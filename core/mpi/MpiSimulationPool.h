@@ -1,0 +1,67 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/evaluation/SimulationPool.h"
+
+#include <functional>
+#include <string>
+
+namespace dtf::core::mpi {
+
+/// The MPI job this process is part of. MPI is started only when the process was launched by mpirun
+/// (or srun), so the same `dtf` runs alone without it.
+class MpiSession {
+public:
+    MpiSession(int& argc, char**& argv);
+    ~MpiSession();
+    MpiSession(const MpiSession&) = delete;
+    MpiSession& operator=(const MpiSession&) = delete;
+
+    bool active() const { return active_; }
+    int rank() const { return rank_; }
+    int size() const { return size_; }
+
+    /// What a rank other than 0 does: simulate the jobs rank 0 sends until it says stop. Returns the
+    /// process's exit status.
+    int serve();
+
+private:
+    bool active_ = false;
+    int rank_ = 0;
+    int size_ = 1;
+};
+
+/// Rank 0's pool: hands the jobs out to the worker ranks (ranks 1 ... N-1) a few at a time, each to the
+/// first rank that is free, and puts the results back in job order, so that a design is identical to a
+/// local one with the same seed. Each worker simulates on `threadsPerRank` threads (0: its cores).
+///
+/// A rank that dies ends the whole MPI job (mpirun names it); the run folder's checkpoint then resumes
+/// with or without MPI.
+class MpiSimulationPool final : public SimulationPool {
+public:
+    MpiSimulationPool(const MpiSession& session, int threadsPerRank);
+    ~MpiSimulationPool() override; ///< tells the workers to stop
+
+    int addMission(const Mission& mission) override;
+    std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs) override;
+    std::string describe() const override;
+
+    /// Checked while waiting for results: when it returns true, run() gives up with a
+    /// std::runtime_error naming the ranks it was waiting for (mpirun signals rank 0 when a rank dies).
+    void setInterruption(std::function<bool()> f) { interrupted_ = std::move(f); }
+
+    /// Rank 0's own time spent serialising, sending and receiving, in seconds, and the jobs run.
+    double overheadSeconds() const { return overhead_; }
+    long long jobsRun() const { return jobs_; }
+
+private:
+    int workers_;
+    int threadsPerRank_;
+    int missions_ = 0;
+    double overhead_ = 0.0;
+    long long jobs_ = 0;
+    std::function<bool()> interrupted_;
+};
+
+} // namespace dtf::core::mpi
