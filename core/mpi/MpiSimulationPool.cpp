@@ -175,6 +175,10 @@ std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>
     std::size_t next = 0, done = 0;
     std::vector<int> inFlight(static_cast<std::size_t>(workers_) + 1, 0);
     double busy = 0.0; // time in MPI calls and (de)serialisation, not waiting
+    // Sent without blocking: a second chunk for a rank still busy with its first would otherwise wait
+    // until that rank next calls MPI (measured: up to a whole simulation). The texts live until the end.
+    std::deque<std::string> texts;
+    std::vector<MPI_Request> requests;
     const auto send = [&](int w) {
         const double t0 = now();
         nlohmann::json batch = nlohmann::json::array();
@@ -182,7 +186,10 @@ std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>
             const SimulationJob& j = jobs[next];
             batch.push_back({static_cast<double>(next), j.mission, j.seed, j.controller});
         }
-        sendText(batch.dump(), w, kJobs);
+        texts.push_back(batch.dump());
+        requests.emplace_back();
+        MPI_Isend(texts.back().data(), static_cast<int>(texts.back().size()), MPI_CHAR, w, kJobs,
+                  MPI_COMM_WORLD, &requests.back());
         ++inFlight[static_cast<std::size_t>(w)];
         busy += now() - t0;
     };
@@ -231,6 +238,8 @@ std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>
             send(status.MPI_SOURCE);
         }
     }
+    // Every chunk's results are in, so every send has been received: this returns at once.
+    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
     overhead_ += busy;
     jobs_ += static_cast<long long>(jobs.size());
     return out;
