@@ -93,9 +93,20 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
     // One robot at a time over all LEDs, with no branch on data, so that the loop runs in packed
     // arithmetic: for the 3 robots and 9 LEDs typical of 20 robots in the paper's arena, and for the 16
     // and 37 of 100 robots, this measured faster than sorting robots into angular bins first.
+    // A robot whose disc lies wholly beyond the farthest LED in range hides none of them (its centre is
+    // then farther than that LED plus a radius), so only nearer ones are tested.
+    if (count == 0) {
+        summary = CameraSummary{};
+        return;
+    }
+    double farthest2 = 0.0;
+    for (int i = 0; i < count; ++i) {
+        farthest2 = std::max(farthest2, qq[i]);
+    }
+    const double occluderReach = std::sqrt(farthest2) + epuck::kBodyRadius;
     occluders_.clear();
     for (const Neighbour& n : near) {
-        if (n.distance < kRobotReach + epuck::kBodyRadius) {
+        if (n.distance < occluderReach) {
             occluders_.push_back({n.offset, n.index});
         }
     }
