@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Do designs work? The `quick` protocol on missions AB, CD and DE (5 designs each of DTF-MO, DTF-2SO and
+# Do designs work? The `quick` protocol on missions AB, CD and DE (3 designs each of DTF-MO, DTF-2SO and
 # the manual baseline, every design scored on 10 fresh seeds), then the table of median L2 and the check
 # of issue 6: DTF-2SO and DTF-MO each beat the manual baseline's median on at least two of the three.
-# About 1.5 hours on 2 cores. Rerunning continues a killed run; `rm -rf build/bench-quick` starts over.
+# About 55 minutes on 2 cores. Writes bench/results/design-quick.txt. Rerunning continues a killed run; `rm -rf build/bench-quick` starts over.
 #
 #   bash bench/design/quality.sh [MISSIONS]
 set -euo pipefail
@@ -13,6 +13,9 @@ bash scripts/setup.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf >/dev/null
 out=build/bench-quick
 start=$(date +%s)
+{
+echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores, $(date -u +%F)"
+echo "# command: bash bench/design/quality.sh $missions"
 build/release/app/dtf experiment --protocol quick --missions "$missions" --out "$out" --quiet
 echo "# wall time of this run: $(( $(date +%s) - start )) s on $(nproc) cores"
 python3 - "$out/results.json" <<'PY'
@@ -26,3 +29,4 @@ for method in ("mo", "2so"):
     print(f"{method}: lower median L2 than manual on {len(wins)} of {len(l2)} missions ({', '.join(sorted(wins))})"
           f" -> {'met' if len(wins) >= 2 else 'NOT met'} (target: at least 2)")
 PY
+} | tee bench/results/design-quick.txt

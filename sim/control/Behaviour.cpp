@@ -75,7 +75,11 @@ Vec2 straightWhenWeak(Vec2 v) {
 }
 
 Vec2 unitAtAngleOf(Vec2 v) {
-    // atan2(0, 0) = 0: with nothing seen the reference's angle is 0, straight ahead.
+    // With nothing seen the reference's angle is atan2(0, 0) = 0, straight ahead. Tested, not left to
+    // atan2: a zero vector turned into the robot's frame may carry a negative zero, and atan2(0, -0) is pi.
+    if (v.x == 0.0 && v.y == 0.0) {
+        return {1.0, 0.0};
+    }
     const double a = std::atan2(v.y, v.x);
     return {std::cos(a), std::sin(a)};
 }

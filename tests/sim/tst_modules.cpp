@@ -115,6 +115,7 @@ private slots:
     void attractionApproachesGroup();
     void repulsionLeavesGroup();
     void colourFollowingHeadsForGreen();
+    void colourFollowingSeeingNothingGoesStraight();
     void colourElusionFleesGreen();
     void ledColourShown();
     void phototaxisWithoutLightGoesStraight();
@@ -325,6 +326,31 @@ void TestModules::colourFollowingHeadsForGreen() {
     // Following red instead (no red in range at first: straight on, away from the corner).
     b.colour = Colour::Red;
     QVERIFY(distanceToGreenCornerAfter(b, {{0.7, 0.0}, kPi}, 10) > 0.35);
+}
+
+void TestModules::colourFollowingSeeingNothingGoesStraight() {
+    // Nothing of the colour seen: the sum of blob vectors is zero, and turned into the robot's frame it can
+    // be (-0, 0), whose atan2 is pi (backwards), not 0 (straight ahead, as the reference goes).
+    for (const double x : {0.0, -0.0}) {
+        for (const double y : {0.0, -0.0}) {
+            Inputs in;
+            in.camera.vector[static_cast<std::size_t>(Colour::Green)] = Vec2{x, y};
+            const ReferenceModel3 rm3 = settled(in);
+            Behaviour b = behaviour(BehaviourType::ColourFollowing);
+            b.velocity = 1.0;
+            b.colour = Colour::Green;
+            BehaviourRunner runner(b);
+            RandomGenerator rng(1);
+            Actuation a;
+            runner.step(rm3, rng, a);
+            QVERIFY2(a.leftWheel > 0.0 && a.leftWheel == a.rightWheel,
+                     qPrintable(QString("vector (%1, %2): wheels %3, %4")
+                                    .arg(x)
+                                    .arg(y)
+                                    .arg(a.leftWheel)
+                                    .arg(a.rightWheel)));
+        }
+    }
 }
 
 void TestModules::colourElusionFleesGreen() {
