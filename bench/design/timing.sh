@@ -13,6 +13,9 @@ bash scripts/setup.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf >/dev/null
 work=build/bench-design-timing
 rm -rf "$work" && mkdir -p "$work"
+{
+echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores, $(date -u +%F)"
+echo "# command: bash bench/design/timing.sh"
 python3 - "$work" <<'PY'
 import json, os, resource, subprocess, sys, time
 work = sys.argv[1]
@@ -49,3 +52,4 @@ protocol_cpu = 12 * 10 * (mo_cpu * paper + so_cpu * 2 * paper)
 print(f"paper protocol (12 x 10 x MO+2SO): {hours(protocol_wall)} wall ({protocol_wall / 86400:.0f} days) on this "
       f"machine, {hours(protocol_cpu)} cpu ({protocol_cpu / 3600 / 100:.1f} h on 100 such cores)")
 PY
+} | tee bench/results/design-timing.txt
