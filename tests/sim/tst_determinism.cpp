@@ -7,6 +7,7 @@
 #include "sim/Simulation.h"
 #include "sim/arena/Arena.h"
 #include "sim/control/RandomWalkController.h"
+#include "sim/control/StateMachineController.h"
 #include "sim/random/RandomGenerator.h"
 
 #include <QTest>
@@ -93,6 +94,54 @@ std::uint64_t crowdHash() {
     return hash.value();
 }
 
+/// The same for a run whose robots act on what their cameras see (the random walk only computes it): a
+/// two-state machine that follows cyan LEDs while lit magenta and flees the green corner while lit cyan,
+/// switching on seeing magenta and at random. Every camera summary goes into the hash as well.
+constexpr std::uint64_t kGoldenCameraHash = 0xb7457079e6556f1full;
+
+std::uint64_t cameraRunHash() {
+    StateMachine m;
+    Behaviour follow;
+    follow.type = BehaviourType::ColourFollowing;
+    follow.velocity = 1.0;
+    follow.colour = Colour::Cyan;
+    follow.emitted = Colour::Magenta;
+    Behaviour flee;
+    flee.type = BehaviourType::ColourElusion;
+    flee.velocity = 1.0;
+    flee.colour = Colour::Green;
+    flee.emitted = Colour::Cyan;
+    Condition seeMagenta;
+    seeMagenta.type = ConditionType::ColourDetection;
+    seeMagenta.colour = Colour::Magenta;
+    seeMagenta.probability = 0.3;
+    Condition sometimes;
+    sometimes.type = ConditionType::FixedProbability;
+    sometimes.probability = 0.05;
+    m.states.push_back({follow, {Transition{1, seeMagenta}}});
+    m.states.push_back({flee, {Transition{0, sometimes}}});
+    SimulationSettings settings;
+    settings.seed = 42;
+    Simulation sim(Arena::paperHexagon(), settings, StateMachineController::factory(m));
+    Fnv1a hash;
+    for (int s = 0; s < 1200; ++s) {
+        sim.step();
+        for (int i = 0; i < sim.robotCount(); ++i) {
+            const RobotBody& b = sim.robots()[static_cast<std::size_t>(i)];
+            hash.add(b.position.x);
+            hash.add(b.position.y);
+            hash.add(b.heading);
+            for (const Colour c : {Colour::Green, Colour::Red, Colour::Cyan, Colour::Magenta}) {
+                // + 0.0: a zero sum may come out as -0 or +0, which no module tells apart.
+                hash.add(sim.referenceModel(i).colourBlobCount(c));
+                hash.add(sim.referenceModel(i).colourVector(c).x + 0.0);
+                hash.add(sim.referenceModel(i).colourVector(c).y + 0.0);
+            }
+        }
+    }
+    return hash.value();
+}
+
 QString hex(std::uint64_t v) {
     return QStringLiteral("0x%1").arg(v, 16, 16, QLatin1Char('0'));
 }
@@ -107,6 +156,7 @@ private slots:
     void goldenHash();
     void twoThreadsAtOnce();
     void goldenCrowdHash();
+    void goldenCameraHash();
     void otherSeedsDiffer();
     void skippingAnUnreadCameraChangesNothing();
     void runEqualsSteps();
@@ -153,6 +203,12 @@ void TestDeterminism::goldenCrowdHash() {
     QVERIFY(h != 0);
     QCOMPARE(hex(h), hex(kGoldenCrowdHash));
     QCOMPARE(hex(crowdHash()), hex(h));
+}
+
+void TestDeterminism::goldenCameraHash() {
+    const std::uint64_t h = cameraRunHash();
+    qInfo("golden hash of the camera run: %s", qPrintable(hex(h)));
+    QCOMPARE(hex(h), hex(kGoldenCameraHash));
 }
 
 void TestDeterminism::otherSeedsDiffer() {
