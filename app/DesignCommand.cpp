@@ -112,18 +112,8 @@ int design(const DesignOptions& o) {
     if (!o.quiet) {
         run->onProgress([&](const DesignProgress& p) { progress.show(p); });
     }
-    StopOnSignal stop;
+    StopOnSignal stop(Cluster::current());
     run->setStopToken(stop.token());
-    if (Cluster* c = Cluster::current()) {
-        c->setInterruption([&stop] { return stop.stopped(); });
-    }
-    const struct Forget { // the check refers to `stop`, which ends with this function
-        ~Forget() {
-            if (Cluster* c = Cluster::current()) {
-                c->setInterruption({});
-            }
-        }
-    } forget;
     const auto start = std::chrono::steady_clock::now();
     nlohmann::json result;
     try {

@@ -89,18 +89,8 @@ int experiment(const ExperimentOptions& o) {
             }
         });
     }
-    StopOnSignal stop;
+    StopOnSignal stop(Cluster::current());
     protocol->setStopToken(stop.token());
-    if (Cluster* c = Cluster::current()) {
-        c->setInterruption([&stop] { return stop.stopped(); });
-    }
-    const struct Forget { // the check refers to `stop`, which ends with this function
-        ~Forget() {
-            if (Cluster* c = Cluster::current()) {
-                c->setInterruption({});
-            }
-        }
-    } forget;
     const auto start = std::chrono::steady_clock::now();
     bool complete = false;
     try {

@@ -77,8 +77,11 @@ void TerminalProgress::done() {
     shown_ = false;
 }
 
-StopOnSignal::StopOnSignal() {
+StopOnSignal::StopOnSignal(Cluster* cluster) : cluster_(cluster) {
     gSignals = 0;
+    if (cluster_ != nullptr) {
+        cluster_->setInterruption([this] { return stopped(); });
+    }
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     // request_stop is not async-signal-safe: the handler only counts, this thread passes it on.
@@ -94,6 +97,9 @@ StopOnSignal::StopOnSignal() {
 }
 
 StopOnSignal::~StopOnSignal() {
+    if (cluster_ != nullptr) {
+        cluster_->setInterruption({});
+    }
     watcher_.request_stop();
     watcher_.join();
     std::signal(SIGINT, SIG_DFL);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "app/Cluster.h"
 #include "core/design/DemonstrationDesign.h"
 
 #include <atomic>
@@ -34,16 +35,18 @@ private:
 };
 
 /// Turns SIGINT and SIGTERM into a stop request while alive, so a run stops between race steps with its
-/// checkpoint written (a second signal kills at once, as usual).
+/// checkpoint written (a second signal kills at once, as usual). Given the cluster, its pool also gives up
+/// waiting for worker ranks on a signal (mpirun signals rank 0 when another rank dies).
 class StopOnSignal {
 public:
-    StopOnSignal();
+    explicit StopOnSignal(Cluster* cluster = nullptr);
     ~StopOnSignal();
     std::stop_token token() const { return source_.get_token(); }
     bool stopped() const { return source_.stop_requested(); }
 
 private:
     std::stop_source source_;
+    Cluster* cluster_;
     std::jthread watcher_;
 };
 
