@@ -80,16 +80,18 @@ int main(int argc, char** argv) {
     line((std::to_string(workers) + " local thread" + (workers == 1 ? "" : "s") + " (same run)").c_str(),
          here);
     Timing there;
-    double overhead = 0.0;
+    double overhead = 0.0, workerOverhead = 0.0;
     {
         core::mpi::MpiSimulationPool pool(session, 1);
         const int m = pool.addMission(mission);
         // Warm-up: OpenMPI opens its connections on first use.
         pool.run(std::vector<core::SimulationJob>(jobs.begin(), jobs.begin() + std::min(count, 2 * workers)));
-        const double before = pool.overheadSeconds();
+        const double before = pool.overheadSeconds(), workerBefore = pool.workerOverheadSeconds();
         const long long done = pool.jobsRun();
         there = timed(pool, m, jobs);
         overhead = (pool.overheadSeconds() - before) / static_cast<double>(pool.jobsRun() - done);
+        workerOverhead =
+            (pool.workerOverheadSeconds() - workerBefore) / static_cast<double>(pool.jobsRun() - done);
     }
     line((std::to_string(session.size()) + " MPI ranks (" + std::to_string(workers) + " worker" +
           (workers == 1 ? "" : "s") + " x 1 thread)")
@@ -97,9 +99,11 @@ int main(int argc, char** argv) {
          there);
     std::printf("MPI / local wall time per simulation: %.4f  (%+.2f %%; target: under +2 %%)\n",
                 there.wall / here.wall, 100.0 * (there.wall / here.wall - 1.0));
+    const double simulation = here.wall * workers / count;
     std::printf(
-        "rank 0's MPI work per experiment   : %.1f us (serialise, send, receive, unpack), %.3f %% of a "
-        "simulation's %.1f ms\n",
-        1e6 * overhead, 100.0 * overhead / (here.wall * workers / count), 1e3 * here.wall * workers / count);
+        "MPI work per experiment            : rank 0 %.1f us + worker %.1f us (messages, serialisation) "
+        "= %.3f %% of a simulation's %.1f ms (target: under 2 %%)\n",
+        1e6 * overhead, 1e6 * workerOverhead, 100.0 * (overhead + workerOverhead) / simulation,
+        1e3 * simulation);
     return 0;
 }

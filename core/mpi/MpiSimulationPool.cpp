@@ -103,6 +103,7 @@ int MpiSession::serve() {
             MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
             return 0;
         }
+        const double arrived = now();
         const std::string text = receiveText(status);
         try {
             if (status.MPI_TAG == kMission) {
@@ -118,7 +119,9 @@ int MpiSession::serve() {
                 indices.push_back(job[0].get<double>());
                 jobs.push_back({job[1].get<int>(), job[3].get<std::string>(), job[2].get<std::uint64_t>()});
             }
+            const double unpacked = now();
             const std::vector<RunFeatures> features = pool.run(jobs);
+            const double simulated = now();
             std::vector<double> out;
             for (std::size_t n = 0; n < jobs.size(); ++n) {
                 out.push_back(indices[n]);
@@ -128,6 +131,8 @@ int MpiSession::serve() {
                     out.insert(out.end(), phi.begin(), phi.end());
                 }
             }
+            // Last, this rank's own time on the chunk outside the simulations (receive, unpack, pack).
+            out.push_back((unpacked - arrived) + (now() - simulated));
             MPI_Send(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, 0, kResults, MPI_COMM_WORLD);
         } catch (const std::exception& e) {
             sendText(e.what(), 0, kError);
@@ -218,7 +223,9 @@ std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>
         if (status.MPI_TAG != kResults) {
             throw std::logic_error("unexpected MPI message, tag " + std::to_string(status.MPI_TAG));
         }
-        const std::vector<double> v = receiveNumbers(status);
+        std::vector<double> v = receiveNumbers(status);
+        workerOverhead_ += v.back();
+        v.pop_back();
         for (std::size_t p = 0; p < v.size();) {
             const auto index = static_cast<std::size_t>(v[p++]);
             const auto subs = static_cast<std::size_t>(v[p++]);

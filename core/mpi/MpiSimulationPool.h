@@ -53,6 +53,8 @@ public:
 
     /// Rank 0's own time spent serialising, sending and receiving, in seconds, and the jobs run.
     double overheadSeconds() const { return overhead_; }
+    /// The worker ranks' time outside their simulations (receive, unpack, pack results), in seconds.
+    double workerOverheadSeconds() const { return workerOverhead_; }
     long long jobsRun() const { return jobs_; }
 
 private:
@@ -60,6 +62,7 @@ private:
     int threadsPerRank_;
     int missions_ = 0;
     double overhead_ = 0.0;
+    double workerOverhead_ = 0.0;
     long long jobs_ = 0;
     std::function<bool()> interrupted_;
 };
