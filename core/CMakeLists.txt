@@ -21,6 +21,7 @@ add_library(dtf_core STATIC
   learning/MaxMarginStep.cpp
   mission/Mission.cpp
   mission/MissionFile.cpp
+  mission/RobotPlacement.cpp
   tuning/Expression.cpp
   tuning/IteratedRace.cpp
   tuning/ScenarioFile.cpp

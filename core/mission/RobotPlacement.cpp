@@ -1,0 +1,186 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/mission/RobotPlacement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace dtf::core {
+
+using sim::Vec2;
+
+namespace {
+bool allowedAt(const sim::Arena& arena, const std::vector<Vec2>& robots, int index, Vec2 p,
+               const PlacementRules& r, std::string* why = nullptr) {
+    if (arena.signedDistanceToWalls(p) < r.wallClearance - 1e-12) {
+        if (why) {
+            *why = "outside the arena";
+        }
+        return false;
+    }
+    for (std::size_t j = 0; j < robots.size(); ++j) {
+        if (static_cast<int>(j) != index && (robots[j] - p).length() < r.robotSpacing - 1e-12) {
+            if (why) {
+                *why = "onto robot " + std::to_string(j + 1);
+            }
+            return false;
+        }
+    }
+    return true;
+}
+
+/// Pushed inside: off every wall it is too near, a few passes for the corners.
+Vec2 pushedInside(const sim::Arena& arena, Vec2 p, double clearance) {
+    for (int pass = 0; pass < 4; ++pass) {
+        for (const sim::Wall& w : arena.walls()) {
+            const double h = w.signedDistance(p);
+            if (h < clearance) {
+                p += w.inwardNormal * (clearance - h);
+            }
+        }
+    }
+    return p;
+}
+} // namespace
+
+Placement placeRobot(const sim::Arena& arena, const std::vector<Vec2>& robots, int index, Vec2 wanted,
+                     const PlacementRules& rules) {
+    std::string why;
+    if (allowedAt(arena, robots, index, wanted, rules, &why)) {
+        return {wanted, ""};
+    }
+    // The nearest allowed place: pushed off the walls and off each robot it overlaps, until nothing moves.
+    Vec2 p = wanted;
+    for (int pass = 0; pass < 20; ++pass) {
+        p = pushedInside(arena, p, rules.wallClearance);
+        bool moved = false;
+        for (std::size_t j = 0; j < robots.size(); ++j) {
+            if (static_cast<int>(j) == index) {
+                continue;
+            }
+            const Vec2 away = p - robots[j];
+            const double d = away.length();
+            if (d < rules.robotSpacing) {
+                const Vec2 unit = d > 1e-9 ? away * (1.0 / d) : Vec2{1.0, 0.0};
+                p = robots[j] + unit * (rules.robotSpacing + 1e-9);
+                moved = true;
+            }
+        }
+        if (!moved && allowedAt(arena, robots, index, p, rules)) {
+            return {p, "cannot be dropped " + why + ": placed at the nearest free place"};
+        }
+    }
+    // Crowded: the farthest allowed point on the way there.
+    const Vec2 from = robots[static_cast<std::size_t>(index)];
+    double lo = 0.0, hi = 1.0;
+    for (int k = 0; k < 30; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (allowedAt(arena, robots, index, from + (wanted - from) * mid, rules) ? lo : hi) = mid;
+    }
+    return {from + (wanted - from) * lo, "cannot be dropped " + why + ": stopped on the way"};
+}
+
+GroupMove moveRobots(const sim::Arena& arena, const std::vector<Vec2>& robots, const std::vector<int>& moving,
+                     Vec2 delta, const PlacementRules& rules) {
+    std::vector<bool> isMoving(robots.size(), false);
+    for (int i : moving) {
+        isMoving.at(static_cast<std::size_t>(i)) = true;
+    }
+    const auto tryFraction = [&](double f, std::string* why) {
+        std::vector<Vec2> out = robots;
+        for (int i : moving) {
+            out[static_cast<std::size_t>(i)] += delta * f;
+        }
+        for (int i : moving) {
+            // Against the walls and the robots that stay; the moved ones keep their spacing.
+            std::vector<Vec2> others;
+            for (std::size_t j = 0; j < out.size(); ++j) {
+                others.push_back(isMoving[j] ? Vec2{1e6 + static_cast<double>(j), 1e6} : out[j]);
+            }
+            if (!allowedAt(arena, others, -1, out[static_cast<std::size_t>(i)], rules, why)) {
+                if (why) {
+                    *why = "robot " + std::to_string(i + 1) + " would go " + *why;
+                }
+                return std::vector<Vec2>{};
+            }
+        }
+        return out;
+    };
+    std::string why;
+    if (auto all = tryFraction(1.0, &why); !all.empty()) {
+        return {all, ""};
+    }
+    for (int k = 63; k > 0; --k) {
+        if (auto part = tryFraction(k / 64.0, nullptr); !part.empty()) {
+            return {part, "stopped: " + why};
+        }
+    }
+    return {robots, "cannot move: " + why};
+}
+
+std::string placementProblem(const sim::Arena& arena, const std::vector<Vec2>& robots,
+                             const PlacementRules& rules) {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+        if (arena.signedDistanceToWalls(robots[i]) < rules.wallClearance - 1e-12) {
+            return "robot " + std::to_string(i + 1) + " is not wholly inside the arena";
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if ((robots[j] - robots[i]).length() < rules.robotSpacing - 1e-12) {
+                return "robot " + std::to_string(i + 1) + " overlaps robot " + std::to_string(j + 1);
+            }
+        }
+    }
+    return "";
+}
+
+std::vector<Vec2> mirrored(const std::vector<Vec2>& robots, MirrorAxis axis) {
+    std::vector<Vec2> out = robots;
+    for (Vec2& p : out) {
+        (axis == MirrorAxis::LeftRight ? p.x : p.y) *= -1.0;
+    }
+    return out;
+}
+
+bool Region::contains(Vec2 p) const {
+    if (polygon.empty()) {
+        return (p - centre).length() <= radius;
+    }
+    // Even-odd rule.
+    bool inside = false;
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+        const Vec2 a = polygon[i], b = polygon[j];
+        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) {
+            inside = !inside;
+        }
+    }
+    return inside;
+}
+
+std::vector<Vec2> scattered(const sim::Arena& arena, const Region& region, int count,
+                            sim::RandomGenerator& rng, const PlacementRules& rules) {
+    Vec2 lo = region.centre - Vec2{region.radius, region.radius},
+         hi = region.centre + Vec2{region.radius, region.radius};
+    if (!region.polygon.empty()) {
+        lo = hi = region.polygon.front();
+        for (const Vec2& v : region.polygon) {
+            lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+            hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+        }
+    }
+    std::vector<Vec2> out;
+    for (int attempt = 0; attempt < 200'000 && static_cast<int>(out.size()) < count; ++attempt) {
+        const Vec2 p{rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)};
+        if (region.contains(p) && allowedAt(arena, out, -1, p, rules)) {
+            out.push_back(p);
+        }
+    }
+    if (static_cast<int>(out.size()) < count) {
+        throw std::invalid_argument("the region holds only " + std::to_string(out.size()) + " of " +
+                                    std::to_string(count) +
+                                    " robots inside the arena and apart: draw it larger");
+    }
+    return out;
+}
+
+} // namespace dtf::core
