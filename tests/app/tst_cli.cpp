@@ -893,9 +893,10 @@ QProcess* startMpi(int ranks, const QStringList& arguments) {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT"), QStringLiteral("1"));
     env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"), QStringLiteral("1"));
-    // Under the sanitizers, OpenMPI's own allocations that outlive MPI_Finalize are not ours to report.
-    env.insert(QStringLiteral("LSAN_OPTIONS"),
-               QStringLiteral("suppressions=" DTF_TESTS_DIR "/lsan-openmpi.supp:print_suppressions=0"));
+    // Under the sanitizers, no leak check in the MPI ranks: OpenMPI keeps allocations past MPI_Finalize
+    // in plug-ins it unloads, which LeakSanitizer can then not tell from ours. The same design code is
+    // leak-checked by every test that runs it without MPI.
+    env.insert(QStringLiteral("ASAN_OPTIONS"), QStringLiteral("detect_leaks=0:abort_on_error=1"));
     p->setProcessEnvironment(env);
     p->setProgram(QStringLiteral(DTF_MPIRUN));
     p->setArguments(QStringList{QStringLiteral("-np"), QString::number(ranks),
