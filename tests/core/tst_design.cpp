@@ -4,6 +4,7 @@
 // written; the same seed gives the same design on 1 or 2 threads; a run stopped in its second iteration
 // resumes to the same result file; the result is the iteration of smallest L2; the experiment protocol
 // skips what is done and writes its results. (tst_rewardlearning checks what the rewards learn.)
+#include "ShippedMissions.h"
 #include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/ManualBaseline.h"
@@ -22,14 +23,9 @@ using namespace dtf;
 using namespace dtf::core::design;
 namespace fs = std::filesystem;
 
-#ifndef DTF_MISSIONS_DIR
-#error "DTF_MISSIONS_DIR must name the shipped missions folder"
-#endif
+using dtf::test::shipped;
 
 namespace {
-std::string shipped(const std::string& name) {
-    return std::string(DTF_MISSIONS_DIR) + "/" + name + ".json";
-}
 
 std::string text(const std::string& path) {
     return sim::readFile(path).value_or("<missing " + path + ">");

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Evaluation (issue 4): d1, d2 and L2 reproducible whatever the thread count; the manual baseline beats a
 // random walk on every sub-mission.
+#include "ShippedMissions.h"
 #include "core/control/ControllerFile.h"
 #include "core/control/FsmString.h"
 #include "core/evaluation/Evaluation.h"
@@ -17,14 +18,9 @@
 
 using namespace dtf;
 
-#ifndef DTF_MISSIONS_DIR
-#error "DTF_MISSIONS_DIR must name the shipped missions folder"
-#endif
+using dtf::test::shipped;
 
 namespace {
-std::string shipped(const std::string& name) {
-    return std::string(DTF_MISSIONS_DIR) + "/" + name + ".json";
-}
 
 sim::StateMachine baseline(const std::string& label) {
     return core::ControllerDescription::load(std::string(DTF_MISSIONS_DIR) + "/baseline/" + label + ".json")

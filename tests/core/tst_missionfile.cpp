@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The mission file format (issue 4): the shipped missions, round trips, malformed files, killed writers.
+#include "ShippedMissions.h"
 #include "core/mission/MissionFile.h"
 #include "sim/io/AtomicFile.h"
 #include "sim/robot/Epuck.h"
@@ -17,14 +18,9 @@
 using namespace dtf;
 using nlohmann::json;
 
-#ifndef DTF_MISSIONS_DIR
-#error "DTF_MISSIONS_DIR must name the shipped missions folder"
-#endif
+using dtf::test::shipped;
 
 namespace {
-std::string shipped(const std::string& name) {
-    return std::string(DTF_MISSIONS_DIR) + "/" + name + ".json";
-}
 
 json readJson(const std::string& path) {
     std::ifstream in(path);
@@ -181,8 +177,9 @@ void TestMissionFile::malformed_data() {
         j["subMissions"][0]["demonstrations"][2]["robots"][3][0] = "NaN";
     }) << QString::fromStdString(robot + "/3/0")
                                     << "must be a number";
-    QTest::newRow("infinite coordinate") << QString::fromStdString(base.dump()).replace("-0.2697747", "1e999")
-                                         << "not valid JSON" << "number overflow";
+    QTest::newRow("infinite coordinate")
+        << QString::fromStdString(base.dump()).replace("-0.2697747", "1e999") << "not valid JSON"
+        << "number overflow";
     QTest::newRow("a robot as a single number")
         << edit([&](json& j) { j["subMissions"][0]["demonstrations"][2]["robots"][3] = 0.5; })
         << QString::fromStdString(robot + "/3") << "array";

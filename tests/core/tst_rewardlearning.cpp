@@ -5,6 +5,7 @@
 // sub-mission 1 (D) and on the right triangle's for sub-mission 2 (E), as the paper's Fig. 4 shows.
 // Some 25 s of designs: labelled "slow", so the sanitizer preset, which runs the same code in tst_design,
 // leaves it out.
+#include "ShippedMissions.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
@@ -17,14 +18,9 @@
 using namespace dtf;
 using namespace dtf::core::design;
 
-#ifndef DTF_MISSIONS_DIR
-#error "DTF_MISSIONS_DIR must name the shipped missions folder"
-#endif
+using dtf::test::shipped;
 
 namespace {
-std::string shipped(const std::string& name) {
-    return std::string(DTF_MISSIONS_DIR) + "/" + name + ".json";
-}
 
 nlohmann::json runIn(const std::string& folder, const DesignSettings& s, const core::Mission& m,
                      int threads) {
