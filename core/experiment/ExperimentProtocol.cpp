@@ -31,7 +31,7 @@ std::optional<ProtocolPreset> ProtocolPreset::named(const std::string& name) {
         return p; // the defaults are the paper's
     }
     if (name == "quick") {
-        // 12 missions x 3 designs x (DTF-MO + DTF-2SO) x 4 x 2,500 experiments: about 3.5 hours on 2 cores.
+        // 12 missions x 3 designs x (DTF-MO + DTF-2SO) x 4 x 2,500 experiments: about 3.3 hours on 2 cores.
         p.designs = 3;
         p.iterations = 4;
         p.budget = 2'500;
