@@ -15,8 +15,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <thread>
 
 namespace dtf::core::design {
 
@@ -151,10 +149,9 @@ void DemonstrationDesign::record(int loop, const learning::LearningIteration& it
 
 std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, int loops) {
     const Mission mission = loopMission(loop);
-    const int threads =
-        threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     SimulationPool& pool = *using_;
-    const int missionId = pool.addMission(mission);
+    // The whole mission is in the pool already (run() put it there for the final score).
+    const int missionId = settings_.method == DesignMethod::TwoSo ? pool.addMission(mission) : missionId_;
     std::vector<std::vector<double>> expert;
     for (const SubMission& s : mission.subMissions) {
         expert.push_back(demonstrationMean(mission, s));
@@ -172,28 +169,22 @@ std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, 
         }
         return mu;
     };
-    const auto objective = settings_.method == DesignMethod::MoRank ? RaceDesigner::Objective::ByRank
-                                                                    : RaceDesigner::Objective::WeightedSum;
     const long long total = static_cast<long long>(loops) * settings_.iterations * settings_.budget;
     const auto design = [&](const std::vector<std::vector<double>>& weights, int iteration) {
-        tuning::Scenario scenario = RaceDesigner::scenarioFor(objective);
-        scenario.maxExperiments = settings_.budget;
-        scenario.nbIterations = settings_.raceIterations;
+        tuning::Scenario scenario = settings_.raceScenario();
         scenario.seed = runSeed(settings_.seed, kRaceStream + 100 * loop + iteration);
-        scenario.parallel = threads;
-        RaceDesigner race(pool, missionId, mission, scenario, objective);
+        RaceDesigner race(pool, missionId, mission, scenario, settings_.objective());
         race.setLog(path("races/loop-" + std::to_string(loop) + "-iteration-" + std::to_string(iteration) +
                          ".jsonl"));
         race.setStopToken(stop_);
         long long lastUsed = 0;
-        double lastTime = seconds(), runTime = 0.0;
+        double lastTime = seconds();
         race.onProgress([&](const tuning::TuningProgress& p) {
             // Replayed steps take no time: count only what ran here towards the time estimate.
             const double now = seconds();
             const long long done = p.used - lastUsed;
             if (done > 0 && now - lastTime > 1e-5 * static_cast<double>(done)) {
                 runHere_ += done;
-                runTime += now - lastTime;
             }
             lastUsed = p.used;
             lastTime = now;
@@ -233,8 +224,7 @@ nlohmann::json DemonstrationDesign::finish(const ControllerDescription& controll
     EvaluationSettings es;
     es.runs = settings_.scoreRuns;
     es.seed = runSeed(settings_.seed, kScoreStream);
-    SimulationPool& pool = *using_;
-    const Evaluation ev = evaluate(pool, pool.addMission(mission_), mission_, controller.json().dump(), es);
+    const Evaluation ev = evaluate(*using_, missionId_, mission_, controller.json().dump(), es);
     nlohmann::json score;
     score["runs"] = es.runs;
     for (const SubMissionScore& s : ev.subMissions) {
@@ -278,6 +268,7 @@ nlohmann::json DemonstrationDesign::run() {
         local = std::make_unique<LocalSimulationPool>(threads_);
     }
     using_ = pool_ != nullptr ? pool_ : local.get();
+    missionId_ = using_->addMission(mission_);
     lines_.clear();
     used_ = 0;
     runHere_ = 0;

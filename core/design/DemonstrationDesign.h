@@ -95,6 +95,7 @@ private:
     int threads_ = 0;
     SimulationPool* pool_ = nullptr;
     SimulationPool* using_ = nullptr; ///< pool_, or a local pool while run() runs
+    int missionId_ = 0;               ///< mission_ in using_
     std::function<void(const DesignProgress&)> progress_;
     std::function<void(int, const learning::LearningIteration&)> iteration_;
     std::stop_token stop_;

@@ -6,12 +6,6 @@
 
 namespace dtf::core::design {
 
-namespace {
-RaceDesigner::Objective objectiveOf(DesignMethod m) {
-    return m == DesignMethod::MoRank ? RaceDesigner::Objective::ByRank : RaceDesigner::Objective::WeightedSum;
-}
-} // namespace
-
 nlohmann::json DesignSettings::json() const {
     return {{"format", "dtf-design-settings"},  {"version", kVersion},
             {"mission", missionPath},           {"method", std::string(methodKey(method))},
@@ -52,11 +46,20 @@ DesignSettings DesignSettings::fromJson(const nlohmann::json& j, const std::stri
     return s;
 }
 
-long long DesignSettings::minimumBudget() const {
-    tuning::Scenario scenario = RaceDesigner::scenarioFor(objectiveOf(method));
+RaceDesigner::Objective DesignSettings::objective() const {
+    return method == DesignMethod::MoRank ? RaceDesigner::Objective::ByRank
+                                          : RaceDesigner::Objective::WeightedSum;
+}
+
+tuning::Scenario DesignSettings::raceScenario() const {
+    tuning::Scenario scenario = RaceDesigner::scenarioFor(objective());
     scenario.maxExperiments = budget;
     scenario.nbIterations = raceIterations;
-    return tuning::IteratedRace(RaceDesigner::space(), scenario, 1).minimumBudget();
+    return scenario;
+}
+
+long long DesignSettings::minimumBudget() const {
+    return tuning::IteratedRace(RaceDesigner::space(), raceScenario(), 1).minimumBudget();
 }
 
 void DesignSettings::check(const Mission& mission) const {

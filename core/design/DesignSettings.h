@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/design/DesignMethod.h"
+#include "core/design/RaceDesigner.h"
 #include "core/mission/Mission.h"
 
 #include <nlohmann/json.hpp>
@@ -44,6 +45,11 @@ struct DesignSettings {
     void check(const Mission& mission) const;
     /// The smallest budget one race of this method accepts.
     long long minimumBudget() const;
+    /// How this method's races compare candidates.
+    RaceDesigner::Objective objective() const;
+    /// The scenario of this method's races: its objective's settings, the budget and race iterations (the
+    /// seed is each race's own).
+    tuning::Scenario raceScenario() const;
 };
 
 } // namespace dtf::core::design

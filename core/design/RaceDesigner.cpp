@@ -51,10 +51,6 @@ int RaceDesigner::instanceCount() const {
     return static_cast<int>(std::min<long long>(pairs * k, 1 << 30));
 }
 
-long long RaceDesigner::minimumBudget() const {
-    return tuning::IteratedRace(space(), scenario_, instanceCount()).minimumBudget();
-}
-
 std::uint64_t RaceDesigner::simulationSeed(int instance, std::uint64_t raceSeed) const {
     if (objective_ == Objective::ByRank) {
         return runSeed(scenario_.seed, instance / static_cast<int>(mission_.subMissions.size()));

@@ -35,7 +35,6 @@ public:
     static tuning::Scenario scenarioFor(Objective objective);
     /// The instances the race gets (K x the pairs the budget can use, for ByRank).
     int instanceCount() const;
-    long long minimumBudget() const;
 
     /// The experiment log and its checkpoint (resumed when the log exists).
     void setLog(std::string path) { log_ = std::move(path); }

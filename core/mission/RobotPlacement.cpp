@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace dtf::core {
@@ -11,8 +12,11 @@ namespace dtf::core {
 using sim::Vec2;
 
 namespace {
-bool allowedAt(const sim::Arena& arena, const std::vector<Vec2>& robots, int index, Vec2 p,
-               const PlacementRules& r, std::string* why = nullptr) {
+/// Whether p is allowed beside `robots`, leaving out those for which `skip(j)` holds (the robot being
+/// placed, or a group being moved together); `why` says what is in the way.
+bool allowedAt(const sim::Arena& arena, const std::vector<Vec2>& robots,
+               const std::function<bool(std::size_t)>& skip, Vec2 p, const PlacementRules& r,
+               std::string* why = nullptr) {
     if (arena.signedDistanceToWalls(p) < r.wallClearance - 1e-12) {
         if (why) {
             *why = "outside the arena";
@@ -20,7 +24,7 @@ bool allowedAt(const sim::Arena& arena, const std::vector<Vec2>& robots, int ind
         return false;
     }
     for (std::size_t j = 0; j < robots.size(); ++j) {
-        if (static_cast<int>(j) != index && (robots[j] - p).length() < r.robotSpacing - 1e-12) {
+        if (!(skip && skip(j)) && (robots[j] - p).length() < r.robotSpacing - 1e-12) {
             if (why) {
                 *why = "onto robot " + std::to_string(j + 1);
             }
@@ -46,8 +50,9 @@ Vec2 pushedInside(const sim::Arena& arena, Vec2 p, double clearance) {
 
 Placement placeRobot(const sim::Arena& arena, const std::vector<Vec2>& robots, int index, Vec2 wanted,
                      const PlacementRules& rules) {
+    const auto self = [index](std::size_t j) { return static_cast<int>(j) == index; };
     std::string why;
-    if (allowedAt(arena, robots, index, wanted, rules, &why)) {
+    if (allowedAt(arena, robots, self, wanted, rules, &why)) {
         return {wanted, ""};
     }
     // The nearest allowed place: pushed off the walls and off each robot it overlaps, until nothing moves.
@@ -67,7 +72,7 @@ Placement placeRobot(const sim::Arena& arena, const std::vector<Vec2>& robots, i
                 moved = true;
             }
         }
-        if (!moved && allowedAt(arena, robots, index, p, rules)) {
+        if (!moved && allowedAt(arena, robots, self, p, rules)) {
             return {p, "cannot be dropped " + why + ": placed at the nearest free place"};
         }
     }
@@ -76,7 +81,7 @@ Placement placeRobot(const sim::Arena& arena, const std::vector<Vec2>& robots, i
     double lo = 0.0, hi = 1.0;
     for (int k = 0; k < 30; ++k) {
         const double mid = 0.5 * (lo + hi);
-        (allowedAt(arena, robots, index, from + (wanted - from) * mid, rules) ? lo : hi) = mid;
+        (allowedAt(arena, robots, self, from + (wanted - from) * mid, rules) ? lo : hi) = mid;
     }
     return {from + (wanted - from) * lo, "cannot be dropped " + why + ": stopped on the way"};
 }
@@ -92,13 +97,10 @@ GroupMove moveRobots(const sim::Arena& arena, const std::vector<Vec2>& robots, c
         for (int i : moving) {
             out[static_cast<std::size_t>(i)] += delta * f;
         }
+        // Against the walls and the robots that stay; the moved ones keep their spacing.
+        const auto moved = [&isMoving](std::size_t j) { return static_cast<bool>(isMoving[j]); };
         for (int i : moving) {
-            // Against the walls and the robots that stay; the moved ones keep their spacing.
-            std::vector<Vec2> others;
-            for (std::size_t j = 0; j < out.size(); ++j) {
-                others.push_back(isMoving[j] ? Vec2{1e6 + static_cast<double>(j), 1e6} : out[j]);
-            }
-            if (!allowedAt(arena, others, -1, out[static_cast<std::size_t>(i)], rules, why)) {
+            if (!allowedAt(arena, out, moved, out[static_cast<std::size_t>(i)], rules, why)) {
                 if (why) {
                     *why = "robot " + std::to_string(i + 1) + " would go " + *why;
                 }
@@ -171,7 +173,7 @@ std::vector<Vec2> scattered(const sim::Arena& arena, const Region& region, int c
     std::vector<Vec2> out;
     for (int attempt = 0; attempt < 200'000 && static_cast<int>(out.size()) < count; ++attempt) {
         const Vec2 p{rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y)};
-        if (region.contains(p) && allowedAt(arena, out, -1, p, rules)) {
+        if (region.contains(p) && allowedAt(arena, out, {}, p, rules)) {
             out.push_back(p);
         }
     }
