@@ -155,7 +155,8 @@ std::function<int()> addDesignCommand(CLI::App& dtf) {
                     "irace's nbIterations per race (default: irace's, from the number of parameters)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--seed", o->seed, "Seed of the whole design (default 1)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--threads", o->threads, "Simulations at a time (default: every core)")
+    cmd->add_option("--threads", o->threads,
+                    "Simulations at a time (default: every core); under mpirun, per worker rank")
         ->check(CLI::Range(1, 4096));
     cmd->add_option("--estimation-runs", o->estimationRuns, "Simulations per estimate of mu (default 10)")
         ->check(CLI::PositiveNumber);

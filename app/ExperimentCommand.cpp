@@ -139,7 +139,8 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
     cmd->add_option("--methods", o->methods, "Methods (default mo,2so,manual; also mo-rank)")->delimiter(',');
     cmd->add_option("--missions-dir", o->missionsDir,
                     "Where the mission files and baseline/ are (default: the bundled missions)");
-    cmd->add_option("--threads", o->threads, "Simulations at a time (default: every core)")
+    cmd->add_option("--threads", o->threads,
+                    "Simulations at a time (default: every core); under mpirun, per worker rank")
         ->check(CLI::Range(1, 4096));
     cmd->add_option("--out", o->out, "The experiment folder (created; rerun to continue)")->required();
     cmd->add_flag("--quiet", o->quiet, "No progress on standard error");
