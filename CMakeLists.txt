@@ -27,7 +27,8 @@ find_package(box2d 2.4 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets Test)
+find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test)
+find_package(QCustomPlotQt6 REQUIRED)
 
 # Warnings for our own targets only (never for third-party headers, which come in as system includes).
 function(dtf_configure_target target)

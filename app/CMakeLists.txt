@@ -24,3 +24,9 @@ dtf_configure_target(dtf)
 add_executable(dtf-make-missions tools/make_paper_missions.cpp)
 target_link_libraries(dtf-make-missions PRIVATE dtf_core)
 dtf_configure_target(dtf-make-missions)
+
+# The desktop program: the window lives in ui/.
+add_executable(dtf-studio dtf_studio_main.cpp)
+target_link_libraries(dtf-studio PRIVATE dtf_ui)
+target_compile_definitions(dtf-studio PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
+dtf_configure_target(dtf-studio)

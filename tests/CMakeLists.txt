@@ -48,3 +48,5 @@ if(TARGET dtf_mpi AND MPIEXEC_EXECUTABLE)
 endif()
 
 dtf_add_test(tst_colourpalette ui/tst_colourpalette.cpp dtf_ui)
+dtf_add_test(tst_demonstrationeditor ui/tst_demonstrationeditor.cpp dtf_ui)
+target_compile_definitions(tst_demonstrationeditor PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")

@@ -2,7 +2,23 @@
 # ui: Qt Widgets and QCustomPlot views over core/. The only layer that sees Qt.
 add_library(dtf_ui STATIC
   ColourPalette.cpp
+  MainWindow.cpp
+  editor/AddRemoveDemonstration.cpp
+  editor/ArenaItem.cpp
+  editor/ArenaScene.cpp
+  editor/ArenaView.cpp
+  editor/DemonstrationEditor.cpp
+  editor/FeaturePanel.cpp
+  editor/MissionBrowser.cpp
+  editor/MissionDocument.cpp
+  editor/MoveRobots.cpp
+  editor/NewMissionDialog.cpp
+  editor/RecoveryFile.cpp
+  editor/ReorderDemonstration.cpp
+  editor/RobotItem.cpp
+  editor/ShortcutsDialog.cpp
 )
+set_target_properties(dtf_ui PROPERTIES AUTOMOC ON)
 target_include_directories(dtf_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dtf_ui PUBLIC dtf_core Qt6::Gui Qt6::Widgets)
+target_link_libraries(dtf_ui PUBLIC dtf_core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
 dtf_configure_target(dtf_ui)

@@ -124,23 +124,6 @@ std::vector<core::Demonstration> inTriangle(const sim::Arena& arena, double side
     return out;
 }
 
-/// The paper's schedule up to `end`: the 4 corner blocks green; the others red, and blue from 60 s on
-/// when the mission lasts beyond it.
-std::vector<sim::WallSchedule::Event> walls(double end) {
-    std::vector<sim::WallSchedule::Event> e = {{0.0, sim::WallSchedule::kAllBlocks, sim::Colour::Red}};
-    const std::vector<int> green = sim::Arena::paperGreenBlocks();
-    for (int b : green) {
-        e.push_back({0.0, b, sim::Colour::Green});
-    }
-    if (end > 60.0) {
-        e.push_back({60.0, sim::WallSchedule::kAllBlocks, sim::Colour::Blue});
-        for (int b : green) {
-            e.push_back({60.0, b, sim::Colour::Green});
-        }
-    }
-    return e;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -171,7 +154,7 @@ int main(int argc, char** argv) {
         core::Mission m = core::Mission::paperTemplate();
         m.name = name;
         m.duration = 60.0 * static_cast<double>(labels.size());
-        m.walls = walls(m.duration);
+        m.walls = core::Mission::paperWalls(m.duration);
         m.source = provenance;
         for (std::size_t i = 0; i < labels.size(); ++i) {
             const Sub& s = subs.at(labels[i]);

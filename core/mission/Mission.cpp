@@ -58,4 +58,42 @@ Mission Mission::paperTemplate() {
     return m;
 }
 
+std::vector<sim::WallSchedule::Event> Mission::paperWalls(double end) {
+    std::vector<sim::WallSchedule::Event> e = {{0.0, sim::WallSchedule::kAllBlocks, sim::Colour::Red}};
+    const std::vector<int> green = sim::Arena::paperGreenBlocks();
+    for (int b : green) {
+        e.push_back({0.0, b, sim::Colour::Green});
+    }
+    if (end > 60.0) {
+        e.push_back({60.0, sim::WallSchedule::kAllBlocks, sim::Colour::Blue});
+        for (int b : green) {
+            e.push_back({60.0, b, sim::Colour::Green});
+        }
+    }
+    return e;
+}
+
+Mission Mission::composite(const Mission& first, const Mission& second) {
+    for (const Mission* m : {&first, &second}) {
+        if (m->subMissions.size() != 1) {
+            throw std::invalid_argument("mission " + m->name + " has " +
+                                        std::to_string(m->subMissions.size()) +
+                                        " sub-missions: a composite is made of two single sub-missions");
+        }
+    }
+    Mission m = paperTemplate();
+    m.name = first.name + second.name;
+    m.floor = first.floor;
+    m.start = first.start;
+    m.duration = first.duration + second.duration;
+    m.walls = paperWalls(m.duration);
+    m.subMissions = {first.subMissions[0], second.subMissions[0]};
+    m.subMissions[0].end = first.duration;
+    m.subMissions[1].end = m.duration;
+    m.description = "Composite mission " + m.name + ": " + first.subMissions[0].description + "; then " +
+                    second.subMissions[0].description;
+    m.source = first.source == second.source ? first.source : first.source + "; " + second.source;
+    return m;
+}
+
 } // namespace dtf::core

@@ -52,6 +52,13 @@ struct Mission {
 
     /// The paper's arena and schedule, with no sub-missions yet (a template for the shipped missions).
     static Mission paperTemplate();
+    /// The paper's wall schedule up to `end` seconds: the four blocks at the right vertex green, the others
+    /// red, and blue from 60 s on when the mission lasts beyond it.
+    static std::vector<sim::WallSchedule::Event> paperWalls(double end);
+    /// A composite mission of two one-sub-mission missions, run one after the other ("A" then "B" gives
+    /// "AB"): the paper's floor and walls, each sub-mission with its demonstrations and its own length.
+    /// Throws std::invalid_argument when either does not hold exactly one sub-mission.
+    static Mission composite(const Mission& first, const Mission& second);
 };
 
 /// The control step of every time in a mission file, rounded: 0.1 s.

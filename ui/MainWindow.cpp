@@ -1,0 +1,383 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/MainWindow.h"
+
+#include "core/mission/MissionFile.h"
+#include "ui/editor/ArenaScene.h"
+#include "ui/editor/ArenaView.h"
+#include "ui/editor/DemonstrationEditor.h"
+#include "ui/editor/MissionBrowser.h"
+#include "ui/editor/MissionDocument.h"
+#include "ui/editor/NewMissionDialog.h"
+#include "ui/editor/ShortcutsDialog.h"
+#include "ui/editor/StudioSettings.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoGroup>
+#include <QUndoView>
+
+namespace dtf::ui {
+
+MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
+    : QMainWindow(parent), missionsFolder_(missionsFolder), editor_(new DemonstrationEditor),
+      browser_(new MissionBrowser), undoGroup_(new QUndoGroup(this)), history_(new QUndoView(undoGroup_)) {
+    setObjectName(QStringLiteral("mainWindow"));
+    setCentralWidget(editor_);
+    setAcceptDrops(true);
+    setPrompts({}, {});
+
+    auto* browserDock = new QDockWidget(tr("Missions"), this);
+    browserDock->setObjectName(QStringLiteral("missionsDock"));
+    browserDock->setWidget(browser_);
+    addDockWidget(Qt::LeftDockWidgetArea, browserDock);
+    auto* historyDock = new QDockWidget(tr("History"), this);
+    historyDock->setObjectName(QStringLiteral("historyDock"));
+    history_->setEmptyLabel(tr("<opened>"));
+    historyDock->setWidget(history_);
+    addDockWidget(Qt::RightDockWidgetArea, historyDock);
+    browser_->setMissionsFolder(missionsFolder_);
+    connect(browser_, &MissionBrowser::openRequested, this, [this](const QString& p) { openFile(p); });
+
+    connect(editor_, &DemonstrationEditor::statusMessage, this,
+            [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
+    autosave_.setSingleShot(true);
+    connect(&autosave_, &QTimer::timeout, this, [this] { writeRecovery(); });
+
+    createActions();
+    QMenu* view = menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"));
+    view->addSeparator();
+    view->addAction(browserDock->toggleViewAction());
+    view->addAction(historyDock->toggleViewAction());
+
+    statusBar()->showMessage(tr("Open a mission from the list on the left, or drop a mission file here"));
+    resize(1280, 820);
+    restoreGeometry(settings::mainWindowGeometry.get());
+    restoreState(settings::mainWindowState.get());
+    editor_->actions().showGhosts->setChecked(settings::showOtherSubMission.get());
+    editor_->scene()->setGhostsVisible(settings::showOtherSubMission.get());
+    updateTitle();
+}
+
+MainWindow::~MainWindow() {
+    editor_->setDocument(nullptr);
+}
+
+void MainWindow::setPrompts(Ask ask, Tell tell) {
+    ask_ = ask ? std::move(ask)
+               : Ask([this](const QString& title, const QString& text, QMessageBox::StandardButtons b) {
+                     return QMessageBox::question(this, title, text, b);
+                 });
+    tell_ = tell ? std::move(tell) : Tell([this](const QString& title, const QString& text) {
+        QMessageBox::warning(this, title, text);
+    });
+}
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New mission from a pair…"), QKeySequence::New, this, [this] {
+        NewMissionDialog dialog(browser_->paths(QStringLiteral("sub-missions")), this);
+        if (dialog.exec() == QDialog::Accepted) {
+            newFromPair(dialog.firstPath(), dialog.secondPath());
+        }
+    });
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+        const QString p = QFileDialog::getOpenFileName(this, tr("Open mission"), missionsFolder_,
+                                                       tr("Mission files (*.json);;All files (*)"));
+        if (!p.isEmpty()) {
+            openFile(p);
+        }
+    });
+    recentMenu_ = file->addMenu(tr("Open &recent"));
+    rebuildRecentMenu();
+    file->addSeparator();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
+    file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, [this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Save mission as"),
+                                                       document_ ? document_->filePath() : missionsFolder_,
+                                                       tr("Mission files (*.json)"));
+        if (!p.isEmpty()) {
+            saveAs(p);
+        }
+    });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = undoGroup_->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = undoGroup_->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    const DemonstrationEditor::Actions& a = editor_->actions();
+    edit->addAction(a.selectAll);
+    edit->addSeparator();
+    edit->addActions({a.addEmpty, a.addRandom, a.addCopy, a.remove, a.moveUp, a.moveDown});
+    edit->addSeparator();
+    edit->addActions({a.mirrorLeftRight, a.mirrorUpDown, a.scatterDisc, a.scatterPolygon});
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName(QStringLiteral("viewMenu"));
+    view->addAction(tr("&Fit arena to window"), QKeySequence(Qt::CTRL | Qt::Key_0), this,
+                    [this] { editor_->view()->fitToWindow(); });
+    view->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { editor_->view()->zoomBy(1.25); });
+    view->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { editor_->view()->zoomBy(0.8); });
+    view->addSeparator();
+    view->addAction(a.showGhosts);
+    connect(a.showGhosts, &QAction::toggled, this, [](bool on) { settings::showOtherSubMission.set(on); });
+    wallsAfter_ = view->addAction(tr("&Walls as after 60 s"));
+    wallsAfter_->setCheckable(true);
+    wallsAfter_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
+    connect(wallsAfter_, &QAction::toggled, this,
+            [this](bool on) { editor_->scene()->setTime(on ? 60.0 : 0.0); });
+    // Showing the second sub-mission's demonstrations shows its walls too.
+    connect(editor_, &DemonstrationEditor::currentChanged, this, [this](int sub, int) {
+        if (document_ && sub < document_->subMissionCount()) {
+            const double from =
+                sub == 0 ? 0.0 : document_->mission().subMissions[static_cast<std::size_t>(sub - 1)].end;
+            wallsAfter_->setChecked(from >= 60.0);
+        }
+    });
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard and mouse…"), QKeySequence::HelpContents, this, [this] {
+        QList<QAction*> all;
+        for (QMenu* m : menuBar()->findChildren<QMenu*>()) {
+            all += m->actions();
+        }
+        ShortcutsDialog(all, this).exec();
+    });
+    help->addAction(tr("&About DTF Studio"), this, [this] {
+        QMessageBox::about(this, tr("About DTF Studio"),
+                           tr("<b>DTF Studio</b><p>Design robot swarms from demonstrations "
+                              "(DemoTuttiFrutti).</p><p>GPL-3.0-or-later.</p>"));
+    });
+
+    QToolBar* tools = addToolBar(tr("Edit"));
+    tools->setObjectName(QStringLiteral("editToolBar"));
+    tools->addAction(undo);
+    tools->addAction(redo);
+    tools->addSeparator();
+    tools->addActions({a.mirrorLeftRight, a.mirrorUpDown, a.scatterDisc, a.scatterPolygon, a.showGhosts});
+}
+
+void MainWindow::setDocument(std::unique_ptr<MissionDocument> document) {
+    autosave_.stop();
+    recovery_.remove(); // the old document is gone on purpose (saved or discarded)
+    editor_->setDocument(nullptr);
+    if (document_) {
+        undoGroup_->removeStack(document_->undoStack());
+    }
+    document_ = std::move(document);
+    if (document_) {
+        undoGroup_->addStack(document_->undoStack());
+        undoGroup_->setActiveStack(document_->undoStack());
+        connect(document_.get(), &MissionDocument::modifiedChanged, this, [this] { updateTitle(); });
+        connect(document_.get(), &MissionDocument::filePathChanged, this, [this] { updateTitle(); });
+        connect(document_.get(), &MissionDocument::contentChanged, this,
+                [this] { autosave_.start(settings::autosaveDelayMs.get()); });
+    }
+    editor_->setDocument(document_.get());
+    updateTitle();
+}
+
+bool MainWindow::openFile(const QString& path) {
+    if (!maybeSave()) {
+        return false;
+    }
+    std::unique_ptr<MissionDocument> doc;
+    try {
+        doc = MissionDocument::load(path);
+    } catch (const std::exception& e) {
+        tell_(tr("Cannot open the mission"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    const QString absolute = doc->filePath();
+    setDocument(std::move(doc));
+    browser_->addOpenedFile(absolute);
+    addRecentFile(absolute);
+    settings::lastMission.set(absolute);
+    statusBar()->showMessage(tr("Opened %1").arg(absolute), 4000);
+    return true;
+}
+
+bool MainWindow::save() {
+    if (!document_) {
+        return false;
+    }
+    if (document_->filePath().isEmpty()) {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Save mission"), missionsFolder_,
+                                                       tr("Mission files (*.json)"));
+        return !p.isEmpty() && saveAs(p);
+    }
+    return saveAs(document_->filePath());
+}
+
+bool MainWindow::saveAs(const QString& path) {
+    if (!document_) {
+        return false;
+    }
+    try {
+        document_->save(path);
+    } catch (const std::exception& e) {
+        tell_(tr("Cannot save the mission"),
+              QString::fromUtf8(e.what()) + tr("\n\nThe mission is still unsaved."));
+        return false;
+    }
+    autosave_.stop();
+    recovery_.remove();
+    browser_->addOpenedFile(document_->filePath());
+    addRecentFile(document_->filePath());
+    settings::lastMission.set(document_->filePath());
+    statusBar()->showMessage(tr("Saved %1").arg(document_->filePath()), 4000);
+    return true;
+}
+
+bool MainWindow::newFromPair(const QString& firstPath, const QString& secondPath) {
+    if (!maybeSave()) {
+        return false;
+    }
+    try {
+        const core::Mission first = core::MissionFile::load(firstPath.toStdString());
+        const core::Mission second = core::MissionFile::load(secondPath.toStdString());
+        auto doc = std::make_unique<MissionDocument>(core::Mission::composite(first, second));
+        setDocument(std::move(doc));
+        document_->markRestored(); // never saved: unsaved from the start
+    } catch (const std::exception& e) {
+        tell_(tr("Cannot make the mission"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::offerRecovery() {
+    QStringList unreadable;
+    std::vector<RecoveryFile::Pending> pending = RecoveryFile::pending(&unreadable);
+    if (!unreadable.isEmpty()) {
+        tell_(tr("Recovery files that cannot be read"), unreadable.join('\n'));
+    }
+    for (RecoveryFile::Pending& p : pending) {
+        const QString what = p.originalPath.isEmpty()
+                                 ? tr("an unsaved mission %1").arg(QString::fromStdString(p.mission.name))
+                                 : p.originalPath;
+        const auto answer = ask_(
+            tr("Recover unsaved work?"),
+            tr("DTF Studio did not close normally. Unsaved changes to %1 were kept at %2.\n\nRestore them? "
+               "(No deletes the recovery file; the saved mission file is untouched either way.)")
+                .arg(what, p.savedAt),
+            QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel);
+        if (answer == QMessageBox::Cancel) {
+            return false;
+        }
+        if (answer == QMessageBox::No) {
+            QFile::remove(p.path);
+            continue;
+        }
+        if (!maybeSave()) {
+            return false;
+        }
+        setDocument(std::make_unique<MissionDocument>(std::move(p.mission), p.originalPath));
+        document_->markRestored();
+        writeRecovery(); // ours now: a second crash keeps it
+        QFile::remove(p.path);
+        statusBar()->showMessage(tr("Restored unsaved changes to %1").arg(what), 6000);
+        return true;
+    }
+    return false;
+}
+
+bool MainWindow::restoreLastSession() {
+    const QString last = settings::lastMission.get();
+    return !last.isEmpty() && QFileInfo::exists(last) && openFile(last);
+}
+
+void MainWindow::writeRecovery() {
+    if (!document_ || !document_->isModified()) {
+        recovery_.remove(); // back where it was saved: nothing to recover
+        return;
+    }
+    try {
+        recovery_.write(document_->mission(), document_->filePath());
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(QString::fromUtf8(e.what()), 8000);
+    }
+}
+
+bool MainWindow::maybeSave() {
+    if (!document_ || !document_->isModified()) {
+        return true;
+    }
+    const auto answer =
+        ask_(tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
+             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) {
+        return save();
+    }
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::updateTitle() {
+    const QString name = document_ ? document_->displayName() + QStringLiteral("[*]") : QString();
+    setWindowTitle(name.isEmpty() ? tr("DTF Studio") : name + QStringLiteral(" — DTF Studio"));
+    setWindowModified(document_ && document_->isModified());
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QStringList recent = settings::recentFiles.get();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > 10) {
+        recent.removeLast();
+    }
+    settings::recentFiles.set(recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList recent = settings::recentFiles.get();
+    for (const QString& p : recent) {
+        recentMenu_->addAction(QFileInfo(p).fileName() + QStringLiteral("  (") + QFileInfo(p).absolutePath() +
+                                   ')',
+                               this, [this, p] { openFile(p); });
+    }
+    recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    settings::mainWindowGeometry.set(saveGeometry());
+    settings::mainWindowState.set(saveState());
+    autosave_.stop();
+    recovery_.remove();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls() && !event->mimeData()->urls().isEmpty() &&
+        event->mimeData()->urls().first().isLocalFile()) {
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QString path = event->mimeData()->urls().first().toLocalFile();
+    event->acceptProposedAction();
+    // Opened after the drop returns: a dialog inside a drop handler would hold the drag source.
+    QTimer::singleShot(0, this, [this, path] { openFile(path); });
+}
+
+} // namespace dtf::ui

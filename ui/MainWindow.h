@@ -1,0 +1,83 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "ui/editor/RecoveryFile.h"
+
+#include <QMainWindow>
+#include <QMessageBox>
+#include <QTimer>
+
+#include <functional>
+#include <memory>
+
+class QUndoGroup;
+class QUndoView;
+
+namespace dtf::ui {
+
+class DemonstrationEditor;
+class MissionBrowser;
+class MissionDocument;
+
+/// The desktop program's window: the mission browser, the demonstration editor and the undo history around
+/// one open mission document; files (new from a pair, open, save, save as, recent, drag and drop), the
+/// recovery file, and the remembered layout and session.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(const QString& missionsFolder, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Opens a mission file; on failure shows the loader's message and keeps the document as it was.
+    bool openFile(const QString& path);
+    bool save();
+    bool saveAs(const QString& path);
+    /// Starts a composite mission from two sub-mission files (unsaved until saved).
+    bool newFromPair(const QString& firstPath, const QString& secondPath);
+    /// Offers the recovery files left by a crash or kill; returns whether one was restored.
+    bool offerRecovery();
+    /// Reopens the mission of the last session, when there is one and it still reads.
+    bool restoreLastSession();
+
+    MissionDocument* document() const { return document_.get(); }
+    DemonstrationEditor* editor() const { return editor_; }
+    MissionBrowser* browser() const { return browser_; }
+    const RecoveryFile& recoveryFile() const { return recovery_; }
+
+    /// How the window asks and tells (message boxes by default; tests answer them without a dialog).
+    using Ask = std::function<QMessageBox::StandardButton(const QString& title, const QString& text,
+                                                          QMessageBox::StandardButtons buttons)>;
+    using Tell = std::function<void(const QString& title, const QString& text)>;
+    void setPrompts(Ask ask, Tell tell);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void setDocument(std::unique_ptr<MissionDocument> document);
+    /// Asks to save unsaved changes; false when the user cancels.
+    bool maybeSave();
+    void updateTitle();
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void writeRecovery();
+
+    QString missionsFolder_;
+    std::unique_ptr<MissionDocument> document_;
+    DemonstrationEditor* editor_;
+    MissionBrowser* browser_;
+    QUndoGroup* undoGroup_;
+    QUndoView* history_;
+    QMenu* recentMenu_ = nullptr;
+    QAction* wallsAfter_ = nullptr;
+    QTimer autosave_;
+    RecoveryFile recovery_;
+    Ask ask_;
+    Tell tell_;
+};
+
+} // namespace dtf::ui

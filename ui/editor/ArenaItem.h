@@ -1,0 +1,41 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sim/arena/Arena.h"
+
+#include <QGraphicsItem>
+
+#include <vector>
+
+namespace dtf::ui {
+
+/// Scene coordinates are millimetres with y pointing down: the arena's (x, y) in metres is
+/// (1000 x, -1000 y) in the scene, so the arena looks as in the paper's figures.
+QPointF toScene(sim::Vec2 p);
+sim::Vec2 fromScene(QPointF p);
+
+/// The arena drawn to scale from its geometry: the floor (background grey, then each patch in order, clipped
+/// to the walls) and the wall blocks in their colours at a chosen time.
+class ArenaItem : public QGraphicsItem {
+public:
+    explicit ArenaItem(const sim::Arena& arena);
+
+    /// Wall colours as the schedule gives them at `seconds`.
+    void setTime(double seconds);
+    double time() const { return time_; }
+
+    QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+    /// Thickness of the drawn wall blocks outside the arena (mm).
+    static constexpr double kWallThickness = 25.0;
+
+private:
+    const sim::Arena& arena_;
+    QPainterPath floorOutline_;
+    std::vector<sim::Colour> colours_;
+    double time_ = 0.0;
+};
+
+} // namespace dtf::ui

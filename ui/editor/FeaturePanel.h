@@ -1,0 +1,45 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QWidget>
+
+#include <vector>
+
+class QCustomPlot;
+class QCPBars;
+class QLabel;
+
+namespace dtf::ui {
+
+class MissionDocument;
+
+/// Live feedback on the demonstration being edited: its feature vector phi (core/features/FeatureMap.h) as a
+/// bar chart, one colour per floor patch and one for the nearest-peer distances, and its distance in
+/// feature space to each other demonstration of the sub-mission beside their mean distance to one another,
+/// so a user sees whether the demonstrations agree.
+class FeaturePanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit FeaturePanel(QWidget* parent = nullptr);
+
+    void setDocument(MissionDocument* document);
+    void showDemonstration(int sub, int demo);
+
+    /// What is shown, for tests: phi of the demonstration and its distance to each other demonstration.
+    const std::vector<double>& features() const { return features_; }
+    const std::vector<double>& distances() const { return distances_; }
+    QString distanceText() const;
+
+private:
+    void refresh();
+
+    MissionDocument* document_ = nullptr;
+    int sub_ = 0, demo_ = -1;
+    QCustomPlot* plot_;
+    std::vector<QCPBars*> bars_;
+    QLabel* distanceLabel_;
+    std::vector<double> features_, distances_;
+};
+
+} // namespace dtf::ui

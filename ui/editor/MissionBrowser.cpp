@@ -1,0 +1,88 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/editor/MissionBrowser.h"
+
+#include "core/mission/MissionFile.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+namespace dtf::ui {
+
+namespace {
+constexpr int kPathRole = Qt::UserRole + 1;
+}
+
+MissionBrowser::MissionBrowser(QWidget* parent) : QTreeWidget(parent) {
+    setHeaderLabels({tr("Mission"), tr("What it asks for")});
+    setRootIsDecorated(true);
+    setUniformRowHeights(true);
+    composite_ = new QTreeWidgetItem(this, {tr("Composite missions")});
+    subMissions_ = new QTreeWidgetItem(this, {tr("Sub-missions")});
+    opened_ = new QTreeWidgetItem(this, {tr("Opened files")});
+    for (QTreeWidgetItem* g : {composite_, subMissions_, opened_}) {
+        g->setFlags(Qt::ItemIsEnabled);
+        g->setExpanded(true);
+    }
+    connect(this, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
+        const QString path = item->data(0, kPathRole).toString();
+        if (!path.isEmpty()) {
+            emit openRequested(path);
+        }
+    });
+}
+
+void MissionBrowser::setMissionsFolder(const QString& folder) {
+    for (QTreeWidgetItem* g : {composite_, subMissions_}) {
+        qDeleteAll(g->takeChildren());
+    }
+    QStringList unreadable;
+    const QDir dir(folder);
+    for (const QFileInfo& f : dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
+        try {
+            const core::Mission m = core::MissionFile::load(f.absoluteFilePath().toStdString());
+            QTreeWidgetItem* group = m.subMissions.size() == 1 ? subMissions_ : composite_;
+            QStringList what;
+            for (const core::SubMission& s : m.subMissions) {
+                what << QString::fromStdString(s.label + ": " + s.description);
+            }
+            auto* item = new QTreeWidgetItem(
+                group, {QString::fromStdString(m.name), what.join(QStringLiteral("; then "))});
+            item->setData(0, kPathRole, f.absoluteFilePath());
+            item->setToolTip(0, f.absoluteFilePath());
+            item->setToolTip(1, QString::fromStdString(m.description));
+        } catch (const std::exception& e) {
+            unreadable << QString::fromStdString(e.what());
+        }
+    }
+    composite_->setToolTip(0,
+                           unreadable.isEmpty() ? folder : tr("Not listed: %1").arg(unreadable.join('\n')));
+    resizeColumnToContents(0);
+}
+
+void MissionBrowser::addOpenedFile(const QString& path) {
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    for (int i = 0; i < opened_->childCount(); ++i) {
+        if (opened_->child(i)->data(0, kPathRole).toString() == absolute) {
+            setCurrentItem(opened_->child(i));
+            return;
+        }
+    }
+    auto* item = new QTreeWidgetItem(opened_, {QFileInfo(path).fileName(), QFileInfo(path).absolutePath()});
+    item->setData(0, kPathRole, absolute);
+    item->setToolTip(0, absolute);
+    setCurrentItem(item);
+}
+
+QStringList MissionBrowser::paths(const QString& group) const {
+    const QTreeWidgetItem* g = group == QLatin1String("composite")      ? composite_
+                               : group == QLatin1String("sub-missions") ? subMissions_
+                                                                        : opened_;
+    QStringList out;
+    for (int i = 0; i < g->childCount(); ++i) {
+        out << g->child(i)->data(0, kPathRole).toString();
+    }
+    return out;
+}
+
+} // namespace dtf::ui

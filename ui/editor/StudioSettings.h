@@ -1,0 +1,34 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QSettings>
+#include <QString>
+#include <QVariant>
+
+namespace dtf::ui {
+
+/// One typed entry of the program's settings (QSettings with the application's name): a key and the value
+/// it has until set. Declared once below, so that a key is never spelled twice.
+template <typename T>
+struct Setting {
+    const char* key;
+    T defaultValue;
+
+    T get() const {
+        return QSettings().value(QLatin1String(key), QVariant::fromValue(defaultValue)).template value<T>();
+    }
+    void set(const T& value) const { QSettings().setValue(QLatin1String(key), QVariant::fromValue(value)); }
+};
+
+namespace settings {
+inline const Setting<QByteArray> mainWindowGeometry{"mainWindow/geometry", {}};
+inline const Setting<QByteArray> mainWindowState{"mainWindow/state", {}};
+inline const Setting<QString> lastMission{"session/lastMission", {}};
+inline const Setting<QStringList> recentFiles{"files/recent", {}};
+inline const Setting<bool> showOtherSubMission{"editor/showOtherSubMission", false};
+/// Quiet time after the last edit before the recovery file is written.
+inline const Setting<int> autosaveDelayMs{"editor/autosaveDelayMs", 3000};
+} // namespace settings
+
+} // namespace dtf::ui
