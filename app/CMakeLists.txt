@@ -30,3 +30,9 @@ add_executable(dtf-studio dtf_studio_main.cpp)
 target_link_libraries(dtf-studio PRIVATE dtf_ui)
 target_compile_definitions(dtf-studio PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf-studio)
+
+# The maintainer's tool behind the screenshots in docs/ (scripts/screenshots.sh runs it under Xvfb).
+add_executable(dtf-studio-screenshots tools/studio_screenshots.cpp)
+target_link_libraries(dtf-studio-screenshots PRIVATE dtf_ui Qt6::Test)
+target_compile_definitions(dtf-studio-screenshots PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
+dtf_configure_target(dtf-studio-screenshots)

@@ -14,3 +14,8 @@ if(TARGET dtf_mpi)
   target_compile_definitions(dtf_bench_mpi PRIVATE DTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   dtf_configure_target(dtf_bench_mpi)
 endif()
+
+add_executable(dtf_bench_editor editor_benchmark.cpp)
+target_link_libraries(dtf_bench_editor PRIVATE dtf_ui Qt6::Test)
+target_compile_definitions(dtf_bench_editor PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+dtf_configure_target(dtf_bench_editor)

@@ -21,6 +21,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QStandardPaths>
@@ -325,6 +326,32 @@ private slots:
         QCOMPARE(ghosts, 100);
     }
 
+    void layoutSessionAndSettingsAreRemembered() {
+        QString file;
+        {
+            Studio s;
+            file = QFileInfo(s.file).absoluteFilePath();
+            s.editor()->actions().showGhosts->trigger(); // on
+            s.window->resize(1100, 700);
+            QVERIFY(s.window->close());
+            QCOMPARE(ui::settings::recentFiles.get().value(0), file);
+            QVERIFY(!ui::settings::mainWindowGeometry.get().isEmpty());
+            // The next start (the same folder: the file is still there).
+            MainWindow next(kMissions);
+            next.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&next));
+            QVERIFY(next.restoreLastSession());
+            QCOMPARE(next.document()->filePath(), file);
+            QCOMPARE(next.size(), QSize(1100, 700));
+            QVERIFY(next.editor()->actions().showGhosts->isChecked());
+            int ghosts = 0;
+            for (QGraphicsItem* item : next.editor()->scene()->items()) {
+                ghosts += item->type() == ui::RobotItem::Type && static_cast<ui::RobotItem*>(item)->isGhost();
+            }
+            QCOMPARE(ghosts, 100); // sub-mission B's five demonstrations behind sub-mission A
+        }
+    }
+
     void featurePanelFollowsTheEdits() {
         Studio s(QStringLiteral("CD.json"));
         ui::FeaturePanel* panel = s.editor()->featurePanel();
@@ -349,6 +376,50 @@ private slots:
         QVERIFY(s.window->openFile(out));
         QVERIFY(core::MissionFile::toJson(s.doc()->mission()) == edited);
         QVERIFY(s.window->windowTitle().startsWith(QStringLiteral("saved.json")));
+    }
+
+    void closingWithUnsavedChangesAsks() {
+        Studio s;
+        drag(s.view(), s.robots()[0], {0.0, 0.45});
+        s.answer = QMessageBox::Cancel;
+        QVERIFY(!s.window->close());
+        QVERIFY(s.window->isVisible());
+        QVERIFY(s.window->isWindowModified());
+        s.answer = QMessageBox::Save;
+        QVERIFY(s.window->close());
+        QVERIFY(
+            std::abs(
+                core::MissionFile::load(s.file.toStdString()).subMissions[0].demonstrations[0].robots[0].y -
+                0.45) < 0.004);
+    }
+
+    void aDroppedFileOpensAndAPairMakesANewMission() {
+        Studio s;
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(kMissions + QStringLiteral("/CD.json"))});
+        QDragEnterEvent enter(QPoint(400, 300), Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(s.window.get(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(400, 300), Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(s.window.get(), &drop);
+        QTRY_COMPARE(QString::fromStdString(s.doc()->mission().name), QStringLiteral("CD"));
+        QVERIFY(s.window->browser()
+                    ->paths(QStringLiteral("opened"))
+                    .contains(kMissions + QStringLiteral("/CD.json")));
+
+        // D then E makes the shipped DE: the same sub-missions, demonstrations, times and walls.
+        QVERIFY(s.window->newFromPair(kMissions + QStringLiteral("/D.json"),
+                                      kMissions + QStringLiteral("/E.json")));
+        const core::Mission shipped =
+            core::MissionFile::load((kMissions + QStringLiteral("/DE.json")).toStdString());
+        const nlohmann::json made = core::MissionFile::toJson(s.doc()->mission());
+        const nlohmann::json want = core::MissionFile::toJson(shipped);
+        QVERIFY(made.at("subMissions") == want.at("subMissions"));
+        QVERIFY(made.at("arena") == want.at("arena"));
+        QCOMPARE(made.at("duration").get<double>(), 120.0);
+        QCOMPARE(s.doc()->displayName(), QStringLiteral("untitled"));
+        QVERIFY(s.window->isWindowModified());
+        QCOMPARE(s.editor()->currentDemonstration(), 0);
     }
 
     void badFilesShowTheLoadersMessageAndChangeNothing() {

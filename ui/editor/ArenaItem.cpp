@@ -26,6 +26,7 @@ ArenaItem::ArenaItem(const sim::Arena& arena) : arena_(arena) {
     floorOutline_.addPolygon(hexagon);
     floorOutline_.closeSubpath();
     setZValue(-10.0);
+    setCacheMode(DeviceCoordinateCache); // the floor and walls change only with the time shown
     setTime(0.0);
 }
 

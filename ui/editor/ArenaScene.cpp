@@ -56,7 +56,7 @@ void ArenaScene::showDemonstration(int sub, int demo) {
     sub_ = sub;
     demo_ = document_ != nullptr && demo >= 0 && demo < document_->demonstrationCount(sub) ? demo : -1;
     rebuildRobots();
-    if (subChanged) {
+    if (subChanged || (ghostsVisible_ && ghosts_.empty())) {
         rebuildGhosts();
     }
 }

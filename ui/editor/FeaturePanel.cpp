@@ -29,9 +29,12 @@ FeaturePanel::FeaturePanel(QWidget* parent)
     plot_->yAxis->setRange(0.0, 1.05);
     plot_->yAxis->setLabel(QStringLiteral("φ"));
     plot_->xAxis->setLabel(tr("feature"));
+    // The legend beside the axes, not over them: every bar may reach 1.
     plot_->legend->setVisible(true);
-    plot_->legend->setFont(QFont(font().family(), 7));
-    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    plot_->legend->setFont(QFont(font().family(), 8));
+    plot_->legend->setBorderPen(Qt::NoPen);
+    plot_->plotLayout()->addElement(0, 1, plot_->legend);
+    plot_->plotLayout()->setColumnStretchFactor(1, 0.001);
     layout->addWidget(plot_, 1);
     distanceLabel_->setWordWrap(true);
     distanceLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);

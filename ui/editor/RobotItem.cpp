@@ -17,6 +17,8 @@ RobotItem::RobotItem(int index, bool ghost) : index_(index), ghost_(ghost) {
     setFlag(ItemIsSelectable, !ghost);
     setZValue(ghost ? 1.0 : 10.0);
     setAcceptedMouseButtons(ghost ? Qt::NoButton : Qt::AllButtons);
+    // Drawn once per zoom level and selection state, then moved as a pixmap: a drag only moves items.
+    setCacheMode(DeviceCoordinateCache);
 }
 
 QRectF RobotItem::boundingRect() const {

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 DTF Studio developers
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Rebuilds the screenshots in docs/: the real window under Xvfb (X11, 24-bit colour), as a user sees it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$(nproc)" --target dtf-studio-screenshots >/dev/null
+mkdir -p docs
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs
