@@ -6,6 +6,7 @@ add_executable(dtf
   ControllerChoice.cpp
   DesignCommand.cpp
   ExperimentCommand.cpp
+  FiguresCommand.cpp
   FsmCommand.cpp
   MissionCommand.cpp
   SimulateCommand.cpp
@@ -36,3 +37,9 @@ add_executable(dtf-studio-screenshots tools/studio_screenshots.cpp)
 target_link_libraries(dtf-studio-screenshots PRIVATE dtf_ui Qt6::Test)
 target_compile_definitions(dtf-studio-screenshots PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf-studio-screenshots)
+
+# `dtf figures` runs dtf-figures from dtf's own folder: the figures need Qt (offscreen), dtf does not.
+add_executable(dtf-figures dtf_figures_main.cpp)
+target_link_libraries(dtf-figures PRIVATE dtf_ui CLI11::CLI11)
+dtf_configure_target(dtf-figures)
+add_dependencies(dtf dtf-figures)

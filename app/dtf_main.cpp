@@ -4,6 +4,7 @@
 #include "app/Cluster.h"
 #include "app/DesignCommand.h"
 #include "app/ExperimentCommand.h"
+#include "app/FiguresCommand.h"
 #include "app/FsmCommand.h"
 #include "app/MissionCommand.h"
 #include "app/SimulateCommand.h"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     const auto tune = dtf::app::addTuneCommand(dtf);
     const auto design = dtf::app::addDesignCommand(dtf);
     const auto experiment = dtf::app::addExperimentCommand(dtf);
+    const auto figures = dtf::app::addFiguresCommand(dtf, argc, argv);
 
     const std::vector<std::string> arguments = dtf::app::protectFsmArguments(argc, argv);
     std::vector<char*> pointers;
@@ -73,6 +75,9 @@ int main(int argc, char** argv) {
         }
         if (dtf.got_subcommand("experiment")) {
             return experiment();
+        }
+        if (dtf.got_subcommand("figures")) {
+            return figures();
         }
     } catch (const std::exception& e) {
         std::cerr << "dtf: " << e.what() << "\n";

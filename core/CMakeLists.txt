@@ -16,6 +16,7 @@ add_library(dtf_core STATIC
   evaluation/Evaluation.cpp
   evaluation/SimulationPool.cpp
   experiment/ExperimentProtocol.cpp
+  experiment/ResultsTable.cpp
   features/FeatureMap.cpp
   learning/ApprenticeshipLearning.cpp
   learning/MaxMarginStep.cpp

@@ -17,8 +17,16 @@ add_library(dtf_ui STATIC
   editor/ReorderDemonstration.cpp
   editor/RobotItem.cpp
   editor/ShortcutsDialog.cpp
+  plots/ConvergencePlot.cpp
+  plots/DistanceScatter.cpp
+  plots/ExperimentFigures.cpp
+  plots/Figure.cpp
+  plots/FigureExport.cpp
+  plots/L2BoxPlot.cpp
+  plots/NotchedBoxPlot.cpp
+  plots/WeightHeatMap.cpp
 )
 set_target_properties(dtf_ui PROPERTIES AUTOMOC ON)
 target_include_directories(dtf_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dtf_ui PUBLIC dtf_core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
+target_link_libraries(dtf_ui PUBLIC dtf_core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 Qt6::Svg Qt6::PrintSupport)
 dtf_configure_target(dtf_ui)

@@ -869,6 +869,39 @@ void TestCli::experimentSmokeOnOneMission() {
     const QString csv = readAll(out + QStringLiteral("/results.csv"));
     QVERIFY(csv.startsWith(QStringLiteral("mission,method,design,row,loop,iteration,d1,d2,l2,t1,t2,w1_1,")));
     QCOMPARE(csv.count(QStringLiteral(",final,")), 3);
+    // Its figures without a display: every figure in the formats asked, the PNGs of the size asked.
+    const QString figures = dir.filePath(QStringLiteral("figures"));
+    const Run f =
+        runDtf({QStringLiteral("figures"), QStringLiteral("--results"), out, QStringLiteral("--out"), figures,
+                QStringLiteral("--format"), QStringLiteral("png,svg"), QStringLiteral("--png-size"),
+                QStringLiteral("800x600")});
+    QVERIFY2(f.exitCode == 0 && f.out.contains(QStringLiteral("wrote 12 files")), qPrintable(describe(f)));
+    for (const char* name : {"l2-boxplot", "weights-DE", "scatter-DE", "convergence-DE"}) {
+        QFile png(figures + '/' + QLatin1String(name) + QStringLiteral(".png"));
+        QVERIFY2(png.open(QIODevice::ReadOnly), name);
+        const QByteArray head = png.read(24); // signature, then IHDR: width and height, big-endian
+        QVERIFY(head.startsWith("\x89PNG\r\n\x1a\n"));
+        const auto be = [&head](int at) {
+            return (uchar(head[at]) << 24) | (uchar(head[at + 1]) << 16) | (uchar(head[at + 2]) << 8) |
+                   uchar(head[at + 3]);
+        };
+        QCOMPARE(be(16), 800u);
+        QCOMPARE(be(20), 600u);
+        QVERIFY(readAll(figures + '/' + QLatin1String(name) + QStringLiteral(".svg"))
+                    .contains(QStringLiteral("<svg")));
+        QVERIFY(QFile::exists(figures + '/' + QLatin1String(name) + QStringLiteral(".csv")));
+        QVERIFY(!QFile::exists(figures + '/' + QLatin1String(name) + QStringLiteral(".pdf")));
+    }
+    const Run g =
+        runDtf({QStringLiteral("figures"), QStringLiteral("--results"), out, QStringLiteral("--out"), figures,
+                QStringLiteral("--format"), QStringLiteral("gif")});
+    QCOMPARE(g.exitCode, 2);
+    QVERIFY2(g.err.contains(QStringLiteral("unknown figure format 'gif'")), qPrintable(g.err));
+    const Run h = runDtf({QStringLiteral("figures"), QStringLiteral("--results"),
+                          dir.filePath(QStringLiteral("none")), QStringLiteral("--out"), figures});
+    QCOMPARE(h.exitCode, 2);
+    QVERIFY2(h.err.contains(QStringLiteral("none/results.json: cannot be read")), qPrintable(h.err));
+
     const Run b = runDtf(args);
     QVERIFY2(b.exitCode == 0 && !b.err.contains(QStringLiteral("# design")), qPrintable(describe(b)));
     QCOMPARE(readAll(out + QStringLiteral("/results.csv")), csv);

@@ -1,0 +1,270 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The paper's figures: box-plot statistics with notches, the results file reader, what each figure draws, and
+// that every figure exports to PNG (of the size asked), PDF and SVG that parse, with its CSV.
+
+#include "core/experiment/ResultsTable.h"
+#include "core/features/FeatureMap.h"
+#include "core/mission/Mission.h"
+#include "ui/plots/ConvergencePlot.h"
+#include "ui/plots/DistanceScatter.h"
+#include "ui/plots/ExperimentFigures.h"
+#include "ui/plots/FigureExport.h"
+#include "ui/plots/L2BoxPlot.h"
+#include "ui/plots/NotchedBoxPlot.h"
+#include "ui/plots/WeightHeatMap.h"
+
+#include <QApplication>
+#include <QFile>
+#include <QImage>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QXmlStreamReader>
+
+#include <cmath>
+
+using namespace dtf;
+using core::experiment::BoxStatistics;
+using core::experiment::ResultsTable;
+
+namespace {
+
+/// A results file as dtf experiment writes it: 2 missions x (mo, 2so, manual) x 5 designs, with weights
+/// that favour feature 45 (left triangle) in sub-mission 1 and feature 25 (right triangle) in sub-mission 2.
+nlohmann::json syntheticResults() {
+    nlohmann::json designs = nlohmann::json::array();
+    for (const std::string mission : {"DE", "AB"}) {
+        for (const std::string method : {"mo", "2so", "manual"}) {
+            for (int n = 1; n <= 5; ++n) {
+                const double base = method == "mo" ? 3.0 : method == "2so" ? 2.0 : 4.0;
+                std::vector<double> w1(80, 0.0), w2(80, 0.0);
+                w1[44] = 0.8 + 0.01 * n;
+                w1[24] = -0.4;
+                w2[24] = 0.9;
+                w2[44] = -0.3;
+                nlohmann::json its = nlohmann::json::array();
+                nlohmann::json best = nlohmann::json::array();
+                if (method == "mo") {
+                    its.push_back({{"loop", 1},
+                                   {"iteration", 0},
+                                   {"weights", nlohmann::json::array()},
+                                   {"margins", nlohmann::json::array()},
+                                   {"distances", {3.0, 3.1}},
+                                   {"l2", 4.3}});
+                    its.push_back({{"loop", 1},
+                                   {"iteration", 1},
+                                   {"weights", {w1, w2}},
+                                   {"margins", {2.0, 1.9}},
+                                   {"distances", {2.5, 2.4}},
+                                   {"l2", 3.5}});
+                    best.push_back({{"loop", 1}, {"iteration", 1}});
+                } else if (method == "2so") {
+                    for (int loop = 1; loop <= 2; ++loop) {
+                        its.push_back({{"loop", loop},
+                                       {"iteration", 0},
+                                       {"weights", nlohmann::json::array()},
+                                       {"margins", nlohmann::json::array()},
+                                       {"distances", {3.0}},
+                                       {"l2", 3.0}});
+                        its.push_back({{"loop", loop},
+                                       {"iteration", 1},
+                                       {"weights", {loop == 1 ? w1 : w2}},
+                                       {"margins", {1.5}},
+                                       {"distances", {1.4}},
+                                       {"l2", 1.4}});
+                        best.push_back({{"loop", loop},
+                                        {"iteration", loop == 1 ? 1 : 0}}); // loop 2 kept its random start
+                    }
+                }
+                const double d1 = base + 0.1 * n, d2 = base - 0.05 * n;
+                designs.push_back(
+                    {{"mission", mission},
+                     {"method", method},
+                     {"design", n},
+                     {"folder", "runs/" + mission + "/" + method + "/design-" + std::to_string(n)},
+                     {"score",
+                      {{"distances", {d1, d2}},
+                       {"l2", std::hypot(d1, d2)},
+                       {"runs", 10},
+                       {"subMissions", {mission.substr(0, 1), mission.substr(1, 1)}}}},
+                     {"best", best},
+                     {"iterations", its}});
+            }
+        }
+    }
+    return {{"protocol", {{"protocol", "synthetic"}}}, {"designs", designs}};
+}
+
+/// A PDF whose header, trailer and cross-reference offset are where the format puts them.
+bool pdfParses(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return false;
+    }
+    const QByteArray pdf = f.readAll();
+    const qsizetype start = pdf.lastIndexOf("startxref");
+    if (!pdf.startsWith("%PDF-1.") || !pdf.trimmed().endsWith("%%EOF") || start < 0) {
+        return false;
+    }
+    const qsizetype offset = pdf.mid(start + 9).trimmed().split('\n').value(0).trimmed().toLongLong();
+    return offset > 0 && offset < pdf.size() && pdf.mid(offset, 4) == "xref";
+}
+
+bool svgParses(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return false;
+    }
+    QXmlStreamReader xml(&f);
+    bool root = false;
+    while (!xml.atEnd()) {
+        if (xml.readNext() == QXmlStreamReader::StartElement && !root) {
+            root = xml.name() == QLatin1String("svg");
+            if (!root) {
+                return false;
+            }
+        }
+    }
+    return root && !xml.hasError() && QSvgRenderer(path).isValid();
+}
+
+} // namespace
+
+class TestFigures : public QObject {
+    Q_OBJECT
+
+private slots:
+    void boxStatisticsAsGgplotComputesThem() {
+        // R: quantile(c(1, 2, 3, 4, 100), type = 7) -> 2, 3, 4; 100 is beyond 4 + 1.5 * 2.
+        const BoxStatistics s = BoxStatistics::of({4.0, 100.0, 1.0, 3.0, 2.0});
+        QCOMPARE(s.n, 5);
+        QCOMPARE(s.q1, 2.0);
+        QCOMPARE(s.median, 3.0);
+        QCOMPARE(s.q3, 4.0);
+        QCOMPARE(s.lowerWhisker, 1.0);
+        QCOMPARE(s.upperWhisker, 4.0);
+        QCOMPARE(s.outliers, std::vector<double>{100.0});
+        QVERIFY(std::abs(s.notchHigh - (3.0 + 1.58 * 2.0 / std::sqrt(5.0))) < 1e-12);
+        QVERIFY(std::abs(s.notchLow - (3.0 - 1.58 * 2.0 / std::sqrt(5.0))) < 1e-12);
+        // Interpolated quartiles: quantile(1:10, c(.25, .5, .75)) = 3.25, 5.5, 7.75.
+        const BoxStatistics t = BoxStatistics::of({1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
+        QCOMPARE(t.q1, 3.25);
+        QCOMPARE(t.median, 5.5);
+        QCOMPARE(t.q3, 7.75);
+        QVERIFY(t.outliers.empty());
+    }
+
+    void resultsFileIsReadAndItsErrorsNameTheField() {
+        const ResultsTable r = ResultsTable::fromJson(syntheticResults(), "results.json");
+        QCOMPARE(r.designs().size(), std::size_t{30});
+        QCOMPARE(r.missions(), (std::vector<std::string>{"AB", "DE"})); // the paper's order
+        QCOMPARE(r.methods().size(), std::size_t{3});
+        QCOMPARE(r.l2("DE", core::design::DesignMethod::TwoSo).size(), std::size_t{5});
+        // DTF-2SO's second loop kept its initial random controller: its last learned weights stand for it.
+        const auto kept = r.designs("DE", core::design::DesignMethod::TwoSo)[0]->keptWeights();
+        QCOMPARE(kept.size(), std::size_t{2});
+        QCOMPARE(kept[1][24], 0.9);
+        QVERIFY(r.designs("DE", core::design::DesignMethod::Manual)[0]->keptWeights().empty());
+
+        nlohmann::json bad = syntheticResults();
+        bad["designs"][7]["method"] = "nope";
+        try {
+            (void)ResultsTable::fromJson(bad, "x/results.json");
+            QFAIL("accepted an unknown method");
+        } catch (const core::experiment::ResultsError& e) {
+            QVERIFY2(
+                QString::fromUtf8(e.what()).contains(QStringLiteral("x/results.json: /designs/7/method")),
+                e.what());
+        }
+        bad = syntheticResults();
+        bad["designs"][3]["score"].erase("l2");
+        try {
+            (void)ResultsTable::fromJson(bad, "results.json");
+            QFAIL("accepted a design without a score");
+        } catch (const core::experiment::ResultsError& e) {
+            QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("/designs/3")), e.what());
+        }
+    }
+
+    void boxPlotDrawsANotchedBoxPerMissionAndMethod() {
+        const ResultsTable r = ResultsTable::fromJson(syntheticResults(), "results.json");
+        ui::L2BoxPlot plot(r);
+        ui::NotchedBoxPlot* mo = plot.boxes(core::design::DesignMethod::Mo);
+        QVERIFY(mo != nullptr);
+        QCOMPARE(mo->data()->size(), 2); // AB and DE
+        const double key = mo->data()->at(0)->key;
+        const BoxStatistics s = BoxStatistics::of(r.l2("AB", core::design::DesignMethod::Mo));
+        QCOMPARE(mo->data()->at(0)->median, s.median);
+        QCOMPARE(mo->notch(key).first, s.notchLow);
+        QCOMPARE(mo->notch(key).second, s.notchHigh);
+        QVERIFY(plot.csv().startsWith(QStringLiteral("mission,method,n,")));
+        QCOMPARE(plot.csv().count('\n'), 1 + 6);
+    }
+
+    void heatMapShowsTheMeanKeptWeights() {
+        const ResultsTable r = ResultsTable::fromJson(syntheticResults(), "results.json");
+        const auto labels = core::FeatureMap::labels(core::Mission::paperTemplate().floor, 20);
+        ui::WeightHeatMap map(r, "DE", labels);
+        QCOMPARE(map.rows().size(),
+                 std::size_t{4});            // MO w1, w2; 2SO w1, w2 (the manual baseline learns none)
+        const auto& top = map.rows().back(); // drawn at the top: DTF-MO w1
+        QVERIFY(top.first.contains(QStringLiteral("DTF-MO")) && top.first.contains(QStringLiteral("w1")));
+        QVERIFY(std::abs(top.second[44] - 0.83) < 1e-12); // the mean of 0.81 ... 0.85
+        QCOMPARE(map.map()->data()->cell(44, 3), top.second[44]);
+        // Symmetric about zero, so that white means zero.
+        const QCPRange range = map.map()->dataRange();
+        QCOMPARE(range.lower, -range.upper);
+        QVERIFY(map.csv().contains(QStringLiteral("left triangle 5")));
+    }
+
+    void everyFigureExportsToEveryFormat() {
+        const ResultsTable r = ResultsTable::fromJson(syntheticResults(), "results.json");
+        QTemporaryDir dir;
+        const QStringList files = ui::ExperimentFigures::exportAll(
+            r, dir.path(), ui::FigureExport::parseFormats(QStringLiteral("png,pdf,svg")), QSize(640, 480));
+        // The box-plot, and per mission the heat-map, the scatter plot and the convergence: 7 figures x 4
+        // files.
+        QCOMPARE(files.size(), 28);
+        for (const QString& f : files) {
+            QVERIFY2(!QFile::exists(f + QStringLiteral(".part")), qPrintable(f));
+            if (f.endsWith(QLatin1String(".png"))) {
+                const QImage image(f);
+                QCOMPARE(image.size(), QSize(640, 480));
+            } else if (f.endsWith(QLatin1String(".pdf"))) {
+                QVERIFY2(pdfParses(f), qPrintable(f));
+            } else if (f.endsWith(QLatin1String(".svg"))) {
+                QVERIFY2(svgParses(f), qPrintable(f));
+            } else {
+                QFile csv(f);
+                QVERIFY(csv.open(QIODevice::ReadOnly));
+                QVERIFY(csv.readAll().count('\n') >= 2);
+            }
+        }
+        QVERIFY(files.contains(dir.filePath(QStringLiteral("weights-DE.svg"))));
+        QVERIFY(files.contains(dir.filePath(QStringLiteral("scatter-AB.csv"))));
+        // An unknown format is refused by name.
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 ui::FigureExport::parseFormats(QStringLiteral("png,gif")));
+    }
+
+    void convergencePlotFollowsIterations() {
+        ui::ConvergencePlot plot;
+        plot.reset(QStringLiteral("DTF-MO on DE"));
+        core::experiment::IterationRecord it;
+        it.loop = 1;
+        it.iteration = 1;
+        it.distances = {2.0, 3.0};
+        it.margins = {1.0, 1.5};
+        it.l2 = std::hypot(2.0, 3.0);
+        plot.addIteration(it);
+        plot.addIteration(it);
+        QCOMPARE(plot.iterationCount(), 2);
+        QCOMPARE(plot.graph(0)->data()->size(), 2);         // L2
+        QCOMPARE(plot.graph(2)->data()->at(1)->value, 3.0); // d2
+        QCOMPARE(plot.csv().count('\n'), 3);
+    }
+};
+
+QTEST_MAIN(TestFigures)
+#include "tst_figures.moc"

@@ -1,0 +1,100 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/plots/ConvergencePlot.h"
+
+namespace dtf::ui {
+
+ConvergencePlot::ConvergencePlot(QWidget* parent) : Figure(parent) {
+    const auto graph = [this](const QString& name, QColor c, Qt::PenStyle style,
+                              QCPScatterStyle::ScatterShape shape) {
+        QCPGraph* g = addGraph();
+        g->setName(name);
+        g->setPen(QPen(c, 2.0, style));
+        g->setScatterStyle(QCPScatterStyle(shape, c, 6));
+        return g;
+    };
+    l2_ = graph(tr("L2"), Qt::black, Qt::SolidLine, QCPScatterStyle::ssDisc);
+    d1_ = graph(tr("d₁"), QColor(31, 119, 180), Qt::SolidLine, QCPScatterStyle::ssCircle);
+    d2_ = graph(tr("d₂"), QColor(255, 127, 14), Qt::SolidLine, QCPScatterStyle::ssTriangle);
+    t1_ = graph(tr("margin t₁"), QColor(31, 119, 180), Qt::DashLine, QCPScatterStyle::ssNone);
+    t2_ = graph(tr("margin t₂"), QColor(255, 127, 14), Qt::DashLine, QCPScatterStyle::ssNone);
+    xAxis->setLabel(tr("apprenticeship iteration"));
+    yAxis->setLabel(tr("distance in feature space"));
+    legend->setVisible(true);
+    legend->setFont(QFont(font().family(), 8));
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
+    ticker->setTickStep(1.0);
+    ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+    xAxis->setTicker(ticker);
+    reset(tr("Convergence"));
+}
+
+void ConvergencePlot::reset(const QString& title) {
+    setTitle(title);
+    iterations_.clear();
+    for (QCPGraph* g : {l2_, d1_, d2_, t1_, t2_}) {
+        g->data()->clear();
+    }
+    rescale();
+}
+
+void ConvergencePlot::addIteration(const core::experiment::IterationRecord& it) {
+    iterations_.push_back(it);
+    const double x = static_cast<double>(iterations_.size() - 1);
+    l2_->addData(x, it.l2);
+    // DTF-2SO's loop k reports sub-mission k alone.
+    const bool second = it.loop == 2 && it.distances.size() == 1;
+    if (!it.distances.empty()) {
+        (second ? d2_ : d1_)->addData(x, it.distances[0]);
+    }
+    if (it.distances.size() > 1) {
+        d2_->addData(x, it.distances[1]);
+    }
+    if (!it.margins.empty()) {
+        (second ? t2_ : t1_)->addData(x, it.margins[0]);
+    }
+    if (it.margins.size() > 1) {
+        t2_->addData(x, it.margins[1]);
+    }
+    rescale();
+}
+
+void ConvergencePlot::setIterations(const std::vector<core::experiment::IterationRecord>& its) {
+    const QString t = title();
+    reset(t);
+    for (const auto& it : its) {
+        addIteration(it);
+    }
+}
+
+void ConvergencePlot::rescale() {
+    rescaleAxes();
+    xAxis->setRange(-0.5, std::max(1.0, static_cast<double>(iterations_.size())) - 0.5);
+    const QCPRange y = yAxis->range();
+    yAxis->setRange(0.0, std::max(1.0, y.upper * 1.1));
+    replot(QCustomPlot::rpQueuedReplot);
+}
+
+QString ConvergencePlot::csv() const {
+    QString out = QStringLiteral("step,loop,iteration,l2,distances,margins\n");
+    for (std::size_t i = 0; i < iterations_.size(); ++i) {
+        const auto& it = iterations_[i];
+        QStringList d, t;
+        for (double v : it.distances) {
+            d << QString::number(v, 'g', 10);
+        }
+        for (double v : it.margins) {
+            t << QString::number(v, 'g', 10);
+        }
+        out += QStringLiteral("%1,%2,%3,%4,%5,%6\n")
+                   .arg(i)
+                   .arg(it.loop)
+                   .arg(it.iteration)
+                   .arg(it.l2, 0, 'g', 10)
+                   .arg(csvField(d.join(' ')), csvField(t.join(' ')));
+    }
+    return out;
+}
+
+} // namespace dtf::ui

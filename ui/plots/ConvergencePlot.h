@@ -1,0 +1,30 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/experiment/ResultsTable.h"
+#include "ui/plots/Figure.h"
+
+namespace dtf::ui {
+
+/// How a design converges: per apprenticeship iteration, the margin t and the distance d of each
+/// sub-mission and the L2 of the controller it designed (DTF-2SO's two loops one after the other). The run
+/// panel feeds it live, one iteration at a time.
+class ConvergencePlot : public Figure {
+    Q_OBJECT
+public:
+    explicit ConvergencePlot(QWidget* parent = nullptr);
+    /// Starts over, titled for this design.
+    void reset(const QString& title);
+    void addIteration(const core::experiment::IterationRecord& it);
+    void setIterations(const std::vector<core::experiment::IterationRecord>& its);
+    int iterationCount() const { return static_cast<int>(iterations_.size()); }
+    QString csv() const override;
+
+private:
+    void rescale();
+    std::vector<core::experiment::IterationRecord> iterations_;
+    QCPGraph *l2_, *d1_, *d2_, *t1_, *t2_;
+};
+
+} // namespace dtf::ui

@@ -1,0 +1,114 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/plots/ExperimentFigures.h"
+
+#include "core/features/FeatureMap.h"
+#include "core/mission/MissionFile.h"
+#include "ui/plots/ConvergencePlot.h"
+#include "ui/plots/DistanceScatter.h"
+#include "ui/plots/FigureExport.h"
+#include "ui/plots/L2BoxPlot.h"
+#include "ui/plots/WeightHeatMap.h"
+
+#include <QDir>
+
+#include <filesystem>
+
+namespace dtf::ui {
+
+namespace {
+std::vector<std::string> featureLabels(const core::experiment::ResultsTable& results,
+                                       const std::string& mission) {
+    for (core::design::DesignMethod m : results.methods()) {
+        for (const core::experiment::DesignRecord* d : results.designs(mission, m)) {
+            const std::filesystem::path file =
+                std::filesystem::path(results.folder()) / d->folder / "mission.json";
+            if (!results.folder().empty() && std::filesystem::exists(file)) {
+                try {
+                    const core::Mission mm = core::MissionFile::load(file.string());
+                    return core::FeatureMap::labels(mm.floor, core::Mission::kRobots);
+                } catch (const std::exception&) {
+                    // fall back on the paper's floor below
+                }
+            }
+        }
+    }
+    return core::FeatureMap::labels(core::Mission::paperTemplate().floor, core::Mission::kRobots);
+}
+
+/// One convergence plot for a mission: the L2 estimate per iteration of every design, a line each, coloured
+/// by method.
+class MissionConvergence : public Figure {
+public:
+    MissionConvergence(const core::experiment::ResultsTable& results, const std::string& mission) {
+        setTitle(QObject::tr("Convergence of each design, mission %1").arg(QString::fromStdString(mission)));
+        csv_ = QStringLiteral("mission,method,design,step,loop,iteration,l2\n");
+        for (core::design::DesignMethod m : results.methods()) {
+            bool named = false;
+            for (const core::experiment::DesignRecord* d : results.designs(mission, m)) {
+                if (d->iterations.empty()) {
+                    continue;
+                }
+                QCPGraph* g = addGraph();
+                const QColor c = methodColour(m);
+                g->setPen(QPen(c, 1.5));
+                g->setScatterStyle(QCPScatterStyle(methodMarker(m), c, 5));
+                g->setName(methodName(m));
+                if (named) {
+                    g->removeFromLegend();
+                }
+                named = true;
+                for (std::size_t i = 0; i < d->iterations.size(); ++i) {
+                    g->addData(static_cast<double>(i), d->iterations[i].l2);
+                    csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n")
+                                .arg(QString::fromStdString(mission),
+                                     QString::fromUtf8(core::design::methodKey(m).data()))
+                                .arg(d->design)
+                                .arg(i)
+                                .arg(d->iterations[i].loop)
+                                .arg(d->iterations[i].iteration)
+                                .arg(d->iterations[i].l2, 0, 'g', 10);
+                }
+            }
+        }
+        rescaleAxes();
+        yAxis->setRange(0.0, std::max(1.0, yAxis->range().upper * 1.1));
+        xAxis->setRange(-0.5, xAxis->range().upper + 0.5);
+        xAxis->setLabel(QObject::tr("apprenticeship iteration (DTF-2SO: sub-mission 1's loop, then 2's)"));
+        yAxis->setLabel(QObject::tr("L2 estimate"));
+        legend->setVisible(true);
+    }
+    QString csv() const override { return csv_; }
+
+private:
+    QString csv_;
+};
+} // namespace
+
+std::vector<ExperimentFigures::Item> ExperimentFigures::build(const core::experiment::ResultsTable& results) {
+    std::vector<Item> out;
+    out.push_back({QStringLiteral("l2-boxplot"), std::make_unique<L2BoxPlot>(results)});
+    for (const std::string& m : results.missions()) {
+        const QString name = QString::fromStdString(m);
+        out.push_back({QStringLiteral("weights-") + name,
+                       std::make_unique<WeightHeatMap>(results, m, featureLabels(results, m))});
+        out.push_back({QStringLiteral("scatter-") + name, std::make_unique<DistanceScatter>(results, m)});
+        out.push_back(
+            {QStringLiteral("convergence-") + name, std::make_unique<MissionConvergence>(results, m)});
+    }
+    return out;
+}
+
+QStringList ExperimentFigures::exportAll(const core::experiment::ResultsTable& results, const QString& folder,
+                                         int formats, QSize pngSize) {
+    if (!QDir().mkpath(folder)) {
+        throw std::runtime_error("cannot create the folder " + folder.toStdString());
+    }
+    QStringList files;
+    for (Item& item : build(results)) {
+        files += FigureExport::write(*item.figure, QDir(folder).filePath(item.name), formats, pngSize);
+    }
+    return files;
+}
+
+} // namespace dtf::ui

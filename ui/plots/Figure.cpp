@@ -1,0 +1,63 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/plots/Figure.h"
+
+namespace dtf::ui {
+
+using core::design::DesignMethod;
+
+void Figure::setTitle(const QString& title) {
+    title_ = title;
+    if (plotLayout()->rowCount() < 2 ||
+        qobject_cast<QCPTextElement*>(plotLayout()->element(0, 0)) == nullptr) {
+        plotLayout()->insertRow(0);
+        plotLayout()->addElement(0, 0,
+                                 new QCPTextElement(this, title, QFont(font().family(), 11, QFont::Bold)));
+    } else {
+        static_cast<QCPTextElement*>(plotLayout()->element(0, 0))->setText(title);
+    }
+}
+
+QColor methodColour(DesignMethod m) {
+    switch (m) {
+    case DesignMethod::Mo:
+        return QColor(31, 119, 180);
+    case DesignMethod::TwoSo:
+        return QColor(255, 127, 14);
+    case DesignMethod::MoRank:
+        return QColor(44, 160, 44);
+    case DesignMethod::Manual:
+        return QColor(127, 127, 127);
+    }
+    return Qt::black;
+}
+
+QCPScatterStyle::ScatterShape methodMarker(DesignMethod m) {
+    switch (m) {
+    case DesignMethod::Mo:
+        return QCPScatterStyle::ssCircle;
+    case DesignMethod::TwoSo:
+        return QCPScatterStyle::ssTriangle;
+    case DesignMethod::MoRank:
+        return QCPScatterStyle::ssDiamond;
+    case DesignMethod::Manual:
+        return QCPScatterStyle::ssSquare;
+    }
+    return QCPScatterStyle::ssDisc;
+}
+
+QString methodName(DesignMethod m) {
+    return QString::fromUtf8(core::design::methodLabel(m).data(),
+                             static_cast<qsizetype>(core::design::methodLabel(m).size()));
+}
+
+QString csvField(const QString& s) {
+    if (!s.contains(',') && !s.contains('"') && !s.contains('\n')) {
+        return s;
+    }
+    QString q = s;
+    q.replace('"', QStringLiteral("\"\""));
+    return '"' + q + '"';
+}
+
+} // namespace dtf::ui

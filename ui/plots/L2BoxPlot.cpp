@@ -1,0 +1,88 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/plots/L2BoxPlot.h"
+
+#include "ui/plots/NotchedBoxPlot.h"
+
+namespace dtf::ui {
+
+using core::experiment::BoxStatistics;
+
+L2BoxPlot::L2BoxPlot(const core::experiment::ResultsTable& results, QWidget* parent) : Figure(parent) {
+    setTitle(tr("L2 distance to the demonstrations (lower is better)"));
+    const std::vector<std::string> missions = results.missions();
+    const auto methods = results.methods();
+    const double slot = 0.8 / std::max<std::size_t>(1, methods.size());
+    csv_ = QStringLiteral(
+        "mission,method,n,lower_whisker,q1,median,q3,upper_whisker,notch_low,notch_high,values\n");
+    QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
+    double top = 0.0;
+    for (std::size_t mi = 0; mi < methods.size(); ++mi) {
+        auto* box = new NotchedBoxPlot(xAxis, yAxis);
+        box->setName(methodName(methods[mi]));
+        const QColor c = methodColour(methods[mi]);
+        box->setPen(QPen(c.darker(150), 1.2));
+        box->setBrush(QColor(c.red(), c.green(), c.blue(), 110));
+        box->setMedianPen(QPen(Qt::black, 2.0));
+        box->setWhiskerPen(QPen(c.darker(150), 1.0));
+        box->setWidth(slot * 0.8);
+        box->setOutlierStyle(QCPScatterStyle(methodMarker(methods[mi]), c.darker(150), 6));
+        for (std::size_t k = 0; k < missions.size(); ++k) {
+            const std::vector<double> values = results.l2(missions[k], methods[mi]);
+            if (values.empty()) {
+                continue;
+            }
+            const double key = static_cast<double>(k + 1) - 0.4 + slot * (static_cast<double>(mi) + 0.5);
+            const BoxStatistics s = BoxStatistics::of(values);
+            box->addBox(key, s);
+            top = std::max(
+                {top, s.upperWhisker, s.notchHigh,
+                 s.outliers.empty() ? 0.0 : *std::max_element(s.outliers.begin(), s.outliers.end())});
+            QStringList all;
+            for (double v : values) {
+                all << QString::number(v, 'g', 10);
+            }
+            csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10,%11\n")
+                        .arg(QString::fromStdString(missions[k]),
+                             QString::fromUtf8(core::design::methodKey(methods[mi]).data()))
+                        .arg(s.n)
+                        .arg(s.lowerWhisker, 0, 'g', 10)
+                        .arg(s.q1, 0, 'g', 10)
+                        .arg(s.median, 0, 'g', 10)
+                        .arg(s.q3, 0, 'g', 10)
+                        .arg(s.upperWhisker, 0, 'g', 10)
+                        .arg(s.notchLow, 0, 'g', 10)
+                        .arg(s.notchHigh, 0, 'g', 10)
+                        .arg(csvField(all.join(' ')));
+        }
+        boxes_.emplace_back(methods[mi], box);
+    }
+    for (std::size_t k = 0; k < missions.size(); ++k) {
+        ticker->addTick(static_cast<double>(k + 1), QString::fromStdString(missions[k]));
+    }
+    xAxis->setTicker(ticker);
+    xAxis->setSubTicks(false);
+    xAxis->setTickLength(0, 4);
+    xAxis->setRange(0.4, static_cast<double>(missions.size()) + 0.6);
+    xAxis->setLabel(tr("mission"));
+    yAxis->setLabel(tr("L2"));
+    yAxis->setRange(0.0, top > 0.0 ? top * 1.08 : 1.0);
+    xAxis->grid()->setVisible(false);
+    legend->setVisible(true);
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+}
+
+QString L2BoxPlot::csv() const {
+    return csv_;
+}
+
+NotchedBoxPlot* L2BoxPlot::boxes(core::design::DesignMethod m) const {
+    for (const auto& [method, box] : boxes_) {
+        if (method == m) {
+            return box;
+        }
+    }
+    return nullptr;
+}
+
+} // namespace dtf::ui

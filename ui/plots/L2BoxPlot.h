@@ -1,0 +1,26 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/experiment/ResultsTable.h"
+#include "ui/plots/Figure.h"
+
+namespace dtf::ui {
+
+class NotchedBoxPlot;
+
+/// Fig. 3 of the paper: notched box-plots of the fresh-seed L2 of each design, per mission and method
+/// (lower is better).
+class L2BoxPlot : public Figure {
+    Q_OBJECT
+public:
+    explicit L2BoxPlot(const core::experiment::ResultsTable& results, QWidget* parent = nullptr);
+    QString csv() const override;
+    NotchedBoxPlot* boxes(core::design::DesignMethod m) const;
+
+private:
+    std::vector<std::pair<core::design::DesignMethod, NotchedBoxPlot*>> boxes_;
+    QString csv_;
+};
+
+} // namespace dtf::ui
