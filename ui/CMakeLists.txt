@@ -20,11 +20,15 @@ add_library(dtf_ui STATIC
   plots/ConvergencePlot.cpp
   plots/DistanceScatter.cpp
   plots/ExperimentFigures.cpp
+  plots/FigureBrowser.cpp
   plots/Figure.cpp
   plots/FigureExport.cpp
   plots/L2BoxPlot.cpp
   plots/NotchedBoxPlot.cpp
   plots/WeightHeatMap.cpp
+  runs/DesignJob.cpp
+  runs/RunList.cpp
+  runs/RunPanel.cpp
 )
 set_target_properties(dtf_ui PROPERTIES AUTOMOC ON)
 target_include_directories(dtf_ui PUBLIC ${PROJECT_SOURCE_DIR})

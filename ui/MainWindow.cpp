@@ -11,6 +11,8 @@
 #include "ui/editor/NewMissionDialog.h"
 #include "ui/editor/ShortcutsDialog.h"
 #include "ui/editor/StudioSettings.h"
+#include "ui/plots/FigureBrowser.h"
+#include "ui/runs/RunPanel.h"
 
 #include <QAction>
 #include <QApplication>
@@ -20,7 +22,9 @@
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QStandardPaths>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QUndoGroup>
 #include <QUndoView>
@@ -29,9 +33,22 @@ namespace dtf::ui {
 
 MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
     : QMainWindow(parent), missionsFolder_(missionsFolder), editor_(new DemonstrationEditor),
-      browser_(new MissionBrowser), undoGroup_(new QUndoGroup(this)), history_(new QUndoView(undoGroup_)) {
+      runs_(new RunPanel), figures_(new FigureBrowser), tabs_(new QTabWidget), browser_(new MissionBrowser),
+      undoGroup_(new QUndoGroup(this)), history_(new QUndoView(undoGroup_)) {
     setObjectName(QStringLiteral("mainWindow"));
-    setCentralWidget(editor_);
+    tabs_->addTab(editor_, tr("Demonstrations"));
+    tabs_->addTab(runs_, tr("Runs"));
+    tabs_->addTab(figures_, tr("Figures"));
+    tabs_->setDocumentMode(true);
+    setCentralWidget(tabs_);
+    runs_->setRunsRoot(settings::runsFolder.get().isEmpty()
+                           ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                                 QStringLiteral("/runs")
+                           : settings::runsFolder.get());
+    connect(runs_, &RunPanel::statusMessage, this,
+            [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
+    connect(figures_, &FigureBrowser::statusMessage, this,
+            [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
     setAcceptDrops(true);
     setPrompts({}, {});
 
@@ -69,6 +86,7 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
 
 MainWindow::~MainWindow() {
     editor_->setDocument(nullptr);
+    runs_->setDocument(nullptr);
 }
 
 void MainWindow::setPrompts(Ask ask, Tell tell) {
@@ -97,6 +115,13 @@ void MainWindow::createActions() {
         }
     });
     recentMenu_ = file->addMenu(tr("Open &recent"));
+    file->addAction(tr("Open e&xperiment…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
+        const QString d =
+            QFileDialog::getExistingDirectory(this, tr("Experiment folder (holds results.json)"));
+        if (!d.isEmpty() && figures_->openExperiment(d)) {
+            showTab(2);
+        }
+    });
     rebuildRecentMenu();
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
@@ -132,6 +157,10 @@ void MainWindow::createActions() {
                     [this] { editor_->view()->fitToWindow(); });
     view->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { editor_->view()->zoomBy(1.25); });
     view->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { editor_->view()->zoomBy(0.8); });
+    view->addSeparator();
+    view->addAction(tr("&Demonstrations"), QKeySequence(Qt::CTRL | Qt::Key_1), this, [this] { showTab(0); });
+    view->addAction(tr("&Runs"), QKeySequence(Qt::CTRL | Qt::Key_2), this, [this] { showTab(1); });
+    view->addAction(tr("F&igures"), QKeySequence(Qt::CTRL | Qt::Key_3), this, [this] { showTab(2); });
     view->addSeparator();
     view->addAction(a.showGhosts);
     connect(a.showGhosts, &QAction::toggled, this, [](bool on) { settings::showOtherSubMission.set(on); });
@@ -188,7 +217,12 @@ void MainWindow::setDocument(std::unique_ptr<MissionDocument> document) {
                 [this] { autosave_.start(settings::autosaveDelayMs.get()); });
     }
     editor_->setDocument(document_.get());
+    runs_->setDocument(document_.get());
     updateTitle();
+}
+
+void MainWindow::showTab(int index) {
+    tabs_->setCurrentIndex(index);
 }
 
 bool MainWindow::openFile(const QString& path) {
@@ -359,6 +393,14 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
+    if (runs_->isBusy() && ask_(tr("A design is running"),
+                                tr("Stop the running and queued designs? What is done stays in their run "
+                                   "folders and can be resumed."),
+                                QMessageBox::Yes | QMessageBox::Cancel) != QMessageBox::Yes) {
+        event->ignore();
+        return;
+    }
+    settings::runsFolder.set(runs_->runsRoot());
     settings::mainWindowGeometry.set(saveGeometry());
     settings::mainWindowState.set(saveState());
     autosave_.stop();

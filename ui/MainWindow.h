@@ -11,14 +11,17 @@
 #include <functional>
 #include <memory>
 
+class QTabWidget;
 class QUndoGroup;
 class QUndoView;
 
 namespace dtf::ui {
 
 class DemonstrationEditor;
+class FigureBrowser;
 class MissionBrowser;
 class MissionDocument;
+class RunPanel;
 
 /// The desktop program's window: the mission browser, the demonstration editor and the undo history around
 /// one open mission document; files (new from a pair, open, save, save as, recent, drag and drop), the
@@ -43,6 +46,10 @@ public:
     MissionDocument* document() const { return document_.get(); }
     DemonstrationEditor* editor() const { return editor_; }
     MissionBrowser* browser() const { return browser_; }
+    RunPanel* runPanel() const { return runs_; }
+    FigureBrowser* figureBrowser() const { return figures_; }
+    /// Shows the tab: 0 demonstrations, 1 runs, 2 figures.
+    void showTab(int index);
     const RecoveryFile& recoveryFile() const { return recovery_; }
 
     /// How the window asks and tells (message boxes by default; tests answer them without a dialog).
@@ -69,6 +76,9 @@ private:
     QString missionsFolder_;
     std::unique_ptr<MissionDocument> document_;
     DemonstrationEditor* editor_;
+    RunPanel* runs_;
+    FigureBrowser* figures_;
+    QTabWidget* tabs_;
     MissionBrowser* browser_;
     QUndoGroup* undoGroup_;
     QUndoView* history_;

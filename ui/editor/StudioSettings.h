@@ -26,6 +26,8 @@ inline const Setting<QByteArray> mainWindowGeometry{"mainWindow/geometry", {}};
 inline const Setting<QByteArray> mainWindowState{"mainWindow/state", {}};
 inline const Setting<QString> lastMission{"session/lastMission", {}};
 inline const Setting<QStringList> recentFiles{"files/recent", {}};
+/// Where the runs started here go (default: the application's data folder + /runs).
+inline const Setting<QString> runsFolder{"runs/folder", {}};
 inline const Setting<bool> showOtherSubMission{"editor/showOtherSubMission", false};
 /// Quiet time after the last edit before the recovery file is written.
 inline const Setting<int> autosaveDelayMs{"editor/autosaveDelayMs", 3000};

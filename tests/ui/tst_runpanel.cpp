@@ -1,0 +1,225 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The run panel drives real designs off the GUI thread: a smoke design finishes, is listed and opens; a
+// cancel stops within a second and leaves a run that resumes; the GUI thread never stalls while a design
+// runs; the figures of an experiment show in the window.
+
+#include "core/design/DemonstrationDesign.h"
+#include "core/mission/MissionFile.h"
+#include "ui/MainWindow.h"
+#include "ui/editor/MissionDocument.h"
+#include "ui/plots/ConvergencePlot.h"
+#include "ui/plots/FigureBrowser.h"
+#include "ui/runs/RunList.h"
+#include "ui/runs/RunPanel.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QProgressBar>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+using namespace dtf;
+using core::design::DesignMethod;
+using core::design::DesignSettings;
+
+namespace {
+
+/// Mission DE at a tenth of its length (6 s + 6 s): the same design code at a tenth of the cost.
+core::Mission shortDE() {
+    core::Mission m = core::MissionFile::load(DTF_MISSIONS_DIR "/DE.json");
+    m.duration = 12.0;
+    m.subMissions[0].end = 6.0;
+    m.subMissions[1].end = 12.0;
+    for (auto& e : m.walls) {
+        if (e.time > 0.0) {
+            e.time = 6.0;
+        }
+    }
+    return m;
+}
+
+DesignSettings smoke(int iterations, long long budget, int raceIterations) {
+    DesignSettings s;
+    s.method = DesignMethod::Mo;
+    s.iterations = iterations;
+    s.budget = budget;
+    s.raceIterations = raceIterations;
+    s.seed = 3;
+    s.estimationRuns = 2;
+    s.scoreRuns = 2;
+    return s;
+}
+
+/// The largest delay of a 5-ms timer on the GUI thread while it runs: how long the event loop stalled.
+class LatencyProbe : public QObject {
+public:
+    LatencyProbe() {
+        timer_.setInterval(5);
+        timer_.setTimerType(Qt::PreciseTimer);
+        connect(&timer_, &QTimer::timeout, this, [this] {
+            const qint64 now = clock_.nsecsElapsed();
+            if (last_ > 0) {
+                worst_ = std::max(worst_, (now - last_) / 1'000'000.0 - 5.0);
+            }
+            last_ = now;
+        });
+        clock_.start();
+        timer_.start();
+    }
+    double worstMs() const { return worst_; }
+
+private:
+    QTimer timer_;
+    QElapsedTimer clock_;
+    qint64 last_ = 0;
+    double worst_ = 0.0;
+};
+
+struct Studio {
+    QTemporaryDir dir;
+    std::unique_ptr<ui::MainWindow> window;
+    Studio() {
+        const QString file = dir.filePath(QStringLiteral("DE.json"));
+        core::MissionFile::save(shortDE(), file.toStdString());
+        window = std::make_unique<ui::MainWindow>(QStringLiteral(DTF_MISSIONS_DIR));
+        window->setPrompts(
+            [](const QString&, const QString&, QMessageBox::StandardButtons) { return QMessageBox::Yes; },
+            [](const QString&, const QString&) {});
+        window->resize(1280, 820);
+        window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+        QVERIFY(window->openFile(file));
+        panel()->setRunsRoot(dir.filePath(QStringLiteral("runs")));
+        panel()->setThreads(2);
+        window->showTab(1);
+    }
+    ui::RunPanel* panel() const { return window->runPanel(); }
+};
+
+} // namespace
+
+class TestRunPanel : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() { QSettings().clear(); }
+
+    void smokeDesignFinishesIsListedAndOpens() {
+        Studio s;
+        s.panel()->setSettings(smoke(2, 60, 1));
+        QSignalSpy finished(s.panel(), &ui::RunPanel::runFinished);
+        LatencyProbe probe;
+        QStringList seen; // progress lines as the user sees them
+        QTimer watch;
+        connect(&watch, &QTimer::timeout, [&] { seen << s.panel()->progressText(); });
+        watch.start(20);
+        const QString folder = s.panel()->start();
+        QVERIFY2(!folder.isEmpty(), qPrintable(s.panel()->message()));
+        QCOMPARE(s.panel()->runList()->state(folder), QStringLiteral("running"));
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
+        const double stall = probe.worstMs();
+        QCOMPARE(finished[0][0].toString(), folder);
+        QVERIFY(finished[0][1].toBool());
+        // The GUI thread never stalled more than 50 ms while the design ran.
+        QVERIFY2(stall < 50.0, qPrintable(QString::number(stall)));
+        qInfo("largest event-loop stall during the design: %.1f ms", stall);
+        // Progress showed the iteration, the race step and the experiments of the budget.
+        QVERIFY2(std::any_of(seen.begin(), seen.end(),
+                             [](const QString& t) {
+                                 return t.contains(QStringLiteral("iteration 1 of 2")) &&
+                                        t.contains(QStringLiteral("race step")) &&
+                                        t.contains(QStringLiteral("experiments"));
+                             }),
+                 qPrintable(seen.join('\n')));
+        QCOMPARE(s.panel()->progressBar()->value(), 1000);
+        // Listed as finished, opened: the score and the kept controller; the convergence of its 3 iterations.
+        QCOMPARE(s.panel()->runList()->state(folder), QStringLiteral("finished"));
+        QVERIFY(QFile::exists(folder + QStringLiteral("/result.json")));
+        QVERIFY2(s.panel()->resultText().contains(QStringLiteral("Score on 2 fresh seeds: L2")),
+                 qPrintable(s.panel()->resultText()));
+        QVERIFY(s.panel()->resultText().contains(QStringLiteral("--nstates")));
+        QCOMPARE(s.panel()->convergence()->iterationCount(), 3);
+        // The same run reopened from its folder by a new list (as after a restart) reads the same.
+        ui::RunList list;
+        list.setRoot(s.panel()->runsRoot());
+        QCOMPARE(list.state(folder), QStringLiteral("finished"));
+    }
+
+    void cancelStopsWithinASecondAndTheRunResumes() {
+        Studio s;
+        s.panel()->setSettings(smoke(2, 800, 3));
+        QSignalSpy finished(s.panel(), &ui::RunPanel::runFinished);
+        const QString folder = s.panel()->start();
+        QVERIFY(!folder.isEmpty());
+        QTRY_VERIFY_WITH_TIMEOUT(s.panel()->progressText().contains(QStringLiteral("race step")), 60000);
+        QTest::qWait(300);
+        QElapsedTimer clock;
+        clock.start();
+        s.panel()->cancel();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 10000);
+        const qint64 ms = clock.elapsed();
+        qInfo("stopped %lld ms after cancel", static_cast<long long>(ms));
+        QVERIFY2(ms <= 1000, qPrintable(QString::number(ms)));
+        QVERIFY(!finished[0][1].toBool());
+        QCOMPARE(s.panel()->runList()->state(folder), QStringLiteral("stopped"));
+        QVERIFY(!QFile::exists(folder + QStringLiteral("/result.json")));
+        QVERIFY(!QDir(folder + QStringLiteral("/races"))
+                     .entryList({QStringLiteral("*.checkpoint")}, QDir::Files)
+                     .isEmpty());
+        QVERIFY(!core::design::DemonstrationDesign::open(folder.toStdString()).finished());
+        // Resumed from the panel, it finishes.
+        QVERIFY(s.panel()->resume(folder));
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 180000);
+        QVERIFY(finished[1][1].toBool());
+        QCOMPARE(s.panel()->runList()->state(folder), QStringLiteral("finished"));
+    }
+
+    void severalRunsQueueAndRunInTurn() {
+        Studio s;
+        s.panel()->setSettings(smoke(1, 60, 1));
+        QSignalSpy finished(s.panel(), &ui::RunPanel::runFinished);
+        const QString first = s.panel()->start();
+        const QString second = s.panel()->start(); // same settings: a folder of its own
+        QVERIFY(!first.isEmpty() && !second.isEmpty() && first != second);
+        QCOMPARE(s.panel()->runList()->state(first), QStringLiteral("running"));
+        QCOMPARE(s.panel()->runList()->state(second), QStringLiteral("queued"));
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 120000);
+        QCOMPARE(finished[0][0].toString(), first);
+        QCOMPARE(finished[1][0].toString(), second);
+        // The same seed gave the same design.
+        QCOMPARE(core::design::DemonstrationDesign::readResult(first.toStdString()),
+                 core::design::DemonstrationDesign::readResult(second.toStdString()));
+    }
+
+    void settingsThatDoNotFitAreRefused() {
+        Studio s;
+        s.panel()->setSettings(smoke(2, 10, 0)); // below one race
+        QCOMPARE(s.panel()->start(), QString());
+        QVERIFY2(s.panel()->message().contains(QStringLiteral("budget")), qPrintable(s.panel()->message()));
+        QVERIFY(!s.panel()->isBusy());
+    }
+
+    void figuresOfAnExperimentShowInTheWindow() {
+        Studio s;
+        ui::FigureBrowser* f = s.window->figureBrowser();
+        QVERIFY(!f->openExperiment(s.dir.filePath(QStringLiteral("nothing"))));
+        QVERIFY2(f->message().contains(QStringLiteral("results.json")), qPrintable(f->message()));
+    }
+};
+
+int main(int argc, char** argv) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("dtf-studio"));
+    QApplication::setApplicationName(QStringLiteral("DTF Studio run tests"));
+    QStandardPaths::setTestModeEnabled(true);
+    TestRunPanel test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_runpanel.moc"

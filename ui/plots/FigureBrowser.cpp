@@ -1,0 +1,144 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/plots/FigureBrowser.h"
+
+#include "ui/plots/Figure.h"
+#include "ui/plots/FigureExport.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+
+namespace dtf::ui {
+
+FigureBrowser::FigureBrowser(QWidget* parent)
+    : QWidget(parent), list_(new QListWidget), stack_(new QStackedWidget), message_(new QLabel),
+      width_(new QSpinBox), height_(new QSpinBox) {
+    auto* open = new QPushButton(tr("Open experiment…"));
+    connect(open, &QPushButton::clicked, this, [this] {
+        const QString d =
+            QFileDialog::getExistingDirectory(this, tr("Experiment folder (holds results.json)"));
+        if (!d.isEmpty()) {
+            openExperiment(d);
+        }
+    });
+    width_->setRange(16, 20000);
+    width_->setValue(1200);
+    height_->setRange(16, 20000);
+    height_->setValue(800);
+    const int all = FigureExport::Png | FigureExport::Pdf | FigureExport::Svg | FigureExport::Csv;
+    auto* exportOne = new QPushButton(tr("Export figure…"));
+    auto* exportAllButton = new QPushButton(tr("Export all figures…"));
+    const auto ask = [this] { return QFileDialog::getExistingDirectory(this, tr("Export into folder")); };
+    connect(exportOne, &QPushButton::clicked, this, [this, ask, all] {
+        if (const QString d = ask(); !d.isEmpty()) {
+            exportCurrent(d, all);
+        }
+    });
+    connect(exportAllButton, &QPushButton::clicked, this, [this, ask, all] {
+        if (const QString d = ask(); !d.isEmpty()) {
+            exportAll(d, all);
+        }
+    });
+    auto* top = new QHBoxLayout;
+    top->addWidget(open);
+    top->addStretch(1);
+    top->addWidget(new QLabel(tr("PNG size:")));
+    top->addWidget(width_);
+    top->addWidget(new QLabel(QStringLiteral("×")));
+    top->addWidget(height_);
+    top->addWidget(exportOne);
+    top->addWidget(exportAllButton);
+    auto* body = new QHBoxLayout;
+    list_->setMaximumWidth(220);
+    body->addWidget(list_);
+    body->addWidget(stack_, 1);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top);
+    layout->addLayout(body, 1);
+    message_->setWordWrap(true);
+    message_->setText(tr("Open an experiment folder (dtf experiment --out DIR) to see its figures."));
+    layout->addWidget(message_);
+    connect(list_, &QListWidget::currentRowChanged, this, [this](int row) { showFigure(row); });
+}
+
+bool FigureBrowser::openExperiment(const QString& folder) {
+    try {
+        results_ = core::experiment::ResultsTable::load(folder.toStdString());
+    } catch (const std::exception& e) {
+        message_->setText(QString::fromUtf8(e.what()));
+        emit statusMessage(message_->text(), 0);
+        return false;
+    }
+    list_->clear();
+    while (stack_->count() > 0) {
+        stack_->removeWidget(stack_->widget(0));
+    }
+    items_ = ExperimentFigures::build(results_);
+    for (auto& item : items_) {
+        list_->addItem(item.name);
+        stack_->addWidget(item.figure.get());
+    }
+    message_->setText(tr("%1: %2 designs of %3 missions")
+                          .arg(folder)
+                          .arg(results_.designs().size())
+                          .arg(results_.missions().size()));
+    list_->setCurrentRow(0);
+    return true;
+}
+
+Figure* FigureBrowser::figure(int i) const {
+    return i >= 0 && i < figureCount() ? items_[static_cast<std::size_t>(i)].figure.get() : nullptr;
+}
+
+QString FigureBrowser::figureName(int i) const {
+    return i >= 0 && i < figureCount() ? items_[static_cast<std::size_t>(i)].name : QString();
+}
+
+void FigureBrowser::showFigure(int i) {
+    if (Figure* f = figure(i)) {
+        stack_->setCurrentWidget(f);
+        f->replot();
+    }
+}
+
+QStringList FigureBrowser::exportCurrent(const QString& folder, int formats) {
+    const int i = list_->currentRow();
+    if (figure(i) == nullptr) {
+        return {};
+    }
+    try {
+        QDir().mkpath(folder);
+        const QStringList files = FigureExport::write(*figure(i), QDir(folder).filePath(figureName(i)),
+                                                      formats, QSize(width_->value(), height_->value()));
+        message_->setText(tr("Wrote %1").arg(files.join(QStringLiteral(", "))));
+        return files;
+    } catch (const std::exception& e) {
+        message_->setText(QString::fromUtf8(e.what()));
+        return {};
+    }
+}
+
+QStringList FigureBrowser::exportAll(const QString& folder, int formats) {
+    try {
+        const QStringList files =
+            ExperimentFigures::exportAll(results_, folder, formats, QSize(width_->value(), height_->value()));
+        message_->setText(tr("Wrote %1 files to %2").arg(files.size()).arg(folder));
+        return files;
+    } catch (const std::exception& e) {
+        message_->setText(QString::fromUtf8(e.what()));
+        return {};
+    }
+}
+
+QString FigureBrowser::message() const {
+    return message_->text();
+}
+
+} // namespace dtf::ui

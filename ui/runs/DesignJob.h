@@ -1,0 +1,61 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/design/DemonstrationDesign.h"
+#include "core/experiment/ResultsTable.h"
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <thread>
+
+Q_DECLARE_METATYPE(dtf::core::design::DesignProgress)
+Q_DECLARE_METATYPE(dtf::core::experiment::IterationRecord)
+
+namespace dtf::ui {
+
+/// One design run off the GUI thread: core::design::DemonstrationDesign in its run folder on a thread of its
+/// own. The core's callbacks come back as queued signals (progress at most 20 times a second, so the event
+/// loop never floods), and cancel() asks the core's stop token to stop at the next race step; what is done
+/// stays in the folder and resume() continues it.
+class DesignJob : public QObject {
+    Q_OBJECT
+public:
+    /// A new run in `folder` (created; it must not exist or be empty).
+    DesignJob(QString folder, core::design::DesignSettings settings, core::Mission mission, int threads,
+              QObject* parent = nullptr);
+    /// Continues the run in `folder`.
+    DesignJob(QString folder, int threads, QObject* parent = nullptr);
+    ~DesignJob() override; ///< stops the run and waits for it
+
+    QString folder() const { return folder_; }
+    QString label() const { return label_; }
+    bool isRunning() const { return running_; }
+    void start();
+    void cancel();
+
+signals:
+    void progressed(const dtf::core::design::DesignProgress& p);
+    void iterationDone(const dtf::core::experiment::IterationRecord& it);
+    /// completed: result.json written; otherwise stopped (resumable) or failed with `message`.
+    void finished(bool completed, const QString& message);
+
+private:
+    void work(std::stop_token stop);
+
+    QString folder_;
+    QString label_;
+    bool resume_ = false;
+    core::design::DesignSettings settings_;
+    core::Mission mission_;
+    int threads_ = 0;
+    bool running_ = false;
+    std::atomic<long long> lastProgressMs_{0};
+    std::jthread thread_;
+};
+
+} // namespace dtf::ui

@@ -1,0 +1,129 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/runs/RunList.h"
+
+#include "core/design/DemonstrationDesign.h"
+
+#include <QDir>
+#include <QDirIterator>
+#include <QFile>
+#include <QFileInfo>
+#include <nlohmann/json.hpp>
+
+namespace dtf::ui {
+
+namespace {
+constexpr int kFolderRole = Qt::UserRole + 1;
+constexpr int kStateRole = Qt::UserRole + 2;
+
+nlohmann::json readJson(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    return nlohmann::json::parse(f.readAll().toStdString(), nullptr, false);
+}
+} // namespace
+
+RunList::RunList(QWidget* parent) : QTreeWidget(parent) {
+    setHeaderLabels({tr("Run"), tr("Mission"), tr("Method"), tr("Seed"), tr("State")});
+    setRootIsDecorated(false);
+    setUniformRowHeights(true);
+    setSortingEnabled(true);
+    sortByColumn(0, Qt::AscendingOrder);
+    connect(this, &QTreeWidget::itemActivated, this,
+            [this](QTreeWidgetItem* item) { emit runActivated(item->data(0, kFolderRole).toString()); });
+}
+
+void RunList::setRoot(const QString& folder) {
+    root_ = QDir(folder).absolutePath();
+    refresh();
+}
+
+void RunList::refresh(const QStringList& running, const QStringList& queued) {
+    const QString keep = selectedFolder();
+    clear();
+    if (root_.isEmpty()) {
+        return;
+    }
+    QStringList folders;
+    QDirIterator it(root_, {QStringLiteral("settings.json")}, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        folders << QFileInfo(it.next()).absolutePath();
+    }
+    for (const QString& q : queued + running) { // a job's folder appears when its thread has made it
+        if (!folders.contains(q)) {
+            folders << q;
+        }
+    }
+    for (const QString& folder : folders) {
+        const nlohmann::json settings = readJson(folder + QStringLiteral("/settings.json"));
+        const nlohmann::json mission = readJson(folder + QStringLiteral("/mission.json"));
+        const nlohmann::json result = readJson(folder + QStringLiteral("/result.json"));
+        QString state, shown;
+        if (running.contains(folder)) {
+            state = QStringLiteral("running");
+            shown = tr("running");
+        } else if (queued.contains(folder)) {
+            state = QStringLiteral("queued");
+            shown = tr("queued");
+        } else if (result.is_object() && result.contains("score")) {
+            state = QStringLiteral("finished");
+            shown = tr("finished: L2 %1").arg(result["score"].value("l2", 0.0), 0, 'f', 3);
+        } else {
+            state = QStringLiteral("stopped");
+            shown = tr("stopped (resumable)");
+        }
+        QString method;
+        if (settings.is_object()) {
+            const auto m = core::design::methodFromKey(settings.value("method", ""));
+            method = m ? QString::fromUtf8(core::design::methodLabel(*m).data()) : QString();
+        }
+        auto* item = new QTreeWidgetItem(
+            this,
+            {QDir(root_).relativeFilePath(folder),
+             mission.is_object() ? QString::fromStdString(mission.value("name", "")) : QString(), method,
+             settings.is_object() ? QString::number(settings.value("seed", 0LL)) : QString(), shown});
+        item->setData(0, kFolderRole, folder);
+        item->setData(0, kStateRole, state);
+        item->setToolTip(0, folder);
+        if (folder == keep) {
+            setCurrentItem(item);
+        }
+    }
+    for (int c = 0; c < columnCount(); ++c) {
+        resizeColumnToContents(c);
+    }
+}
+
+QString RunList::selectedFolder() const {
+    return currentItem() != nullptr ? currentItem()->data(0, kFolderRole).toString() : QString();
+}
+
+void RunList::selectFolder(const QString& folder) {
+    for (int i = 0; i < topLevelItemCount(); ++i) {
+        if (topLevelItem(i)->data(0, kFolderRole).toString() == folder) {
+            setCurrentItem(topLevelItem(i));
+            return;
+        }
+    }
+}
+
+QStringList RunList::folders() const {
+    QStringList out;
+    for (int i = 0; i < topLevelItemCount(); ++i) {
+        out << topLevelItem(i)->data(0, kFolderRole).toString();
+    }
+    return out;
+}
+
+QString RunList::state(const QString& folder) const {
+    for (int i = 0; i < topLevelItemCount(); ++i) {
+        if (topLevelItem(i)->data(0, kFolderRole).toString() == folder) {
+            return topLevelItem(i)->data(0, kStateRole).toString();
+        }
+    }
+    return {};
+}
+
+} // namespace dtf::ui

@@ -1,0 +1,35 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QTreeWidget>
+
+namespace dtf::ui {
+
+/// The design runs in a folder, whether started here or by `dtf design --out` (any sub-folder holding a
+/// settings.json of a design): mission, method, seed, and their state: finished (with the fresh-seed L2),
+/// stopped (resumable), running or queued.
+class RunList : public QTreeWidget {
+    Q_OBJECT
+public:
+    explicit RunList(QWidget* parent = nullptr);
+
+    void setRoot(const QString& folder);
+    QString root() const { return root_; }
+    /// Rescans the root; `running` and `queued` are folders of jobs of this program.
+    void refresh(const QStringList& running = {}, const QStringList& queued = {});
+
+    QString selectedFolder() const;
+    void selectFolder(const QString& folder);
+    /// The folders listed, and the state shown for one ("finished", "stopped", "running", "queued").
+    QStringList folders() const;
+    QString state(const QString& folder) const;
+
+signals:
+    void runActivated(const QString& folder);
+
+private:
+    QString root_;
+};
+
+} // namespace dtf::ui

@@ -1,0 +1,87 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/design/DesignSettings.h"
+
+#include <QWidget>
+
+#include <deque>
+#include <memory>
+
+class QComboBox;
+class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace dtf::ui {
+
+class ConvergencePlot;
+class DesignJob;
+class MissionDocument;
+class RunList;
+
+/// Designs from the open mission: the method and its budgets, a queue of runs executed one after the other
+/// off the GUI thread (DesignJob), a progress bar with the iteration, race step, experiments used of the
+/// budget, elapsed and remaining time, cancel (what is done stays, resumable), the live convergence plot,
+/// and the list of the runs in the runs folder with the result of the one selected.
+class RunPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit RunPanel(QWidget* parent = nullptr);
+    ~RunPanel() override;
+
+    void setDocument(MissionDocument* document);
+    void setRunsRoot(const QString& folder);
+    QString runsRoot() const;
+
+    core::design::DesignSettings settings() const;
+    void setSettings(const core::design::DesignSettings& s);
+    void setThreads(int threads);
+
+    /// Queues a design of the document's mission with the panel's settings; returns its folder, or an empty
+    /// string (with the reason shown) when the settings do not fit the mission.
+    QString start();
+    /// Queues the continuation of a stopped run.
+    bool resume(const QString& folder);
+    /// Stops the running design at its next race step; queued ones stay queued.
+    void cancel();
+    bool isBusy() const;
+    /// Shows a run's iterations and result.
+    void openRun(const QString& folder);
+
+    RunList* runList() const { return list_; }
+    ConvergencePlot* convergence() const { return convergence_; }
+    QProgressBar* progressBar() const { return progress_; }
+    QString progressText() const;
+    QString resultText() const;
+    QString message() const;
+
+signals:
+    void runFinished(const QString& folder, bool completed);
+    void statusMessage(const QString& text, int timeoutMs = 0);
+
+private:
+    void startNext();
+    void refreshList();
+    void showMessage(const QString& text, bool error);
+    void applyPreset(const QString& name);
+
+    MissionDocument* document_ = nullptr;
+    QComboBox* method_;
+    QSpinBox *iterations_, *budget_, *raceIterations_, *seed_, *threads_, *estimationRuns_, *scoreRuns_;
+    QPushButton *startButton_, *cancelButton_, *resumeButton_;
+    QProgressBar* progress_;
+    QLabel* progressLabel_;
+    QLabel* message_;
+    ConvergencePlot* convergence_;
+    RunList* list_;
+    QPlainTextEdit* result_;
+    QLabel* rootLabel_;
+    std::unique_ptr<DesignJob> running_;
+    std::deque<std::unique_ptr<DesignJob>> queue_;
+};
+
+} // namespace dtf::ui
