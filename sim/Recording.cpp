@@ -126,4 +126,23 @@ Recording Recording::load(const std::string& path) {
     return r;
 }
 
+void RecordingCollector::observe(const Simulation& sim) {
+    if (recording_.frames.empty()) {
+        recording_.robotCount = sim.robotCount();
+        recording_.blockCount = static_cast<int>(sim.blockColours().size());
+        recording_.seed = sim.settings().seed;
+    }
+    Recording::Frame f;
+    f.step = sim.stepsDone();
+    f.blocks.assign(sim.blockColours().begin(), sim.blockColours().end());
+    f.robots.reserve(static_cast<std::size_t>(sim.robotCount()));
+    for (int i = 0; i < sim.robotCount(); ++i) {
+        const RobotBody& b = sim.robot(i);
+        f.robots.push_back({static_cast<float>(b.position.x), static_cast<float>(b.position.y),
+                            static_cast<float>(b.heading), b.led,
+                            static_cast<std::uint8_t>(sim.controller(i).stateIndex())});
+    }
+    recording_.frames.push_back(std::move(f));
+}
+
 } // namespace dtf::sim

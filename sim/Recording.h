@@ -62,4 +62,16 @@ private:
     std::string buffer_;
 };
 
+/// Records a simulation into memory, for a replay that is shown rather than saved: attach it as the
+/// observer; recording() holds every frame so far.
+class RecordingCollector final : public SimulationObserver {
+public:
+    void observe(const Simulation& simulation) override;
+    const Recording& recording() const { return recording_; }
+    Recording take() { return std::move(recording_); }
+
+private:
+    Recording recording_;
+};
+
 } // namespace dtf::sim

@@ -54,3 +54,7 @@ dtf_add_test(tst_figures ui/tst_figures.cpp dtf_ui Qt6::Svg)
 dtf_add_test(tst_runpanel ui/tst_runpanel.cpp dtf_ui)
 target_compile_definitions(tst_runpanel PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 set_tests_properties(tst_runpanel PROPERTIES TIMEOUT 400)
+dtf_add_test(tst_replay ui/tst_replay.cpp dtf_ui)
+target_compile_definitions(tst_replay PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
+                                              DTF_EXECUTABLE="$<TARGET_FILE:dtf>")
+add_dependencies(tst_replay dtf)

@@ -3,6 +3,8 @@
 add_library(dtf_ui STATIC
   ColourPalette.cpp
   MainWindow.cpp
+  controller/ControllerView.cpp
+  controller/StateDiagram.cpp
   editor/AddRemoveDemonstration.cpp
   editor/ArenaItem.cpp
   editor/ArenaScene.cpp
@@ -26,6 +28,8 @@ add_library(dtf_ui STATIC
   plots/L2BoxPlot.cpp
   plots/NotchedBoxPlot.cpp
   plots/WeightHeatMap.cpp
+  replay/ReplayRobotItem.cpp
+  replay/ReplayView.cpp
   runs/DesignJob.cpp
   runs/RunList.cpp
   runs/RunPanel.cpp

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/MainWindow.h"
 
+#include "core/control/ControllerFile.h"
 #include "core/mission/MissionFile.h"
+#include "ui/controller/ControllerView.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
@@ -12,6 +14,7 @@
 #include "ui/editor/ShortcutsDialog.h"
 #include "ui/editor/StudioSettings.h"
 #include "ui/plots/FigureBrowser.h"
+#include "ui/replay/ReplayView.h"
 #include "ui/runs/RunPanel.h"
 
 #include <QAction>
@@ -38,7 +41,21 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
     setObjectName(QStringLiteral("mainWindow"));
     tabs_->addTab(editor_, tr("Demonstrations"));
     tabs_->addTab(runs_, tr("Runs"));
+    tabs_->addTab(replay_, tr("Replay"));
+    tabs_->addTab(controller_, tr("Controller"));
     tabs_->addTab(figures_, tr("Figures"));
+    connect(runs_, &RunPanel::replayRequested, this, [this](const QString& f) {
+        if (openRunResult(f)) {
+            showTab(2);
+        }
+    });
+    connect(runs_, &RunPanel::controllerRequested, this, [this](const QString& f) {
+        if (openRunResult(f)) {
+            showTab(3);
+        }
+    });
+    connect(replay_, &ReplayView::statusMessage, this,
+            [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
     tabs_->setDocumentMode(true);
     setCentralWidget(tabs_);
     runs_->setRunsRoot(settings::runsFolder.get().isEmpty()
@@ -119,7 +136,7 @@ void MainWindow::createActions() {
         const QString d =
             QFileDialog::getExistingDirectory(this, tr("Experiment folder (holds results.json)"));
         if (!d.isEmpty() && figures_->openExperiment(d)) {
-            showTab(2);
+            showTab(4);
         }
     });
     rebuildRecentMenu();
@@ -160,7 +177,9 @@ void MainWindow::createActions() {
     view->addSeparator();
     view->addAction(tr("&Demonstrations"), QKeySequence(Qt::CTRL | Qt::Key_1), this, [this] { showTab(0); });
     view->addAction(tr("&Runs"), QKeySequence(Qt::CTRL | Qt::Key_2), this, [this] { showTab(1); });
-    view->addAction(tr("F&igures"), QKeySequence(Qt::CTRL | Qt::Key_3), this, [this] { showTab(2); });
+    view->addAction(tr("R&eplay"), QKeySequence(Qt::CTRL | Qt::Key_3), this, [this] { showTab(2); });
+    view->addAction(tr("&Controller"), QKeySequence(Qt::CTRL | Qt::Key_4), this, [this] { showTab(3); });
+    view->addAction(tr("F&igures"), QKeySequence(Qt::CTRL | Qt::Key_5), this, [this] { showTab(4); });
     view->addSeparator();
     view->addAction(a.showGhosts);
     connect(a.showGhosts, &QAction::toggled, this, [](bool on) { settings::showOtherSubMission.set(on); });
@@ -219,6 +238,24 @@ void MainWindow::setDocument(std::unique_ptr<MissionDocument> document) {
     editor_->setDocument(document_.get());
     runs_->setDocument(document_.get());
     updateTitle();
+}
+
+bool MainWindow::openRunResult(const QString& folder, std::uint64_t seed) {
+    try {
+        const core::Mission mission =
+            core::MissionFile::load((folder + QStringLiteral("/mission.json")).toStdString());
+        const core::ControllerDescription controller =
+            core::ControllerDescription::load((folder + QStringLiteral("/controller.json")).toStdString());
+        const QString label =
+            QStringLiteral("%1 (%2)").arg(QFileInfo(folder).fileName(), QString::fromStdString(mission.name));
+        replay_->setRun(mission, controller, label);
+        replay_->simulate(seed);
+        controller_->setController(controller, label);
+        return true;
+    } catch (const std::exception& e) {
+        tell_(tr("Cannot open the run"), QString::fromUtf8(e.what()));
+        return false;
+    }
 }
 
 void MainWindow::showTab(int index) {

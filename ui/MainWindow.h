@@ -18,7 +18,9 @@ class QUndoView;
 namespace dtf::ui {
 
 class DemonstrationEditor;
+class ControllerView;
 class FigureBrowser;
+class ReplayView;
 class MissionBrowser;
 class MissionDocument;
 class RunPanel;
@@ -48,7 +50,12 @@ public:
     MissionBrowser* browser() const { return browser_; }
     RunPanel* runPanel() const { return runs_; }
     FigureBrowser* figureBrowser() const { return figures_; }
-    /// Shows the tab: 0 demonstrations, 1 runs, 2 figures.
+    ReplayView* replayView() const { return replay_; }
+    ControllerView* controllerView() const { return controller_; }
+    /// Loads a finished run's mission and controller into the replay (simulated on `seed`) and the controller
+    /// view; false, with the reason told, when the folder does not hold them.
+    bool openRunResult(const QString& folder, std::uint64_t seed = 1);
+    /// Shows the tab: 0 demonstrations, 1 runs, 2 replay, 3 controller, 4 figures.
     void showTab(int index);
     const RecoveryFile& recoveryFile() const { return recovery_; }
 
@@ -78,6 +85,8 @@ private:
     DemonstrationEditor* editor_;
     RunPanel* runs_;
     FigureBrowser* figures_;
+    ReplayView* replay_;
+    ControllerView* controller_;
     QTabWidget* tabs_;
     MissionBrowser* browser_;
     QUndoGroup* undoGroup_;

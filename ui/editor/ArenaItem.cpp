@@ -37,6 +37,13 @@ void ArenaItem::setTime(double seconds) {
     update();
 }
 
+void ArenaItem::setColours(const std::vector<sim::Colour>& colours) {
+    if (colours.size() == colours_.size() && colours != colours_) {
+        colours_ = colours;
+        update();
+    }
+}
+
 QRectF ArenaItem::boundingRect() const {
     return floorOutline_.boundingRect().adjusted(-2 * kWallThickness, -2 * kWallThickness, 2 * kWallThickness,
                                                  2 * kWallThickness);

@@ -24,6 +24,9 @@ public:
     /// Wall colours as the schedule gives them at `seconds`.
     void setTime(double seconds);
     double time() const { return time_; }
+    /// Wall colours as given (a replay's frame), one per block.
+    void setColours(const std::vector<sim::Colour>& colours);
+    const std::vector<sim::Colour>& colours() const { return colours_; }
 
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;

@@ -138,6 +138,25 @@ RunPanel::RunPanel(QWidget* parent)
     rootRow->addWidget(refresh);
     runsLayout->addLayout(rootRow);
     runsLayout->addWidget(list_, 1);
+    auto* showRow = new QHBoxLayout;
+    auto* replay = new QPushButton(tr("Replay"));
+    auto* controller = new QPushButton(tr("Controller"));
+    replay->setToolTip(tr("Re-simulate the selected run's controller and play it"));
+    controller->setToolTip(tr("The selected run's state diagram and AutoMoDe string"));
+    connect(replay, &QPushButton::clicked, this, [this] {
+        if (list_->state(list_->selectedFolder()) == QLatin1String("finished")) {
+            emit replayRequested(list_->selectedFolder());
+        }
+    });
+    connect(controller, &QPushButton::clicked, this, [this] {
+        if (list_->state(list_->selectedFolder()) == QLatin1String("finished")) {
+            emit controllerRequested(list_->selectedFolder());
+        }
+    });
+    showRow->addStretch(1);
+    showRow->addWidget(replay);
+    showRow->addWidget(controller);
+    runsLayout->addLayout(showRow);
     result_->setReadOnly(true);
     result_->setMaximumHeight(140);
     runsLayout->addWidget(result_);

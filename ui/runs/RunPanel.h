@@ -61,6 +61,9 @@ public:
 
 signals:
     void runFinished(const QString& folder, bool completed);
+    /// The user asked to replay a finished run, or to see its controller.
+    void replayRequested(const QString& folder);
+    void controllerRequested(const QString& folder);
     void statusMessage(const QString& text, int timeoutMs = 0);
 
 private:

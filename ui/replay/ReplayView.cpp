@@ -1,0 +1,390 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/replay/ReplayView.h"
+
+#include "core/evaluation/RecordedRun.h"
+#include "ui/editor/ArenaItem.h"
+#include "ui/editor/RobotItem.h"
+#include "ui/replay/ReplayRobotItem.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QGraphicsPathItem>
+#include <QGraphicsScene>
+#include <QGraphicsView>
+#include <QHBoxLayout>
+#include <QImage>
+#include <QImageWriter>
+#include <QLabel>
+#include <QPainter>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace dtf::ui {
+
+namespace {
+/// A view that keeps the whole arena in sight.
+class FittedView : public QGraphicsView {
+public:
+    using QGraphicsView::QGraphicsView;
+    QRectF fitRect;
+
+protected:
+    void resizeEvent(QResizeEvent* e) override {
+        QGraphicsView::resizeEvent(e);
+        fitInView(fitRect, Qt::KeepAspectRatio);
+    }
+};
+constexpr double kTickSeconds = 0.04; // 25 frames per second on screen
+} // namespace
+
+ReplayView::ReplayView(QWidget* parent)
+    : QWidget(parent), arena_(sim::Arena::paperHexagon()), scene_(new QGraphicsScene(this)),
+      view_(new FittedView(scene_)), slider_(new QSlider(Qt::Horizontal)), time_(new QLabel),
+      title_(new QLabel), message_(new QLabel), seed_(new QSpinBox), speedBox_(new QComboBox),
+      trailsBox_(new QCheckBox(tr("Trails"))),
+      demosBox_(new QCheckBox(tr("Demonstrations at 60 s and 120 s"))) {
+    view_->setRenderHint(QPainter::Antialiasing);
+    view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    view_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    view_->setBackgroundBrush(QColor(236, 236, 232));
+    seed_->setRange(0, 2'000'000'000);
+    seed_->setValue(1);
+    seed_->setPrefix(tr("seed "));
+    for (double s : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0}) {
+        speedBox_->addItem(QStringLiteral("%1×").arg(s), s);
+    }
+    speedBox_->setCurrentIndex(2);
+    demosBox_->setChecked(true);
+    auto* simulateButton = new QPushButton(tr("Simulate"));
+    auto* openButton = new QPushButton(tr("Open recording…"));
+    auto* playButton = new QPushButton(tr("Play"));
+    auto* back = new QPushButton(QStringLiteral("◀|"));
+    auto* forward = new QPushButton(QStringLiteral("|▶"));
+    back->setToolTip(tr("One step back"));
+    forward->setToolTip(tr("One step forward"));
+    auto* exportButton = new QPushButton(tr("Export frames…"));
+    connect(simulateButton, &QPushButton::clicked, this,
+            [this] { simulate(static_cast<std::uint64_t>(seed_->value())); });
+    connect(openButton, &QPushButton::clicked, this, [this] {
+        const QString p = QFileDialog::getOpenFileName(this, tr("Open recording"), {},
+                                                       tr("Recordings (*.dtfrec *.rec);;All files (*)"));
+        if (!p.isEmpty()) {
+            openRecording(p);
+        }
+    });
+    connect(playButton, &QPushButton::clicked, this, [this, playButton] {
+        isPlaying() ? pause() : play();
+        playButton->setText(isPlaying() ? tr("Pause") : tr("Play"));
+    });
+    connect(back, &QPushButton::clicked, this, [this] { setFrame(frame_ - 1); });
+    connect(forward, &QPushButton::clicked, this, [this] { setFrame(frame_ + 1); });
+    connect(exportButton, &QPushButton::clicked, this, [this] {
+        const QString d = QFileDialog::getExistingDirectory(this, tr("Export the frames into"));
+        if (!d.isEmpty()) {
+            exportFrames(d, 5);
+        }
+    });
+    connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+        if (v != frame_) {
+            setFrame(v);
+        }
+    });
+    connect(speedBox_, &QComboBox::currentIndexChanged, this,
+            [this] { setSpeed(speedBox_->currentData().toDouble()); });
+    connect(trailsBox_, &QCheckBox::toggled, this, [this](bool on) { setTrails(on); });
+    connect(demosBox_, &QCheckBox::toggled, this, [this] { setFrame(frame_); });
+    timer_.setInterval(static_cast<int>(kTickSeconds * 1000));
+    connect(&timer_, &QTimer::timeout, this, [this] { advance(); });
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(title_, 1);
+    top->addWidget(seed_);
+    top->addWidget(simulateButton);
+    top->addWidget(openButton);
+    top->addWidget(exportButton);
+    auto* controls = new QHBoxLayout;
+    controls->addWidget(playButton);
+    controls->addWidget(back);
+    controls->addWidget(forward);
+    controls->addWidget(slider_, 1);
+    controls->addWidget(time_);
+    controls->addWidget(speedBox_);
+    controls->addWidget(trailsBox_);
+    controls->addWidget(demosBox_);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top);
+    layout->addWidget(view_, 1);
+    layout->addLayout(controls);
+    message_->setWordWrap(true);
+    layout->addWidget(message_);
+    title_->setText(tr("Replay: choose a finished run in the Runs tab, or open a recording."));
+    rebuildScene();
+}
+
+ReplayView::~ReplayView() = default;
+
+void ReplayView::setRun(core::Mission mission, core::ControllerDescription controller, const QString& label) {
+    pause();
+    mission_ = std::move(mission);
+    controller_ = std::move(controller);
+    arena_ = mission_->arena();
+    recording_ = {};
+    title_->setText(tr("Replay: %1").arg(label));
+    rebuildScene();
+}
+
+void ReplayView::simulate(std::uint64_t seed) {
+    if (!mission_ || !controller_) {
+        showMessage(tr("Nothing to simulate: choose a finished run first."));
+        return;
+    }
+    pause();
+    seed_->setValue(static_cast<int>(seed));
+    recording_ = core::recordRun(*mission_, *controller_, seed);
+    rebuildScene();
+    showMessage(tr("Simulated %1 s on seed %2").arg(mission_->duration).arg(seed));
+}
+
+bool ReplayView::openRecording(const QString& path) {
+    sim::Recording r;
+    try {
+        r = sim::Recording::load(path.toStdString());
+    } catch (const std::exception& e) {
+        showMessage(QString::fromUtf8(e.what()));
+        return false;
+    }
+    if (r.blockCount != static_cast<int>(arena_.blocks().size())) {
+        showMessage(tr("%1: %2 wall blocks, but the arena has %3")
+                        .arg(path)
+                        .arg(r.blockCount)
+                        .arg(arena_.blocks().size()));
+        return false;
+    }
+    pause();
+    recording_ = std::move(r);
+    rebuildScene();
+    showMessage(
+        tr("Opened %1: %2 frames of %3 robots").arg(path).arg(frameCount()).arg(recording_.robotCount));
+    return true;
+}
+
+void ReplayView::rebuildScene() {
+    scene_->clear();
+    robots_.clear();
+    trails_items_.clear();
+    demos_.clear();
+    arenaItem_ = new ArenaItem(arena_);
+    scene_->addItem(arenaItem_);
+    static_cast<FittedView*>(view_)->fitRect = arenaItem_->boundingRect();
+    view_->fitInView(arenaItem_->boundingRect(), Qt::KeepAspectRatio);
+    for (int i = 0; i < recording_.robotCount; ++i) {
+        auto* trail = scene_->addPath(QPainterPath(), QPen(QColor(60, 90, 160, 130), 4.0));
+        trail->setZValue(5.0);
+        trail->setVisible(trails_);
+        trails_items_.push_back(trail);
+        auto* item = new ReplayRobotItem(i);
+        scene_->addItem(item);
+        robots_.push_back(item);
+    }
+    if (mission_) {
+        for (const core::SubMission& s : mission_->subMissions) {
+            std::vector<RobotItem*> items;
+            for (const core::Demonstration& d : s.demonstrations) {
+                for (std::size_t i = 0; i < d.robots.size(); ++i) {
+                    auto* g = new RobotItem(static_cast<int>(i), true);
+                    g->setPos(toScene(d.robots[i]));
+                    g->setVisible(false);
+                    scene_->addItem(g);
+                    items.push_back(g);
+                }
+            }
+            demos_.push_back(std::move(items));
+        }
+    }
+    slider_->setRange(0, std::max(0, frameCount() - 1));
+    frame_ = -1;
+    setFrame(0);
+}
+
+int ReplayView::frameAtStep(int step) const {
+    for (int i = 0; i < frameCount(); ++i) {
+        if (recording_.frames[static_cast<std::size_t>(i)].step >= step) {
+            return i;
+        }
+    }
+    return frameCount() - 1;
+}
+
+void ReplayView::setFrame(int frame) {
+    if (frameCount() == 0) {
+        time_->setText(tr("t = —"));
+        return;
+    }
+    frame = std::clamp(frame, 0, frameCount() - 1);
+    frame_ = frame;
+    position_ = frame;
+    const sim::Recording::Frame& f = recording_.frames[static_cast<std::size_t>(frame)];
+    for (std::size_t i = 0; i < robots_.size() && i < f.robots.size(); ++i) {
+        const auto& r = f.robots[i];
+        robots_[i]->setPos(toScene({r.x, r.y}));
+        robots_[i]->setFrame(r.heading, r.led, r.state);
+    }
+    arenaItem_->setColours(f.blocks);
+    if (trails_) {
+        // The last 10 s of each robot's way.
+        const int from = std::max(0, frame - 100);
+        for (std::size_t i = 0; i < trails_items_.size(); ++i) {
+            QPainterPath path;
+            for (int k = from; k <= frame; ++k) {
+                const auto& r = recording_.frames[static_cast<std::size_t>(k)].robots[i];
+                const QPointF p = toScene({r.x, r.y});
+                k == from ? path.moveTo(p) : path.lineTo(p);
+            }
+            trails_items_[i]->setPath(path);
+        }
+    }
+    // The demonstrations of a sub-mission around its end (within 1 s), as the features compare them.
+    const double t = f.step * recording_.controlStep;
+    int shown = -1;
+    if (mission_) {
+        for (std::size_t k = 0; k < mission_->subMissions.size(); ++k) {
+            if (demosBox_->isChecked() && std::abs(t - mission_->subMissions[k].end) <= 1.0 + 1e-9) {
+                shown = static_cast<int>(k);
+            }
+        }
+    }
+    for (std::size_t k = 0; k < demos_.size(); ++k) {
+        for (RobotItem* g : demos_[k]) {
+            g->setVisible(static_cast<int>(k) == shown);
+        }
+    }
+    QString sub;
+    if (mission_) {
+        for (const core::SubMission& s : mission_->subMissions) {
+            if (t <= s.end + 1e-9) {
+                sub = tr(" · sub-mission %1").arg(QString::fromStdString(s.label));
+                break;
+            }
+        }
+    }
+    time_->setText(tr("t = %1 s (step %2)%3%4")
+                       .arg(t, 0, 'f', 1)
+                       .arg(f.step)
+                       .arg(sub, shown >= 0 ? tr(" · demonstrations shown") : QString()));
+    const QSignalBlocker block(slider_);
+    slider_->setValue(frame);
+}
+
+std::vector<sim::Vec2> ReplayView::shownPositions() const {
+    std::vector<sim::Vec2> out;
+    for (const ReplayRobotItem* r : robots_) {
+        out.push_back(fromScene(r->pos()));
+    }
+    return out;
+}
+
+bool ReplayView::demonstrationsShown() const {
+    for (const auto& items : demos_) {
+        if (!items.empty() && items.front()->isVisible()) {
+            return true;
+        }
+    }
+    return false;
+}
+
+void ReplayView::play() {
+    if (frameCount() > 1) {
+        if (frame_ >= frameCount() - 1) {
+            setFrame(0);
+        }
+        timer_.start();
+    }
+}
+
+void ReplayView::pause() {
+    timer_.stop();
+}
+
+void ReplayView::setSpeed(double factor) {
+    speed_ = std::clamp(factor, 0.25, 16.0);
+    const int i = speedBox_->findData(speed_);
+    if (i >= 0 && i != speedBox_->currentIndex()) {
+        speedBox_->setCurrentIndex(i);
+    }
+}
+
+void ReplayView::setTrails(bool on) {
+    trails_ = on;
+    for (QGraphicsPathItem* t : trails_items_) {
+        t->setVisible(on);
+    }
+    if (trailsBox_->isChecked() != on) {
+        trailsBox_->setChecked(on);
+    }
+    setFrame(frame_);
+}
+
+void ReplayView::advance() {
+    // Real time at 1x: one 100-ms control step per 100 ms on screen.
+    position_ += speed_ * kTickSeconds / recording_.controlStep;
+    const int next = static_cast<int>(position_);
+    if (next >= frameCount() - 1) {
+        setFrame(frameCount() - 1);
+        pause();
+        return;
+    }
+    const double keep = position_;
+    setFrame(next);
+    position_ = keep;
+}
+
+QStringList ReplayView::exportFrames(const QString& folder, int stride, QSize size) {
+    QStringList files;
+    if (frameCount() == 0 || !QDir().mkpath(folder)) {
+        showMessage(tr("Nothing to export, or the folder %1 cannot be made").arg(folder));
+        return files;
+    }
+    const int keep = frame_;
+    for (int i = 0; i < frameCount(); i += std::max(1, stride)) {
+        setFrame(i);
+        QImage image(size, QImage::Format_ARGB32_Premultiplied);
+        image.fill(QColor(236, 236, 232));
+        {
+            QPainter painter(&image);
+            painter.setRenderHint(QPainter::Antialiasing);
+            scene_->render(&painter, QRectF(0, 0, size.width(), size.height()), arenaItem_->boundingRect(),
+                           Qt::KeepAspectRatio);
+            painter.setPen(Qt::black);
+            painter.drawText(QRectF(10, 10, size.width() - 20, 30), time_->text());
+        }
+        const QString path = QDir(folder).filePath(QStringLiteral("frame-%1.png").arg(i, 5, 10, QChar('0')));
+        QSaveFile f(path);
+        if (!f.open(QIODevice::WriteOnly) || !image.save(&f, "PNG") || !f.commit()) {
+            showMessage(tr("Cannot write %1").arg(path));
+            break;
+        }
+        files << path;
+    }
+    setFrame(keep);
+    showMessage(tr("Wrote %1 frames to %2").arg(files.size()).arg(folder));
+    return files;
+}
+
+QString ReplayView::message() const {
+    return message_->text();
+}
+
+void ReplayView::showMessage(const QString& text) {
+    message_->setText(text);
+    emit statusMessage(text, 5000);
+}
+
+} // namespace dtf::ui

@@ -1,0 +1,103 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/control/ControllerFile.h"
+#include "core/mission/Mission.h"
+#include "sim/Recording.h"
+
+#include <QTimer>
+#include <QWidget>
+
+#include <optional>
+
+class QCheckBox;
+class QComboBox;
+class QGraphicsPathItem;
+class QGraphicsScene;
+class QGraphicsView;
+class QLabel;
+class QSlider;
+class QSpinBox;
+
+namespace dtf::ui {
+
+class ArenaItem;
+class ReplayRobotItem;
+class RobotItem;
+
+/// Plays what a designed swarm does: a controller re-simulated in its mission on a chosen seed
+/// (core::recordRun, the run `dtf simulate` makes), or a recording file. Play, pause, step, scrub along the
+/// time line, 0.25x to 16x; the robots' LED colours and PFSM states, the walls' colours as they change,
+/// trails on demand, and the sub-mission's demonstrations faintly around the end of each sub-mission. Exports
+/// the replay as a numbered PNG sequence.
+class ReplayView : public QWidget {
+    Q_OBJECT
+public:
+    explicit ReplayView(QWidget* parent = nullptr);
+    ~ReplayView() override;
+
+    /// What to replay: a mission and its controller (a run folder's mission.json and controller.json).
+    void setRun(core::Mission mission, core::ControllerDescription controller, const QString& label);
+    /// Re-simulates on `seed` and shows the start.
+    void simulate(std::uint64_t seed);
+    /// Plays a recording file in the mission set by setRun (the paper's arena when none); false, with the
+    /// reason shown, when it cannot be read or does not fit the arena.
+    bool openRecording(const QString& path);
+
+    const sim::Recording& recording() const { return recording_; }
+    int frameCount() const { return static_cast<int>(recording_.frames.size()); }
+    int frame() const { return frame_; }
+    void setFrame(int frame);
+    /// The frame at this many control steps (the first at or after it).
+    int frameAtStep(int step) const;
+    /// Robot positions drawn now (metres).
+    std::vector<sim::Vec2> shownPositions() const;
+    bool demonstrationsShown() const;
+
+    void play();
+    void pause();
+    bool isPlaying() const { return timer_.isActive(); }
+    void setSpeed(double factor); ///< 0.25 ... 16
+    double speed() const { return speed_; }
+    void setTrails(bool on);
+
+    /// Writes every `stride`-th frame as folder/frame-00000.png ... at the given size; returns the files.
+    QStringList exportFrames(const QString& folder, int stride = 1, QSize size = {900, 800});
+    QString message() const;
+
+signals:
+    void statusMessage(const QString& text, int timeoutMs = 0);
+
+private:
+    void rebuildScene();
+    void advance();
+    void showMessage(const QString& text);
+
+    std::optional<core::Mission> mission_;
+    std::optional<core::ControllerDescription> controller_;
+    sim::Arena arena_;
+    sim::Recording recording_;
+    int frame_ = 0;
+    double position_ = 0.0; // fractional frame while playing
+    double speed_ = 1.0;
+    bool trails_ = false;
+    QTimer timer_;
+
+    QGraphicsScene* scene_;
+    QGraphicsView* view_;
+    ArenaItem* arenaItem_ = nullptr;
+    std::vector<ReplayRobotItem*> robots_;
+    std::vector<QGraphicsPathItem*> trails_items_;
+    std::vector<std::vector<RobotItem*>> demos_; // per sub-mission
+    QSlider* slider_;
+    QLabel* time_;
+    QLabel* title_;
+    QLabel* message_;
+    QSpinBox* seed_;
+    QComboBox* speedBox_;
+    QCheckBox* trailsBox_;
+    QCheckBox* demosBox_;
+};
+
+} // namespace dtf::ui
