@@ -7,6 +7,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)" --target dtf-studio-screenshots >/dev/null
+cmake --build --preset release -j "$(nproc)" --target dtf-studio-screenshots dtf dtf-figures >/dev/null
 mkdir -p docs
-QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs
+# The figures come from a smoke experiment on AB and DE (a few minutes the first time; kept in build/).
+experiment=build/screenshots-experiment
+./build/release/app/dtf experiment --protocol smoke --missions AB,DE --designs 3 --out "$experiment" --quiet
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs "$experiment"
+./build/release/app/dtf figures --results "$experiment" --out docs/figures --format png,svg,pdf --png-size 1200x800

@@ -36,7 +36,8 @@ namespace dtf::ui {
 
 MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
     : QMainWindow(parent), missionsFolder_(missionsFolder), editor_(new DemonstrationEditor),
-      runs_(new RunPanel), figures_(new FigureBrowser), tabs_(new QTabWidget), browser_(new MissionBrowser),
+      runs_(new RunPanel), figures_(new FigureBrowser), replay_(new ReplayView),
+      controller_(new ControllerView), tabs_(new QTabWidget), browser_(new MissionBrowser),
       undoGroup_(new QUndoGroup(this)), history_(new QUndoView(undoGroup_)) {
     setObjectName(QStringLiteral("mainWindow"));
     tabs_->addTab(editor_, tr("Demonstrations"));

@@ -82,15 +82,15 @@ private:
 
     QString missionsFolder_;
     std::unique_ptr<MissionDocument> document_;
-    DemonstrationEditor* editor_;
-    RunPanel* runs_;
-    FigureBrowser* figures_;
-    ReplayView* replay_;
-    ControllerView* controller_;
-    QTabWidget* tabs_;
-    MissionBrowser* browser_;
-    QUndoGroup* undoGroup_;
-    QUndoView* history_;
+    DemonstrationEditor* editor_ = nullptr;
+    RunPanel* runs_ = nullptr;
+    FigureBrowser* figures_ = nullptr;
+    ReplayView* replay_ = nullptr;
+    ControllerView* controller_ = nullptr;
+    QTabWidget* tabs_ = nullptr;
+    MissionBrowser* browser_ = nullptr;
+    QUndoGroup* undoGroup_ = nullptr;
+    QUndoView* history_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* wallsAfter_ = nullptr;
     QTimer autosave_;

@@ -1,21 +1,32 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// dtf-studio-screenshots FOLDER: the maintainer's tool behind docs/*.png (not installed). It opens the real
-// window on the bundled mission AB, puts it in a few states a user would, and saves what the screen shows
-// (QScreen::grabWindow: the display server's pixels, so run it under Xvfb: scripts/screenshots.sh).
+// dtf-studio-screenshots FOLDER [EXPERIMENT]: the maintainer's tool behind docs/*.png (not installed). It
+// opens the real window on the bundled mission AB, puts it in the states a user would (editing, a smoke
+// design mid-run, its replay at 60 s, its state diagram, the figures of the smoke experiment EXPERIMENT), and
+// saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
+// scripts/screenshots.sh).
+#include "core/control/ControllerFile.h"
 #include "ui/MainWindow.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
+#include "ui/editor/MissionDocument.h"
+#include "ui/plots/ConvergencePlot.h"
+#include "ui/plots/FigureBrowser.h"
+#include "ui/replay/ReplayView.h"
+#include "ui/runs/RunList.h"
+#include "ui/runs/RunPanel.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QScreen>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
@@ -38,8 +49,8 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("DTF Studio screenshots"));
     QStandardPaths::setTestModeEnabled(true); // none of the user's settings or recovery files
     QSettings().clear();                      // and the same first start every time
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER\n");
+    if (argc != 2 && argc != 3) {
+        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
@@ -66,5 +77,90 @@ int main(int argc, char** argv) {
     editor->scene()->nudgeSelection({0.0, -0.05});
     window.statusBar()->showMessage(QStringLiteral("5 robots selected; moved 5 cm down (Ctrl+Z undoes)"));
     ok = shoot(window, out.filePath(QStringLiteral("editor-AB-sub-mission-B.png"))) && ok;
+    window.document()->undoStack()->undo();
+    editor->setCurrent(0, 0);
+
+    // A smoke design of DTF-MO on AB, shot mid-run, once its first learned iteration is in.
+    QTemporaryDir runs;
+    dtf::ui::RunPanel* panel = window.runPanel();
+    panel->setRunsRoot(runs.path());
+    dtf::core::design::DesignSettings s = panel->settings();
+    s.method = dtf::core::design::DesignMethod::Mo;
+    s.iterations = 3;
+    s.budget = 300;
+    s.raceIterations = 2;
+    s.seed = 1;
+    s.estimationRuns = 5;
+    s.scoreRuns = 5;
+    panel->setSettings(s);
+    window.showTab(1);
+    QSignalSpy finished(panel, &dtf::ui::RunPanel::runFinished);
+    const QString folder = panel->start();
+    ok = QTest::qWaitFor(
+             [&] {
+                 return panel->convergence()->iterationCount() >= 2 &&
+                        panel->progressText().contains(QStringLiteral("race step"));
+             },
+             120000) &&
+         ok;
+    ok = shoot(window, out.filePath(QStringLiteral("runs-mid-run.png"))) && ok;
+    ok = QTest::qWaitFor([&] { return finished.count() > 0; }, 300000) && ok;
+    panel->runList()->selectFolder(folder);
+    ok = shoot(window, out.filePath(QStringLiteral("runs-finished.png"))) && ok;
+
+    // Its replay at 60 s, with trails and the demonstrations of sub-mission A; then its state diagram.
+    if (window.openRunResult(folder, 1)) {
+        window.showTab(2);
+        dtf::ui::ReplayView* replay = window.replayView();
+        replay->setTrails(true);
+        replay->setFrame(replay->frameAtStep(600));
+        ok = shoot(window, out.filePath(QStringLiteral("replay-60s.png"))) && ok;
+        // The state diagram of a switched controller with more to see: the DTF-2SO design of the smoke
+        // experiment with the most states, when there is one.
+        if (argc == 3) {
+            QString best;
+            int most = 0;
+            for (int n = 1; n <= 3; ++n) {
+                const QString f =
+                    QString::fromLocal8Bit(argv[2]) + QStringLiteral("/runs/DE/2so/design-%1").arg(n);
+                try {
+                    const auto c = dtf::core::ControllerDescription::load(
+                        (f + QStringLiteral("/controller.json")).toStdString());
+                    const int states =
+                        static_cast<int>(c.first.states.size() + (c.second ? c.second->states.size() : 0));
+                    if (states > most) {
+                        most = states;
+                        best = f;
+                    }
+                } catch (const std::exception&) {
+                }
+            }
+            if (!best.isEmpty()) {
+                window.openRunResult(best, 1);
+            }
+        }
+        window.showTab(3);
+        ok = shoot(window, out.filePath(QStringLiteral("controller.png"))) && ok;
+    } else {
+        ok = false;
+    }
+
+    // The figures of a smoke experiment, one of each kind.
+    if (argc == 3 && window.figureBrowser()->openExperiment(QString::fromLocal8Bit(argv[2]))) {
+        window.showTab(4);
+        dtf::ui::FigureBrowser* figures = window.figureBrowser();
+        for (const char* kind : {"l2-boxplot", "weights-", "scatter-", "convergence-"}) {
+            for (int i = 0; i < figures->figureCount(); ++i) {
+                if (figures->figureName(i).startsWith(QLatin1String(kind)) &&
+                    (figures->figureName(i) == QLatin1String("l2-boxplot") ||
+                     figures->figureName(i).endsWith(QLatin1String("DE")))) {
+                    figures->showFigure(i);
+                    QString name = figures->figureName(i);
+                    ok = shoot(window, out.filePath(QStringLiteral("figure-%1.png").arg(name))) && ok;
+                    break;
+                }
+            }
+        }
+    }
     return ok ? 0 : 1;
 }

@@ -65,8 +65,9 @@ void ControllerView::setController(const core::ControllerDescription& controller
         StateDiagram::draw(*scene_, controller.first, QPointF(0, 0), tr("One machine for the whole mission"));
     } else {
         const QRectF a = StateDiagram::draw(*scene_, controller.first, QPointF(0, 0), tr("Sub-mission 1"));
-        const QRectF b =
-            StateDiagram::draw(*scene_, *controller.second, QPointF(a.right() + 330, 0), tr("Sub-mission 2"));
+        const QRectF b = StateDiagram::draw(
+            *scene_, *controller.second,
+            QPointF(a.right() + 240 + StateDiagram::extent(*controller.second), 0), tr("Sub-mission 2"));
         // The hard-coded switch between them.
         const QPointF from(a.right() + 20, 0), to(b.left() - 20, 0);
         QPen pen(QColor(0, 70, 200), 3, Qt::DashLine);
@@ -83,8 +84,26 @@ void ControllerView::setController(const core::ControllerDescription& controller
         t->setPos((from + to) / 2 - QPointF(t->boundingRect().width() / 2, t->boundingRect().height() + 6));
     }
     scene_->setSceneRect(scene_->itemsBoundingRect().adjusted(-20, -20, 20, 20));
-    view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
+    fit();
     text_->setPlainText(automodeText());
+}
+
+void ControllerView::fit() {
+    view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
+    if (view_->transform().m11() > 1.2) { // a small machine at a readable size, not blown up
+        view_->resetTransform();
+        view_->scale(1.2, 1.2);
+    }
+}
+
+void ControllerView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    fit();
+}
+
+void ControllerView::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    fit();
 }
 
 QString ControllerView::automodeText() const {

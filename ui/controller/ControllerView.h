@@ -29,7 +29,12 @@ public:
     QStringList exportTo(const QString& basePath) const;
     int diagramItemCount() const;
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+
 private:
+    void fit();
     std::optional<core::ControllerDescription> controller_;
     QGraphicsScene* scene_;
     QGraphicsView* view_;

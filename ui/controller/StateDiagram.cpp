@@ -10,6 +10,7 @@
 #include <QPainterPath>
 
 #include <cmath>
+#include <map>
 
 namespace dtf::ui {
 
@@ -97,7 +98,7 @@ QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machin
     std::vector<QRectF> boxes;
     QRectF bounds(origin, QSizeF(1, 1));
     auto* heading = scene.addSimpleText(title, QFont(QString(), 11, QFont::Bold));
-    heading->setPos(origin + QPointF(-radius - box.width() / 2, -radius - box.height() / 2 - 70));
+    heading->setPos(origin + QPointF(-radius - box.width() / 2 - 40, -radius - box.height() / 2 - 60));
     bounds |= heading->sceneBoundingRect();
     for (int i = 0; i < n; ++i) {
         // State 0 at the left, the others clockwise.
@@ -126,9 +127,11 @@ QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machin
     }
     QFont small;
     small.setPointSizeF(8);
+    std::map<std::pair<int, int>, int> parallel; // transitions drawn so far between the same two states
     for (int i = 0; i < n; ++i) {
         const auto& ts = machine.states[static_cast<std::size_t>(i)].transitions;
         for (const sim::Transition& t : ts) {
+            const int k = parallel[{i, t.destination}]++;
             const QRectF& from = boxes[static_cast<std::size_t>(i)];
             const QRectF& to = boxes[static_cast<std::size_t>(t.destination)];
             // Curved to the left of the direction of travel, so that i -> j and j -> i do not overlap.
@@ -136,14 +139,16 @@ QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machin
             const QPointF d = b - a;
             const QPointF normal(-d.y(), d.x());
             const double len = std::hypot(d.x(), d.y());
-            const QPointF control = (a + b) / 2 + (len > 0 ? normal / len : QPointF()) * 45.0;
+            // A second transition between the same states bends further out, so that its label stands apart.
+            const QPointF control = (a + b) / 2 + (len > 0 ? normal / len : QPointF()) * (45.0 + 55.0 * k);
             const QPointF start = leaveBox(from, control), end = leaveBox(to, control);
             QPainterPath path(start);
             path.quadTo(control, end);
             scene.addPath(path, QPen(QColor(30, 30, 30), 1.6));
             scene.addPath(arrowHead(end, end - control), QPen(QColor(30, 30, 30)), QColor(30, 30, 30));
             auto* label = scene.addSimpleText(conditionLabel(t.condition), small);
-            const QPointF mid = path.pointAtPercent(0.5);
+            // Labels of transitions that run side by side sit at different points along them.
+            const QPointF mid = path.pointAtPercent(k == 0 ? 0.5 : (k % 2 == 1 ? 0.32 : 0.68));
             label->setPos(mid -
                           QPointF(label->boundingRect().width() / 2, label->boundingRect().height() / 2));
             label->setBrush(QColor(20, 20, 120));
@@ -156,6 +161,10 @@ QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machin
         }
     }
     return bounds;
+}
+
+double StateDiagram::extent(const sim::StateMachine& machine) {
+    return (machine.states.size() <= 1 ? 0.0 : 190.0) + 75.0 + 40.0;
 }
 
 int StateDiagram::lastStates() {

@@ -21,6 +21,8 @@ public:
     /// Adds the machine's items to scene at origin; returns their bounding rectangle.
     static QRectF draw(QGraphicsScene& scene, const sim::StateMachine& machine, QPointF origin,
                        const QString& title);
+    /// How far the drawing reaches left of its origin (the circle's radius and half a box).
+    static double extent(const sim::StateMachine& machine);
     /// The number of state boxes and transition arrows drawn by the last call (for tests).
     static int lastStates();
     static int lastArrows();

@@ -16,13 +16,16 @@ ConvergencePlot::ConvergencePlot(QWidget* parent) : Figure(parent) {
     l2_ = graph(tr("L2"), Qt::black, Qt::SolidLine, QCPScatterStyle::ssDisc);
     d1_ = graph(tr("d₁"), QColor(31, 119, 180), Qt::SolidLine, QCPScatterStyle::ssCircle);
     d2_ = graph(tr("d₂"), QColor(255, 127, 14), Qt::SolidLine, QCPScatterStyle::ssTriangle);
-    t1_ = graph(tr("margin t₁"), QColor(31, 119, 180), Qt::DashLine, QCPScatterStyle::ssNone);
-    t2_ = graph(tr("margin t₂"), QColor(255, 127, 14), Qt::DashLine, QCPScatterStyle::ssNone);
+    t1_ = graph(tr("margin t₁"), QColor(31, 119, 180), Qt::DashLine, QCPScatterStyle::ssCross);
+    t2_ = graph(tr("margin t₂"), QColor(255, 127, 14), Qt::DashLine, QCPScatterStyle::ssCross);
     xAxis->setLabel(tr("apprenticeship iteration"));
     yAxis->setLabel(tr("distance in feature space"));
+    // The legend beside the axes: the lines may be anywhere.
     legend->setVisible(true);
     legend->setFont(QFont(font().family(), 8));
-    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    legend->setBorderPen(Qt::NoPen);
+    plotLayout()->addElement(plotLayout()->rowCount() - 1, 1, legend);
+    plotLayout()->setColumnStretchFactor(1, 0.001);
     QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
     ticker->setTickStep(1.0);
     ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);

@@ -102,6 +102,10 @@ QString FigureBrowser::figureName(int i) const {
 }
 
 void FigureBrowser::showFigure(int i) {
+    if (figure(i) != nullptr && list_->currentRow() != i) {
+        list_->setCurrentRow(i); // which comes back here through currentRowChanged
+        return;
+    }
     if (Figure* f = figure(i)) {
         stack_->setCurrentWidget(f);
         f->replot();

@@ -114,14 +114,14 @@ ReplayView::ReplayView(QWidget* parent)
     controls->addWidget(playButton);
     controls->addWidget(back);
     controls->addWidget(forward);
-    controls->addWidget(slider_, 1);
-    controls->addWidget(time_);
+    controls->addWidget(time_, 1);
     controls->addWidget(speedBox_);
     controls->addWidget(trailsBox_);
     controls->addWidget(demosBox_);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(top);
     layout->addWidget(view_, 1);
+    layout->addWidget(slider_);
     layout->addLayout(controls);
     message_->setWordWrap(true);
     layout->addWidget(message_);

@@ -320,20 +320,25 @@ void RunPanel::startNext() {
     convergence_->reset(job->label());
     progress_->setValue(0);
     progressLabel_->setText(tr("Starting %1…").arg(job->label()));
-    connect(job, &DesignJob::progressed, this, [this](const core::design::DesignProgress& p) {
-        progress_->setValue(p.budget > 0 ? static_cast<int>(1000.0 * static_cast<double>(p.used) /
-                                                            static_cast<double>(p.budget))
-                                         : 0);
-        progressLabel_->setText(
-            tr("%1iteration %2 of %3 · race step %4 · %5 of %6 experiments · %7 elapsed · %8 left")
-                .arg(p.loops > 1 ? tr("loop %1 of %2 · ").arg(p.loop).arg(p.loops) : QString())
-                .arg(p.iteration)
-                .arg(p.iterations)
-                .arg(p.race.raceStep)
-                .arg(QLocale().toString(p.used), QLocale().toString(p.budget))
-                .arg(duration(p.elapsedSeconds),
-                     p.estimatedSecondsLeft > 0 ? duration(p.estimatedSecondsLeft) : tr("—")));
-    });
+    connect(job, &DesignJob::progressed, this,
+            [this, listed = false](const core::design::DesignProgress& p) mutable {
+                if (!listed) { // its folder and settings exist now
+                    listed = true;
+                    refreshList();
+                }
+                progress_->setValue(p.budget > 0 ? static_cast<int>(1000.0 * static_cast<double>(p.used) /
+                                                                    static_cast<double>(p.budget))
+                                                 : 0);
+                progressLabel_->setText(
+                    tr("%1iteration %2 of %3 · race step %4 · %5 of %6 experiments · %7 elapsed · %8 left")
+                        .arg(p.loops > 1 ? tr("loop %1 of %2 · ").arg(p.loop).arg(p.loops) : QString())
+                        .arg(p.iteration)
+                        .arg(p.iterations)
+                        .arg(p.race.raceStep)
+                        .arg(QLocale().toString(p.used), QLocale().toString(p.budget))
+                        .arg(duration(p.elapsedSeconds),
+                             p.estimatedSecondsLeft > 0 ? duration(p.estimatedSecondsLeft) : tr("—")));
+            });
     connect(job, &DesignJob::iterationDone, this,
             [this](const core::experiment::IterationRecord& it) { convergence_->addIteration(it); });
     connect(job, &DesignJob::finished, this, [this](bool completed, const QString& message) {
