@@ -99,12 +99,40 @@ ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missio
             }
         }
     }
+    // Every mission and method checked now, so that a setting that cannot work stops the experiment before
+    // anything is written, not hours in when its turn comes.
+    for (const std::string& m : preset_.missions) {
+        const Mission mission = MissionFile::load((fs::path(missions_) / (m + ".json")).string());
+        for (DesignMethod method : preset_.methods) {
+            try {
+                settingsFor({m, method, 1, {}}).check(mission);
+            } catch (const design::DesignSettingsError& e) {
+                throw std::invalid_argument("protocol " + preset_.name + ", " +
+                                            std::string(design::methodKey(method)) + " on " + m + ": " +
+                                            e.what());
+            }
+        }
+    }
     std::error_code ec;
     fs::create_directories(out_, ec);
     if (ec) {
         throw std::invalid_argument(out_ + ": cannot create the folder (" + ec.message() + ")");
     }
     sim::AtomicFile::writeAll(marker.string(), mine.dump(2) + "\n");
+}
+
+design::DesignSettings ExperimentProtocol::settingsFor(const ExperimentEntry& e) const {
+    design::DesignSettings s;
+    s.missionPath = (fs::path(missions_) / (e.mission + ".json")).string();
+    s.method = e.method;
+    s.iterations = preset_.iterations;
+    s.budget = preset_.budget;
+    s.raceIterations = preset_.raceIterations;
+    s.seed = static_cast<std::uint64_t>(e.design);
+    s.estimationRuns = preset_.estimationRuns;
+    s.scoreRuns = preset_.scoreRuns;
+    s.baselineFolder = (fs::path(missions_) / "baseline").string();
+    return s;
 }
 
 bool ExperimentProtocol::run() {
@@ -126,16 +154,7 @@ bool ExperimentProtocol::run() {
             if (!missions.count(e.mission)) {
                 missions.emplace(e.mission, MissionFile::load(missionPath));
             }
-            design::DesignSettings s;
-            s.missionPath = missionPath;
-            s.method = e.method;
-            s.iterations = preset_.iterations;
-            s.budget = preset_.budget;
-            s.raceIterations = preset_.raceIterations;
-            s.seed = static_cast<std::uint64_t>(e.design);
-            s.estimationRuns = preset_.estimationRuns;
-            s.scoreRuns = preset_.scoreRuns;
-            s.baselineFolder = (fs::path(missions_) / "baseline").string();
+            const design::DesignSettings s = settingsFor(e);
             d.emplace(design::DemonstrationDesign::create(e.folder, s, missions.at(e.mission)));
         }
         d->setThreads(threads_);

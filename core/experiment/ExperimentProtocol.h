@@ -73,6 +73,8 @@ public:
     static std::string medianTable(const nlohmann::json& results);
 
 private:
+    design::DesignSettings settingsFor(const ExperimentEntry& e) const;
+
     ProtocolPreset preset_;
     std::string missions_;
     std::string out_;

@@ -915,6 +915,18 @@ void TestCli::experimentSmokeOnOneMission() {
                           QStringLiteral("--out"), dir.filePath(QStringLiteral("x"))});
     QCOMPARE(d.exitCode, 2);
     QVERIFY2(d.err.contains(QStringLiteral("unknown protocol \"huge\"")), qPrintable(d.err));
+    // A method whose race does not fit the protocol's budget is refused before anything is written.
+    const QString refused = dir.filePath(QStringLiteral("refused"));
+    const Run r =
+        runDtf({QStringLiteral("experiment"), QStringLiteral("--protocol"), QStringLiteral("smoke"),
+                QStringLiteral("--methods"), QStringLiteral("mo,mo-rank"), QStringLiteral("--missions"),
+                QStringLiteral("DE"), QStringLiteral("--missions-dir"),
+                dir.filePath(QStringLiteral("missions")), QStringLiteral("--out"), refused});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(QStringLiteral("mo-rank on DE")) &&
+                 r.err.contains(QStringLiteral("below one race")),
+             qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(refused));
 }
 
 #ifdef DTF_MPIRUN
