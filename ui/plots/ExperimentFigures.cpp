@@ -49,16 +49,25 @@ public:
                 if (d->iterations.empty()) {
                     continue;
                 }
-                QCPGraph* g = addGraph();
-                const QColor c = methodColour(m);
-                g->setPen(QPen(c, 1.5));
-                g->setScatterStyle(QCPScatterStyle(methodMarker(m), c, 5));
-                g->setName(methodName(m));
-                if (named) {
-                    g->removeFromLegend();
-                }
-                named = true;
+                // One line per loop: DTF-2SO's second loop measures another sub-mission, so it starts anew.
+                QCPGraph* g = nullptr;
+                int loop = 0;
+                const auto line = [&] {
+                    g = addGraph();
+                    const QColor c = methodColour(m);
+                    g->setPen(QPen(c, 1.5));
+                    g->setScatterStyle(QCPScatterStyle(methodMarker(m), c, 5));
+                    g->setName(methodName(m));
+                    if (named) {
+                        g->removeFromLegend();
+                    }
+                    named = true;
+                };
                 for (std::size_t i = 0; i < d->iterations.size(); ++i) {
+                    if (g == nullptr || d->iterations[i].loop != loop) {
+                        loop = d->iterations[i].loop;
+                        line();
+                    }
                     g->addData(static_cast<double>(i), d->iterations[i].l2);
                     csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n")
                                 .arg(QString::fromStdString(mission),
@@ -74,7 +83,8 @@ public:
         rescaleAxes();
         yAxis->setRange(0.0, std::max(1.0, yAxis->range().upper * 1.1));
         xAxis->setRange(-0.5, xAxis->range().upper + 0.5);
-        xAxis->setLabel(QObject::tr("apprenticeship iteration (DTF-2SO: sub-mission 1's loop, then 2's)"));
+        xAxis->setLabel(
+            QObject::tr("apprenticeship iteration (DTF-2SO: sub-mission 1's loop, then a new line for 2's)"));
         yAxis->setLabel(QObject::tr("L2 estimate"));
         legend->setVisible(true);
     }

@@ -5,6 +5,11 @@
 #include <QFileInfo>
 #include <QMetaObject>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 namespace dtf::ui {
 
 namespace {
@@ -52,6 +57,12 @@ void DesignJob::cancel() {
 }
 
 void DesignJob::work(std::stop_token stop) {
+#ifdef __linux__
+    // Below the GUI thread: on a machine whose every core simulates, the window still gets the CPU the
+    // moment it needs it. Linux keeps a nice value per thread, and the simulation threads this one starts
+    // inherit it.
+    ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 10);
+#endif
     // Everything the worker tells the GUI goes through the event loop of this object's thread.
     const auto post = [this](auto f) { QMetaObject::invokeMethod(this, std::move(f), Qt::QueuedConnection); };
     try {

@@ -109,6 +109,9 @@ RunPanel::RunPanel(QWidget* parent)
     progress_->setValue(0);
     progress_->setFormat(QStringLiteral("%p%"));
     progressLabel_->setText(tr("Idle"));
+    // A new progress line several times a second must not lay the panel out again each time.
+    progressLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    progressLabel_->setMinimumHeight(progressLabel_->fontMetrics().height() + 4);
     message_->setWordWrap(true);
 
     auto* settingsBox = new QGroupBox(tr("Design"));
