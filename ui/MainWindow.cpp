@@ -184,17 +184,23 @@ void MainWindow::createActions() {
     view->addSeparator();
     view->addAction(a.showGhosts);
     connect(a.showGhosts, &QAction::toggled, this, [](bool on) { settings::showOtherSubMission.set(on); });
-    wallsAfter_ = view->addAction(tr("&Walls as after 60 s"));
+    wallsAfter_ = view->addAction(tr("&Walls of the second sub-mission"));
     wallsAfter_->setCheckable(true);
     wallsAfter_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
-    connect(wallsAfter_, &QAction::toggled, this,
-            [this](bool on) { editor_->scene()->setTime(on ? 60.0 : 0.0); });
+    connect(wallsAfter_, &QAction::toggled, this, [this](bool on) {
+        // From the end of the first sub-mission on (60 s in the paper's missions).
+        const bool two = document_ && document_->subMissionCount() > 1;
+        editor_->scene()->setTime(on ? (two ? document_->mission().subMissions[0].end : 60.0) : 0.0);
+    });
     // Showing the second sub-mission's demonstrations shows its walls too.
     connect(editor_, &DemonstrationEditor::currentChanged, this, [this](int sub, int) {
         if (document_ && sub < document_->subMissionCount()) {
             const double from =
                 sub == 0 ? 0.0 : document_->mission().subMissions[static_cast<std::size_t>(sub - 1)].end;
-            wallsAfter_->setChecked(from >= 60.0);
+            // The walls as they are while this sub-mission runs (its start; 0 s for the first).
+            editor_->scene()->setTime(from);
+            const QSignalBlocker block(wallsAfter_);
+            wallsAfter_->setChecked(from > 0.0);
         }
     });
 
@@ -360,8 +366,10 @@ bool MainWindow::offerRecovery() {
         }
         setDocument(std::make_unique<MissionDocument>(std::move(p.mission), p.originalPath));
         document_->markRestored();
-        writeRecovery(); // ours now: a second crash keeps it
-        QFile::remove(p.path);
+        writeRecovery();                  // ours now: a second crash keeps it
+        if (p.path != recovery_.path()) { // a crashed run with the same process id wrote our own name
+            QFile::remove(p.path);
+        }
         statusBar()->showMessage(tr("Restored unsaved changes to %1").arg(what), 6000);
         return true;
     }
@@ -438,6 +446,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
+    runs_->stopAll(); // at its next race step; the folder stays resumable
     settings::runsFolder.set(runs_->runsRoot());
     settings::mainWindowGeometry.set(saveGeometry());
     settings::mainWindowState.set(saveState());

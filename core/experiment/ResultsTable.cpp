@@ -135,7 +135,7 @@ ResultsTable ResultsTable::load(const std::string& path) {
         throw ResultsError(file.string() + ": not JSON: " + e.what());
     }
     ResultsTable t = fromJson(j, file.string());
-    t.folder_ = file.parent_path().string();
+    t.folder_ = fs::absolute(file).parent_path().string();
     return t;
 }
 

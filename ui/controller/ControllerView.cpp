@@ -43,7 +43,12 @@ ControllerView::ControllerView(QWidget* parent)
             if (base.endsWith(QLatin1String(".txt"))) {
                 base.chop(4);
             }
-            exportTo(base);
+            try {
+                const QStringList files = exportTo(base);
+                title_->setText(tr("Wrote %1").arg(files.join(QStringLiteral(", "))));
+            } catch (const std::exception& e) {
+                title_->setText(QString::fromUtf8(e.what()));
+            }
         }
     });
     auto* buttons = new QHBoxLayout;

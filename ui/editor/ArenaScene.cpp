@@ -198,6 +198,7 @@ void ArenaScene::nudgeSelection(sim::Vec2 delta) {
 }
 
 void ArenaScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
+    dragging_ = false; // a release lost to a dialog or a focus change ends the drag before
     if (document_ == nullptr || event->button() != Qt::LeftButton) {
         QGraphicsScene::mousePressEvent(event);
         return;

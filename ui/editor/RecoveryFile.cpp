@@ -19,10 +19,14 @@
 namespace dtf::ui {
 
 namespace {
-/// Whether a process with this id runs now (a recovery file of a running program is not offered).
+/// Whether this program runs now with that process id (its recovery file is then not offered). Process ids
+/// come round again: a live process of another program with the id does not count.
 bool running(qint64 pid) {
-    return pid > 0 && pid != QCoreApplication::applicationPid() ? ::kill(static_cast<pid_t>(pid), 0) == 0
-                                                                : false;
+    if (pid <= 0 || pid == QCoreApplication::applicationPid() || ::kill(static_cast<pid_t>(pid), 0) != 0) {
+        return false;
+    }
+    const QString exe = QFile::symLinkTarget(QStringLiteral("/proc/%1/exe").arg(pid));
+    return exe.isEmpty() || exe == QFile::symLinkTarget(QStringLiteral("/proc/self/exe"));
 }
 } // namespace
 

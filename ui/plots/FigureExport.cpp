@@ -8,6 +8,7 @@
 #include <QSaveFile>
 #include <QSvgGenerator>
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace dtf::ui {
@@ -32,10 +33,15 @@ int FigureExport::parseFormats(const QString& list) {
 namespace {
 /// Renames the finished temporary file over the target, or says which file failed.
 void commit(const QString& temporary, const QString& target, bool written) {
-    QFile::remove(target);
-    if (!written || !QFile::rename(temporary, target)) {
+    std::error_code ec;
+    if (written) {
+        // rename(2) replaces an existing figure in one step: never a moment without one.
+        std::filesystem::rename(temporary.toStdString(), target.toStdString(), ec);
+    }
+    if (!written || ec) {
         QFile::remove(temporary);
-        throw std::runtime_error("cannot write " + target.toStdString());
+        throw std::runtime_error("cannot write " + target.toStdString() +
+                                 (ec ? ": " + ec.message() : std::string()));
     }
 }
 } // namespace

@@ -161,6 +161,10 @@ bool ReplayView::openRecording(const QString& path) {
         showMessage(QString::fromUtf8(e.what()));
         return false;
     }
+    if (!(r.controlStep > 0.0 && r.controlStep < 10.0)) {
+        showMessage(tr("%1: the control step %2 s is not a step").arg(path).arg(r.controlStep));
+        return false;
+    }
     if (r.blockCount != static_cast<int>(arena_.blocks().size())) {
         showMessage(tr("%1: %2 wall blocks, but the arena has %3")
                         .arg(path)
@@ -365,7 +369,9 @@ QStringList ReplayView::exportFrames(const QString& folder, int stride, QSize si
             painter.setPen(Qt::black);
             painter.drawText(QRectF(10, 10, size.width() - 20, 30), time_->text());
         }
-        const QString path = QDir(folder).filePath(QStringLiteral("frame-%1.png").arg(i, 5, 10, QChar('0')));
+        // Numbered without gaps, as video tools read a sequence (frame-%05d.png).
+        const QString path =
+            QDir(folder).filePath(QStringLiteral("frame-%1.png").arg(files.size(), 5, 10, QChar('0')));
         QSaveFile f(path);
         if (!f.open(QIODevice::WriteOnly) || !image.save(&f, "PNG") || !f.commit()) {
             showMessage(tr("Cannot write %1").arg(path));

@@ -19,6 +19,7 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QVBoxLayout>
@@ -262,12 +263,18 @@ QString RunPanel::start() {
         showMessage(QString::fromUtf8(e.what()), true);
         return {};
     }
-    // runs/<mission>/<method>-seed<seed>, with -2, -3 ... when taken.
-    const QString base = QDir(runsRoot())
-                             .filePath(QStringLiteral("%1/%2-seed%3")
-                                           .arg(QString::fromStdString(document_->mission().name),
-                                                QString::fromUtf8(core::design::methodKey(s.method).data()))
-                                           .arg(s.seed));
+    // runs/<mission>/<method>-seed<seed>, with -2, -3 ... when taken; the mission's name made safe as a
+    // folder name (it is free text, and may be empty).
+    QString missionName = QString::fromStdString(document_->mission().name);
+    missionName.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_.-]")), QStringLiteral("_"));
+    if (missionName.isEmpty() || missionName.startsWith('.')) {
+        missionName.prepend(QStringLiteral("mission"));
+    }
+    const QString base =
+        QDir(runsRoot())
+            .filePath(QStringLiteral("%1/%2-seed%3")
+                          .arg(missionName, QString::fromUtf8(core::design::methodKey(s.method).data()))
+                          .arg(s.seed));
     QString folder = base;
     const auto taken = [this](const QString& f) {
         if (QDir(f).exists() && !QDir(f).isEmpty()) {
@@ -299,6 +306,14 @@ bool RunPanel::resume(const QString& folder) {
     startNext();
     refreshList();
     return true;
+}
+
+void RunPanel::stopAll() {
+    queue_.clear();
+    if (running_) {
+        running_->cancel();
+    }
+    refreshList();
 }
 
 void RunPanel::cancel() {

@@ -49,6 +49,8 @@ public:
     /// Stops the running design at its next race step; queued ones stay queued.
     void cancel();
     bool isBusy() const;
+    /// Drops the queue and stops the running design (closing the window).
+    void stopAll();
     /// Shows a run's iterations and result.
     void openRun(const QString& folder);
 
