@@ -4,7 +4,6 @@
 // written; the same seed gives the same design on 1 or 2 threads; a run stopped in its second iteration
 // resumes to the same result file; the result is the iteration of smallest L2; the experiment protocol
 // skips what is done and writes its results. (tst_rewardlearning checks what the rewards learn.)
-#include "ShippedMissions.h"
 #include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/ManualBaseline.h"
@@ -12,6 +11,7 @@
 #include "core/mission/MissionFile.h"
 #include "sim/io/AtomicFile.h"
 #include "sim/io/ReadFile.h"
+#include "tests/ShippedMissions.h"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -31,20 +31,7 @@ std::string text(const std::string& path) {
     return sim::readFile(path).value_or("<missing " + path + ">");
 }
 
-/// Mission DE at a tenth of its length (6 s + 6 s, the walls switching at 6 s): the same design code at a
-/// tenth of the cost.
-core::Mission shortDE() {
-    core::Mission m = core::MissionFile::load(shipped("DE"));
-    m.duration = 12.0;
-    m.subMissions[0].end = 6.0;
-    m.subMissions[1].end = 12.0;
-    for (auto& e : m.walls) {
-        if (e.time > 0.0) {
-            e.time = 6.0;
-        }
-    }
-    return m;
-}
+using dtf::test::shortDE;
 
 /// Two iterations of one-iteration races of 60 experiments.
 DesignSettings tiny(DesignMethod method) {

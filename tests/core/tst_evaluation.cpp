@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Evaluation (issue 4): d1, d2 and L2 reproducible whatever the thread count; the manual baseline beats a
 // random walk on every sub-mission.
-#include "ShippedMissions.h"
+#include "tests/ShippedMissions.h"
 #include "core/control/ControllerFile.h"
 #include "core/control/FsmString.h"
 #include "core/evaluation/Evaluation.h"

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The mission file format (issue 4): the shipped missions, round trips, malformed files, killed writers.
-#include "ShippedMissions.h"
+#include "tests/ShippedMissions.h"
 #include "core/mission/MissionFile.h"
 #include "sim/io/AtomicFile.h"
 #include "sim/robot/Epuck.h"

@@ -5,7 +5,7 @@
 // sub-mission 1 (D) and on the right triangle's for sub-mission 2 (E), as the paper's Fig. 4 shows.
 // Some 25 s of designs: labelled "slow", so the sanitizer preset, which runs the same code in tst_design,
 // leaves it out.
-#include "ShippedMissions.h"
+#include "tests/ShippedMissions.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"

@@ -6,6 +6,7 @@
 
 #include "core/design/DemonstrationDesign.h"
 #include "core/mission/MissionFile.h"
+#include "tests/ShippedMissions.h"
 #include "ui/MainWindow.h"
 #include "ui/editor/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
@@ -29,19 +30,7 @@ using core::design::DesignSettings;
 
 namespace {
 
-/// Mission DE at a tenth of its length (6 s + 6 s): the same design code at a tenth of the cost.
-core::Mission shortDE() {
-    core::Mission m = core::MissionFile::load(DTF_MISSIONS_DIR "/DE.json");
-    m.duration = 12.0;
-    m.subMissions[0].end = 6.0;
-    m.subMissions[1].end = 12.0;
-    for (auto& e : m.walls) {
-        if (e.time > 0.0) {
-            e.time = 6.0;
-        }
-    }
-    return m;
-}
+using dtf::test::shortDE;
 
 DesignSettings smoke(int iterations, long long budget, int raceIterations) {
     DesignSettings s;
