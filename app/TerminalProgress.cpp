@@ -24,19 +24,6 @@ double now() {
 }
 } // namespace
 
-std::string formatDuration(double seconds) {
-    const long long s = static_cast<long long>(seconds + 0.5);
-    char text[64];
-    if (s >= 3600) {
-        std::snprintf(text, sizeof text, "%lld h %02lld min", s / 3600, s % 3600 / 60);
-    } else if (s >= 60) {
-        std::snprintf(text, sizeof text, "%lld min %02lld s", s / 60, s % 60);
-    } else {
-        std::snprintf(text, sizeof text, "%lld s", s);
-    }
-    return text;
-}
-
 TerminalProgress::TerminalProgress(std::string prefix, double interval)
     : prefix_(std::move(prefix)), interval_(interval), terminal_(isatty(STDERR_FILENO) == 1) {
 }

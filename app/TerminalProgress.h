@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/Cluster.h"
+#include "core/Duration.h"
 #include "core/design/DemonstrationDesign.h"
 
 #include <atomic>
@@ -12,8 +13,7 @@
 
 namespace dtf::app {
 
-/// "1 h 02 min", "3 min 05 s", "12 s".
-std::string formatDuration(double seconds);
+using core::formatDuration;
 
 /// The progress line of a design on standard error: rewritten in place on a terminal, else a new line
 /// every `interval` seconds and whenever the iteration changes (for logs of batch jobs).

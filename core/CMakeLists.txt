@@ -3,6 +3,7 @@
 configure_file(Version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp @ONLY)
 add_library(dtf_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
+  Duration.cpp
   SimulationSummary.cpp
   control/ControllerFile.cpp
   control/FsmExplanation.cpp

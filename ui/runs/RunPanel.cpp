@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/runs/RunPanel.h"
 
+#include "core/Duration.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "ui/editor/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
@@ -33,12 +34,7 @@ using core::design::DesignSettings;
 
 namespace {
 QString duration(double seconds) {
-    const long long s = static_cast<long long>(seconds + 0.5);
-    return s >= 3600 ? QStringLiteral("%1:%2:%3")
-                           .arg(s / 3600)
-                           .arg(s / 60 % 60, 2, 10, QChar('0'))
-                           .arg(s % 60, 2, 10, QChar('0'))
-                     : QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QChar('0'));
+    return QString::fromStdString(core::formatDuration(seconds));
 }
 
 nlohmann::json readJson(const QString& path) {
