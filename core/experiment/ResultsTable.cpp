@@ -14,6 +14,17 @@ namespace dtf::core::experiment {
 
 namespace fs = std::filesystem;
 
+IterationRecord IterationRecord::fromJson(const nlohmann::json& j) {
+    IterationRecord r;
+    r.loop = j.at("loop").get<int>();
+    r.iteration = j.at("iteration").get<int>();
+    r.weights = j.at("weights").get<std::vector<std::vector<double>>>();
+    r.margins = j.at("margins").get<std::vector<double>>();
+    r.distances = j.at("distances").get<std::vector<double>>();
+    r.l2 = j.at("l2").get<double>();
+    return r;
+}
+
 std::vector<std::vector<double>> DesignRecord::keptWeights() const {
     std::vector<std::vector<double>> out;
     for (const auto& [loop, iteration] : best) {
@@ -99,14 +110,7 @@ ResultsTable ResultsTable::fromJson(const nlohmann::json& j, const std::string& 
             r.distances = score.at("distances").get<std::vector<double>>();
             r.subMissions = score.value("subMissions", std::vector<std::string>{});
             for (const nlohmann::json& it : d.value("iterations", nlohmann::json::array())) {
-                IterationRecord ir;
-                ir.loop = it.at("loop").get<int>();
-                ir.iteration = it.at("iteration").get<int>();
-                ir.weights = it.at("weights").get<std::vector<std::vector<double>>>();
-                ir.margins = it.at("margins").get<std::vector<double>>();
-                ir.distances = it.at("distances").get<std::vector<double>>();
-                ir.l2 = it.at("l2").get<double>();
-                r.iterations.push_back(std::move(ir));
+                r.iterations.push_back(IterationRecord::fromJson(it));
             }
             for (const nlohmann::json& b : d.value("best", nlohmann::json::array())) {
                 r.best.emplace_back(b.at("loop").get<int>(), b.at("iteration").get<int>());

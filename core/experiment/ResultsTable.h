@@ -26,6 +26,10 @@ struct IterationRecord {
     std::vector<double> margins;              ///< t per sub-mission of the loop
     std::vector<double> distances;            ///< d per sub-mission of the loop
     double l2 = 0.0;
+
+    /// From a line of a run's iterations.jsonl, or an entry of results.json's "iterations" (the same keys);
+    /// throws nlohmann::json::exception naming the missing or mistyped field.
+    static IterationRecord fromJson(const nlohmann::json& j);
 };
 
 /// One finished design: its fresh-seed score and its iterations.

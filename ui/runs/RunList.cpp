@@ -16,14 +16,15 @@ namespace {
 constexpr int kFolderRole = Qt::UserRole + 1;
 constexpr int kStateRole = Qt::UserRole + 2;
 
-nlohmann::json readJson(const QString& path) {
-    QFile f(path);
+} // namespace
+
+nlohmann::json readRunFile(const QString& folder, const char* name) {
+    QFile f(folder + '/' + QLatin1String(name));
     if (!f.open(QIODevice::ReadOnly)) {
         return {};
     }
     return nlohmann::json::parse(f.readAll().toStdString(), nullptr, false);
 }
-} // namespace
 
 RunList::RunList(QWidget* parent) : QTreeWidget(parent) {
     setHeaderLabels({tr("Run"), tr("Mission"), tr("Method"), tr("Seed"), tr("State")});
@@ -57,9 +58,9 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
         }
     }
     for (const QString& folder : folders) {
-        const nlohmann::json settings = readJson(folder + QStringLiteral("/settings.json"));
-        const nlohmann::json mission = readJson(folder + QStringLiteral("/mission.json"));
-        const nlohmann::json result = readJson(folder + QStringLiteral("/result.json"));
+        const nlohmann::json settings = readRunFile(folder, "settings.json");
+        const nlohmann::json mission = readRunFile(folder, "mission.json");
+        const nlohmann::json result = readRunFile(folder, "result.json");
         QString state, shown;
         if (running.contains(folder)) {
             state = QStringLiteral("running");

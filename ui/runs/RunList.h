@@ -3,8 +3,13 @@
 #pragma once
 
 #include <QTreeWidget>
+#include <nlohmann/json.hpp>
 
 namespace dtf::ui {
+
+/// A run folder's JSON file (settings.json, mission.json, result.json), or null when it is not there (yet)
+/// or does not parse: the run views show what is there and never fail on a run still being written.
+nlohmann::json readRunFile(const QString& folder, const char* name);
 
 /// The design runs in a folder, whether started here or by `dtf design --out` (any sub-folder holding a
 /// settings.json of a design): mission, method, seed, and their state: finished (with the fresh-seed L2),

@@ -3,6 +3,7 @@
 #include "ui/runs/RunPanel.h"
 
 #include "core/Duration.h"
+#include "core/design/DemonstrationDesign.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "ui/editor/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
@@ -11,7 +12,6 @@
 
 #include <QComboBox>
 #include <QDir>
-#include <QFile>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -35,12 +35,6 @@ using core::design::DesignSettings;
 namespace {
 QString duration(double seconds) {
     return QString::fromStdString(core::formatDuration(seconds));
-}
-
-nlohmann::json readJson(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? nlohmann::json::parse(f.readAll().toStdString(), nullptr, false)
-                                       : nlohmann::json();
 }
 
 QSpinBox* spin(int lo, int hi, int value, const QString& tip) {
@@ -390,26 +384,16 @@ void RunPanel::refreshList() {
 }
 
 void RunPanel::openRun(const QString& folder) {
-    const nlohmann::json settings = readJson(folder + QStringLiteral("/settings.json"));
-    const nlohmann::json result = readJson(folder + QStringLiteral("/result.json"));
-    // The iterations so far, from iterations.jsonl.
+    const nlohmann::json settings = readRunFile(folder, "settings.json");
+    const nlohmann::json result = readRunFile(folder, "result.json");
+    // The iterations so far (a run being written may end in a line not yet complete: shown up to there).
     std::vector<core::experiment::IterationRecord> its;
-    QFile f(folder + QStringLiteral("/iterations.jsonl"));
-    if (f.open(QIODevice::ReadOnly)) {
-        while (!f.atEnd()) {
-            const nlohmann::json j = nlohmann::json::parse(f.readLine().toStdString(), nullptr, false);
-            if (!j.is_object()) {
-                continue;
-            }
-            core::experiment::IterationRecord r;
-            r.loop = j.value("loop", 1);
-            r.iteration = j.value("iteration", 0);
-            r.weights = j.value("weights", std::vector<std::vector<double>>{});
-            r.margins = j.value("margins", std::vector<double>{});
-            r.distances = j.value("distances", std::vector<double>{});
-            r.l2 = j.value("l2", 0.0);
-            its.push_back(std::move(r));
+    try {
+        for (const nlohmann::json& j :
+             core::design::DemonstrationDesign::readIterations(folder.toStdString())) {
+            its.push_back(core::experiment::IterationRecord::fromJson(j));
         }
+    } catch (const nlohmann::json::exception&) {
     }
     if (!running_ || running_->folder() != folder) {
         convergence_->reset(QDir(runsRoot()).relativeFilePath(folder));
