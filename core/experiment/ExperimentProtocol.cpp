@@ -102,7 +102,9 @@ ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missio
     // Every mission and method checked now, so that a setting that cannot work stops the experiment before
     // anything is written, not hours in when its turn comes.
     for (const std::string& m : preset_.missions) {
-        const Mission mission = MissionFile::load((fs::path(missions_) / (m + ".json")).string());
+        const Mission& mission =
+            loaded_.emplace(m, MissionFile::load((fs::path(missions_) / (m + ".json")).string()))
+                .first->second;
         for (DesignMethod method : preset_.methods) {
             try {
                 settingsFor({m, method, 1, {}}).check(mission);
@@ -136,7 +138,6 @@ design::DesignSettings ExperimentProtocol::settingsFor(const ExperimentEntry& e)
 }
 
 bool ExperimentProtocol::run() {
-    std::map<std::string, Mission> missions;
     int index = 0;
     for (const ExperimentEntry& e : entries_) {
         ++index;
@@ -146,16 +147,11 @@ bool ExperimentProtocol::run() {
         if (start_) {
             start_(e, index, static_cast<int>(entries_.size()));
         }
-        const std::string missionPath = (fs::path(missions_) / (e.mission + ".json")).string();
         std::optional<design::DemonstrationDesign> d;
         if (fs::exists(fs::path(e.folder) / "settings.json")) {
             d.emplace(design::DemonstrationDesign::open(e.folder));
         } else {
-            if (!missions.count(e.mission)) {
-                missions.emplace(e.mission, MissionFile::load(missionPath));
-            }
-            const design::DesignSettings s = settingsFor(e);
-            d.emplace(design::DemonstrationDesign::create(e.folder, s, missions.at(e.mission)));
+            d.emplace(design::DemonstrationDesign::create(e.folder, settingsFor(e), loaded_.at(e.mission)));
         }
         d->setThreads(threads_);
         d->setPool(pool_);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <stop_token>
 #include <string>
@@ -79,6 +80,7 @@ private:
     std::string missions_;
     std::string out_;
     std::vector<ExperimentEntry> entries_;
+    std::map<std::string, Mission> loaded_; ///< the missions, read (and checked) by the constructor
     int threads_ = 0;
     SimulationPool* pool_ = nullptr;
     std::function<void(const ExperimentEntry&, int, int)> start_;

@@ -361,12 +361,11 @@ void RunPanel::startNext() {
         }
         showMessage(completed ? tr("Finished %1: %2").arg(label, message) : tr("%1: %2").arg(label, message),
                     false);
-        refreshList();
-        list_->selectFolder(folder);
-        openRun(folder);
-        emit runFinished(folder, completed);
+        openRun(folder); // before the next job takes the convergence plot
         startNext();
         refreshList();
+        list_->selectFolder(folder);
+        emit runFinished(folder, completed);
     });
     cancelButton_->setEnabled(true);
     job->start();
