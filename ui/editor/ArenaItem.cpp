@@ -31,7 +31,6 @@ ArenaItem::ArenaItem(const sim::Arena& arena) : arena_(arena) {
 }
 
 void ArenaItem::setTime(double seconds) {
-    time_ = seconds;
     colours_.assign(arena_.blocks().size(), sim::Colour::Off);
     arena_.schedule().coloursAt(seconds, colours_.data(), static_cast<int>(colours_.size()));
     update();

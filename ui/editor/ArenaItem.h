@@ -23,10 +23,8 @@ public:
 
     /// Wall colours as the schedule gives them at `seconds`.
     void setTime(double seconds);
-    double time() const { return time_; }
     /// Wall colours as given (a replay's frame), one per block.
     void setColours(const std::vector<sim::Colour>& colours);
-    const std::vector<sim::Colour>& colours() const { return colours_; }
 
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
@@ -38,7 +36,6 @@ private:
     const sim::Arena& arena_;
     QPainterPath floorOutline_;
     std::vector<sim::Colour> colours_;
-    double time_ = 0.0;
 };
 
 } // namespace dtf::ui

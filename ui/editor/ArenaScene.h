@@ -38,7 +38,6 @@ public:
 
     /// The demonstrations of the other sub-missions, drawn faintly.
     void setGhostsVisible(bool visible);
-    bool ghostsVisible() const { return ghostsVisible_; }
     /// Wall colours at this time (seconds).
     void setTime(double seconds);
 

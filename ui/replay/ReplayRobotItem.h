@@ -14,8 +14,6 @@ class ReplayRobotItem : public QGraphicsItem {
 public:
     explicit ReplayRobotItem(int index);
     void setFrame(double headingRadians, sim::Colour led, int state);
-    int state() const { return state_; }
-    sim::Colour led() const { return led_; }
 
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
