@@ -100,9 +100,11 @@ RunPanel::RunPanel(QWidget* parent)
     progress_->setValue(0);
     progress_->setFormat(QStringLiteral("%p%"));
     progressLabel_->setText(tr("Idle"));
-    // A new progress line several times a second must not lay the panel out again each time.
+    // A new progress line several times a second must not lay the panel out again each time: a fixed room
+    // of two lines, into which it wraps when the panel is narrow.
+    progressLabel_->setWordWrap(true);
     progressLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
-    progressLabel_->setMinimumHeight(progressLabel_->fontMetrics().height() + 4);
+    progressLabel_->setFixedHeight(2 * progressLabel_->fontMetrics().lineSpacing() + 4);
     message_->setWordWrap(true);
 
     auto* settingsBox = new QGroupBox(tr("Design"));
