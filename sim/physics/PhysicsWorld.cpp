@@ -2,9 +2,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/physics/PhysicsWorld.h"
 
+#include <box2d/b2_timer.h>
 #include <box2d/box2d.h>
 
 #include <cmath>
+
+// Box2D 2.4 times every world step and every island into b2World::GetProfile(), unconditionally: about 7
+// clock reads per island, and a robot touching nothing is an island of its own. For 20 robots that is
+// 148 reads per step, 4.4 us on this machine: as much as the stepping itself (erincatto/box2d#1008
+// reports the same, 40 % of the run time). Nothing here reads the profile, so these definitions replace
+// the library's timer (Box2D calls it through the PLT, so ours are the ones bound) and b2Profile stays 0.
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {
+}
+void b2Timer::Reset() {
+}
+float b2Timer::GetMilliseconds() const {
+    return 0.0f;
+}
 
 namespace dtf::sim {
 
@@ -84,6 +98,10 @@ Vec2 PhysicsWorld::position(int robot) const {
 Vec2 PhysicsWorld::headingDirection(int robot) const {
     const b2Rot& q = bodies_[static_cast<std::size_t>(robot)]->GetTransform().q;
     return {q.c, q.s};
+}
+
+double PhysicsWorld::box2dProfiledMilliseconds() const {
+    return world_->GetProfile().step;
 }
 
 double PhysicsWorld::heading(int robot) const {

@@ -46,6 +46,8 @@ public:
     double heading(int robot) const;
     /// Cosine and sine of the heading, as Box2D keeps them (saves a sincos per robot and step).
     Vec2 headingDirection(int robot) const;
+    /// What Box2D's own profile says the last step took: 0, since its timers are replaced (see the .cpp).
+    double box2dProfiledMilliseconds() const;
 
 private:
     std::unique_ptr<b2World> world_;

@@ -7,6 +7,7 @@
 #include "sim/Simulation.h"
 #include "sim/arena/Arena.h"
 #include "sim/control/RandomWalkController.h"
+#include "sim/physics/PhysicsWorld.h"
 
 #include <QTest>
 
@@ -118,6 +119,7 @@ private slots:
     void crowdInCorner_data();
     void crowdInCorner();
     void randomWalkStaysInside();
+    void box2dProfileTimersAreOff();
 };
 
 void TestMotion::driveStraight_data() {
@@ -317,6 +319,25 @@ void TestMotion::randomWalkStaysInside() {
           "tolerance",
           1000.0 * c.worstWallPenetration, 1000.0 * c.worstOverlap, c.badSteps);
     QCOMPARE(c.badSteps, 0);
+}
+
+void TestMotion::box2dProfileTimersAreOff() {
+    // PhysicsWorld replaces Box2D's step timers (148 clock reads per step of 20 robots). Box2D's own
+    // profile shows whether its calls reach ours: with the library's timers, 50 steps of 100 robots take
+    // well over a microsecond and the profile says so.
+    const Arena arena = Arena::paperHexagon();
+    PhysicsWorld world(arena, 100, epuck::kBodyRadius, PhysicsSettings{});
+    for (int i = 0; i < 100; ++i) {
+        world.setPose(i, {-0.8 + 0.16 * (i % 10), -0.7 + 0.16 * (i / 10)}, 0.1 * i);
+        world.setVelocity(i, {0.1, 0.05}, 1.0);
+    }
+    double profiled = 0.0;
+    for (int k = 0; k < 50; ++k) {
+        world.step(Simulation::kControlStep);
+        profiled += world.box2dProfiledMilliseconds();
+    }
+    QCOMPARE(profiled, 0.0);
+    QVERIFY(world.position(0).x != -0.8); // the world did step
 }
 
 QTEST_GUILESS_MAIN(TestMotion)
