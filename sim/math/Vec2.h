@@ -65,11 +65,29 @@ inline double clamp01(double v) {
 #endif
 }
 
-/// Maps an angle to [-pi, pi].
+/// Maps an angle to [-pi, pi]: exactly std::remainder(a, 2 pi), only faster.
 inline double normalizeAngle(double a) {
     constexpr double pi = 3.14159265358979323846;
-    // Most angles are already in range; remainder() would return them unchanged, only slower.
-    return (a >= -pi && a <= pi) ? a : std::remainder(a, 2.0 * pi);
+    constexpr double twoPi = 2.0 * pi;
+    // Most angles are already in range; remainder() would return them unchanged.
+    if (a >= -pi && a <= pi) {
+        return a;
+    }
+    // glibc's remainder() switches the rounding mode twice (a third of the cost of sensing a robot's
+    // heading). The remainder is a - n 2pi for the integer n nearest to a / 2pi, and it is exactly
+    // representable, so one fused multiply-add gives it without error. The quotient's rounding may pick
+    // the wrong n only when a is within an ulp of a half-turn boundary; the result then has |r| >= pi,
+    // and remainder() itself decides. (The magic constant rounds to the nearest integer, ties to even,
+    // for |q| < 2^51; angles here are a few thousand radians at most.)
+    const double q = a / twoPi;
+    if (q > -0x1p51 && q < 0x1p51) {
+        const double n = (q + 0x1.8p52) - 0x1.8p52;
+        const double r = std::fma(-n, twoPi, a);
+        if (r > -pi && r < pi) {
+            return r != 0.0 ? r : std::copysign(0.0, a); // a zero remainder has the sign of a
+        }
+    }
+    return std::remainder(a, twoPi);
 }
 
 /// Squared distance from p to the segment [a, b].

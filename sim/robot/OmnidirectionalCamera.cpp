@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace dtf::sim {
 
 namespace {
@@ -17,6 +21,62 @@ std::size_t strideFor(std::size_t n) {
 }
 } // namespace
 
+/// Step 2 and the weights of step 3 of capture(): weight[i] = 1 / (d (d_cm + 1)) for every LED i < count
+/// that none of the occluders hides, 0 for a hidden one, for the unit vector q / d times 1 / (d_cm + 1).
+///
+/// The segment from the camera (origin) to an LED at q is hidden by a robot's disc when the disc holds q,
+/// or when its centre projects inside the segment within a radius of it (the origin is never inside
+/// another robot); an LED is never hidden by its own robot. LEDs go two at a time, each pair against
+/// every occluder, with no branch on data: the counts are small (about 10 LEDs and 3 occluders for 20
+/// robots in the paper's arena), so the LEDs are the outer loop and each pair keeps its mask in a register.
+void OmnidirectionalCamera::weighSeenLeds(int count, std::size_t occluderCount) {
+    const double* const x = leds_.data();
+    const double* const y = x + stride_;
+    const double* const qq = y + stride_;
+    const double* const owner = qq + stride_;
+    double* const weight = leds_.data() + 4 * stride_;
+    const Occluder* const occluders = occluders_.data();
+#if defined(__SSE2__)
+    // Two lanes, the same operations in the same order as the scalar version below: the same bits.
+    const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), hundred = _mm_set1_pd(100.0);
+    const __m128d r2 = _mm_set1_pd(kBodyRadius2);
+    for (int i = 0; i < count; i += 2) { // the arrays hold a pad lane when count is odd
+        const __m128d px = _mm_loadu_pd(x + i), py = _mm_loadu_pd(y + i);
+        const __m128d pq = _mm_loadu_pd(qq + i), po = _mm_loadu_pd(owner + i);
+        const __m128d reach = _mm_mul_pd(r2, pq);
+        __m128d hidden = zero;
+        for (std::size_t k = 0; k < occluderCount; ++k) {
+            const __m128d cx = _mm_set1_pd(occluders[k].x), cy = _mm_set1_pd(occluders[k].y);
+            const __m128d ex = _mm_sub_pd(cx, px), ey = _mm_sub_pd(cy, py);
+            const __m128d along = _mm_add_pd(_mm_mul_pd(cx, px), _mm_mul_pd(cy, py));
+            const __m128d across = _mm_sub_pd(_mm_mul_pd(cx, py), _mm_mul_pd(cy, px));
+            const __m128d inside = _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(along, zero), _mm_cmple_pd(along, pq)),
+                                              _mm_cmplt_pd(_mm_mul_pd(across, across), reach));
+            const __m128d holds = _mm_cmplt_pd(_mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey)), r2);
+            const __m128d other = _mm_cmpneq_pd(po, _mm_set1_pd(occluders[k].owner));
+            hidden = _mm_or_pd(hidden, _mm_and_pd(_mm_or_pd(inside, holds), other));
+        }
+        const __m128d d = _mm_sqrt_pd(pq);
+        const __m128d w = _mm_div_pd(one, _mm_mul_pd(d, _mm_add_pd(_mm_mul_pd(hundred, d), one)));
+        _mm_storeu_pd(weight + i, _mm_andnot_pd(hidden, w));
+    }
+#else
+    for (int i = 0; i < count; ++i) {
+        bool hidden = false;
+        for (std::size_t k = 0; k < occluderCount; ++k) {
+            const Occluder& o = occluders[k];
+            const double ex = o.x - x[i], ey = o.y - y[i];
+            const double along = o.x * x[i] + o.y * y[i];
+            const double across = o.x * y[i] - o.y * x[i];
+            const bool inside = (along >= 0.0) & (along <= qq[i]) & (across * across < kBodyRadius2 * qq[i]);
+            hidden |= (inside | (ex * ex + ey * ey < kBodyRadius2)) & (owner[i] != o.owner);
+        }
+        const double d = std::sqrt(qq[i]);
+        weight[i] = hidden ? 0.0 : 1.0 / (d * (100.0 * d + 1.0));
+    }
+#endif
+}
+
 void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neighbour> near,
                                     std::span<const RobotBody> robots, const Arena& arena,
                                     std::span<const Colour> blockColours, CameraSummary& summary,
@@ -26,31 +86,32 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
     constexpr double min2 = kMinimumDistance * kMinimumDistance;
     const auto& walls = arena.walls();
 
-    std::size_t wallLedCount = 0;
-    for (std::size_t w = 0; w < walls.size(); ++w) {
-        wallLedCount += arena.wallLeds(static_cast<int>(w)).size();
-    }
-    if (const std::size_t need = 3 * near.size() + wallLedCount; need > stride_) {
+    // Room for every robot LED and every wall LED, and a pad lane (weighSeenLeds goes two at a time).
+    if (const std::size_t need = 3 * near.size() + 2 * arena.blocks().size() + 2; need > stride_) {
         stride_ = strideFor(need);
         leds_.assign(5 * stride_, 0.0);
         ledColours_.assign(stride_, Colour::Off);
+    }
+    if (near.size() > occluders_.size()) {
+        occluders_.resize(near.size());
     }
     double* const x = leds_.data();
     double* const y = x + stride_;
     double* const qq = y + stride_;
     double* const owner = qq + stride_;     // robot index, -1 for a wall block (a double: one type per lane)
-    double* const weight = owner + stride_; // first 1 for a hidden LED, 0 for a seen one; then the weight
+    double* const weight = owner + stride_; // written by weighSeenLeds
     Colour* const colour = ledColours_.data();
     int count = 0;
-    // Appends the LED at q when it is within range (written either way: no branch on data).
-    const auto add = [&](Vec2 q, double q2, double range2, Colour c, double ownerIndex) {
+    double farthest2 = 0.0;
+    // Appends the LED at q when `seen` (within range); written either way, with no branch on data.
+    const auto add = [&](Vec2 q, double q2, bool seen, Colour c, double ownerIndex) {
         x[count] = q.x;
         y[count] = q.y;
         qq[count] = q2;
         owner[count] = ownerIndex;
-        weight[count] = 0.0;
         colour[count] = c;
-        count += static_cast<int>((q2 <= range2) & (q2 >= min2));
+        farthest2 = seen ? std::max(farthest2, q2) : farthest2;
+        count += static_cast<int>(seen);
     };
 
     // 1. Every lit LED in range: the robots' ...
@@ -62,7 +123,8 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         }
         for (const Vec2& led : other.ledOffsets) {
             const Vec2 q = n.offset + led;
-            add(q, q.squaredLength(), robotRange2, other.led, n.index);
+            const double q2 = q.squaredLength();
+            add(q, q2, (q2 <= robotRange2) & (q2 >= min2), other.led, n.index);
         }
     }
     // ... and the wall blocks': only on walls within range, and only those inside the stretch of wall that
@@ -83,59 +145,39 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         for (auto it = first; it != leds.end() && it->along <= s0 + window; ++it) {
             const Colour c = blockColours[static_cast<std::size_t>(it->block)];
             const Vec2 q = it->position - self.position;
-            add(q, c == Colour::Off ? 1e9 : q.squaredLength(), wallRange2, c, -1.0);
+            const double q2 = c == Colour::Off ? 1e9 : q.squaredLength();
+            add(q, q2, (q2 <= wallRange2) & (q2 >= min2), c, -1.0);
         }
-    }
-
-    // 2. Occlusion by the robots near enough to stand in a line of sight: weight 1 for a hidden LED. The
-    // segment from the camera (origin) to q is hidden by a robot's disc when the disc holds q, or when its
-    // centre projects inside the segment within a radius of it (the origin is never inside another robot).
-    // One robot at a time over all LEDs, with no branch on data, so that the loop runs in packed
-    // arithmetic: for the 3 robots and 9 LEDs typical of 20 robots in the paper's arena, and for the 16
-    // and 37 of 100 robots, this measured faster than sorting robots into angular bins first.
-    // A robot whose disc lies wholly beyond the farthest LED in range hides none of them (its centre is
-    // then farther than that LED plus a radius), so only nearer ones are tested.
-    if (count == 0) {
-        summary = CameraSummary{};
-        return;
-    }
-    double farthest2 = 0.0;
-    for (int i = 0; i < count; ++i) {
-        farthest2 = std::max(farthest2, qq[i]);
-    }
-    const double occluderReach = std::sqrt(farthest2) + epuck::kBodyRadius;
-    occluders_.clear();
-    for (const Neighbour& n : near) {
-        if (n.distance < occluderReach) {
-            occluders_.push_back({n.offset, n.index});
-        }
-    }
-    for (const Occluder& o : occluders_) {
-        const double cx = o.centre.x, cy = o.centre.y, who = o.index;
-        for (int i = 0; i < count; ++i) {
-            const double ex = cx - x[i], ey = cy - y[i];
-            const double along = cx * x[i] + cy * y[i];
-            const double across = cx * y[i] - cy * x[i];
-            // Bitwise, not logical, operators: no branches on data, so the loop vectorises.
-            const bool inside = (along >= 0.0) & (along <= qq[i]) & (across * across < kBodyRadius2 * qq[i]);
-            const bool hit = (inside | (ex * ex + ey * ey < kBodyRadius2)) & (owner[i] != who);
-            weight[i] = hit ? 1.0 : weight[i];
-        }
-    }
-
-    // 3. Weights unit(q) / (d_cm + 1) of the LEDs seen, summed per colour in the world frame and turned
-    // into the robot frame once per colour at the end.
-    for (int i = 0; i < count; ++i) {
-        const double d = std::sqrt(qq[i]);
-        weight[i] = (1.0 - weight[i]) / (d * (100.0 * d + 1.0));
     }
     summary = CameraSummary{};
+    if (count == 0) {
+        return;
+    }
+
+    // 2. Occlusion by the robots near enough to stand in a line of sight, and the weights (weighSeenLeds).
+    // A robot whose disc lies wholly beyond the farthest LED in range hides none of them (its centre is
+    // then farther than that LED plus a radius), so only nearer ones are tested. Testing every robot
+    // against every LED measured faster than sorting robots into angular bins first, for the 3 robots and
+    // 10 LEDs typical of 20 robots in the paper's arena and for the 16 and 37 of 100 robots.
+    const double occluderReach = std::sqrt(farthest2) + epuck::kBodyRadius;
+    std::size_t occluderCount = 0;
+    for (const Neighbour& n : near) {
+        occluders_[occluderCount] = {n.offset.x, n.offset.y, static_cast<double>(n.index)};
+        occluderCount += static_cast<std::size_t>(n.distance < occluderReach);
+    }
+    weighSeenLeds(count, occluderCount);
+
+    // 3. The weights summed per colour in the world frame, in LED order, and turned into the robot frame
+    // once per colour at the end. A hidden LED (weight 0) adds nothing.
     for (int i = 0; i < count; ++i) {
-        const auto k = static_cast<std::size_t>(colour[i]);
         const double w = weight[i];
-        summary.count[k] += w > 0.0;
+        if (w == 0.0) {
+            continue;
+        }
+        const auto k = static_cast<std::size_t>(colour[i]);
+        ++summary.count[k];
         summary.vector[k] += Vec2{x[i], y[i]} * w;
-        if (blobs != nullptr && w > 0.0) {
+        if (blobs != nullptr) {
             const double d = std::sqrt(qq[i]);
             blobs->push_back({colour[i], d * 100.0, self.toLocalDirection(Vec2{x[i], y[i]} * (1.0 / d))});
         }

@@ -57,12 +57,14 @@ public:
 
 private:
     struct Occluder {
-        Vec2 centre;
-        int index;
+        double x, y;  ///< centre, relative to the camera
+        double owner; ///< robot index, as the LEDs' owner lane holds it
     };
 
+    void weighSeenLeds(int count, std::size_t occluderCount);
+
     // Scratch space, kept from call to call. The LEDs in range are packed arrays (x, y, |q|^2, owner, weight,
-    // `stride_` doubles apart) so that the weights and sums compile to packed arithmetic.
+    // `stride_` doubles apart, with room for a pad lane) for the two-lane arithmetic of weighSeenLeds.
     std::vector<double> leds_;
     std::vector<Colour> ledColours_;
     std::vector<Occluder> occluders_;

@@ -46,8 +46,9 @@ void ReferenceModel3::process(int step) {
     for (int i = 0; i < ProximitySensor::kCount; ++i) {
         sum += units[i] * proximityReadings_[i];
     }
-    const double len = sum.length();
-    proximity_ = len > 1.0 ? sum / len : sum;
+    // Clipped to length 1. (sum^2 > 1 and sqrt(sum^2) > 1 differ only when the root rounds to 1, where
+    // dividing by it changes nothing; the root is rarely needed.)
+    proximity_ = sum.squaredLength() > 1.0 ? sum / sum.length() : sum;
 
     // Ground: majority over the last 5 steps of 3 sensors (more than 10 of 15 black or white).
     constexpr int capacity = static_cast<int>(std::tuple_size_v<decltype(groundHistory_)>);

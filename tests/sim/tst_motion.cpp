@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -120,6 +122,7 @@ private slots:
     void crowdInCorner();
     void randomWalkStaysInside();
     void box2dProfileTimersAreOff();
+    void normalizeAngleIsRemainder();
 };
 
 void TestMotion::driveStraight_data() {
@@ -338,6 +341,39 @@ void TestMotion::box2dProfileTimersAreOff() {
     }
     QCOMPARE(profiled, 0.0);
     QVERIFY(world.position(0).x != -0.8); // the world did step
+}
+
+void TestMotion::normalizeAngleIsRemainder() {
+    // normalizeAngle() computes std::remainder(a, 2 pi) its own way (faster); it must give the same bits,
+    // above all next to the half-turn boundaries where the quotient's rounding picks the wrong turn.
+    constexpr double twoPi = 2.0 * kPi;
+    const auto same = [&](double a) {
+        const double got = normalizeAngle(a), want = std::remainder(a, twoPi);
+        if (std::memcmp(&got, &want, sizeof got) != 0) {
+            QFAIL(qPrintable(QStringLiteral("normalizeAngle(%1) = %2, remainder = %3")
+                                 .arg(a, 0, 'g', 17)
+                                 .arg(got, 0, 'g', 17)
+                                 .arg(want, 0, 'g', 17)));
+        }
+    };
+    RandomGenerator rng(7);
+    for (int i = 0; i < 1'000'000; ++i) {
+        same(rng.uniform(-1e4, 1e4));
+    }
+    for (int k = -2001; k <= 2001; k += 2) { // odd multiples of pi and their neighbours, a few ulps apart
+        double a = k * kPi;
+        for (int u = 0; u < 4; ++u) {
+            a = std::nextafter(a, -1e9);
+        }
+        for (int u = 0; u < 8; ++u, a = std::nextafter(a, 1e9)) {
+            same(a);
+        }
+    }
+    for (double a : {kPi, -kPi, twoPi, -twoPi, 1e15, -3e16, 1e300, 0.0, -0.0}) {
+        same(a);
+    }
+    QVERIFY(std::isnan(normalizeAngle(std::numeric_limits<double>::quiet_NaN())));
+    QVERIFY(std::isnan(normalizeAngle(std::numeric_limits<double>::infinity())));
 }
 
 QTEST_GUILESS_MAIN(TestMotion)
