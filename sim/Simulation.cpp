@@ -111,7 +111,7 @@ void Simulation::sense() {
             camera_.capture(robots_[i], neighbours_[i], robots_, arena_, blockColours_, rm3_[i].cameraInput(),
                             settings_.keepCameraBlobs ? &rm3_[i].blobInput() : nullptr);
         } else {
-            rm3_[i].cameraInput() = CameraSummary{};
+            rm3_[i].cameraInput().clear();
         }
     }
     timer.lap(profile_.camera);

@@ -149,7 +149,7 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
             add(q, q2, (q2 <= wallRange2) & (q2 >= min2), c, -1.0);
         }
     }
-    summary = CameraSummary{};
+    summary.clear();
     if (count == 0) {
         return;
     }

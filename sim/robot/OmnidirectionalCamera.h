@@ -26,6 +26,15 @@ struct CameraBlob {
 struct CameraSummary {
     std::array<int, kColourCount> count{};
     std::array<Vec2, kColourCount> vector{};
+
+    /// All zero. (Not `= CameraSummary{}`: GCC makes that a `rep stos`, whose start-up alone cost 2 % of a
+    /// simulation on this machine; this is nine packed stores.)
+    void clear() {
+        count.fill(0);
+        for (Vec2& v : vector) {
+            v = Vec2{};
+        }
+    }
 };
 
 /// The omnidirectional camera (automode-reference.md §3.7): sees every lit LED of other robots and of
