@@ -92,7 +92,8 @@ private:
     int groundWhite_ = 0; // readings > 0.85 in the history
     std::vector<RabPacket> packets_;
     std::vector<CameraBlob> blobs_;
-    std::vector<BufferedMessage> messages_;
+    std::vector<BufferedMessage> messages_; // from firstMessage_ on: the last 10 steps' messages
+    std::size_t firstMessage_ = 0;
 };
 
 } // namespace dtf::sim
