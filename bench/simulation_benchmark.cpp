@@ -267,7 +267,9 @@ int main(int argc, char** argv) {
 
     std::printf("# DTF simulator benchmark: 20 e-pucks x 120 s (1,200 steps), all sensors, random-walk test "
                 "controller, one thread\n");
-    std::printf("# %d runs each, medians; wall and thread CPU time\n\n", runs);
+    std::printf("# %d runs each, medians; wall and thread CPU time\n", runs);
+    std::printf("# Box2D runs without its step timers in both (sim/physics/PhysicsWorld.cpp), as in every "
+                "simulation\n\n");
 
     // 1. Full simulations and the bare physics of the same runs.
     const AgainstBare walk = againstBare(arena, RandomWalkController::factory(), runs);
