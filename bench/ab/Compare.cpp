@@ -1,0 +1,56 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The comparison of scripts/ab-simulator.sh: simulations of the two simulator trees alternate in one
+// process, so a slow spell of this shared machine weighs on both alike; the paired ratio B / A is the
+// figure to read. Then every step of a few seeds is hashed on both sides: "identical" means the two trees
+// give the same runs to the last bit.
+//
+//   ab-compare [SIMULATIONS]
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace dtfA {
+double runSimulation(std::uint64_t seed, std::uint64_t* hash);
+}
+namespace dtfB {
+double runSimulation(std::uint64_t seed, std::uint64_t* hash);
+}
+
+namespace {
+double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    const int n = argc > 1 ? std::max(4, std::atoi(argv[1])) : 40;
+    std::vector<double> a, b, ratio;
+    for (int i = 0; i < n; ++i) {
+        const auto seed = static_cast<std::uint64_t>(100 + i % 10);
+        // Alternate which goes first, so neither always runs on a warm cache.
+        const double first = i % 2 ? dtfA::runSimulation(seed, nullptr) : dtfB::runSimulation(seed, nullptr);
+        const double second = i % 2 ? dtfB::runSimulation(seed, nullptr) : dtfA::runSimulation(seed, nullptr);
+        const double ta = i % 2 ? first : second, tb = i % 2 ? second : first;
+        a.push_back(ta);
+        b.push_back(tb);
+        ratio.push_back(tb / ta);
+    }
+    std::uint64_t ha = 0xcbf29ce484222325ull, hb = ha;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        dtfA::runSimulation(seed, &ha);
+        dtfB::runSimulation(seed, &hb);
+    }
+    std::printf("A (base)          : %6.2f ms cpu per simulation (median of %d; min %.2f)\n",
+                1e3 * quantile(a, 0.5), n, 1e3 * quantile(a, 0.0));
+    std::printf("B (working tree)  : %6.2f ms cpu per simulation (median of %d; min %.2f)\n",
+                1e3 * quantile(b, 0.5), n, 1e3 * quantile(b, 0.0));
+    std::printf("B / A, paired     : %6.3f  (quartiles %.3f .. %.3f)\n", quantile(ratio, 0.5),
+                quantile(ratio, 0.25), quantile(ratio, 0.75));
+    std::printf("runs (3 seeds, every step's poses and RM3 outputs): %s\n",
+                ha == hb ? "identical" : "DIFFERENT");
+    return ha == hb ? 0 : 1;
+}

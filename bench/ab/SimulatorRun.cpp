@@ -1,0 +1,63 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+// One simulation for scripts/ab-simulator.sh. This file is compiled twice, once against each simulator
+// tree, with the namespace `dtf` renamed to AB_NAMESPACE (dtfA, dtfB), so both live in one program.
+#include "sim/Simulation.h"
+#include "sim/control/RandomWalkController.h"
+
+#include <cstdint>
+#include <cstring>
+#include <ctime>
+
+namespace AB_NAMESPACE {
+
+namespace {
+double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void mix(std::uint64_t& h, double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    h = (h ^ bits) * 0x100000001b3ull;
+}
+} // namespace
+
+/// Runs seed's 20-robot, 120-s simulation (random walk, all sensors) and returns its thread CPU time.
+/// When `hash` is not null, every step's poses and RM3 outputs (proximity, ground, neighbours and their
+/// attraction, the camera's counts and vectors) are hashed into it, outside the timed part.
+double runSimulation(std::uint64_t seed, std::uint64_t* hash) {
+    using namespace AB_NAMESPACE::sim;
+    static const Arena arena = Arena::paperHexagon();
+    SimulationSettings settings;
+    settings.seed = seed;
+    Simulation simulation(arena, settings, RandomWalkController::factory());
+    if (hash == nullptr) {
+        const double start = threadCpuSeconds();
+        simulation.run();
+        return threadCpuSeconds() - start;
+    }
+    while (simulation.stepsDone() < settings.steps) {
+        simulation.step();
+        for (int i = 0; i < simulation.robotCount(); ++i) {
+            const RobotBody& b = simulation.robot(i);
+            const ReferenceModel3& m = simulation.referenceModel(i);
+            for (double v : {b.position.x, b.position.y, b.heading, m.proximityVector().x,
+                             m.proximityVector().y, m.groundValue(), static_cast<double>(m.neighbourCount()),
+                             m.neighbourAttraction().x, m.neighbourAttraction().y}) {
+                mix(*hash, v);
+            }
+            for (int c = 0; c < kColourCount; ++c) {
+                const auto colour = static_cast<Colour>(c);
+                mix(*hash, m.colourBlobCount(colour));
+                mix(*hash, m.colourVector(colour).x);
+                mix(*hash, m.colourVector(colour).y);
+            }
+        }
+    }
+    return 0.0;
+}
+
+} // namespace AB_NAMESPACE
