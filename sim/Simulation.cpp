@@ -45,8 +45,8 @@ Simulation::Simulation(Arena arena, SimulationSettings settings, const Controlle
     wheelSpeeds_.assign(static_cast<std::size_t>(2 * n), 0.0);
     velocities_.assign(static_cast<std::size_t>(n), Vec2{});
     angularVelocities_.assign(static_cast<std::size_t>(n), 0.0);
-    for (auto& list : neighbours_) {
-        list.reserve(static_cast<std::size_t>(n));
+    for (auto& list : neighbours_) { // they grow on demand: n each would be n^2 memory
+        list.reserve(static_cast<std::size_t>(std::min(n, 32)));
     }
     controllers_.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace dtf::sim {
 
@@ -52,7 +53,7 @@ FloorGrid::FloorGrid(const std::vector<FloorPatch>& patches, double backgroundGr
     origin_ = lower - Vec2{kCellSize, kCellSize};
     columns_ = static_cast<std::size_t>(std::ceil((upper.x - origin_.x) / kCellSize)) + 1;
     rows_ = static_cast<std::size_t>(std::ceil((upper.y - origin_.y) / kCellSize)) + 1;
-    greys_.assign(columns_ * rows_, -1.0);
+    std::vector<double> greys(columns_ * rows_, -1.0);
     for (std::size_t iy = 0; iy < rows_; ++iy) {
         for (std::size_t ix = 0; ix < columns_; ++ix) {
             const Vec2 lo =
@@ -69,9 +70,10 @@ FloorGrid::FloorGrid(const std::vector<FloorPatch>& patches, double backgroundGr
                     known = false;
                 }
             }
-            greys_[iy * columns_ + ix] = known ? grey : -1.0;
+            greys[iy * columns_ + ix] = known ? grey : -1.0;
         }
     }
+    greys_ = std::make_shared<const std::vector<double>>(std::move(greys));
 }
 
 } // namespace dtf::sim

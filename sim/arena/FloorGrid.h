@@ -5,6 +5,7 @@
 #include "sim/arena/FloorPatch.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace dtf::sim {
@@ -32,7 +33,7 @@ public:
         if (ix >= columns_ || iy >= rows_) {
             return -1.0;
         }
-        return greys_[iy * columns_ + ix];
+        return (*greys_)[iy * columns_ + ix];
     }
 
 private:
@@ -40,7 +41,9 @@ private:
     double inverseCell_ = 1.0 / kCellSize;
     std::size_t columns_ = 0;
     std::size_t rows_ = 0;
-    std::vector<double> greys_; // -1 for mixed cells
+    // -1 for mixed cells. Shared by the copies (it never changes once built): every simulation copies its
+    // arena, and the grid of a 100-robot arena is 350 KB.
+    std::shared_ptr<const std::vector<double>> greys_ = std::make_shared<const std::vector<double>>();
 };
 
 } // namespace dtf::sim

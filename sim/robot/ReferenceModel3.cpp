@@ -7,9 +7,10 @@
 namespace dtf::sim {
 
 ReferenceModel3::ReferenceModel3() {
-    packets_.reserve(64);
-    blobs_.reserve(64);
-    messages_.reserve(256);
+    // Enough for the experiments' swarms; more grows on demand (this is memory per robot).
+    packets_.reserve(16);
+    blobs_.reserve(16);
+    messages_.reserve(64);
 }
 
 void ReferenceModel3::reset() {
