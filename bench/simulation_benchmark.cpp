@@ -179,7 +179,7 @@ ScalingRow scalingTable(ArenaFor arenaFor, int runs) {
     for (int n : counts) {
         arenas.push_back(arenaFor(n));
     }
-    std::vector<std::vector<double>> w(counts.size()), c(counts.size()), u(counts.size());
+    std::vector<std::vector<double>> w(counts.size()), c(counts.size());
     const int reps = std::max(3, runs / 3);
     for (int r = 0; r < reps; ++r) {
         for (std::size_t k = 0; k < counts.size(); ++k) {
@@ -191,15 +191,29 @@ ScalingRow scalingTable(ArenaFor arenaFor, int runs) {
             });
             w[k].push_back(t.wall);
             c[k].push_back(t.cpu);
-            const Timing t2 = timed([&] {
-                Simulation sim(arenas[k], settingsFor(n, 3000 + static_cast<std::uint64_t>(r)),
-                               RandomWalkController::factory(20, false));
-                sim.run();
-            });
-            u[k].push_back(t2.cpu);
         }
     }
-    double cost20 = 0.0, unread20 = 0.0, cost100 = 0.0, unread100 = 0.0;
+    // The ratio 100 / 20 from runs next to each other in time (20, 100, 20, the 100 against the mean of the
+    // two), median over repetitions: a slow spell of the shared machine that falls on the long 100-robot
+    // runs of the table would otherwise inflate it (medians of the table gave 5.5 to 6.3 on one build).
+    const auto pairedRatio = [&](bool readsCamera) {
+        const std::size_t k20 = 2, k100 = 4;
+        std::vector<double> ratios;
+        for (int r = 0; r < reps; ++r) {
+            const auto cpu = [&](std::size_t k) {
+                return timed([&] {
+                           Simulation sim(arenas[k],
+                                          settingsFor(counts[k], 4000 + static_cast<std::uint64_t>(r)),
+                                          RandomWalkController::factory(20, readsCamera));
+                           sim.run();
+                       })
+                    .cpu;
+            };
+            const double before = cpu(k20), hundred = cpu(k100), after = cpu(k20);
+            ratios.push_back(hundred / (0.5 * (before + after)));
+        }
+        return median(ratios);
+    };
     for (std::size_t k = 0; k < counts.size(); ++k) {
         const int n = counts[k];
         SimulationSettings ps = settingsFor(n, 3000);
@@ -209,20 +223,12 @@ ScalingRow scalingTable(ArenaFor arenaFor, int runs) {
         const StepProfile& p = profiled.profile();
         const double per = 1e9 / (1200.0 * n);
         const double mc = median(c[k]);
-        if (n == 20) {
-            cost20 = mc;
-            unread20 = median(u[k]);
-        }
-        if (n == 100) {
-            cost100 = mc;
-            unread100 = median(u[k]);
-        }
         std::printf("%6d  %13.2f  %12.2f  %23.1f   %7.0f %10.0f %9.0f %6.0f %3.0f %6.0f %3.0f %7.0f\n", n,
                     1e3 * median(w[k]), 1e3 * mc, 1e9 * mc / (n * 1200.0), p.physics * per,
                     p.neighbours * per, p.proximity * per, p.ground * per, p.rangeAndBearing * per,
                     p.camera * per, p.referenceModel * per, p.control * per);
     }
-    return {cost100 / cost20, unread100 / unread20};
+    return {pairedRatio(true), pairedRatio(false)};
 }
 
 /// Medians of full simulations of 20 robots with `controllers` and of the bare physics of the very same
@@ -341,7 +347,8 @@ int main(int argc, char** argv) {
     const ScalingRow paper100 = scalingTable([&](int) { return arena; }, runs);
     std::printf("\nscaling at the paper's density (hexagon side scaled by sqrt(robots / 20)):\n");
     const ScalingRow dense100 = scalingTable([](int n) { return scaledHexagon(std::sqrt(n / 20.0)); }, runs);
-    std::printf("\ncost(100) / cost(20), constant density: %5.2f  (target <= 6; camera unread: %.2f)\n",
+    std::printf("\ncost(100) / cost(20) of runs side by side (20, 100, 20), medians:\n");
+    std::printf("cost(100) / cost(20), constant density: %5.2f  (target <= 6; camera unread: %.2f)\n",
                 dense100.cost, dense100.costCameraUnread);
     std::printf(
         "cost(100) / cost(20), paper arena     : %5.2f  (camera unread: %.2f): each robot has 5 x as many "
