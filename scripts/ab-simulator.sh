@@ -15,21 +15,28 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/base" "$work/A" "$work/B"
 git archive "$revision" sim | tar -x -C "$work/base"
-flags=(-std=c++20 -O3 -DNDEBUG -Wall -Wextra -Werror)
+# As CMake builds dtf_sim (sim/CMakeLists.txt): the same code generation on both sides.
+flags=(-std=c++20 -O3 -DNDEBUG -Wall -Wextra -Werror -fno-math-errno -ffp-contract=off -DB2_SHARED)
 compile() { # tree side: the tree's sim/ and the run, with namespace dtf renamed to dtf<side>
-  local tree=$1 side=$2 jobs=0
+  local tree=$1 side=$2 pids=() pid
   for source in "$tree"/sim/*.cpp "$tree"/sim/*/*.cpp bench/ab/SimulatorRun.cpp; do
     local object
     object="$work/$side/$(echo "${source#"$tree"/}" | tr / _).o"
     g++ "${flags[@]}" -Ddtf="dtf$side" -DAB_NAMESPACE="dtf$side" -I"$tree" -c "$source" -o "$object" &
-    if (( ++jobs % $(nproc) == 0 )); then wait; fi
+    pids+=($!)
   done
-  wait
+  for pid in "${pids[@]}"; do
+    wait "$pid" || { echo "ab-simulator: compiling the $side side failed" >&2; exit 1; }
+  done
 }
 compile "$work/base" A
 compile . B
-# Both trees may define Box2D's b2Timer (sim/physics/PhysicsWorld.cpp): one definition serves both.
-g++ "${flags[@]}" bench/ab/Compare.cpp "$work"/A/*.o "$work"/B/*.o -Wl,--allow-multiple-definition -lbox2d \
-  -o "$work/ab-compare"
+# Both trees may define Box2D's b2Timer (sim/physics/PhysicsWorld.cpp), the only symbols outside namespace
+# dtf: A's copies are made local, so B's serve both and any other clash is still an error.
+for object in "$work"/A/*.o; do
+  objcopy --localize-symbol=_ZN7b2TimerC1Ev --localize-symbol=_ZN7b2TimerC2Ev \
+    --localize-symbol=_ZN7b2Timer5ResetEv --localize-symbol=_ZNK7b2Timer15GetMillisecondsEv "$object"
+done
+g++ "${flags[@]}" bench/ab/Compare.cpp "$work"/A/*.o "$work"/B/*.o -lbox2d -o "$work/ab-compare"
 echo "A = $revision ($(git rev-parse --short "$revision")), B = working tree"
 "$work/ab-compare" "$simulations"

@@ -26,5 +26,7 @@ add_library(dtf_sim STATIC
 target_include_directories(dtf_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dtf_sim PRIVATE box2d::box2d)
 dtf_configure_target(dtf_sim)
-# The hot path: no errno from math functions lets sqrt compile to one instruction.
-target_compile_options(dtf_sim PRIVATE -fno-math-errno)
+# The hot path: no errno from math functions lets sqrt compile to one instruction. No fused multiply-adds
+# unless written (GCC fuses by default for C++ when the target has FMA, e.g. with -march=native): a seed
+# must give the same bits on every x86-64 build.
+target_compile_options(dtf_sim PRIVATE -fno-math-errno -ffp-contract=off)

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The comparison of scripts/ab-simulator.sh: simulations of the two simulator trees alternate in one
 // process, so a slow spell of this shared machine weighs on both alike; the paired ratio B / A is the
-// figure to read. Then every step of a few seeds is hashed on both sides: "identical" means the two trees
-// give the same runs to the last bit.
+// figure to read (runs only: a Simulation's set-up is not timed). Then every step of three seeds is hashed
+// on both sides (poses and RM3 outputs): "identical" means the two trees gave these runs to the last bit.
 //
 //   ab-compare [SIMULATIONS]
 #include <algorithm>

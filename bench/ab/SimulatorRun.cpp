@@ -18,10 +18,13 @@ double threadCpuSeconds() {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+/// FNV-1a, byte by byte (a whole word at a time would let two sign flips cancel).
 void mix(std::uint64_t& h, double v) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &v, sizeof bits);
-    h = (h ^ bits) * 0x100000001b3ull;
+    for (int byte = 0; byte < 8; ++byte, bits >>= 8) {
+        h = (h ^ (bits & 0xffu)) * 0x100000001b3ull;
+    }
 }
 } // namespace
 

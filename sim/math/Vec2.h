@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cfloat>
 #include <cmath>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -65,8 +66,9 @@ inline double clamp01(double v) {
 #endif
 }
 
-/// Maps an angle to [-pi, pi]: exactly std::remainder(a, 2 pi), only faster.
+/// Maps an angle to [-pi, pi]: exactly std::remainder(a, 2 pi), only faster (with hardware FMA).
 inline double normalizeAngle(double a) {
+    static_assert(FLT_EVAL_METHOD == 0, "the rounding below needs doubles evaluated as doubles");
     constexpr double pi = 3.14159265358979323846;
     constexpr double twoPi = 2.0 * pi;
     // Most angles are already in range; remainder() would return them unchanged.

@@ -9,9 +9,13 @@
 
 // Box2D 2.4 times every world step and every island into b2World::GetProfile(), unconditionally: about 7
 // clock reads per island, and a robot touching nothing is an island of its own. For 20 robots that is
-// 148 reads per step, 4.4 us on this machine: as much as the stepping itself (erincatto/box2d#1008
-// reports the same, 40 % of the run time). Nothing here reads the profile, so these definitions replace
-// the library's timer (Box2D calls it through the PLT, so ours are the ones bound) and b2Profile stays 0.
+// 148 reads per step, 4.4 us on this machine: as much as the stepping itself (Box2D 3 users report the
+// same kind of cost, erincatto/box2d#1008). Nothing here reads the profile, so these definitions replace
+// the library's timer. This rests on ELF symbol interposition: Debian's libbox2d 2.4.1 calls b2Timer
+// through its PLT, so the executable's definitions are the ones bound (a library linked with
+// -Bsymbolic-functions would keep its own, and tst_motion would say so). Formally a second definition
+// of a library's function; on other platforms the library keeps its timer.
+#if defined(__linux__)
 b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {
 }
 void b2Timer::Reset() {
@@ -19,6 +23,7 @@ void b2Timer::Reset() {
 float b2Timer::GetMilliseconds() const {
     return 0.0f;
 }
+#endif
 
 namespace dtf::sim {
 

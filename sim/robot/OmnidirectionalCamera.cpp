@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
+#include <tuple>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -87,6 +89,8 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
     const auto& walls = arena.walls();
 
     // Room for every robot LED and every wall LED, and a pad lane (weighSeenLeds goes two at a time).
+    static_assert(std::tuple_size_v<decltype(WallBlock::leds)> == 2 &&
+                  std::size(RobotBody{}.ledOffsets) == 3);
     if (const std::size_t need = 3 * near.size() + 2 * arena.blocks().size() + 2; need > stride_) {
         stride_ = strideFor(need);
         leds_.assign(5 * stride_, 0.0);
@@ -159,6 +163,10 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
     // then farther than that LED plus a radius), so only nearer ones are tested. Testing every robot
     // against every LED measured faster than sorting robots into angular bins first, for the 3 robots and
     // 10 LEDs typical of 20 robots in the paper's arena and for the 16 and 37 of 100 robots.
+    // The pad lane (read when count is odd, never used) at a harmless place: no division by zero.
+    x[count] = y[count] = 0.0;
+    qq[count] = 1.0;
+    owner[count] = -1.0;
     const double occluderReach = std::sqrt(farthest2) + epuck::kBodyRadius;
     std::size_t occluderCount = 0;
     for (const Neighbour& n : near) {

@@ -14,6 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#if defined(__linux__)
+#include <dlfcn.h>
+#endif
 #include <limits>
 #include <memory>
 #include <vector>
@@ -331,7 +334,7 @@ void TestMotion::box2dProfileTimersAreOff() {
     const Arena arena = Arena::paperHexagon();
     PhysicsWorld world(arena, 100, epuck::kBodyRadius, PhysicsSettings{});
     for (int i = 0; i < 100; ++i) {
-        world.setPose(i, {-0.8 + 0.16 * (i % 10), -0.7 + 0.16 * (i / 10)}, 0.1 * i);
+        world.setPose(i, {-0.5 + 0.1 * (i % 10), -0.5 + 0.1 * (i / 10)}, 0.1 * i);
         world.setVelocity(i, {0.1, 0.05}, 1.0);
     }
     double profiled = 0.0;
@@ -340,7 +343,19 @@ void TestMotion::box2dProfileTimersAreOff() {
         profiled += world.box2dProfiledMilliseconds();
     }
     QCOMPARE(profiled, 0.0);
-    QVERIFY(world.position(0).x != -0.8); // the world did step
+    QVERIFY(world.position(0).x != -0.5); // the world did step
+#if defined(__linux__)
+    // All three members, not only the one the profile shows: the program's definitions are the ones
+    // bound, not the library's own.
+    void* const box2d = dlopen("libbox2d.so.2", RTLD_NOLOAD | RTLD_LAZY);
+    QVERIFY(box2d != nullptr);
+    for (const char* name : {"_ZN7b2TimerC1Ev", "_ZN7b2Timer5ResetEv", "_ZNK7b2Timer15GetMillisecondsEv"}) {
+        void* const bound = dlsym(RTLD_DEFAULT, name);
+        void* const library = dlsym(box2d, name);
+        QVERIFY2(bound != nullptr && library != nullptr && bound != library, name);
+    }
+    dlclose(box2d);
+#endif
 }
 
 void TestMotion::normalizeAngleIsRemainder() {
@@ -349,16 +364,15 @@ void TestMotion::normalizeAngleIsRemainder() {
     constexpr double twoPi = 2.0 * kPi;
     const auto same = [&](double a) {
         const double got = normalizeAngle(a), want = std::remainder(a, twoPi);
-        if (std::memcmp(&got, &want, sizeof got) != 0) {
-            QFAIL(qPrintable(QStringLiteral("normalizeAngle(%1) = %2, remainder = %3")
-                                 .arg(a, 0, 'g', 17)
-                                 .arg(got, 0, 'g', 17)
-                                 .arg(want, 0, 'g', 17)));
+        if (std::memcmp(&got, &want, sizeof got) == 0) {
+            return true;
         }
+        qWarning("normalizeAngle(%.17g) = %.17g, remainder = %.17g", a, got, want);
+        return false;
     };
     RandomGenerator rng(7);
     for (int i = 0; i < 1'000'000; ++i) {
-        same(rng.uniform(-1e4, 1e4));
+        QVERIFY(same(rng.uniform(-1e4, 1e4)));
     }
     for (int k = -2001; k <= 2001; k += 2) { // odd multiples of pi and their neighbours, a few ulps apart
         double a = k * kPi;
@@ -366,11 +380,11 @@ void TestMotion::normalizeAngleIsRemainder() {
             a = std::nextafter(a, -1e9);
         }
         for (int u = 0; u < 8; ++u, a = std::nextafter(a, 1e9)) {
-            same(a);
+            QVERIFY(same(a));
         }
     }
     for (double a : {kPi, -kPi, twoPi, -twoPi, 1e15, -3e16, 1e300, 0.0, -0.0}) {
-        same(a);
+        QVERIFY(same(a));
     }
     QVERIFY(std::isnan(normalizeAngle(std::numeric_limits<double>::quiet_NaN())));
     QVERIFY(std::isnan(normalizeAngle(std::numeric_limits<double>::infinity())));
