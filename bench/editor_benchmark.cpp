@@ -7,6 +7,7 @@
 // far it may go). Each mouse-move event is timed from its dispatch through the undo command, the document,
 // the scene, the feature chart and a synchronous repaint of the arena view, in wall and thread CPU time.
 // Target: under 8 ms per mouse-move event.
+#include "ThreadCpuTime.h"
 #include "ui/MainWindow.h"
 #include "ui/editor/ArenaItem.h"
 #include "ui/editor/ArenaScene.h"
@@ -24,15 +25,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <vector>
 
 namespace {
 
 double threadCpuMs() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+    return 1e3 * dtf::bench::threadCpuSeconds();
 }
 
 void send(dtf::ui::ArenaView* view, QEvent::Type type, dtf::sim::Vec2 at, Qt::MouseButtons held) {

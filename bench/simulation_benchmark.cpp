@@ -5,6 +5,7 @@
 // robot-step for 1 to 100 robots. Prints CPU time beside wall time; ratios are measured within one run.
 //
 //   dtf_bench_simulation [--runs N]
+#include "ThreadCpuTime.h"
 #include "sim/Simulation.h"
 #include "sim/control/RandomWalkController.h"
 #include "sim/control/StateMachineController.h"
@@ -16,7 +17,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <vector>
 
 using namespace dtf::sim;
@@ -28,11 +28,7 @@ struct Timing {
     double cpu = 0.0;
 };
 
-double threadCpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using dtf::bench::threadCpuSeconds;
 
 template <typename F>
 Timing timed(F&& f) {

@@ -2,22 +2,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One simulation for scripts/ab-simulator.sh. This file is compiled twice, once against each simulator
 // tree, with the namespace `dtf` renamed to AB_NAMESPACE (dtfA, dtfB), so both live in one program.
+#include "../ThreadCpuTime.h"
 #include "sim/Simulation.h"
 #include "sim/control/RandomWalkController.h"
 
 #include <cstdint>
 #include <cstring>
-#include <ctime>
 
 namespace AB_NAMESPACE {
 
 namespace {
-double threadCpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 /// FNV-1a, byte by byte (a whole word at a time would let two sign flips cancel).
 void mix(std::uint64_t& h, double v) {
     std::uint64_t bits = 0;
@@ -38,9 +32,9 @@ double runSimulation(std::uint64_t seed, std::uint64_t* hash) {
     settings.seed = seed;
     Simulation simulation(arena, settings, RandomWalkController::factory());
     if (hash == nullptr) {
-        const double start = threadCpuSeconds();
+        const double start = AB_NAMESPACE::bench::threadCpuSeconds();
         simulation.run();
-        return threadCpuSeconds() - start;
+        return AB_NAMESPACE::bench::threadCpuSeconds() - start;
     }
     while (simulation.stepsDone() < settings.steps) {
         simulation.step();
