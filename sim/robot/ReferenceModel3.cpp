@@ -27,7 +27,6 @@ void ReferenceModel3::reset() {
     packets_.clear();
     blobs_.clear();
     messages_.clear();
-    firstMessage_ = 0;
 }
 
 void ReferenceModel3::update(int step, const ProximitySensor::Readings& proximity,
@@ -72,17 +71,11 @@ void ReferenceModel3::process(int step) {
     // Range-and-bearing: the simulated board delivers at most one packet per sender and step, so the
     // number of packets is the number of distinct neighbours heard.
     neighbourCount_ = static_cast<int>(packets_.size());
-    // Messages are kept in arrival order, so the expired ones are a prefix: the live ones start at
-    // firstMessage_, and the dead prefix is dropped only once it is as long as the rest (a memmove per
-    // step and robot was a tenth of RM3's time).
-    while (firstMessage_ < messages_.size() &&
-           step - messages_[firstMessage_].step >= kMessageLifetimeSteps) {
-        ++firstMessage_;
-    }
-    if (firstMessage_ > 0 && 2 * firstMessage_ >= messages_.size()) {
-        messages_.erase(messages_.begin(), messages_.begin() + static_cast<std::ptrdiff_t>(firstMessage_));
-        firstMessage_ = 0;
-    }
+    // Messages are kept in arrival order, so the expired ones are a prefix.
+    const auto firstAlive =
+        std::find_if(messages_.begin(), messages_.end(),
+                     [step](const BufferedMessage& m) { return step - m.step < kMessageLifetimeSteps; });
+    messages_.erase(messages_.begin(), firstAlive);
     for (const RabPacket& p : packets_) {
         messages_.push_back({step, p});
     }
@@ -90,9 +83,8 @@ void ReferenceModel3::process(int step) {
 
 Vec2 ReferenceModel3::neighbourAttraction() const {
     Vec2 sum;
-    for (std::size_t i = firstMessage_; i < messages_.size(); ++i) {
-        const RabPacket& p = messages_[i].packet;
-        sum += p.direction * (1.0 / (1.0 + p.rangeCm));
+    for (const BufferedMessage& m : messages_) {
+        sum += m.packet.direction * (1.0 / (1.0 + m.packet.rangeCm));
     }
     return sum;
 }

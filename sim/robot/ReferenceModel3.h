@@ -92,8 +92,7 @@ private:
     int groundWhite_ = 0; // readings > 0.85 in the history
     std::vector<RabPacket> packets_;
     std::vector<CameraBlob> blobs_;
-    std::vector<BufferedMessage> messages_; // from firstMessage_ on: the last 10 steps' messages
-    std::size_t firstMessage_ = 0;
+    std::vector<BufferedMessage> messages_;
 };
 
 } // namespace dtf::sim
