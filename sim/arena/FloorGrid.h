@@ -43,7 +43,8 @@ private:
     std::size_t rows_ = 0;
     // -1 for mixed cells. Shared by the copies (it never changes once built): every simulation copies its
     // arena, and the grid of a 100-robot arena is 350 KB.
-    std::shared_ptr<const std::vector<double>> greys_ = std::make_shared<const std::vector<double>>();
+    // (Null for an empty grid: lookup() never reaches it with no columns.)
+    std::shared_ptr<const std::vector<double>> greys_;
 };
 
 } // namespace dtf::sim
