@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 DTF Studio developers
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# The fidelity check of issue 16: our simulator against ARGoS3's runs on the same starts
+# (bench/fidelity/argos-reference.json), 30 seeds of ours per ARGoS start. Writes
+# bench/results/fidelity.txt; extra arguments go to dtf_bench_fidelity (e.g. --physics 10,10,0).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+cmake --preset release >/dev/null
+cmake --build --preset release --target dtf_bench_fidelity >/dev/null
+out=bench/results/fidelity.txt
+{
+  echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores, $(date -u +%F)"
+  echo "# command: bash bench/fidelity/run.sh $*"
+  build/release/bench/dtf_bench_fidelity --seeds-per-start 30 "$@" | sed "s|$PWD/||"
+} > "$out.tmp" || true
+mv "$out.tmp" "$out"
+cat "$out"
