@@ -144,68 +144,10 @@ void Simulation::move() {
         velocities_[i] = Vec2{b.cosHeading, b.sinHeading} * (0.5 * (l + r));
         angularVelocities_[i] = (r - l) / epuck::kWheelDistance;
     }
-    limitApproach();
     for (std::size_t i = 0; i < robots_.size(); ++i) {
         physics_.setVelocity(static_cast<int>(i), velocities_[i], angularVelocities_[i]);
     }
     physics_.step(kControlStep);
-}
-
-void Simulation::limitApproach() {
-    // Box2D 2.4 makes a contact only once two shapes overlap, so a robot reaching a wall or another robot
-    // would sink in by up to a step's travel (1.2 cm), and a robot pushed through a pile into one it does
-    // not touch yet likewise. So, like the speculative contacts of later Box2D versions, every pair within
-    // a step's reach (robot-robot and robot-wall) may approach only so far that it ends the step 0.2 mm
-    // apart, and pairs closer than that are moved apart: projected Gauss-Seidel passes over the pairs in
-    // a fixed order until nothing changes (at most 30). Box2D then integrates, and still resolves any
-    // contact that remains. Measured over 10 seeds of 20 robots driving into a corner for 1,000 steps:
-    // worst overlap 0.6 mm with this, 18 mm without.
-    constexpr double r = epuck::kBodyRadius;
-    constexpr double tolerance = -0.0002;                                      // aim for a 0.2-mm gap
-    constexpr double reach = 2.0 * epuck::kMaxWheelSpeed * 1.1 * kControlStep; // both robots at full speed
-    const double dt = kControlStep;
-    const auto& walls = arena_.walls();
-    for (int pass = 0; pass < 30; ++pass) {
-        bool changed = false;
-        for (std::size_t i = 0; i < robots_.size(); ++i) {
-            Vec2& v = velocities_[i];
-            const Vec2 p = robots_[i].position;
-            for (const Wall& w : walls) {
-                const double gap = w.signedDistance(p) - r;
-                if (gap > reach) {
-                    continue;
-                }
-                const double towards = -v.dot(w.inwardNormal);
-                const double limit = (gap + tolerance) / dt;
-                if (towards > limit) {
-                    v += w.inwardNormal * (towards - limit);
-                    changed = true;
-                }
-            }
-            for (const Neighbour& n : neighbours_[i]) {
-                if (static_cast<std::size_t>(n.index) < i) {
-                    continue;
-                }
-                const double gap = n.distance - 2.0 * r;
-                if (gap > reach) {
-                    continue;
-                }
-                const Vec2 normal = n.offset * (1.0 / n.distance); // from i to the other
-                Vec2& u = velocities_[static_cast<std::size_t>(n.index)];
-                const double approach = (v - u).dot(normal);
-                const double limit = (gap + tolerance) / dt;
-                if (approach > limit) {
-                    const Vec2 half = normal * (0.5 * (approach - limit));
-                    v -= half;
-                    u += half;
-                    changed = true;
-                }
-            }
-        }
-        if (!changed) {
-            break;
-        }
-    }
 }
 
 void Simulation::syncFromPhysics() {

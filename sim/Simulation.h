@@ -115,8 +115,8 @@ public:
 
     /// The wheel speeds (m/s, left and right per robot, after noise) of the last step.
     std::span<const double> appliedWheelSpeeds() const { return wheelSpeeds_; }
-    /// The velocities (m/s world frame, rad/s) given to the physics in the last step, after the approach
-    /// limits; for replaying the physics alone.
+    /// The velocities (m/s world frame, rad/s) the wheels commanded in the last step, after noise; for
+    /// replaying the physics alone.
     std::span<const Vec2> appliedVelocities() const { return velocities_; }
     std::span<const double> appliedAngularVelocities() const { return angularVelocities_; }
 
@@ -125,7 +125,6 @@ private:
     void sense();
     void control();
     void move();
-    void limitApproach();
     void syncFromPhysics();
 
     Arena arena_;
@@ -144,7 +143,7 @@ private:
     std::vector<std::vector<Neighbour>> neighbours_;
     std::vector<Colour> blockColours_;
     std::vector<double> wheelSpeeds_; // left, right per robot
-    std::vector<Vec2> velocities_;    // linear velocity per robot for the next physics step
+    std::vector<Vec2> velocities_;    // commanded linear velocity per robot for the next physics step
     std::vector<double> angularVelocities_;
     std::vector<Capture> captures_;
     StepProfile profile_;

@@ -52,10 +52,14 @@ std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double 
             throw std::invalid_argument("start poses: " + std::to_string(poses_.size()) + " given for " +
                                         std::to_string(count) + " robots");
         }
+        std::vector<Pose> poses = poses_;
         for (std::size_t i = 0; i < poses_.size(); ++i) {
-            if (!arena.contains(poses_[i].position, robotRadius)) {
+            // The body must lie inside the arena as drawn; where it reaches into a wall's thickness it
+            // starts touching the wall's inner face instead.
+            if (arena.signedDistanceToOutline(poses_[i].position) < robotRadius) {
                 throw std::invalid_argument("start pose " + std::to_string(i) + " is not inside the arena");
             }
+            poses[i].position = arena.pushedInside(poses_[i].position, robotRadius);
             for (std::size_t j = 0; j < i; ++j) {
                 if ((poses_[i].position - poses_[j].position).length() < 2.0 * robotRadius) {
                     throw std::invalid_argument("start poses " + std::to_string(j) + " and " +
@@ -63,7 +67,7 @@ std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double 
                 }
             }
         }
-        return poses_;
+        return poses;
     }
     const int cap = capacity(arena, robotRadius, clearance_);
     if (count > cap) {
@@ -97,10 +101,10 @@ std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double 
             }
         }
         if (!placed) {
-            throw std::invalid_argument(
-                "could not place robot " + std::to_string(i) + " of " + std::to_string(count) + " after " +
-                std::to_string(attempts) + " random tries: too many robots for the " +
-                (region_ ? "start region" : "arena"));
+            throw std::invalid_argument("could not place robot " + std::to_string(i) + " of " +
+                                        std::to_string(count) + " after " + std::to_string(attempts) +
+                                        " random tries: too many robots for the " +
+                                        (region_ ? "start region" : "arena"));
         }
     }
     return poses;

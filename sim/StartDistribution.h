@@ -23,7 +23,9 @@ struct Pose {
 /// Uniform: each robot in turn is drawn uniformly in the arena (rejection sampling: a point in the
 /// bounding box, heading uniform in [-pi, pi)) until it is at least `clearance` from every wall and from
 /// every robot already placed; at most kAttemptsPerRobot draws per robot. Uniform in a region: the same,
-/// keeping only points inside the region (a disc, polygon or half-plane) as well. Fixed: the given poses.
+/// keeping only points inside the region (a disc, polygon or half-plane) as well. Fixed: the given poses,
+/// whose bodies must lie inside the arena as drawn (a body reaching into a wall's thickness is moved in to
+/// touch its inner face).
 class StartDistribution {
 public:
     static constexpr int kAttemptsPerRobot = 1000;

@@ -124,8 +124,8 @@ core::Mission missionOf(const json& reference, const std::string& fsm, const jso
     for (const json& w : reference.at("scenario").at("arena").at("walls")) {
         const int k = w.at("wall").get<int>();
         const std::string colour = w.at("colour_from_step_1").get<std::string>();
-        const sim::Colour c = colour == "green" ? sim::Colour::Green
-                              : colour == "red" ? sim::Colour::Red
+        const sim::Colour c = colour == "green"  ? sim::Colour::Green
+                              : colour == "red"  ? sim::Colour::Red
                               : colour == "blue" ? sim::Colour::Blue
                                                  : sim::Colour::Off;
         const int ours = ((k - 2) % 6 + 6) % 6;
@@ -149,6 +149,7 @@ struct Options {
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::string writeMissions;
     sim::PhysicsSettings physics;
+    std::string only; // one machine of the file (all when empty)
 };
 
 Options parse(int argc, char** argv) {
@@ -169,6 +170,8 @@ Options parse(int argc, char** argv) {
             o.threads = std::stoi(value());
         } else if (a == "--write-missions") {
             o.writeMissions = value();
+        } else if (a == "--fsm") {
+            o.only = value();
         } else if (a == "--physics") { // steps,velocity iterations,position iterations per control step
             const std::string v = value();
             if (std::sscanf(v.c_str(), "%d,%d,%d", &o.physics.substeps, &o.physics.velocityIterations,
@@ -178,7 +181,7 @@ Options parse(int argc, char** argv) {
         } else {
             throw std::invalid_argument("unknown option " + a +
                                         " (--reference FILE, --seeds-per-start K, --threads T, "
-                                        "--write-missions DIR, --physics S,V,P)");
+                                        "--write-missions DIR, --physics S,V,P, --fsm F)");
         }
     }
     if (o.seedsPerStart < 1) {
@@ -207,13 +210,20 @@ int run(const Options& o) {
                 o.physics.substeps, 100.0 / o.physics.substeps, o.physics.velocityIterations,
                 o.physics.positionIterations);
     std::printf("# z = |ours - ARGoS| / sqrt(se_ours^2 + se_ARGoS^2); target: >= 16 of 18 within 2, none "
-                "beyond 3\n\n");
-    std::printf("%-4s %5s  %-23s %18s %18s %6s\n", "FSM", "time", "statistic", "ARGoS mean +- se",
-                "ours mean +- se", "z");
+                "beyond 3\n");
+    std::printf(
+        "# *: all of ARGoS's runs give the same value, so its standard error is our runs' spread / sqrt(15)\n"
+        "# paired z: over the per-start differences (ARGoS minus ours on each shared start), for "
+        "information\n\n");
+    std::printf("%-4s %5s  %-23s %19s %18s %6s %8s\n", "FSM", "time", "statistic", "ARGoS mean +- se",
+                "ours mean +- se", "z", "paired z");
 
     int within2 = 0, beyond3 = 0, count = 0;
     std::vector<std::string> closest;
     for (const auto& [fsm, text] : reference.at("fsms").items()) {
+        if (!o.only.empty() && fsm != o.only) {
+            continue;
+        }
         const json& runs = reference.at("runs").at(fsm);
         const sim::StateMachine machine = core::parseFsmString(text.get<std::string>());
         const std::size_t starts = runs.size();
@@ -226,7 +236,8 @@ int run(const Options& o) {
             missions.push_back(missionOf(reference, fsm, r));
             if (!o.writeMissions.empty()) {
                 std::filesystem::create_directories(o.writeMissions);
-                core::MissionFile::save(missions.back(), o.writeMissions + "/" + missions.back().name + ".json");
+                core::MissionFile::save(missions.back(),
+                                        o.writeMissions + "/" + missions.back().name + ".json");
             }
         }
         core::parallelFor(starts * k, o.threads, [&](std::size_t job) {
@@ -248,7 +259,7 @@ int run(const Options& o) {
         });
         for (std::size_t c = 0; c < kTimes.size(); ++c) {
             const std::string key = "t" + std::to_string(kTimes[c]);
-            std::array<std::vector<double>, 3> argos, mine;
+            std::array<std::vector<double>, 3> argos, mine, minePerRun;
             double argosClosest = std::numeric_limits<double>::infinity();
             double oursClosest = argosClosest;
             std::vector<double> argosFarthest, oursFarthest;
@@ -267,6 +278,7 @@ int run(const Options& o) {
                     oursFarthest.push_back(farthestFromCentre(ours[s][seed][c]));
                     for (std::size_t q = 0; q < 3; ++q) {
                         mean[q] += b[q] / static_cast<double>(k);
+                        minePerRun[q].push_back(b[q]);
                     }
                 }
                 for (std::size_t q = 0; q < 3; ++q) {
@@ -275,22 +287,47 @@ int run(const Options& o) {
                 }
             }
             for (std::size_t q = 0; q < 3; ++q) {
-                const Summary a = summarise(argos[q]), b = summarise(mine[q]);
+                Summary a = summarise(argos[q]);
+                const Summary b = summarise(mine[q]);
+                // When every ARGoS run gives the same value (no robot on black in any of its 15 runs), its
+                // sample's standard error is 0, which says nothing about how much its runs would spread;
+                // there the spread of our runs stands in for it: sd(our per-run values) / sqrt(15).
+                const bool degenerate = a.se == 0.0;
+                if (degenerate) {
+                    a.se = summarise(minePerRun[q]).se *
+                           std::sqrt(static_cast<double>(minePerRun[q].size()) / static_cast<double>(starts));
+                }
                 const double se = std::hypot(a.se, b.se);
                 const double diff = std::abs(a.mean - b.mean);
                 const double z = se > 0.0 ? diff / se : (diff == 0.0 ? 0.0 : INFINITY);
+                // Paired over the starts both simulators share: the spread between starts cancels.
+                std::vector<double> d(starts);
+                for (std::size_t s2 = 0; s2 < starts; ++s2) {
+                    d[s2] = argos[q][s2] - mine[q][s2];
+                }
+                const Summary pd = summarise(d);
+                const double zp = pd.se > 0.0 ? std::abs(pd.mean) / pd.se : (pd.mean == 0.0 ? 0.0 : INFINITY);
                 ++count;
                 within2 += z <= 2.0;
                 beyond3 += z > 3.0;
-                std::printf("%-4s %3d s  %-23s %9.3f +- %5.3f %9.3f +- %5.3f %6.2f%s\n", fsm.c_str(), kTimes[c],
-                            kStatistics[q], a.mean, a.se, b.mean, b.se, z, z > 3.0 ? "  !!" : z > 2.0 ? "  !" : "");
+                char paired[16] = "       -"; // no spread to pair against when every ARGoS run agrees
+                if (!degenerate) {
+                    std::snprintf(paired, sizeof paired, "%8.2f", zp);
+                }
+                std::printf("%-4s %3d s  %-23s %9.3f +- %5.3f%s %9.3f +- %5.3f %6.2f %s%s\n", fsm.c_str(),
+                            kTimes[c], kStatistics[q], a.mean, a.se, degenerate ? "*" : " ", b.mean, b.se, z,
+                            paired,
+                            z > 3.0   ? "  !!"
+                            : z > 2.0 ? "  !"
+                                      : "");
             }
             const Summary fa = summarise(argosFarthest), fo = summarise(oursFarthest);
             char line[240];
-            std::snprintf(line, sizeof line,
-                          "%-4s %3d s  closest pair over all runs: ARGoS %.4f m, ours %.4f m; farthest robot from "
-                          "the centre, mean: ARGoS %.3f m, ours %.3f m",
-                          fsm.c_str(), kTimes[c], argosClosest, oursClosest, fa.mean, fo.mean);
+            std::snprintf(
+                line, sizeof line,
+                "%-4s %3d s  closest pair over all runs: ARGoS %.4f m, ours %.4f m; farthest robot from "
+                "the centre, mean: ARGoS %.3f m, ours %.3f m",
+                fsm.c_str(), kTimes[c], argosClosest, oursClosest, fa.mean, fo.mean);
             closest.push_back(line);
         }
     }
@@ -298,7 +335,7 @@ int run(const Options& o) {
     for (const std::string& l : closest) {
         std::printf("%s\n", l.c_str());
     }
-    const bool met = within2 >= 16 && beyond3 == 0;
+    const bool met = count == 18 && within2 >= 16 && beyond3 == 0;
     std::printf("\nwithin 2 standard errors: %d of %d; beyond 3: %d  ->  %s\n", within2, count, beyond3,
                 met ? "met" : "NOT met");
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

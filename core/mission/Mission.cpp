@@ -18,7 +18,7 @@ sim::Arena Mission::arena() const {
     // Built straight from the hexagon's geometry: an Arena builds its floor cache, so a throwaway paper
     // arena here would double the cost of every mission's arena.
     return sim::Arena(sim::Arena::paperHexagonVertices(), sim::Arena::kPaperBlocksPerWall, floor,
-                      sim::WallSchedule(walls));
+                      sim::WallSchedule(walls), sim::FloorPatch::kGray, sim::Arena::kPaperWallThickness);
 }
 
 int Mission::steps() const {

@@ -292,7 +292,7 @@ Mission MissionFile::fromJson(const json& j, const std::string& source) {
                     p.fail("must be [x, y, heading]");
                 }
                 const sim::Pose pose{{p[0].number(), p[1].number()}, p[2].number()};
-                if (!world.contains(pose.position, sim::epuck::kBodyRadius)) {
+                if (world.signedDistanceToOutline(pose.position) < sim::epuck::kBodyRadius) {
                     p.fail("the robot is not inside the arena");
                 }
                 for (std::size_t k = 0; k < list.size(); ++k) {
@@ -354,7 +354,7 @@ Mission MissionFile::fromJson(const json& j, const std::string& source) {
             out.note = demo.optionalString("note");
             for (std::size_t r = 0; r < robots.size(); ++r) {
                 const Vec2 p = robots[r].point();
-                if (!world.contains(p)) {
+                if (world.signedDistanceToOutline(p) < 0.0) {
                     robots[r].fail("robot " + std::to_string(r) + " at (" + Field::format(p.x) + ", " +
                                    Field::format(p.y) + ") is outside the arena");
                 }

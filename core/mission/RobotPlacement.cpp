@@ -34,18 +34,6 @@ bool allowedAt(const sim::Arena& arena, const std::vector<Vec2>& robots,
     return true;
 }
 
-/// Pushed inside: off every wall it is too near, a few passes for the corners.
-Vec2 pushedInside(const sim::Arena& arena, Vec2 p, double clearance) {
-    for (int pass = 0; pass < 4; ++pass) {
-        for (const sim::Wall& w : arena.walls()) {
-            const double h = w.signedDistance(p);
-            if (h < clearance) {
-                p += w.inwardNormal * (clearance - h);
-            }
-        }
-    }
-    return p;
-}
 } // namespace
 
 Placement placeRobot(const sim::Arena& arena, const std::vector<Vec2>& robots, int index, Vec2 wanted,
@@ -58,7 +46,7 @@ Placement placeRobot(const sim::Arena& arena, const std::vector<Vec2>& robots, i
     // The nearest allowed place: pushed off the walls and off each robot it overlaps, until nothing moves.
     Vec2 p = wanted;
     for (int pass = 0; pass < 20; ++pass) {
-        p = pushedInside(arena, p, rules.wallClearance);
+        p = arena.pushedInside(p, rules.wallClearance);
         bool moved = false;
         for (std::size_t j = 0; j < robots.size(); ++j) {
             if (static_cast<int>(j) == index) {

@@ -13,7 +13,8 @@
 
 namespace dtf::sim {
 
-/// One straight wall of the arena, from a to b with the arena on its left.
+/// The inner face of one straight wall of the arena, from a to b with the arena on its left: what robots
+/// touch and sensors see.
 struct Wall {
     Vec2 a, b;
     Vec2 inwardNormal;   ///< Unit normal pointing into the arena.
@@ -22,11 +23,11 @@ struct Wall {
     double signedDistance(Vec2 p) const { return inwardNormal.dot(p) - offset; }
 };
 
-/// One RGB block of a wall, with its two LEDs on the inner face.
+/// One RGB block of a wall, with its two LEDs just in front of the inner face.
 struct WallBlock {
     int wall = 0;     ///< Index of the wall it belongs to.
     int position = 0; ///< 0.. blocksPerWall-1 from the wall's start vertex.
-    Vec2 centre;
+    Vec2 centre;      ///< on the wall's centre line
     std::array<Vec2, 2> leds;
 };
 
@@ -39,14 +40,21 @@ struct WallLed {
 
 /// The arena: a convex polygon of walls made of RGB blocks, a painted floor and a wall colour schedule.
 ///
-/// All geometry questions (inside, distance to walls and patches, floor colour) are answered here,
-/// for physics, sensors and features alike.
+/// The polygon is the walls' centre line; walls have a thickness, so robots meet their inner faces half
+/// of it further in (walls()). All geometry questions (inside, distance to walls and patches, floor
+/// colour) are answered here, for physics, sensors and features alike.
 class Arena {
 public:
     /// Side of one wall block (m), LED spacing along a block and LED height (automode-reference §3.9).
     static constexpr double kBlockLength = 0.25;
     static constexpr double kLedOffset = 0.0625;
     static constexpr double kLedHeight = 0.067;
+    /// Wall LEDs stand this far in front of their block's inner face (argos3-arena: 7.5 mm from the centre
+    /// of a 1-cm block).
+    static constexpr double kLedInset = 0.0025;
+    /// The paper's walls are boxes 1 cm thick on the hexagon of side 1 m (the reference's arena): their
+    /// inner faces are 0.861 m from the centre.
+    static constexpr double kPaperWallThickness = 0.01;
 
     /// The paper's arena (spec README "Arena", "Floor"): hexagon of side 1 m with vertices at (+-1, 0),
     /// white disc r = 0.65 m, black triangles at x >= 0.5 and x <= -0.5, four green blocks at the right
@@ -59,12 +67,18 @@ public:
     /// Indices of the four blocks nearest the vertex (1, 0) of paperHexagon().
     static std::vector<int> paperGreenBlocks();
 
-    /// vertices: a convex polygon, counter-clockwise; blocksPerWall blocks of equal length per wall.
-    /// Later patches paint over earlier ones; the floor elsewhere has backgroundGrey.
+    /// vertices: the walls' centre line, a convex polygon, counter-clockwise; blocksPerWall blocks of equal
+    /// length per wall, wallThickness metres thick. Later patches paint over earlier ones; the floor
+    /// elsewhere has backgroundGrey.
     Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPatch> patches,
-          WallSchedule schedule, double backgroundGrey = FloorPatch::kGray);
+          WallSchedule schedule, double backgroundGrey = FloorPatch::kGray, double wallThickness = 0.0);
 
+    /// The walls' centre line (blocks, drawing, area).
     const std::vector<Vec2>& vertices() const { return vertices_; }
+    /// The corners of the walls' inner faces: the room robots move in.
+    const std::vector<Vec2>& innerVertices() const { return innerVertices_; }
+    double wallThickness() const { return wallThickness_; }
+    /// The inner faces, one per wall.
     const std::vector<Wall>& walls() const { return walls_; }
     /// Blocks in wall order: wall w holds blocks [w * blocksPerWall(), (w + 1) * blocksPerWall()).
     const std::vector<WallBlock>& blocks() const { return blocks_; }
@@ -76,12 +90,18 @@ public:
     void setSchedule(WallSchedule s) { schedule_ = std::move(s); }
     double backgroundGrey() const { return backgroundGrey_; }
 
-    /// Area in square metres.
+    /// Area inside the centre line, square metres (the paper's 2.60 m^2).
     double area() const;
-    /// Smallest signed distance from p to the walls (m): positive inside the arena.
+    /// Smallest signed distance from p to the walls' inner faces (m): positive inside the arena.
     double signedDistanceToWalls(Vec2 p) const;
-    /// True when p is inside with at least `margin` metres to every wall.
+    /// True when p is inside with at least `margin` metres to every wall's inner face.
     bool contains(Vec2 p, double margin = 0.0) const { return signedDistanceToWalls(p) >= margin; }
+    /// Smallest signed distance from p to the walls' centre line: the arena as drawn, which is what
+    /// demonstrated positions are checked against (hand-placed robots stand up to the walls).
+    double signedDistanceToOutline(Vec2 p) const { return signedDistanceToWalls(p) + 0.5 * wallThickness_; }
+    /// p moved inwards, wall by wall, until it is at least `clearance` from every inner face (a few passes
+    /// settle the corners).
+    Vec2 pushedInside(Vec2 p, double clearance) const;
     /// Grey level of the floor at p, as the ground sensor reads it (0 black, 0.5 gray, 1 white).
     double floorGrey(Vec2 p) const {
         const double g = floorGrid_.lookup(p);
@@ -98,12 +118,14 @@ public:
 
 private:
     std::vector<Vec2> vertices_;
+    std::vector<Vec2> innerVertices_;
     std::vector<Wall> walls_;
     std::vector<WallBlock> blocks_;
     std::vector<std::vector<WallLed>> wallLeds_; // per wall
     std::vector<FloorPatch> patches_;
     WallSchedule schedule_;
     double backgroundGrey_ = FloorPatch::kGray;
+    double wallThickness_ = 0.0;
     int blocksPerWall_ = 0;
     FloorGrid floorGrid_;
     Vec2 lower_, upper_;

@@ -10,19 +10,23 @@
 
 class b2World;
 class b2Body;
+class b2MotorJoint;
 
 namespace dtf::sim {
 
-/// How the physics engine steps.
+/// How the physics engine steps (sim/README.md, "Physics", says why these values).
 struct PhysicsSettings {
+    /// Box2D steps per 100-ms control step: 5 of 20 ms.
+    int substeps = 5;
     int velocityIterations = 4;
-    int positionIterations = 2;
-    /// Box2D steps per 100-ms control step.
-    int substeps = 1;
+    /// Overlaps beyond Box2D's slop (0.5 mm here) are pushed apart by one position iteration per step.
+    int positionIterations = 1;
 };
 
-/// The robots as rigid discs in a Box2D world with the arena's walls, driven by the velocities that the
-/// simulation derives from their wheel speeds.
+/// The robots as rigid discs in a Box2D world with the arena's walls (their inner faces), driven as the
+/// reference simulator drives them: each robot's wheels pull its body towards the commanded velocity
+/// with a force and torque that are bounded (epuck::kMaxDriveForce), so the body keeps its momentum,
+/// pushes others weakly and is pushed weakly; bodies rub with friction.
 ///
 /// Box2D's tolerances are absolute (5 mm linear slop) and too coarse for 3.5-cm robots, so the world is
 /// scaled: one Box2D unit is 0.1 m. Nothing outside this class sees Box2D or the scale.
@@ -37,7 +41,7 @@ public:
 
     int robotCount() const { return static_cast<int>(bodies_.size()); }
     void setPose(int robot, Vec2 position, double heading);
-    /// Linear velocity (m/s, world frame) and angular velocity (rad/s) for the next step.
+    /// The velocity the wheels command for the next step: linear (m/s, world frame) and angular (rad/s).
     void setVelocity(int robot, Vec2 velocity, double angularVelocity);
     /// Advances by dt seconds (split into the configured substeps).
     void step(double dt);
@@ -52,6 +56,11 @@ public:
 private:
     std::unique_ptr<b2World> world_;
     std::vector<b2Body*> bodies_;
+    std::vector<b2MotorJoint*> drives_; // one per robot, to the ground
+    struct Command {
+        float vx = 0.0f, vy = 0.0f, w = 0.0f; // Box2D units
+    };
+    std::vector<Command> commands_;
     PhysicsSettings settings_;
 };
 

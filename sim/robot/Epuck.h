@@ -7,9 +7,21 @@
 
 namespace dtf::sim {
 
-/// Dimensions of the e-puck and its reference model RM3 (automode-reference.md §3), in metres and seconds.
+/// Dimensions of the e-puck and its reference model RM3 (sim/README.md), in metres, seconds and kilograms.
 namespace epuck {
 inline constexpr double kBodyRadius = 0.035;
+inline constexpr double kBodyHeight = 0.076;
+/// The body as the reference simulator's 2-D physics has it (argos3-epuck's dynamics2d model): 0.4 kg,
+/// with the moment of inertia its code computes (a disc "of radius" 2 r: four times a real disc's).
+inline constexpr double kMass = 0.4;
+inline constexpr double kMomentOfInertia = kMass * 0.5 * (2.0 * kBodyRadius) * (2.0 * kBodyRadius);
+/// The wheels pull the body towards the commanded velocity with at most this force (N) and torque
+/// (N m): a robot pushes others only as hard as this, and they resist as hard.
+inline constexpr double kMaxDriveForce = 1.5;
+inline constexpr double kMaxDriveTorque = 1.5;
+/// Coulomb friction between two bodies (0.7 x 0.7) and between a body and a wall (0.7 x 0.1).
+inline constexpr double kBodyFriction = 0.49;
+inline constexpr double kWallFriction = 0.07;
 inline constexpr double kWheelDistance = 0.053;
 /// RM3's maximum wheel speed, 12 cm/s.
 inline constexpr double kMaxWheelSpeed = 0.12;

@@ -37,19 +37,24 @@ struct CameraSummary {
     }
 };
 
-/// The omnidirectional camera (automode-reference.md §3.7): sees every lit LED of other robots and of
-/// wall blocks within 0.335 m (3-D distance from the camera, 12.2 cm high), unless another robot's body
-/// is in the line of sight; LEDs closer than 6 cm are dropped, as the modules drop them.
+/// The omnidirectional camera (sim/README.md, "Camera"), as the reference simulates it:
 ///
-/// Line of sight is tested in the plane against the discs of robots other than the observer and the
-/// LED's owner: LEDs sit on the rim of their own robot and are visible all around it.
+/// - it sees every lit LED of other robots and of wall blocks whose horizontal offset from the camera lies
+///   in a square of half-side kHalfRange = 12.2 cm x tan 70 deg, with sides along the world's axes (the
+///   reference's box query: up to 47 cm away along a diagonal);
+/// - a body hides an LED only where the line of sight enters the body's disc below its top (7.6 cm): the
+///   camera is at 12.2 cm and robot LEDs at 7.65 cm, so no robot ever hides another's LEDs; wall LEDs are
+///   at 6.7 cm, so a robot hides one only when the line enters it in the last 16 % of its length, near
+///   the LED;
+/// - LEDs closer than 6 cm are dropped, as every module drops them.
 class OmnidirectionalCamera {
 public:
     static constexpr double kHeight = 0.122;
-    static constexpr double kRange = 0.335;
+    /// Half the side of the square seen on the ground: 0.122 tan(70 deg).
+    static constexpr double kHalfRange = 0.33519;
     static constexpr double kMinimumDistance = 0.06;
-    /// Beyond this centre-to-centre distance no LED of another robot can be seen.
-    static constexpr double kRobotReach = kRange + epuck::kLedReach;
+    /// Beyond this centre-to-centre distance no LED of another robot can be seen (the square's corner).
+    static constexpr double kRobotReach = kHalfRange * 1.41421357 + epuck::kLedReach;
 
     /// Sums what `self` sees into summary and, when blobs is not null, appends every blob to it.
     /// `near` must hold every robot within kRobotReach; blockColours the current colour of each block.
@@ -58,26 +63,11 @@ public:
                  const Arena& arena, std::span<const Colour> blockColours, CameraSummary& summary,
                  std::vector<CameraBlob>* blobs);
 
-    /// Largest horizontal distance at which an LED at the given height is seen.
-    static double horizontalRange(double ledHeight) {
-        const double dz = kHeight - ledHeight;
-        return std::sqrt(kRange * kRange - dz * dz);
-    }
+    /// Whether a robot at `occluder` (relative to the camera) hides a wall LED at `led` (relative too).
+    static bool hidesWallLed(Vec2 occluder, Vec2 led);
 
 private:
-    struct Occluder {
-        double x, y;  ///< centre, relative to the camera
-        double owner; ///< robot index, as the LEDs' owner lane holds it
-    };
-
-    void weighSeenLeds(int count, std::size_t occluderCount);
-
-    // Scratch space, kept from call to call. The LEDs in range are packed arrays (x, y, |q|^2, owner, weight,
-    // `stride_` doubles apart, with room for a pad lane) for the two-lane arithmetic of weighSeenLeds.
-    std::vector<double> leds_;
-    std::vector<Colour> ledColours_;
-    std::vector<Occluder> occluders_;
-    std::size_t stride_ = 0;
+    void add(const RobotBody& self, Vec2 q, Colour c, CameraSummary& summary, std::vector<CameraBlob>* blobs);
 };
 
 } // namespace dtf::sim

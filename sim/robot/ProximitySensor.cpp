@@ -11,19 +11,23 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 struct Directions {
-    std::array<double, ProximitySensor::kCount> angle;
+    std::array<double, ProximitySensor::kCount> angle; // as RM3 reports them
     std::array<Vec2, ProximitySensor::kCount> unit;
+    std::array<Vec2, ProximitySensor::kCount> cast; // where the rays go
 };
 
 const Directions& sensorDirections() {
-    // The reference reports the angles as pi / k for these k (argos3-epuck control interface).
     static const Directions d = [] {
         Directions r{};
+        // The control interface reports sensor i at pi / k_i for these k (17, 50, 90, 150, 210, 270, 310
+        // and 343 degrees), while the simulated ring casts ray i at 11.25 + 45 i degrees: both as in
+        // argos3-epuck, whose controllers (and so every AutoMoDe module) see exactly this pairing.
         constexpr double divisors[ProximitySensor::kCount] = {10.5884, 3.5999, 2.0,    1.2,
                                                               0.8571,  0.6667, 0.5806, 0.5247};
         for (int i = 0; i < ProximitySensor::kCount; ++i) {
             r.angle[i] = normalizeAngle(kPi / divisors[i]);
             r.unit[i] = Vec2::polar(1.0, r.angle[i]);
+            r.cast[i] = Vec2::polar(1.0, normalizeAngle(kPi / 16.0 + i * kPi / 4.0));
         }
         return r;
     }();
@@ -37,6 +41,10 @@ const std::array<double, ProximitySensor::kCount>& ProximitySensor::angles() {
 
 const std::array<Vec2, ProximitySensor::kCount>& ProximitySensor::directions() {
     return sensorDirections().unit;
+}
+
+const std::array<Vec2, ProximitySensor::kCount>& ProximitySensor::rayDirections() {
+    return sensorDirections().cast;
 }
 
 double ProximitySensor::valueAtDistance(double x) {
@@ -78,7 +86,7 @@ void ProximitySensor::castRays(const RobotBody& self, std::span<const Neighbour>
     hit.fill(kRayLength + 1.0);    // "no hit"
     std::array<Vec2, kCount> rays; // world directions
     for (int i = 0; i < kCount; ++i) {
-        rays[i] = dirs.unit[i].rotated(self.cosHeading, self.sinHeading);
+        rays[i] = dirs.cast[i].rotated(self.cosHeading, self.sinHeading);
     }
     // Walls: the arena is convex, so from inside the first crossing of any wall line is the boundary.
     for (const Wall& w : walls) {
@@ -89,9 +97,9 @@ void ProximitySensor::castRays(const RobotBody& self, std::span<const Neighbour>
         for (int i = 0; i < kCount; ++i) {
             const double facing = rays[i].dot(w.inwardNormal);
             const double originDistance = centreDistance + kRingRadius * facing;
-            if (originDistance <= 0.0) {
-                hit[i] = 0.0;
-            } else if (facing < 0.0) { // the ray heads for the wall
+            // A ray that starts beyond the wall's face (a robot pressed into the wall) enters no wall: as
+            // in the reference's ray queries, a shape is hit only where the ray enters it.
+            if (originDistance > 0.0 && facing < 0.0) { // the ray heads for the wall
                 hit[i] = std::min(hit[i], originDistance / -facing);
             }
         }
@@ -106,11 +114,12 @@ void ProximitySensor::castRays(const RobotBody& self, std::span<const Neighbour>
             const Vec2 u = rays[i];
             const Vec2 f = u * kRingRadius - n.offset; // ray origin minus disc centre
             const double c = f.squaredLength() - r2;
+            const double b = f.dot(u);
+            // Nor does a ray that starts inside another robot (bodies overlapping by over a millimetre)
+            // see that robot.
             if (c <= 0.0) {
-                hit[i] = 0.0;
                 continue;
             }
-            const double b = f.dot(u);
             const double disc = b * b - c;
             if (b >= 0.0 || disc < 0.0) {
                 continue;

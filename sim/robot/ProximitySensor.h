@@ -12,13 +12,13 @@
 
 namespace dtf::sim {
 
-/// The e-puck's eight infrared proximity sensors (automode-reference.md §3.3).
+/// The e-puck's eight infrared proximity sensors (sim/README.md, "Proximity").
 ///
-/// Each sensor casts a 5 cm ray from a ring of radius 3.6 cm around the centre and maps the distance x
-/// of the nearest wall or robot along it to 298.701 x^2 - 36.8961 x + 1.08212, clamped to [0, 1]
-/// (0 with no hit), plus uniform noise. Rays are cast in the directions the sensors report
-/// (17, 50, 90, 150, 210, 270, 310, 343 degrees) so that the reading and its angle agree and the
-/// ring stays left-right symmetric.
+/// Each sensor casts a 5 cm ray outwards from a ring of radius 3.6 cm around the centre and maps the
+/// distance x of the nearest wall or robot along it to 298.701 x^2 - 36.8961 x + 1.08212, clamped to
+/// [0, 1] (0 with no hit), plus uniform noise. As in the reference simulator, ray i is cast at
+/// 11.25 + 45 i degrees while RM3 reports reading i at the angles of angles() (17, 50, 90, 150, 210,
+/// 270, 310, 343 degrees); a ray sees a shape only where it enters it, not one it starts inside.
 class ProximitySensor {
 public:
     static constexpr int kCount = 8;
@@ -30,6 +30,8 @@ public:
     static const std::array<double, kCount>& angles();
     /// Unit vectors at those angles.
     static const std::array<Vec2, kCount>& directions();
+    /// Unit vectors of the directions in which the rays are cast, robot frame.
+    static const std::array<Vec2, kCount>& rayDirections();
 
     using Readings = std::array<double, kCount>;
 

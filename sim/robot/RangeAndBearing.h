@@ -22,17 +22,24 @@ struct RabPacket {
     double bearing() const { return std::atan2(direction.y, direction.x); }
 };
 
-/// The range-and-bearing board (automode-reference.md §3.6): every robot broadcasts each step; a robot
-/// within range is heard unless its packet is lost, independently per packet.
+/// The range-and-bearing board: every robot broadcasts each step; a robot within range is heard unless its
+/// packet is lost (independently per packet) or another robot's body stands in the line of sight between
+/// the two boards (sim/README.md, "Range and bearing").
 class RangeAndBearing {
 public:
     static constexpr double kDefaultRange = 0.5;
     static constexpr double kDefaultLossProbability = 0.85;
 
-    explicit RangeAndBearing(double range = kDefaultRange, double lossProbability = kDefaultLossProbability);
+    /// occlusion: whether bodies block the line of sight (on in the reference; off only for tests).
+    explicit RangeAndBearing(double range = kDefaultRange, double lossProbability = kDefaultLossProbability,
+                             bool occlusion = true);
 
     double range() const { return range_; }
     double lossProbability() const { return loss_; }
+    bool occlusion() const { return occlusion_; }
+
+    /// Whether a body of `near` (the receiver's neighbours) hides `sender` (one of them) from the receiver.
+    static bool occluded(const Neighbour& sender, std::span<const Neighbour> near);
 
     /// The packets `self` receives this step from the robots in `near` (in their order), appended to out.
     void receive(const RobotBody& self, std::span<const Neighbour> near, RandomGenerator& rng,
@@ -41,6 +48,7 @@ public:
 private:
     double range_;
     double loss_;
+    bool occlusion_;
     std::uint64_t keepThreshold_; // a packet is kept when 64 random bits fall below this
 };
 

@@ -77,15 +77,32 @@ void TestArena::hexagonVerticesAndArea() {
 void TestArena::wallsPointInwards() {
     const Arena arena = Arena::paperHexagon();
     QCOMPARE(arena.walls().size(), std::size_t{6});
-    for (const Wall& w : arena.walls()) {
-        DTF_VERIFY_NEAR((w.b - w.a).length(), 1.0, 1e-12);
+    // The walls are 1 cm thick on the centre line (the reference's boxes): the inner faces stand 5 mm
+    // inside it, 0.861 m from the centre, and are 1 - 2 x 0.005 tan(30 deg) long.
+    DTF_VERIFY_NEAR(arena.wallThickness(), 0.01, 0.0);
+    QCOMPARE(arena.innerVertices().size(), std::size_t{6});
+    for (std::size_t i = 0; i < 6; ++i) {
+        const Wall& w = arena.walls()[i];
+        DTF_VERIFY_NEAR((w.b - w.a).length(), 1.0 - 0.01 / std::sqrt(3.0), 1e-12);
         DTF_VERIFY_NEAR(w.inwardNormal.length(), 1.0, 1e-12);
         DTF_VERIFY_NEAR(w.inwardNormal.dot(w.b - w.a), 0.0, 1e-12);
-        // The centre is an apothem (sqrt(3) / 2) inside every wall; both ends lie on it.
-        DTF_VERIFY_NEAR(w.signedDistance({0.0, 0.0}), kHalfSqrt3, 1e-12);
+        DTF_VERIFY_NEAR(w.signedDistance({0.0, 0.0}), kHalfSqrt3 - 0.005, 1e-12);
+        DTF_VERIFY_NEAR(w.signedDistance({0.0, 0.0}), 0.8610254, 1e-7);
         DTF_VERIFY_NEAR(w.signedDistance(w.a), 0.0, 1e-12);
         DTF_VERIFY_NEAR(w.signedDistance(w.b), 0.0, 1e-12);
+        // The inner corners: on the way from the centre to the vertices, 0.861 / cos(30 deg) out.
+        DTF_VERIFY_NEAR((arena.innerVertices()[i] - w.a).length(), 0.0, 1e-12);
+        DTF_VERIFY_NEAR(w.a.length(), (kHalfSqrt3 - 0.005) / kHalfSqrt3, 1e-12);
+        DTF_VERIFY_NEAR(w.a.cross(arena.vertices()[i]), 0.0, 1e-12);
     }
+    // A wall of no thickness has its inner face on the centre line.
+    const Arena thin(Arena::paperHexagonVertices(), 4, {}, WallSchedule{});
+    for (std::size_t i = 0; i < 6; ++i) {
+        DTF_VERIFY_NEAR((thin.walls()[i].a - thin.vertices()[i]).length(), 0.0, 0.0);
+        DTF_VERIFY_NEAR(thin.walls()[i].signedDistance({0.0, 0.0}), kHalfSqrt3, 1e-12);
+    }
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             Arena(Arena::paperHexagonVertices(), 4, {}, WallSchedule{}, 0.5, -0.01));
 }
 
 void TestArena::wallBlocks() {
@@ -97,13 +114,15 @@ void TestArena::wallBlocks() {
         QCOMPARE(blk.wall, static_cast<int>(b / 4));
         QCOMPARE(blk.position, static_cast<int>(b % 4));
         const Wall& w = arena.walls()[static_cast<std::size_t>(blk.wall)];
-        // Centre on the wall at 0.125, 0.375, 0.625, 0.875 m from its start vertex.
-        DTF_VERIFY_NEAR(w.signedDistance(blk.centre), 0.0, 1e-12);
-        DTF_VERIFY_NEAR((blk.centre - w.a).length(), 0.125 + 0.25 * blk.position, 1e-12);
-        // Two LEDs on the wall, 0.0625 m either side of the centre, 0.125 m apart.
+        const Vec2 start = arena.vertices()[static_cast<std::size_t>(blk.wall)];
+        // Centre on the wall's centre line at 0.125, 0.375, 0.625, 0.875 m from its start vertex.
+        DTF_VERIFY_NEAR(w.signedDistance(blk.centre), -0.005, 1e-12);
+        DTF_VERIFY_NEAR((blk.centre - start).length(), 0.125 + 0.25 * blk.position, 1e-12);
+        // Two LEDs 0.0625 m either side of the centre along the wall, 7.5 mm inwards of the centre line
+        // (2.5 mm in front of the inner face), 0.125 m apart.
         for (const Vec2& led : blk.leds) {
-            DTF_VERIFY_NEAR(w.signedDistance(led), 0.0, 1e-12);
-            DTF_VERIFY_NEAR((led - blk.centre).length(), 0.0625, 1e-12);
+            DTF_VERIFY_NEAR(w.signedDistance(led), 0.0025, 1e-12);
+            DTF_VERIFY_NEAR((led - blk.centre).length(), std::hypot(0.0625, 0.0075), 1e-12);
         }
         DTF_VERIFY_NEAR((blk.leds[0] - blk.leds[1]).length(), 0.125, 1e-12);
     }
@@ -133,10 +152,12 @@ void TestArena::signedDistanceToWalls_data() {
     QTest::addColumn<Vec2>("point");
     QTest::addColumn<double>("expected");
     const double s60 = kHalfSqrt3;
+    // Distances to the centre line; the inner faces are 5 mm nearer.
     QTest::newRow("centre") << Vec2{0.0, 0.0} << s60;
     QTest::newRow("0.1 inside the right vertex") << Vec2{0.9, 0.0} << 0.1 * s60;
     QTest::newRow("0.1 outside the right vertex") << Vec2{1.1, 0.0} << -0.1 * s60;
     QTest::newRow("near the top wall") << Vec2{0.0, 0.8} << s60 - 0.8;
+    QTest::newRow("within the top wall's thickness") << Vec2{0.0, 0.863} << s60 - 0.863;
     QTest::newRow("beyond the top wall") << Vec2{0.0, 0.9} << s60 - 0.9;
     QTest::newRow("half-way to the left vertex") << Vec2{-0.5, 0.0} << 0.5 * s60;
     QTest::newRow("vertex") << Vec2{0.5, s60} << 0.0;
@@ -147,22 +168,30 @@ void TestArena::signedDistanceToWalls() {
     QFETCH(Vec2, point);
     QFETCH(double, expected);
     const Arena arena = Arena::paperHexagon();
-    DTF_VERIFY_NEAR(arena.signedDistanceToWalls(point), expected, 1e-12);
-    if (std::abs(expected) > 1e-9) { // on the boundary either answer is right
-        QCOMPARE(arena.contains(point), expected > 0.0);
+    DTF_VERIFY_NEAR(arena.signedDistanceToOutline(point), expected, 1e-12);
+    DTF_VERIFY_NEAR(arena.signedDistanceToWalls(point), expected - 0.005, 1e-12);
+    if (std::abs(expected - 0.005) > 1e-9) { // on the boundary either answer is right
+        QCOMPARE(arena.contains(point), expected > 0.005);
+    }
+    // Pushed inside, a point ends at least the clearance from every inner face, and one already there stays.
+    const Vec2 in = arena.pushedInside(point, 0.035);
+    QVERIFY(arena.signedDistanceToWalls(in) >= 0.035 - 1e-12);
+    if (arena.signedDistanceToWalls(point) >= 0.035) {
+        QVERIFY(in == point);
     }
 }
 
 void TestArena::containsWithMargin() {
     const Arena arena = Arena::paperHexagon();
-    // (0, 0.8) is 0.0660 m from the top wall.
+    // (0, 0.8) is 0.0610 m from the top wall's inner face.
     QVERIFY(arena.contains({0.0, 0.8}, 0.035));
-    QVERIFY(arena.contains({0.0, 0.8}, 0.066));
-    QVERIFY(!arena.contains({0.0, 0.8}, 0.067));
+    QVERIFY(arena.contains({0.0, 0.8}, 0.061));
+    QVERIFY(!arena.contains({0.0, 0.8}, 0.062));
     QVERIFY(!arena.contains({0.0, 0.9}, 0.0));
-    QVERIFY(!arena.contains({1.0001, 0.0}));
-    QVERIFY(arena.contains({0.99, 0.0}, 0.0086));
-    QVERIFY(!arena.contains({0.99, 0.0}, 0.0087));
+    QVERIFY(!arena.contains({0.995, 0.0}));
+    // 0.99 on the x axis: 0.01 sin(60 deg) inside the centre line, 5 mm less to the faces.
+    QVERIFY(arena.contains({0.98, 0.0}, 0.0123));
+    QVERIFY(!arena.contains({0.98, 0.0}, 0.0124));
 }
 
 void TestArena::floorColours_data() {

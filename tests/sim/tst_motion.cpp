@@ -1,7 +1,9 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Differential drive and collisions: distances covered, turning rates, wheel noise, and a crowd pushing into
-// a corner that must stay inside the arena without robots overlapping.
+// Differential drive and collisions as the reference simulator has them: distances covered, turning rates,
+// wheel noise, the bounded drive force (a robot speeds up in 40 ms, pushes a stopped one at half speed and
+// cannot push two), friction, and a crowd pushing into a corner that must stay inside the arena with robots
+// overlapping no more than the reference's do.
 
 #include "SimTestSupport.h"
 #include "sim/Simulation.h"
@@ -59,15 +61,43 @@ private:
     Vec2 target_;
 };
 
+/// Each robot its own fixed wheel speeds (left, right).
+ControllerFactory wheels(std::vector<std::pair<double, double>> speeds) {
+    return [speeds](int i) {
+        const auto [l, r] = speeds[static_cast<std::size_t>(i)];
+        return dtf::test::drive(l, r)(i);
+    };
+}
+
+/// How far bodies may sink into each other or into a wall: one physics step's travel at full speed, 2.4 mm
+/// (contacts are found once shapes overlap, as in the reference, whose robots sink up to 1.9 mm into each
+/// other and 0.8 mm into its walls), and twice that for two robots meeting head-on at full speed.
+constexpr double kStepTravel = epuck::kMaxWheelSpeed * Simulation::kControlStep / 5;
+constexpr double kContactTolerance = kStepTravel + 0.0001;
+constexpr double kHeadOnTolerance = 2.0 * kStepTravel + 0.0001;
+
+/// Distance lost to the drive's bounded force when starting from rest at full speed: the speed grows by
+/// F / m per unit of time, one physics step at a time.
+double startUpLoss() {
+    const double h = Simulation::kControlStep / PhysicsSettings{}.substeps;
+    const double dv = epuck::kMaxDriveForce / epuck::kMass * h;
+    double lost = 0.0;
+    for (double v = dv; v < kV; v += dv) {
+        lost += (kV - v) * h;
+    }
+    return lost;
+}
+
 struct Crowding {
     double worstWallPenetration = -1.0; ///< largest (radius - distance to the nearest wall), m
     double worstOverlap = -1.0;         ///< largest (2 radius - centre distance), m
-    int badSteps = 0;                   ///< steps after which some robot broke the 1-mm tolerance
+    int badSteps = 0;                   ///< steps after which some robot broke the contact tolerance
     int firstBadStep = 0;
 };
 
-/// Steps `steps` times and checks after every step that no centre is closer than radius - 1 mm to a wall
-/// and no two centres are closer than 2 radius - 1 mm. Returns the worst values seen; warns once.
+/// Steps `steps` times and checks after every step that no centre is closer than radius - kContactTolerance
+/// to a wall and no two centres are closer than 2 radius - kContactTolerance. Returns the worst values seen;
+/// warns once.
 Crowding checkCrowd(Simulation& sim, int steps) {
     Crowding c;
     const double r = epuck::kBodyRadius;
@@ -79,7 +109,7 @@ Crowding checkCrowd(Simulation& sim, int steps) {
             const Vec2 p = robots[i].position;
             const double wall = sim.arena().signedDistanceToWalls(p);
             c.worstWallPenetration = std::max(c.worstWallPenetration, r - wall);
-            if (!sim.arena().contains(p, r - 0.001)) {
+            if (!sim.arena().contains(p, r - kContactTolerance)) {
                 if (c.badSteps == 0 && !bad) {
                     qWarning("first violation, step %d: robot %zu at (%.6f, %.6f) is %.2f mm from the walls",
                              s, i, p.x, p.y, 1000.0 * wall);
@@ -89,7 +119,7 @@ Crowding checkCrowd(Simulation& sim, int steps) {
             for (std::size_t j = 0; j < i; ++j) {
                 const double d = (robots[j].position - p).length();
                 c.worstOverlap = std::max(c.worstOverlap, 2.0 * r - d);
-                if (d < 2.0 * r - 0.001) {
+                if (d < 2.0 * r - kContactTolerance) {
                     if (c.badSteps == 0 && !bad) {
                         qWarning("first violation, step %d: robots %zu and %zu are %.2f mm apart", s, j, i,
                                  1000.0 * d);
@@ -120,7 +150,11 @@ private slots:
     void wheelNoise();
     void stopsAtWall_data();
     void stopsAtWall();
-    void headOnRobotsDoNotOverlap();
+    void physicsStepsAreTheOnesTheTolerancesAssume();
+    void headOnRobotsStopTouching();
+    void pushingAStoppedRobot();
+    void oneRobotCannotPushTwo();
+    void frictionDragsAPushedRobot();
     void crowdInCorner_data();
     void crowdInCorner();
     void randomWalkStaysInside();
@@ -139,7 +173,9 @@ void TestMotion::driveStraight_data() {
 void TestMotion::driveStraight() {
     QFETCH(Vec2, start);
     QFETCH(double, heading);
-    // 12 cm/s for 10 s (100 steps), noise off: 1.2 m.
+    // 12 cm/s for 10 s (100 steps), noise off: 1.2 m, less what the start from rest costs (0.9 mm: the
+    // drive's 1.5 N takes the 0.4-kg body to full speed in two physics steps of 20 ms, 7.5 then 12 cm/s).
+    DTF_VERIFY_NEAR(startUpLoss(), 0.0009, 1e-12);
     Simulation sim(Arena::paperHexagon(), placedRobots({{start, heading}}), drive(kV, kV));
     for (int s = 0; s < 100; ++s) {
         sim.step();
@@ -147,8 +183,8 @@ void TestMotion::driveStraight() {
     const Vec2 end = sim.robot(0).position;
     const double covered = (end - start).length();
     qInfo("covered %.6f m in 10 s", covered);
-    DTF_VERIFY_NEAR(covered, 1.2, 0.06); // the acceptance bound, 5 %
-    DTF_VERIFY_NEAR(covered, 1.2, 1e-4); // what a rigid-body step should give
+    DTF_VERIFY_NEAR(covered, 1.2, 0.06);                 // the acceptance bound, 5 %
+    DTF_VERIFY_NEAR(covered, 1.2 - startUpLoss(), 1e-5); // what the rigid-body steps should give
     // Straight: no drift off the line, no turning.
     const Vec2 u{std::cos(heading), std::sin(heading)};
     DTF_VERIFY_NEAR(u.cross(end - start), 0.0, 1e-5);
@@ -165,7 +201,7 @@ void TestMotion::wheelSpeedsAreClamped() {
     }
     QCOMPARE(sim.appliedWheelSpeeds()[0], kV);
     QCOMPARE(sim.appliedWheelSpeeds()[1], kV);
-    DTF_VERIFY_NEAR(sim.robot(0).position.x, -0.3 + 0.24, 1e-5);
+    DTF_VERIFY_NEAR(sim.robot(0).position.x, -0.3 + 0.24 - startUpLoss(), 1e-5);
     Simulation back(Arena::paperHexagon(), placedRobots({{{0.3, 0.0}, 0.0}}), drive(-1.0, -1.0));
     back.step();
     QCOMPARE(back.appliedWheelSpeeds()[0], -kV);
@@ -193,7 +229,7 @@ void TestMotion::driveBackwards() {
         sim.step();
     }
     DTF_VERIFY_NEAR(sim.robot(0).position.x, 0.3, 1e-5);
-    DTF_VERIFY_NEAR(sim.robot(0).position.y, 0.1 - 0.36, 1e-5);
+    DTF_VERIFY_NEAR(sim.robot(0).position.y, 0.1 - 0.36 + startUpLoss(), 1e-5);
 }
 
 void TestMotion::wheelNoise() {
@@ -237,8 +273,8 @@ void TestMotion::stopsAtWall_data() {
 void TestMotion::stopsAtWall() {
     QFETCH(Vec2, start);
     QFETCH(double, heading);
-    // Full speed into a wall for 20 s (about 2.4 m of wheel travel): the robot ends up touching the wall and
-    // never sinks into it by more than 1 mm.
+    // Full speed into a wall for 20 s (about 2.4 m of wheel travel): the robot ends up touching the wall's
+    // inner face and never sinks into it by more than the contact tolerance.
     Simulation sim(Arena::paperHexagon(), placedRobots({{start, heading}}), drive(kV, kV));
     double worst = -1.0;
     for (int s = 0; s < 200; ++s) {
@@ -249,13 +285,19 @@ void TestMotion::stopsAtWall() {
     const Vec2 end = sim.robot(0).position;
     qInfo("ends at (%.4f, %.4f), %.2f mm from the walls; worst penetration %.2f mm", end.x, end.y,
           1000.0 * sim.arena().signedDistanceToWalls(end), 1000.0 * worst);
-    QVERIFY2(sim.arena().contains(end, epuck::kBodyRadius - 0.001), "the robot is not inside the arena");
+    QVERIFY2(sim.arena().contains(end, epuck::kBodyRadius - kContactTolerance), "the robot is not inside");
     QVERIFY2(!sim.arena().contains(end, epuck::kBodyRadius + 0.002), "the robot did not reach the wall");
-    QVERIFY(worst <= 0.001);
+    QVERIFY(worst <= kContactTolerance);
 }
 
-void TestMotion::headOnRobotsDoNotOverlap() {
-    // Two robots 40 cm apart drive at each other at full speed and keep pushing (they may slide apart).
+void TestMotion::physicsStepsAreTheOnesTheTolerancesAssume() {
+    QCOMPARE(PhysicsSettings{}.substeps, 5);
+}
+
+void TestMotion::headOnRobotsStopTouching() {
+    // Two robots 40 cm apart drive at each other at full speed and keep pushing: equal drives, so they stop
+    // where they meet, touching, sunk into each other at the blow by no more than their approach in one
+    // physics step and then pushed apart to Box2D's slop.
     Simulation sim(Arena::paperHexagon(), placedRobots({{{-0.2, 0.0}, 0.0}, {{0.2, 0.0}, kPi}}),
                    drive(kV, kV));
     double worst = -1.0;
@@ -264,9 +306,73 @@ void TestMotion::headOnRobotsDoNotOverlap() {
         worst = std::max(worst,
                          2.0 * epuck::kBodyRadius - (sim.robot(0).position - sim.robot(1).position).length());
     }
-    qInfo("worst overlap %.2f mm", 1000.0 * worst);
-    QVERIFY(worst <= 0.001);
-    QVERIFY(worst >= -0.001); // they did meet
+    qInfo("worst overlap %.2f mm; ends at x = %.4f and %.4f", 1000.0 * worst, sim.robot(0).position.x,
+          sim.robot(1).position.x);
+    QVERIFY(worst <= kHeadOnTolerance);
+    QVERIFY(worst >= 0.0); // they did meet
+    QVERIFY(2.0 * epuck::kBodyRadius - (sim.robot(0).position - sim.robot(1).position).length() < 0.001);
+    DTF_VERIFY_NEAR(sim.robot(0).position.x, -epuck::kBodyRadius, kContactTolerance);
+    DTF_VERIFY_NEAR(sim.robot(1).position.x, epuck::kBodyRadius, kContactTolerance);
+    DTF_VERIFY_NEAR(sim.robot(0).position.y, 0.0, 1e-6);
+}
+
+void TestMotion::pushingAStoppedRobot() {
+    // A robot drives into one whose wheels stand still. The stopped one's drive resists with the same
+    // 1.5 N the pusher pushes with, so after the blow (an inelastic collision of equal masses) the pair
+    // moves on at about half speed, as in the reference: 6 cm/s.
+    Simulation sim(Arena::paperHexagon(), placedRobots({{{-0.3, 0.0}, 0.0}, {{0.0, 0.0}, 0.0}}),
+                   wheels({{kV, kV}, {0.0, 0.0}}));
+    for (int s = 0; s < 30; ++s) { // meet after about 2.0 s
+        sim.step();
+    }
+    const Vec2 at = sim.robot(1).position;
+    QVERIFY(at.x > 0.0);
+    for (int s = 0; s < 20; ++s) {
+        sim.step();
+    }
+    const double speed = (sim.robot(1).position.x - at.x) / 2.0;
+    qInfo("pushed at %.4f m/s", speed);
+    DTF_VERIFY_NEAR(speed, 0.5 * kV, 0.1 * kV);
+    DTF_VERIFY_NEAR(sim.robot(1).position.x - sim.robot(0).position.x, 2.0 * epuck::kBodyRadius,
+                    kContactTolerance);
+}
+
+void TestMotion::oneRobotCannotPushTwo() {
+    // One robot against a row of two stopped ones: its 1.5 N against their 3 N. The row gives way a little
+    // at the blow and then stands: the pusher is stopped.
+    Simulation sim(Arena::paperHexagon(),
+                   placedRobots({{{-0.3, 0.0}, 0.0}, {{0.0, 0.0}, 0.0}, {{0.0701, 0.0}, 0.0}}),
+                   wheels({{kV, kV}, {0.0, 0.0}, {0.0, 0.0}}));
+    for (int s = 0; s < 40; ++s) {
+        sim.step();
+    }
+    const double at = sim.robot(2).position.x;
+    for (int s = 0; s < 30; ++s) {
+        sim.step();
+    }
+    qInfo("the row gave way %.2f mm at the blow, then %.3f mm in 3 s", 1000.0 * (at - 0.0701),
+          1000.0 * (sim.robot(2).position.x - at));
+    QVERIFY(at - 0.0701 < 0.02);
+    DTF_VERIFY_NEAR(sim.robot(2).position.x, at, 0.0005);
+    QVERIFY(sim.robot(0).position.x > -2.0 * epuck::kBodyRadius - 0.02); // the pusher did arrive
+}
+
+void TestMotion::frictionDragsAPushedRobot() {
+    // A robot drives past a stopped one, offset sideways so that it strikes it 45 degrees off centre.
+    // Without friction the stopped one could only be pushed along the line of centres (45 degrees); the
+    // bodies' friction (0.49) drags it along the pusher's way too, so it leaves at a smaller angle.
+    const double offset = 2.0 * epuck::kBodyRadius * std::sin(kPi / 4);
+    Simulation sim(Arena::paperHexagon(), placedRobots({{{-0.3, offset}, 0.0}, {{0.0, 0.0}, 0.0}}),
+                   wheels({{kV, kV}, {0.0, 0.0}}));
+    for (int s = 0; s < 40; ++s) {
+        sim.step();
+    }
+    const Vec2 moved = sim.robot(1).position;
+    const double angle = std::atan2(-moved.y, moved.x);
+    qInfo("pushed %.2f mm, at %.1f degrees below the pusher's way", 1000.0 * moved.length(),
+          angle * 180 / kPi);
+    QVERIFY(moved.length() > 0.001);
+    QVERIFY(angle > 0.0 && angle < kPi / 4 - 0.05);
 }
 
 void TestMotion::crowdInCorner_data() {

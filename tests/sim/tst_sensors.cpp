@@ -45,8 +45,8 @@ RobotBody facingWall(const Arena& arena, int wall, int sensor, double gap, doubl
     const Vec2 ray = -n * std::cos(incidence) + along * std::sin(incidence);
     const Vec2 origin = (w.a + w.b) * 0.5 + n * gap;
     const Vec2 centre = origin - ray * ProximitySensor::kRingRadius;
-    const double heading =
-        normalizeAngle(ray.angle() - ProximitySensor::angles()[static_cast<std::size_t>(sensor)]);
+    const double heading = normalizeAngle(
+        ray.angle() - ProximitySensor::rayDirections()[static_cast<std::size_t>(sensor)].angle());
     return body(centre, heading);
 }
 
@@ -156,6 +156,7 @@ private slots:
     void proximityRobotInFront_data();
     void proximityRobotInFront();
     void proximityInSimulation();
+    void proximityRayStartingInsideABody();
     void proximityNoise();
 
     // Range-and-bearing.
@@ -164,6 +165,7 @@ private slots:
     void rabBearingInReceiverFrame();
     void rabLossRate();
     void rabInSimulation();
+    void rabLineOfSight();
     void rabMessageBuffer();
 
     // Neighbours.
@@ -176,8 +178,9 @@ private slots:
     void cameraSeesGreenBlocksAlways();
     void cameraSeesLitRobot();
     void cameraDoesNotSeeUnlitRobot();
-    void cameraDoesNotSeeBehindRobot();
-    void cameraWallBlocksHiddenByRobot();
+    void cameraSeesOverRobots();
+    void cameraWallLedsHiddenOnlyNearTheirEnd_data();
+    void cameraWallLedsHiddenOnlyNearTheirEnd();
     void cameraRange_data();
     void cameraRange();
     void cameraWallRange();
@@ -398,7 +401,15 @@ void TestSensors::proximityAngles() {
         const Vec2 u = ProximitySensor::directions()[static_cast<std::size_t>(i)];
         DTF_VERIFY_NEAR(u.x, std::cos(a), 1e-15);
         DTF_VERIFY_NEAR(u.y, std::sin(a), 1e-15);
+        // The rays are cast where the reference's ring casts them: 11.25 + 45 i degrees, not at the
+        // reported angles (up to 40 degrees apart, for sensor 6).
+        const Vec2 ray = ProximitySensor::rayDirections()[static_cast<std::size_t>(i)];
+        DTF_VERIFY_NEAR(ray.angle(), normalizeAngle(degrees(11.25 + 45.0 * i)), 1e-12);
+        DTF_VERIFY_NEAR(ray.length(), 1.0, 1e-15);
     }
+    DTF_VERIFY_NEAR(
+        normalizeAngle(ProximitySensor::rayDirections()[6].angle() - ProximitySensor::angles()[6]),
+        degrees(-78.75 + 50.0), degrees(0.1));
 }
 
 void TestSensors::proximityWallStraight_data() {
@@ -428,7 +439,7 @@ void TestSensors::proximityWallStraight() {
     // Sensors facing away from the wall (or along it) see nothing.
     const Vec2 n = arena.walls()[static_cast<std::size_t>(wall)].inwardNormal;
     for (int j = 0; j < 8; ++j) {
-        const Vec2 u = ProximitySensor::directions()[static_cast<std::size_t>(j)].rotated(robot.heading);
+        const Vec2 u = ProximitySensor::rayDirections()[static_cast<std::size_t>(j)].rotated(robot.heading);
         if (u.dot(n) >= -1e-9) {
             QCOMPARE(r[static_cast<std::size_t>(j)], 0.0);
         }
@@ -499,7 +510,7 @@ void TestSensors::proximityRobotInFront() {
     QFETCH(double, lateral);
     const Arena arena = Arena::paperHexagon();
     const RobotBody self = body({0.1, -0.2}, 0.3 * sensor - 1.0);
-    const Vec2 u = ProximitySensor::directions()[static_cast<std::size_t>(sensor)].rotated(self.heading);
+    const Vec2 u = ProximitySensor::rayDirections()[static_cast<std::size_t>(sensor)].rotated(self.heading);
     const Vec2 side{-u.y, u.x};
     const double along = ProximitySensor::kRingRadius + gap + epuck::kBodyRadius;
     const std::vector<RobotBody> robots = {self, body(self.position + u * along + side * lateral, 2.0)};
@@ -519,30 +530,35 @@ void TestSensors::proximityRobotInFront() {
     proximity.read(self, near, arena, rng, out);
     DTF_VERIFY_NEAR(out[static_cast<std::size_t>(sensor)], expected, 1e-9);
     for (int j = 0; j < 8; ++j) {
-        if (ProximitySensor::directions()[static_cast<std::size_t>(j)].rotated(self.heading).dot(u) <= 0.0) {
+        if (ProximitySensor::rayDirections()[static_cast<std::size_t>(j)].rotated(self.heading).dot(u) <=
+            0.0) {
             QCOMPARE(out[static_cast<std::size_t>(j)], 0.0); // facing away from the other robot
         }
     }
 }
 
 void TestSensors::proximityInSimulation() {
-    // Robot 0 with its left sensor (90 deg) 2 cm below the top wall; robot 1 seen by robot 2's front sensor.
-    const double h = kHalfSqrt3;
+    // Robot 0, heading 0, 5.6 cm below the top wall's inner face: its rays at 101.25 and 56.25 degrees
+    // (sensors 2 and 1) reach the wall; robot 1 is seen by robot 2's front ray (sensor 0, 11.25 degrees).
+    const double face = kHalfSqrt3 - 0.005;
     const Vec2 r2{-0.3, 0.0};
     const Vec2 r1 = r2 + Vec2::polar(ProximitySensor::kRingRadius + 0.03 + epuck::kBodyRadius,
-                                     ProximitySensor::angles()[0] + 0.5);
-    Simulation sim(Arena::paperHexagon(),
-                   placedRobots({{{0.1, h - 0.036 - 0.02}, 0.0}, {r1, 1.0}, {r2, 0.5}}), standStill());
+                                     ProximitySensor::rayDirections()[0].angle() + 0.5);
+    Simulation sim(Arena::paperHexagon(), placedRobots({{{0.1, face - 0.056}, 0.0}, {r1, 1.0}, {r2, 0.5}}),
+                   standStill());
     sim.step();
     const auto& r = sim.referenceModel(0).proximityReadings();
-    DTF_VERIFY_NEAR(r[2], ProximitySensor::valueAtDistance(0.02), 1e-9);
-    // Sensor 1 (50 deg) meets the wall after (5.6 cm - 3.6 cm sin 50) / sin 50.
-    const double s50 = std::sin(ProximitySensor::angles()[1]);
-    DTF_VERIFY_NEAR(r[1], ProximitySensor::valueAtDistance((0.056 - 0.036 * s50) / s50), 1e-9);
+    for (int j : {1, 2}) {
+        const double up = ProximitySensor::rayDirections()[static_cast<std::size_t>(j)].y;
+        DTF_VERIFY_NEAR(r[static_cast<std::size_t>(j)],
+                        ProximitySensor::valueAtDistance((0.056 - ProximitySensor::kRingRadius * up) / up),
+                        1e-9);
+    }
+    // The ray at 146.25 degrees meets the wall 6.5 cm out, beyond its 5 cm; the others point away.
     for (int j : {0, 3, 4, 5, 6, 7}) {
         QCOMPARE(r[static_cast<std::size_t>(j)], 0.0);
     }
-    // RM3's proximity vector: the sum of (reading, angle), clipped to length 1.
+    // RM3's proximity vector: the sum of (reading, reported angle), clipped to length 1.
     Vec2 sum;
     for (int j = 0; j < 8; ++j) {
         sum += ProximitySensor::directions()[static_cast<std::size_t>(j)] * r[static_cast<std::size_t>(j)];
@@ -557,6 +573,34 @@ void TestSensors::proximityInSimulation() {
 
     DTF_VERIFY_NEAR(sim.referenceModel(2).proximityReadings()[0], ProximitySensor::valueAtDistance(0.03),
                     1e-9);
+}
+
+void TestSensors::proximityRayStartingInsideABody() {
+    // As in the reference's ray queries, a shape is hit only where the ray enters it.
+    const Arena arena = Arena::paperHexagon();
+    const ProximitySensor proximity(0.0);
+    RandomGenerator rng(1);
+    const Vec2 ray = ProximitySensor::rayDirections()[0];
+    // The ring is 1 mm outside the body, so a robot touching another starts its ray 1 mm inside it: only
+    // a gap of more than 1 mm lets the ray straight at it see it.
+    for (const auto& [gap, expected] : {std::pair{-0.002, 0.0}, std::pair{0.0, 0.0}, std::pair{0.0009, 0.0},
+                                        std::pair{0.0015, ProximitySensor::valueAtDistance(0.0005)}}) {
+        const std::vector<RobotBody> robots = {body({0.0, 0.0}, 0.0),
+                                               body(ray * (2.0 * epuck::kBodyRadius + gap), 0.0)};
+        ProximitySensor::Readings out{};
+        proximity.read(robots[0], neighboursOf(robots, 0), arena, rng, out);
+        DTF_VERIFY_NEAR(out[0], expected, 1e-9);
+    }
+    // Nor does a ray that starts beyond a wall's inner face (a robot pushed 2 mm into the wall).
+    const Wall& top = arena.walls()[1];
+    const RobotBody pressed = body(top.inwardNormal * (top.offset + epuck::kBodyRadius - 0.002),
+                                   kPi / 2 - ProximitySensor::rayDirections()[2].angle());
+    ProximitySensor::Readings out{};
+    proximity.read(pressed, {}, arena, rng, out);
+    QCOMPARE(out[2], 0.0);
+    // Its neighbour ray, 45 degrees aside, starts 7.5 mm before the face and sees it.
+    const double start = 0.033 - ProximitySensor::kRingRadius * std::cos(kPi / 4);
+    DTF_VERIFY_NEAR(out[1], ProximitySensor::valueAtDistance(start / std::cos(kPi / 4)), 1e-9);
 }
 
 void TestSensors::proximityNoise() {
@@ -678,7 +722,8 @@ void TestSensors::rabLossRate() {
 
 void TestSensors::rabInSimulation() {
     // A random walk of 20 robots with the reference's loss (0.85): every packet comes from a robot within
-    // 0.5 m at sensing time, with its true range and bearing, and 15 % of the opportunities get through.
+    // 0.5 m at sensing time and in line of sight, with its true range and bearing, and 15 % of those
+    // opportunities get through.
     for (double loss : {0.85, 0.0}) {
         SimulationSettings settings;
         settings.seed = 11;
@@ -692,10 +737,26 @@ void TestSensors::rabInSimulation() {
                 const ReferenceModel3& rm3 = sim.referenceModel(i);
                 const Pose& self = before[static_cast<std::size_t>(i)];
                 int inRange = 0;
+                std::set<int> visible;
                 for (int j = 0; j < sim.robotCount(); ++j) {
-                    const double d = (before[static_cast<std::size_t>(j)].position - self.position).length();
-                    if (j != i && d <= RangeAndBearing::kDefaultRange) {
+                    const Vec2 sender = before[static_cast<std::size_t>(j)].position;
+                    const double d = (sender - self.position).length();
+                    if (j == i || d > RangeAndBearing::kDefaultRange) {
+                        continue;
+                    }
+                    // Hidden when the line from the sender enters a third body before the receiver's.
+                    const Vec2 u = (self.position - sender) / d;
+                    bool hidden = false;
+                    for (int k = 0; k < sim.robotCount(); ++k) {
+                        const Vec2 c = before[static_cast<std::size_t>(k)].position - sender;
+                        const double along = c.dot(u), across = std::abs(c.cross(u));
+                        const double r = epuck::kBodyRadius;
+                        hidden |= k != i && k != j && c.length() > r && across < r &&
+                                  along - std::sqrt(r * r - across * across) < d - r && along > 0.0;
+                    }
+                    if (!hidden) {
                         ++inRange;
+                        visible.insert(j);
                     }
                 }
                 QCOMPARE(rm3.neighbourCount(), static_cast<int>(rm3.packets().size()));
@@ -705,6 +766,7 @@ void TestSensors::rabInSimulation() {
                 std::set<int> senders;
                 for (const RabPacket& p : rm3.packets()) {
                     QVERIFY(p.sender != i && senders.insert(p.sender).second);
+                    QVERIFY(visible.count(p.sender) == 1);
                     const Vec2 d = before[static_cast<std::size_t>(p.sender)].position - self.position;
                     QVERIFY(d.length() <= 0.5);
                     DTF_VERIFY_NEAR(p.rangeCm, d.length() * 100.0 - 7.0, 1e-9);
@@ -721,6 +783,50 @@ void TestSensors::rabInSimulation() {
         QVERIFY(opportunities > 15000);
         DTF_VERIFY_NEAR(fraction, 1.0 - loss, 0.01);
     }
+}
+
+void TestSensors::rabLineOfSight() {
+    // The boards sit 5.2 cm high, below every body's top: a body between two robots blocks their messages,
+    // one beside the line does not; with occlusion off (tests only) everything in range is heard.
+    const RobotBody receiver = body({0.0, 0.0}, 0.3);
+    std::vector<RobotBody> robots = {receiver, body({0.3, 0.0}, 0.0), body({0.15, 0.0}, 1.0)};
+    const auto heard = [&](bool occlusion) {
+        std::vector<RabPacket> packets;
+        RandomGenerator rng(3);
+        RangeAndBearing(0.5, 0.0, occlusion).receive(receiver, neighboursOf(robots, 0), rng, packets);
+        std::set<int> senders;
+        for (const RabPacket& p : packets) {
+            senders.insert(p.sender);
+        }
+        return senders;
+    };
+    QCOMPARE(heard(true), (std::set<int>{2}));
+    QCOMPARE(heard(false), (std::set<int>{1, 2}));
+    QVERIFY(RangeAndBearing::occluded(neighboursOf(robots, 0)[0], neighboursOf(robots, 0)));
+    // 3.4 cm aside the line still blocks (a disc of 3.5 cm), 3.6 cm aside does not.
+    robots[2].position = {0.15, 0.034};
+    QCOMPARE(heard(true), (std::set<int>{2}));
+    robots[2].position = {0.15, 0.036};
+    QCOMPARE(heard(true), (std::set<int>{1, 2}));
+    // A body beyond the sender blocks nothing (but is itself hidden by the sender), nor one behind the
+    // receiver.
+    robots[2].position = {0.4, 0.0};
+    QCOMPARE(heard(true), (std::set<int>{1}));
+    robots[2].position = {-0.1, 0.0};
+    QCOMPARE(heard(true), (std::set<int>{1, 2}));
+    // In a row of touching robots each hears only its neighbours: the inner ones hide the rest.
+    std::vector<RobotBody> row;
+    for (int k = 0; k < 5; ++k) {
+        row.push_back(body({0.0701 * k, 0.0}, 0.0));
+    }
+    std::vector<RabPacket> packets;
+    RandomGenerator rng(3);
+    RangeAndBearing(0.5, 0.0).receive(row[2], neighboursOf(row, 2), rng, packets);
+    std::set<int> senders;
+    for (const RabPacket& p : packets) {
+        senders.insert(p.sender);
+    }
+    QCOMPARE(senders, (std::set<int>{1, 3}));
 }
 
 void TestSensors::rabMessageBuffer() {
@@ -749,17 +855,23 @@ void TestSensors::rabMessageBuffer() {
 
 void TestSensors::cameraConstants() {
     QCOMPARE(OmnidirectionalCamera::kHeight, 0.122);
-    QCOMPARE(OmnidirectionalCamera::kRange, 0.335);
+    // The reference's ground half-range: camera height x tan(70 deg).
+    DTF_VERIFY_NEAR(OmnidirectionalCamera::kHalfRange, 0.122 * std::tan(70.0 * kPi / 180.0), 1e-5);
     QCOMPARE(OmnidirectionalCamera::kMinimumDistance, 0.06);
-    // sqrt(0.335^2 - (0.122 - h)^2) for wall LEDs (6.7 cm) and robot LEDs (7.65 cm).
-    DTF_VERIFY_NEAR(OmnidirectionalCamera::horizontalRange(Arena::kLedHeight), 0.330454, 1e-6);
-    DTF_VERIFY_NEAR(OmnidirectionalCamera::horizontalRange(epuck::kLedHeight), 0.331896, 1e-6);
+    // Wall LEDs 2.5 mm in front of the inner faces, which are 5 mm inside the centre line.
+    const Arena arena = Arena::paperHexagon();
+    for (const WallBlock& b : arena.blocks()) {
+        for (const Vec2& led : b.leds) {
+            DTF_VERIFY_NEAR(arena.signedDistanceToWalls(led), Arena::kLedInset, 1e-12);
+        }
+    }
 }
 
 void TestSensors::cameraSeesWallColourChangeAt60s() {
-    // 16.6 cm below the top wall (blocks 4-7, red then blue) the camera sees the four LEDs at x = +-6.25 cm
-    // and +-18.75 cm; the next ones (+-31.25 cm) are 35.4 cm away.
-    const double gap = kHalfSqrt3 - 0.7;
+    // 15.85 cm below the LEDs of the top wall (blocks 4-7, red then blue), the square reaches the six LEDs
+    // at x = +-6.25, +-18.75 and +-31.25 cm (all within 33.5 cm sideways); the top wall's LEDs are 7.5 mm
+    // inside its centre line.
+    const double ledY = kHalfSqrt3 - 0.0075;
     Simulation sim(Arena::paperHexagon(), placedRobots({{{0.0, 0.7}, 0.3}}), standStill());
     for (int k = 0; k < 650; ++k) {
         const int before = sim.stepsDone();
@@ -769,41 +881,38 @@ void TestSensors::cameraSeesWallColourChangeAt60s() {
         const ReferenceModel3& rm3 = sim.referenceModel(0);
         QCOMPARE(sim.blockColours()[5], expected);
         QCOMPARE(sim.blockColours()[0], Colour::Green);
-        QCOMPARE(rm3.colourBlobCount(expected), 4);
+        QCOMPARE(rm3.colourBlobCount(expected), 6);
         QCOMPARE(rm3.colourBlobCount(other), 0);
         QCOMPARE(rm3.colourBlobCount(Colour::Green), 0);
-        QCOMPARE(static_cast<int>(rm3.blobs().size()), 4);
+        QCOMPARE(static_cast<int>(rm3.blobs().size()), 6);
         if (k == 0 || k == 599 || k == 600) {
             const RobotBody& self = sim.robot(0);
-            for (double x : {-0.1875, -0.0625, 0.0625, 0.1875}) {
-                const ExpectedBlob e = expectedBlob(self, {x, kHalfSqrt3});
+            for (double x : {-0.3125, -0.1875, -0.0625, 0.0625, 0.1875, 0.3125}) {
+                const ExpectedBlob e = expectedBlob(self, {x, ledY});
                 QVERIFY2(hasBlob(rm3.blobs(), expected, e, 1e-5), qPrintable(QString::number(x)));
             }
-            DTF_VERIFY_NEAR(std::min_element(rm3.blobs().begin(), rm3.blobs().end(),
-                                             [](const CameraBlob& a, const CameraBlob& b) {
-                                                 return a.distanceCm < b.distanceCm;
-                                             })
-                                ->distanceCm,
-                            100.0 * std::hypot(0.0625, gap), 1e-6);
         }
     }
 }
 
 void TestSensors::cameraSeesGreenBlocksAlways() {
-    // 20 cm left of the vertex (1, 0): three LEDs on each of its walls (blocks 0, 1, 22, 23) are within
-    // range.
+    // 20 cm left of the vertex (1, 0): three LEDs on each of its walls (blocks 0, 1, 22, 23) lie in the
+    // square; the fourth ones are 37 cm above and below.
     const Arena arena = Arena::paperHexagon();
     std::vector<Colour> colours(arena.blocks().size());
     const std::vector<RobotBody> robots = {body({0.8, 0.0}, 0.0)};
+    const Vec2 upper{-kHalfSqrt3, -0.5}, lower{-kHalfSqrt3, 0.5}; // the walls' inward normals
     for (double t : {0.0, 59.9, 60.0, 119.9}) {
         arena.schedule().coloursAt(t, colours.data(), static_cast<int>(colours.size()));
         const std::vector<CameraBlob> blobs = look(robots, 0, arena, colours);
         QCOMPARE(countColour(blobs, Colour::Green), 6);
         QCOMPARE(static_cast<int>(blobs.size()), 6);
         for (double s : {0.0625, 0.1875, 0.3125}) {
-            QVERIFY(hasBlob(blobs, Colour::Green, expectedBlob(robots[0], {1.0 - 0.5 * s, kHalfSqrt3 * s}),
+            QVERIFY(hasBlob(blobs, Colour::Green,
+                            expectedBlob(robots[0], Vec2{1.0 - 0.5 * s, kHalfSqrt3 * s} + upper * 0.0075),
                             1e-9));
-            QVERIFY(hasBlob(blobs, Colour::Green, expectedBlob(robots[0], {1.0 - 0.5 * s, -kHalfSqrt3 * s}),
+            QVERIFY(hasBlob(blobs, Colour::Green,
+                            expectedBlob(robots[0], Vec2{1.0 - 0.5 * s, -kHalfSqrt3 * s} + lower * 0.0075),
                             1e-9));
         }
     }
@@ -830,72 +939,92 @@ void TestSensors::cameraDoesNotSeeUnlitRobot() {
     QCOMPARE(static_cast<int>(look(robots, 0, arena, Colour::Red).size()), 0);
 }
 
-void TestSensors::cameraDoesNotSeeBehindRobot() {
+void TestSensors::cameraSeesOverRobots() {
+    // Robot LEDs (7.65 cm) stand above every body's top (7.6 cm) and the camera looks down on them from
+    // 12.2 cm: no robot ever hides another's LEDs, not even one right in between, nor a crowd.
     const Arena arena = Arena::paperHexagon();
-    // Observer at the origin, an unlit robot at 10 cm, a magenta robot at 22 cm right behind it.
     std::vector<RobotBody> robots = {body({0.0, 0.0}, 0.0), body({0.22, 0.0}, kPi, Colour::Magenta),
-                                     body({0.1, 0.0}, 0.0)};
-    QCOMPARE(static_cast<int>(look(robots, 0, arena, Colour::Red).size()), 0);
-    // The robot in between lights up: its own LEDs are seen, the one behind it still not.
-    robots[2].led = Colour::Yellow;
-    std::vector<CameraBlob> blobs = look(robots, 0, arena, Colour::Red);
-    QCOMPARE(countColour(blobs, Colour::Yellow), 3);
-    QCOMPARE(countColour(blobs, Colour::Magenta), 0);
-    // Moved 7 cm sideways it no longer hides the magenta robot.
-    robots[2].position = {0.1, 0.07};
-    blobs = look(robots, 0, arena, Colour::Red);
-    QCOMPARE(countColour(blobs, Colour::Magenta), 3);
-    QCOMPARE(countColour(blobs, Colour::Yellow), 3);
-    // The emitter never hides its own LEDs, even those on its far side.
-    robots.pop_back();
+                                     body({0.1, 0.0}, 0.0), body({0.145, 0.02}, 1.0),
+                                     body({0.145, -0.05}, 2.0)};
     QCOMPARE(countColour(look(robots, 0, arena, Colour::Red), Colour::Magenta), 3);
+    robots[2].led = Colour::Yellow;
+    const std::vector<CameraBlob> blobs = look(robots, 0, arena, Colour::Red);
+    QCOMPARE(countColour(blobs, Colour::Yellow), 3);
+    QCOMPARE(countColour(blobs, Colour::Magenta), 3);
 }
 
-void TestSensors::cameraWallBlocksHiddenByRobot() {
+void TestSensors::cameraWallLedsHiddenOnlyNearTheirEnd_data() {
+    QTest::addColumn<double>("along");
+    QTest::addColumn<double>("aside");
+    QTest::addColumn<bool>("hidden");
+    // A wall LED 30 cm ahead and 30 cm to the left (42.4 cm), a robot near the line of sight, `along`
+    // metres from the camera and `aside` metres to its right. The line is below the bodies' top only
+    // beyond 83.6 % of its length (35.5 cm): a robot must be entered there.
+    QTest::newRow("on the line, half way: passed over") << 0.20 << 0.0 << false;
+    QTest::newRow("on the line at 38 cm: entered at 34.3 cm, still above") << 0.378 << 0.0 << false;
+    QTest::newRow("grazing at 41.2 cm: entered at 40.4 cm, below its top") << 0.412 << 0.034 << true;
+    QTest::newRow("grazing at 37 cm: entered at 36.2 cm, below its top") << 0.37 << 0.034 << true;
+    QTest::newRow("4 cm aside: missed") << 0.40 << 0.04 << false;
+}
+
+void TestSensors::cameraWallLedsHiddenOnlyNearTheirEnd() {
+    QFETCH(double, along);
+    QFETCH(double, aside);
+    QFETCH(bool, hidden);
+    const Vec2 led{0.3, 0.3};
+    const Vec2 u = led / led.length();
+    const Vec2 right{u.y, -u.x};
+    QCOMPARE(OmnidirectionalCamera::hidesWallLed(u * along + right * aside, led), hidden);
+    // The same in a whole capture: the LED of the top wall at x = 6.25 cm, seen from 30 cm below and 30 cm
+    // to its left, with that robot placed (walls red).
     const Arena arena = Arena::paperHexagon();
-    std::vector<RobotBody> robots = {body({0.0, 0.6}, 0.0)};
-    QCOMPARE(countColour(look(robots, 0, arena, Colour::Red), Colour::Red), 4);
-    // An unlit robot 10 cm closer to the wall hides the two middle LEDs (x = +-6.25 cm).
-    robots.push_back(body({0.0, 0.7}, 0.0));
-    const std::vector<CameraBlob> blobs = look(robots, 0, arena, Colour::Red);
-    QCOMPARE(countColour(blobs, Colour::Red), 2);
-    QVERIFY(hasBlob(blobs, Colour::Red, expectedBlob(robots[0], {0.1875, kHalfSqrt3}), 1e-9));
-    QVERIFY(hasBlob(blobs, Colour::Red, expectedBlob(robots[0], {-0.1875, kHalfSqrt3}), 1e-9));
+    const Vec2 wallLed{0.0625, kHalfSqrt3 - 0.0075};
+    const Vec2 camera = wallLed - led;
+    std::vector<RobotBody> robots = {body(camera, 0.0)};
+    const ExpectedBlob e = expectedBlob(robots[0], wallLed);
+    QVERIFY(hasBlob(look(robots, 0, arena, Colour::Red), Colour::Red, e, 1e-9));
+    robots.push_back(body(camera + u * along + right * aside, 0.0));
+    QCOMPARE(!hasBlob(look(robots, 0, arena, Colour::Red), Colour::Red, e, 1e-9), hidden);
 }
 
 void TestSensors::cameraRange_data() {
-    QTest::addColumn<double>("x");
+    QTest::addColumn<Vec2>("offset");
     QTest::addColumn<int>("expected");
-    // Emitter heading 0 on the x axis: its rear LED at x - 3.6 cm, the front ones at (x + 1.8, +-3.12) cm.
-    QTest::newRow("20 cm: all three") << 0.20 << 3;
-    QTest::newRow("30 cm: all three (front LEDs at 31.95 cm)") << 0.30 << 3;
-    QTest::newRow("33 cm: rear LED only (front at 34.9 cm)") << 0.33 << 1;
-    QTest::newRow("36.7 cm: rear LED at 33.1 cm") << 0.367 << 1;
-    QTest::newRow("36.85 cm: rear LED at 33.25 cm, 3-D 33.56 cm") << 0.3685 << 0;
-    QTest::newRow("40 cm: nothing") << 0.40 << 0;
+    // Emitter heading 0: its rear LED 3.6 cm behind its centre, the front ones at (+1.8, +-3.12) cm. The
+    // camera sees LEDs less than 33.52 cm away along each world axis: a square.
+    QTest::newRow("20 cm ahead: all three") << Vec2{0.20, 0.0} << 3;
+    QTest::newRow("30 cm: all three (front LEDs at 31.8 cm)") << Vec2{0.30, 0.0} << 3;
+    QTest::newRow("33 cm: rear LED only (front at 34.8 cm)") << Vec2{0.33, 0.0} << 1;
+    QTest::newRow("37 cm: rear LED at 33.4 cm") << Vec2{0.37, 0.0} << 1;
+    QTest::newRow("37.2 cm: rear LED at 33.6 cm") << Vec2{0.372, 0.0} << 0;
+    QTest::newRow("diagonal 30 + 30 cm: all three, 40-46 cm away") << Vec2{0.30, 0.30} << 3;
+    QTest::newRow("diagonal 32 + 32 cm: rear LED only, 42.6 cm away") << Vec2{0.32, 0.32} << 1;
+    QTest::newRow("31 cm left and up: one front LED only") << Vec2{-0.31, 0.31} << 1;
 }
 
 void TestSensors::cameraRange() {
-    QFETCH(double, x);
+    QFETCH(Vec2, offset);
     QFETCH(int, expected);
     const Arena arena = Arena::paperHexagon();
-    const std::vector<RobotBody> robots = {body({-0.2, 0.0}, 0.0), body({-0.2 + x, 0.0}, 0.0, Colour::Green)};
+    const std::vector<RobotBody> robots = {body({-0.1, -0.1}, 0.0),
+                                           body(Vec2{-0.1, -0.1} + offset, 0.0, Colour::Green)};
     const std::vector<CameraBlob> blobs = look(robots, 0, arena, Colour::Off);
     QCOMPARE(countColour(blobs, Colour::Green), expected);
-    for (const CameraBlob& b : blobs) {
-        QVERIFY(b.distanceCm <= 100.0 * OmnidirectionalCamera::horizontalRange(epuck::kLedHeight));
+    for (const Vec2& led : ledsOf(robots[1])) {
+        const Vec2 q = led - robots[0].position;
+        const bool inSquare = std::abs(q.x) < OmnidirectionalCamera::kHalfRange &&
+                              std::abs(q.y) < OmnidirectionalCamera::kHalfRange;
+        QCOMPARE(hasBlob(blobs, Colour::Green, expectedBlob(robots[0], led), 1e-9), inSquare);
     }
 }
 
 void TestSensors::cameraWallRange() {
     const Arena arena = Arena::paperHexagon();
-    const double range = OmnidirectionalCamera::horizontalRange(Arena::kLedHeight); // 33.05 cm
-    // Straight in from the LED at (0.0625, h): seen from 33.0 cm, not from 33.1 cm.
-    QCOMPARE(static_cast<int>(look({body({0.0625, kHalfSqrt3 - 0.330}, 0.0)}, 0, arena, Colour::Red).size()),
-             1);
-    QCOMPARE(static_cast<int>(look({body({0.0625, kHalfSqrt3 - 0.331}, 0.0)}, 0, arena, Colour::Red).size()),
-             0);
-    QVERIFY(range > 0.330 && range < 0.331);
+    const double ledY = kHalfSqrt3 - 0.0075;
+    // Below the LED at x = 6.25 cm: within 33.5 cm of the top wall's LEDs it sees the five with
+    // |x - 6.25 cm| < 33.5 cm; a millimetre further, none.
+    QCOMPARE(static_cast<int>(look({body({0.0625, ledY - 0.3351}, 0.0)}, 0, arena, Colour::Red).size()), 5);
+    QCOMPARE(static_cast<int>(look({body({0.0625, ledY - 0.3353}, 0.0)}, 0, arena, Colour::Red).size()), 0);
     // Unlit (off) blocks are never seen.
     QCOMPARE(static_cast<int>(look({body({0.0, 0.7}, 0.0)}, 0, arena, Colour::Off).size()), 0);
 }
