@@ -38,6 +38,7 @@ function(dtf_configure_target target)
   endif()
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(sim)
 add_subdirectory(core)
 add_subdirectory(ui)

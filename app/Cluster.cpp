@@ -14,8 +14,8 @@ Cluster* gCurrent = nullptr;
 
 #ifdef DTF_HAVE_MPI
 struct Cluster::State {
-    core::mpi::MpiSession session;
-    std::unique_ptr<core::mpi::MpiSimulationPool> pool;
+    core::MpiSession session;
+    std::unique_ptr<core::MpiSimulationPool> pool;
     std::function<bool()> interrupted;
     State(int& argc, char**& argv) : session(argc, argv) {}
 };
@@ -46,7 +46,7 @@ core::SimulationPool* Cluster::pool(int threadsPerRank) {
         return nullptr;
     }
     if (!state_->pool) {
-        state_->pool = std::make_unique<core::mpi::MpiSimulationPool>(state_->session, threadsPerRank);
+        state_->pool = std::make_unique<core::MpiSimulationPool>(state_->session, threadsPerRank);
     }
     state_->pool->setInterruption(state_->interrupted);
     return state_->pool.get();

@@ -42,8 +42,7 @@ sim::ControllerFactory ControllerChoice::factory(const core::Mission* mission,
     }
     // missions/AB.json -> missions/baseline/A.json and B.json, joined by the switch.
     try {
-        return core::design::manualBaseline(*mission, core::design::defaultBaselineFolder(missionPath))
-            .factory();
+        return core::manualBaseline(*mission, core::defaultBaselineFolder(missionPath)).factory();
     } catch (const core::ControllerFileError& e) {
         throw std::invalid_argument(std::string("--baseline: ") + e.what());
     }

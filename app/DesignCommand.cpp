@@ -18,13 +18,9 @@ namespace {
 struct DesignOptions {
     std::string mission;
     std::string method;
-    int iterations = 15;
-    long long budget = 100'000;
-    int raceIterations = 0;
+    core::DesignBudget budget; // the paper's unless options say otherwise
     long long seed = 1;
     int threads = 0;
-    int estimationRuns = 10;
-    int scoreRuns = 10;
     std::string baselineFolder;
     std::string out;
     std::string resume;
@@ -51,13 +47,13 @@ std::string summary(const nlohmann::json& r, const std::string& folder, double s
     }
     s += "; " + std::to_string(r.value("experiments", 0LL)) + " experiments";
     if (seconds > 0) {
-        s += " in " + formatDuration(seconds);
+        s += " in " + base::formatDuration(seconds);
     }
     return s + " -> " + folder + "/controller.json";
 }
 
 int design(const DesignOptions& o) {
-    using namespace core::design;
+    using namespace core;
     std::unique_ptr<DemonstrationDesign> run;
     try {
         if (!o.resume.empty()) {
@@ -83,12 +79,8 @@ int design(const DesignOptions& o) {
             DesignSettings s;
             s.missionPath = o.mission;
             s.method = *method;
-            s.iterations = o.iterations;
             s.budget = o.budget;
-            s.raceIterations = o.raceIterations;
             s.seed = static_cast<std::uint64_t>(o.seed);
-            s.estimationRuns = o.estimationRuns;
-            s.scoreRuns = o.scoreRuns;
             s.baselineFolder = o.baselineFolder;
             run = std::make_unique<DemonstrationDesign>(DemonstrationDesign::create(o.out, s, mission));
         }
@@ -147,20 +139,23 @@ std::function<int()> addDesignCommand(CLI::App& dtf) {
                   "Iterated F-race), into a run folder that --resume continues");
     cmd->add_option("--mission", o->mission, "The mission file (dtf-mission JSON)");
     cmd->add_option("--method", o->method, "mo (DTF-MO), 2so (DTF-2SO), mo-rank (DTF-MO-rank) or manual");
-    cmd->add_option("--iterations", o->iterations, "Apprenticeship-learning iterations (default 15)")
+    cmd->add_option("--iterations", o->budget.iterations, "Apprenticeship-learning iterations (default 15)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--budget", o->budget, "Experiments per Iterated F-race run (default 100000)")
+    cmd->add_option("--budget", o->budget.experimentsPerRace,
+                    "Experiments per Iterated F-race run (default 100000)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--race-iterations", o->raceIterations,
+    cmd->add_option("--race-iterations", o->budget.raceIterations,
                     "irace's nbIterations per race (default: irace's, from the number of parameters)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--seed", o->seed, "Seed of the whole design (default 1)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--threads", o->threads,
                     "Simulations at a time (default: every core); under mpirun, per worker rank")
         ->check(CLI::Range(1, 4096));
-    cmd->add_option("--estimation-runs", o->estimationRuns, "Simulations per estimate of mu (default 10)")
+    cmd->add_option("--estimation-runs", o->budget.estimationRuns,
+                    "Simulations per estimate of mu (default 10)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--score-runs", o->scoreRuns, "Fresh-seed simulations scoring the result (default 10)")
+    cmd->add_option("--score-runs", o->budget.scoreRuns,
+                    "Fresh-seed simulations scoring the result (default 10)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--baseline-folder", o->baselineFolder,
                     "manual: the hand-made machines (default: baseline/ beside the mission file)");

@@ -35,7 +35,7 @@ std::string defaultMissionsDir() {
 }
 
 int experiment(const ExperimentOptions& o) {
-    using namespace core::experiment;
+    using namespace core;
     std::optional<ProtocolPreset> preset = ProtocolPreset::named(o.protocol);
     if (!preset) {
         std::cerr << "dtf experiment: --protocol: unknown protocol \"" << o.protocol
@@ -51,7 +51,7 @@ int experiment(const ExperimentOptions& o) {
     if (!o.methods.empty()) {
         preset->methods.clear();
         for (const std::string& m : o.methods) {
-            const auto method = core::design::methodFromKey(m);
+            const auto method = core::methodFromKey(m);
             if (!method) {
                 std::cerr << "dtf experiment: --methods: unknown method \"" << m
                           << "\" (known: mo, 2so, mo-rank, manual)\n";
@@ -73,17 +73,16 @@ int experiment(const ExperimentOptions& o) {
         protocol->setPool(c->pool(o.threads));
     }
     std::unique_ptr<TerminalProgress> line;
-    protocol->onDesignStart([&](const core::experiment::ExperimentEntry& e, int index, int count) {
+    protocol->onDesignStart([&](const core::ExperimentEntry& e, int index, int count) {
         line.reset();
         if (!o.quiet) {
-            std::cerr << "# design " << index << " of " << count << ": "
-                      << core::design::methodLabel(e.method) << " on " << e.mission << ", design " << e.design
-                      << " -> " << e.folder << "\n";
+            std::cerr << "# design " << index << " of " << count << ": " << core::methodLabel(e.method)
+                      << " on " << e.mission << ", design " << e.design << " -> " << e.folder << "\n";
             line = std::make_unique<TerminalProgress>("  ");
         }
     });
     if (!o.quiet) {
-        protocol->onProgress([&](const core::design::DesignProgress& p) {
+        protocol->onProgress([&](const core::DesignProgress& p) {
             if (line) {
                 line->show(p);
             }
@@ -98,10 +97,10 @@ int experiment(const ExperimentOptions& o) {
     } catch (const core::MissionFileError& e) {
         std::cerr << "dtf experiment: " << e.what() << "\n";
         return 2;
-    } catch (const core::design::DesignSettingsError& e) {
+    } catch (const core::DesignSettingsError& e) {
         std::cerr << "dtf experiment: " << e.what() << "\n";
         return 2;
-    } catch (const core::design::RunFolderError& e) {
+    } catch (const core::RunFolderError& e) {
         std::cerr << "dtf experiment: " << e.what() << "\n";
         return 2;
     } catch (const std::runtime_error& e) {
@@ -113,7 +112,7 @@ int experiment(const ExperimentOptions& o) {
     std::cout << ExperimentProtocol::medianTable(results);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "# " << results["designs"].size() << " of " << protocol->entries().size()
-              << " designs done (" << formatDuration(seconds) << " this run); results in " << o.out
+              << " designs done (" << base::formatDuration(seconds) << " this run); results in " << o.out
               << "/results.json and " << o.out << "/results.csv\n";
     if (!complete) {
         std::cerr << "dtf experiment: stopped; the same command continues it\n";

@@ -5,6 +5,8 @@
 #include "core/control/FsmExplanation.h"
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
+#include "core/design/RaceDesigner.h"
+#include "core/tuning/SamplingModel.h"
 
 #include <iostream>
 #include <memory>
@@ -20,7 +22,7 @@ struct FsmOptions {
     int count = 1;
 };
 
-core::ParameterSpace spaceOf(const std::string& modules) {
+const core::ParameterSpace& spaceOf(const std::string& modules) {
     return modules == "chocolate" ? core::ParameterSpace::chocolate() : core::ParameterSpace::tuttiFrutti();
 }
 
@@ -45,10 +47,14 @@ int explain(const FsmOptions& o) {
 }
 
 int random(const FsmOptions& o) {
-    const core::ParameterSpace space = spaceOf(o.modules);
-    sim::RandomGenerator rng(o.seed);
+    // As the designs' races draw their first configurations, reals to the races' 2 decimals.
+    const core::ParameterSpace& machines = spaceOf(o.modules);
+    const int digits = core::RaceDesigner::scenarioFor(core::RaceDesigner::Objective::WeightedSum).digits;
+    base::RandomGenerator rng(o.seed);
     for (int i = 0; i < o.count; ++i) {
-        std::cout << core::formatFsmString(space.toMachine(space.sample(rng))) << "\n";
+        std::cout << core::formatFsmString(
+                         machines.toMachine(core::sampleUniform(machines.space(), rng, digits)))
+                  << "\n";
     }
     return 0;
 }

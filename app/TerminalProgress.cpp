@@ -32,7 +32,7 @@ TerminalProgress::~TerminalProgress() {
     done();
 }
 
-void TerminalProgress::show(const core::design::DesignProgress& p) {
+void TerminalProgress::show(const core::DesignProgress& p) {
     const double t = now();
     const int iteration = p.loop * 1000 + p.iteration;
     if (!terminal_ && t - last_ < interval_ && iteration == lastIteration_) {
@@ -50,8 +50,8 @@ void TerminalProgress::show(const core::design::DesignProgress& p) {
     std::fprintf(
         stderr, "%s%s%siteration %d/%d, race %d step %d, %lld/%lld experiments, %s elapsed, %s left%s",
         terminal_ ? "\r" : "", prefix_.c_str(), loop.c_str(), p.iteration, p.iterations, p.race.iteration,
-        p.race.raceStep, p.used, p.budget, formatDuration(p.elapsedSeconds).c_str(),
-        p.estimatedSecondsLeft > 0 ? ("about " + formatDuration(p.estimatedSecondsLeft)).c_str() : "?",
+        p.race.raceStep, p.used, p.budget, base::formatDuration(p.elapsedSeconds).c_str(),
+        p.estimatedSecondsLeft > 0 ? ("about " + base::formatDuration(p.estimatedSecondsLeft)).c_str() : "?",
         terminal_ ? "\033[K" : "\n");
     std::fflush(stderr);
     shown_ = true;

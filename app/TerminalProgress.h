@@ -3,7 +3,7 @@
 #pragma once
 
 #include "app/Cluster.h"
-#include "core/Duration.h"
+#include "base/Duration.h"
 #include "core/design/DemonstrationDesign.h"
 
 #include <atomic>
@@ -13,7 +13,7 @@
 
 namespace dtf::app {
 
-using core::formatDuration;
+using base::formatDuration;
 
 /// The progress line of a design on standard error: rewritten in place on a terminal, else a new line
 /// every `interval` seconds and whenever the iteration changes (for logs of batch jobs).
@@ -21,7 +21,7 @@ class TerminalProgress {
 public:
     explicit TerminalProgress(std::string prefix, double interval = 30.0);
     ~TerminalProgress();
-    void show(const core::design::DesignProgress& p);
+    void show(const core::DesignProgress& p);
     /// Ends the line in place, if one is shown.
     void done();
 

@@ -29,7 +29,7 @@ struct TuneOptions {
 };
 
 int tune(const TuneOptions& o) {
-    using namespace core::tuning;
+    using namespace core;
     ScenarioFile file;
     TuningSpace space;
     try {

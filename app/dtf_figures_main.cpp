@@ -46,9 +46,9 @@ int main(int argc, char** argv) {
         std::cerr << "dtf figures: --format: " << e.what() << "\n";
         return 2;
     }
-    dtf::core::experiment::ResultsTable table;
+    dtf::core::ResultsTable table;
     try {
-        table = dtf::core::experiment::ResultsTable::load(results);
+        table = dtf::core::ResultsTable::load(results);
     } catch (const std::exception& e) {
         std::cerr << "dtf figures: " << e.what() << "\n";
         return 2;

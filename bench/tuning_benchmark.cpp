@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-using namespace dtf::core::tuning;
+using namespace dtf::core;
 
 namespace {
 double cpuSeconds() {
@@ -46,7 +46,7 @@ double peerCost(const TuningSpace& s, const Configuration& c, int instance, std:
     cost += text("mode") == "low" ? 0.4 : (text("mode") == "high" ? 0.2 : 0.0);
     const std::string a = text("algo");
     cost += a == "exploration" ? 0.1 + std::pow((num("rwm") - 42) / 50, 2) : (a == "attraction" ? 0.6 : 0.9);
-    dtf::sim::RandomGenerator noise(seed);
+    dtf::base::RandomGenerator noise(seed);
     return cost + 0.05 * k + 0.15 * noise.normal();
 }
 } // namespace

@@ -3,13 +3,13 @@
 configure_file(Version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp @ONLY)
 add_library(dtf_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
-  Duration.cpp
   SimulationSummary.cpp
   control/ControllerFile.cpp
   control/FsmExplanation.cpp
   control/FsmString.cpp
   control/ParameterSpace.cpp
   design/DemonstrationDesign.cpp
+  design/DesignBudget.cpp
   design/DesignMethod.cpp
   design/DesignSettings.cpp
   design/ManualBaseline.cpp
@@ -25,17 +25,19 @@ add_library(dtf_core STATIC
   mission/Mission.cpp
   mission/MissionFile.cpp
   mission/RobotPlacement.cpp
+  tuning/ExperimentLog.cpp
   tuning/Expression.cpp
   tuning/IteratedRace.cpp
+  tuning/RaceBudget.cpp
+  tuning/SamplingModel.cpp
   tuning/ScenarioFile.cpp
   tuning/Statistics.cpp
   tuning/TargetRunner.cpp
   tuning/TuningSpace.cpp
 )
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
-find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED) # header-only Boost.Math: the distributions of the race's tests
-target_link_libraries(dtf_core PUBLIC dtf_sim nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(dtf_core PUBLIC dtf_base dtf_sim)
 # libsvm has no CMake package in Debian: the library and its header, found directly.
 find_library(LIBSVM svm REQUIRED)
 find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)

@@ -14,12 +14,13 @@ simulations=${2:-40}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/base" "$work/A" "$work/B"
-git archive "$revision" sim | tar -x -C "$work/base"
+# The simulator and, from the revisions that have it, the base library below it.
+git archive "$revision" sim $(git ls-tree --name-only "$revision" base) | tar -x -C "$work/base"
 # As CMake builds dtf_sim (sim/CMakeLists.txt): the same code generation on both sides.
 flags=(-std=c++20 -O3 -DNDEBUG -Wall -Wextra -Werror -fno-math-errno -ffp-contract=off -DB2_SHARED)
 compile() { # tree side: the tree's sim/ and the run, with namespace dtf renamed to dtf<side>
   local tree=$1 side=$2 pids=() pid
-  for source in "$tree"/sim/*.cpp "$tree"/sim/*/*.cpp bench/ab/SimulatorRun.cpp; do
+  for source in "$tree"/sim/*.cpp "$tree"/sim/*/*.cpp $(ls "$tree"/base/*.cpp 2>/dev/null) bench/ab/SimulatorRun.cpp; do
     local object
     object="$work/$side/$(echo "${source#"$tree"/}" | tr / _).o"
     g++ "${flags[@]}" -Ddtf="dtf$side" -DAB_NAMESPACE="dtf$side" -I"$tree" -c "$source" -o "$object" &

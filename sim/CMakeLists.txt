@@ -11,7 +11,6 @@ add_library(dtf_sim STATIC
   control/StateMachine.cpp
   control/StateMachineController.cpp
   control/SwitchedController.cpp
-  io/AtomicFile.cpp
   physics/PhysicsWorld.cpp
   robot/GroundSensor.cpp
   robot/NeighbourGrid.cpp
@@ -24,7 +23,7 @@ add_library(dtf_sim STATIC
   StartDistribution.cpp
 )
 target_include_directories(dtf_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dtf_sim PRIVATE box2d::box2d)
+target_link_libraries(dtf_sim PUBLIC dtf_base PRIVATE box2d::box2d)
 dtf_configure_target(dtf_sim)
 # The hot path: no errno from math functions lets sqrt compile to one instruction. No fused multiply-adds
 # unless written (GCC fuses by default for C++ when the target has FMA, e.g. with -march=native): a seed

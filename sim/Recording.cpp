@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/Recording.h"
 
-#include "sim/io/ReadFile.h"
+#include "base/ReadFile.h"
 
 #include <bit>
 #include <cstring>
@@ -75,7 +75,7 @@ void RecordingWriter::finish() {
 }
 
 Recording Recording::load(const std::string& path) {
-    const std::optional<std::string> file = readFile(path);
+    const std::optional<std::string> file = base::readFile(path);
     if (!file) {
         throw std::runtime_error(path + ": cannot open the recording");
     }

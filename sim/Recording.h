@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/AtomicFile.h"
 #include "sim/Simulation.h"
-#include "sim/io/AtomicFile.h"
 
 #include <cstdint>
 #include <memory>
@@ -57,7 +57,7 @@ public:
     void finish();
 
 private:
-    AtomicFile file_;
+    base::AtomicFile file_;
     bool headerWritten_ = false;
     std::string buffer_;
 };

@@ -2,11 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/RandomGenerator.h"
 #include "sim/StartDistribution.h"
 #include "sim/arena/Arena.h"
 #include "sim/control/RobotController.h"
 #include "sim/physics/PhysicsWorld.h"
-#include "sim/random/RandomGenerator.h"
 #include "sim/robot/NeighbourGrid.h"
 #include "sim/robot/ReferenceModel3.h"
 
@@ -129,7 +129,7 @@ private:
 
     Arena arena_;
     SimulationSettings settings_;
-    RandomGenerator rng_;
+    base::RandomGenerator rng_;
     PhysicsWorld physics_;
     ProximitySensor proximity_;
     GroundSensor ground_;

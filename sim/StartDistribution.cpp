@@ -41,7 +41,7 @@ int StartDistribution::capacity(const Arena& arena, double robotRadius, double c
 }
 
 std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double robotRadius,
-                                          RandomGenerator& rng) const {
+                                          base::RandomGenerator& rng) const {
     if (count < 0) {
         throw std::invalid_argument("robot count must not be negative, got " + std::to_string(count));
     }

@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/RandomGenerator.h"
 #include "sim/arena/Arena.h"
 #include "sim/arena/FloorPatch.h"
-#include "sim/random/RandomGenerator.h"
 
 #include <optional>
 #include <vector>
@@ -48,7 +48,8 @@ public:
 
     /// Draws `count` start poses. Throws std::invalid_argument with a one-line reason when they cannot be
     /// placed (too many robots, fixed list of the wrong size or outside the arena).
-    std::vector<Pose> draw(const Arena& arena, int count, double robotRadius, RandomGenerator& rng) const;
+    std::vector<Pose> draw(const Arena& arena, int count, double robotRadius,
+                           base::RandomGenerator& rng) const;
 
 private:
     bool fixed_ = false;

@@ -13,8 +13,8 @@
 // - D and E "aggregate in the left (right) black triangle": a compact, not packed, group: points drawn
 //   around a spot inside the triangle (varied per demonstration) with a spread of 12 cm, kept when inside
 //   the triangle with the body clear of the walls and at least 8 cm from every robot already placed.
+#include "base/RandomGenerator.h"
 #include "core/mission/MissionFile.h"
-#include "sim/random/RandomGenerator.h"
 #include "sim/robot/Epuck.h"
 
 #include <nlohmann/json.hpp>
@@ -65,7 +65,7 @@ bool clearOf(const std::vector<Vec2>& placed, Vec2 p, double gap) {
 std::vector<core::Demonstration> coverTheArena(const sim::Arena& arena) {
     std::vector<core::Demonstration> out;
     for (int k = 0; k < 5; ++k) {
-        sim::RandomGenerator rng(1000 + static_cast<std::uint64_t>(k));
+        base::RandomGenerator rng(1000 + static_cast<std::uint64_t>(k));
         std::vector<Vec2> placed;
         while (placed.size() < 20) {
             Vec2 best;
@@ -101,7 +101,7 @@ std::vector<core::Demonstration> inTriangle(const sim::Arena& arena, double side
         "triangle", {{side * 0.5, -kHalfSqrt3}, {side * 1.0, 0.0}, {side * 0.5, kHalfSqrt3}}, 0.0);
     std::vector<core::Demonstration> out;
     for (int k = 0; k < 5; ++k) {
-        sim::RandomGenerator rng(seedBase + static_cast<std::uint64_t>(k));
+        base::RandomGenerator rng(seedBase + static_cast<std::uint64_t>(k));
         // A spot of the triangle to gather around, somewhere between its centroid and its vertex.
         const Vec2 spot{side * rng.uniform(0.62, 0.74), rng.uniform(-0.12, 0.12)};
         std::vector<Vec2> placed;

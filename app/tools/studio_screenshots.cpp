@@ -84,14 +84,11 @@ int main(int argc, char** argv) {
     QTemporaryDir runs;
     dtf::ui::RunPanel* panel = window.runPanel();
     panel->setRunsRoot(runs.path());
-    dtf::core::design::DesignSettings s = panel->settings();
-    s.method = dtf::core::design::DesignMethod::Mo;
-    s.iterations = 3;
-    s.budget = 300;
-    s.raceIterations = 2;
+    dtf::core::DesignSettings s = panel->settings();
+    s.method = dtf::core::DesignMethod::Mo;
+    s.budget = dtf::core::DesignBudget::smoke();
+    s.budget.iterations = 3;
     s.seed = 1;
-    s.estimationRuns = 5;
-    s.scoreRuns = 5;
     panel->setSettings(s);
     window.showTab(1);
     QSignalSpy finished(panel, &dtf::ui::RunPanel::runFinished);

@@ -7,7 +7,7 @@
 // mean, standard error and z = |difference| / combined standard error.
 //
 //   dtf_bench_fidelity [--reference FILE] [--seeds-per-start K] [--threads T] [--write-missions DIR]
-#include "core/ParallelFor.h"
+#include "base/ParallelFor.h"
 #include "core/control/FsmString.h"
 #include "core/mission/Mission.h"
 #include "core/mission/MissionFile.h"
@@ -240,7 +240,7 @@ int run(const Options& o) {
                                         o.writeMissions + "/" + missions.back().name + ".json");
             }
         }
-        core::parallelFor(starts * k, o.threads, [&](std::size_t job) {
+        dtf::base::parallelFor(starts * k, o.threads, [&](std::size_t job) {
             const std::size_t s = job / k, seed = job % k;
             const core::Mission& m = missions[s];
             sim::SimulationSettings settings;

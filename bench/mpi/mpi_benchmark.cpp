@@ -42,7 +42,7 @@ Timing timed(core::SimulationPool& pool, int mission, const std::vector<core::Si
 } // namespace
 
 int main(int argc, char** argv) {
-    core::mpi::MpiSession session(argc, argv);
+    core::MpiSession session(argc, argv);
     if (session.active() && session.rank() > 0) {
         return session.serve();
     }
@@ -54,8 +54,7 @@ int main(int argc, char** argv) {
     }
     const std::string missions = DTF_SOURCE_DIR "/missions";
     const core::Mission mission = core::MissionFile::load(missions + "/AB.json");
-    const std::string controller =
-        core::design::manualBaseline(mission, missions + "/baseline").json().dump();
+    const core::ControllerDescription controller = core::manualBaseline(mission, missions + "/baseline");
     std::vector<core::SimulationJob> jobs;
     for (int k = 0; k < count; ++k) {
         jobs.push_back({0, controller, static_cast<std::uint64_t>(k + 1)});
@@ -82,7 +81,7 @@ int main(int argc, char** argv) {
     Timing there;
     double overhead = 0.0, workerOverhead = 0.0;
     {
-        core::mpi::MpiSimulationPool pool(session, 1);
+        core::MpiSimulationPool pool(session, 1);
         const int m = pool.addMission(mission);
         // Warm-up: OpenMPI opens its connections on first use.
         pool.run(std::vector<core::SimulationJob>(jobs.begin(), jobs.begin() + std::min(count, 2 * workers)));

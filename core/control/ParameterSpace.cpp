@@ -2,10 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/control/ParameterSpace.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,401 +16,243 @@ using sim::ConditionType;
 using sim::StateMachine;
 
 namespace {
-constexpr double kInactive = std::numeric_limits<double>::quiet_NaN();
 
-ActivationTest greaterThan(std::string p, double v) {
-    return {std::move(p), ActivationTest::Kind::GreaterThan, {v}};
-}
-ActivationTest oneOf(std::string p, std::vector<double> v) {
-    return {std::move(p), ActivationTest::Kind::OneOf, std::move(v)};
+/// The irace parameter file of a module set, written line by line as AutoMoDe's grammar generator lays
+/// it out: per state its behaviour and the behaviour's parameters, then its transitions with their
+/// conditions' parameters. Several parameters share a switch (--pKxJ is a probability or a neighbour
+/// threshold, whichever condition is chosen); their conditions never hold together.
+std::string grammar(const std::string& name, bool colours) {
+    std::ostringstream out;
+    out << "# " << name << " finite-state machines, written by DTF Studio\n";
+    out << "# name switch type domain | condition\n";
+    const auto line = [&](const std::string& p, const std::string& flag, const std::string& domain,
+                          const std::string& condition) {
+        out << p << " \"" << flag << " \" " << domain << (condition.empty() ? "" : " | " + condition) << "\n";
+    };
+    const int states = StateMachine::kMaxStates;
+    line("NumStates", "--nstates", "i (1, " + std::to_string(states) + ")", "");
+    for (int k = 0; k < states; ++k) {
+        const std::string K = std::to_string(k), S = "S" + K;
+        line(S, "--s" + K, colours ? "c (0, 1, 4, 5, 8, 9)" : "c (0, 1, 2, 3, 4, 5)", "NumStates > " + K);
+        line("RWM" + K, "--rwm" + K, "i (1, 100)", S + " == 0");
+        line("ATT" + K, "--att" + K, "r (1, 5)", S + " == 4");
+        line("REP" + K, "--rep" + K, "r (1, 5)", S + " == 5");
+        if (colours) {
+            line("VEL" + K, "--vel" + K, "c (1.0)", S + " %in% c(8, 9)");
+            line("CLE" + K, "--cle" + K, "c (0, 4, 5, 6)", S + " %in% c(0, 1, 4, 5, 8, 9)");
+            line("CLR" + K, "--clr" + K, "c (1, 2, 3, 4, 5, 6)", S + " %in% c(8, 9)");
+        }
+        const std::string NC = "NumConnections" + K;
+        line(NC, "--n" + K, "i (1, " + std::to_string(StateMachine::kMaxTransitions) + ")",
+             "NumStates > " + std::to_string(std::max(1, k)));
+        for (int j = 0; j < StateMachine::kMaxTransitions; ++j) {
+            const std::string KJ = K + "x" + std::to_string(j), C = "C" + KJ;
+            const std::string has = NC + " > " + std::to_string(j);
+            // The destination's index skips the state itself: 0 .. NumStates - 2.
+            line("N" + KJ, "--n" + KJ, "i (0, \"NumStates-" + std::to_string(2) + "\")", has);
+            line(C, "--c" + KJ, colours ? "c (0, 1, 2, 3, 4, 5, 7)" : "c (0, 1, 2, 3, 4, 5)", has);
+            line("P" + KJ, "--p" + KJ, "r (0, 1)",
+                 C + (colours ? " %in% c(0, 1, 2, 5, 7)" : " %in% c(0, 1, 2, 5)"));
+            line("B" + KJ, "--p" + KJ, "i (1, 10)", C + " == 3");
+            line("W" + KJ, "--w" + KJ, "r (0, 20)", C + " == 3");
+            line("BI" + KJ, "--p" + KJ, "i (1, 10)", C + " == 4");
+            line("WI" + KJ, "--w" + KJ, "r (0, 20)", C + " == 4");
+            if (colours) {
+                line("L" + KJ, "--l" + KJ, "c (1, 2, 3, 4, 5, 6)", C + " == 7");
+            }
+        }
+    }
+    return out.str();
 }
 
-Parameter integer(std::string name, std::string flag, double lo, double hi,
-                  std::vector<ActivationTest> when) {
-    Parameter p;
-    p.name = std::move(name);
-    p.flag = std::move(flag);
-    p.type = ParameterType::Integer;
-    p.lower = lo;
-    p.upper = hi;
-    p.activeWhen = std::move(when);
-    return p;
+/// A parameter's value as a number: categorical values are texts of numbers ("4", "1.0").
+double numberOf(const Value& v) {
+    return v.kind == Value::Kind::Text ? std::stod(v.text) : v.number;
 }
 
-Parameter real(std::string name, std::string flag, double lo, double hi, std::vector<ActivationTest> when) {
-    Parameter p = integer(std::move(name), std::move(flag), lo, hi, std::move(when));
-    p.type = ParameterType::Real;
-    return p;
-}
-
-Parameter categorical(std::string name, std::string flag, std::vector<double> values,
-                      std::vector<ActivationTest> when) {
-    Parameter p;
-    p.name = std::move(name);
-    p.flag = std::move(flag);
-    p.type = ParameterType::Categorical;
-    p.values = std::move(values);
-    p.activeWhen = std::move(when);
-    return p;
-}
-
-std::string text(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
 } // namespace
 
-namespace {
-ParameterSpace::Configuration emptyConfiguration(std::size_t n) {
-    return ParameterSpace::Configuration(n, kInactive);
+const ParameterSpace& ParameterSpace::tuttiFrutti() {
+    static const ParameterSpace s("tuttifrutti", grammar("tuttifrutti", true));
+    return s;
 }
-} // namespace
 
-ParameterSpace ParameterSpace::tuttiFrutti() {
-    ParameterSpace space;
-    space.name_ = "tuttifrutti";
-    auto& ps = space.parameters_;
-    ps.push_back(integer("NumStates", "--nstates", 1, StateMachine::kMaxStates, {}));
+const ParameterSpace& ParameterSpace::chocolate() {
+    static const ParameterSpace s("chocolate", grammar("chocolate", false));
+    return s;
+}
+
+ParameterSpace::ParameterSpace(std::string name, std::string text)
+    : name_(std::move(name)), text_(std::move(text)), space_(TuningSpace::parse(text_, name_)) {
+    numStates_ = space_.indexOf("NumStates");
     for (int k = 0; k < StateMachine::kMaxStates; ++k) {
         const std::string K = std::to_string(k);
-        const std::string S = "S" + K;
-        ps.push_back(categorical(S, "--s" + K, {0, 1, 4, 5, 8, 9}, {greaterThan("NumStates", k)}));
-        ps.push_back(integer("RWM" + K, "--rwm" + K, 1, 100, {oneOf(S, {0})}));
-        ps.push_back(real("ATT" + K, "--att" + K, 1, 5, {oneOf(S, {4})}));
-        ps.push_back(real("REP" + K, "--rep" + K, 1, 5, {oneOf(S, {5})}));
-        ps.push_back(categorical("VEL" + K, "--vel" + K, {1.0}, {oneOf(S, {8, 9})}));
-        ps.push_back(categorical("CLE" + K, "--cle" + K, {0, 4, 5, 6}, {oneOf(S, {0, 1, 4, 5, 8, 9})}));
-        ps.push_back(categorical("CLR" + K, "--clr" + K, {1, 2, 3, 4, 5, 6}, {oneOf(S, {8, 9})}));
-        const std::string NC = "NumConnections" + K;
-        ps.push_back(integer(NC, "--n" + K, 1, StateMachine::kMaxTransitions,
-                             {greaterThan("NumStates", std::max(1, k))}));
+        StateSlots& s = slots_[static_cast<std::size_t>(k)];
+        s = {space_.indexOf("S" + K),
+             space_.indexOf("RWM" + K),
+             space_.indexOf("ATT" + K),
+             space_.indexOf("REP" + K),
+             space_.indexOf("VEL" + K),
+             space_.indexOf("CLE" + K),
+             space_.indexOf("CLR" + K),
+             space_.indexOf("NumConnections" + K),
+             {}};
         for (int j = 0; j < StateMachine::kMaxTransitions; ++j) {
             const std::string KJ = K + "x" + std::to_string(j);
-            const std::string C = "C" + KJ;
-            Parameter n =
-                integer("N" + KJ, "--n" + KJ, 0, StateMachine::kMaxStates - 2, {greaterThan(NC, j)});
-            n.upperFrom = "NumStates";
-            n.upperOffset = -2;
-            ps.push_back(n);
-            ps.push_back(categorical(C, "--c" + KJ, {0, 1, 2, 3, 4, 5, 7}, {greaterThan(NC, j)}));
-            ps.push_back(real("P" + KJ, "--p" + KJ, 0, 1, {oneOf(C, {0, 1, 2, 5, 7})}));
-            ps.push_back(integer("B" + KJ, "--p" + KJ, 1, 10, {oneOf(C, {3})}));
-            ps.push_back(real("W" + KJ, "--w" + KJ, 0, 20, {oneOf(C, {3})}));
-            ps.push_back(integer("BI" + KJ, "--p" + KJ, 1, 10, {oneOf(C, {4})}));
-            ps.push_back(real("WI" + KJ, "--w" + KJ, 0, 20, {oneOf(C, {4})}));
-            ps.push_back(categorical("L" + KJ, "--l" + KJ, {1, 2, 3, 4, 5, 6}, {oneOf(C, {7})}));
+            s.transition[static_cast<std::size_t>(j)] = {space_.indexOf("N" + KJ),  space_.indexOf("C" + KJ),
+                                                         space_.indexOf("P" + KJ),  space_.indexOf("B" + KJ),
+                                                         space_.indexOf("W" + KJ),  space_.indexOf("BI" + KJ),
+                                                         space_.indexOf("WI" + KJ), space_.indexOf("L" + KJ)};
         }
     }
-    return space;
-}
-
-ParameterSpace ParameterSpace::chocolate() {
-    ParameterSpace space = tuttiFrutti();
-    space.name_ = "chocolate";
-    std::vector<Parameter> kept;
-    for (Parameter p : space.parameters_) {
-        const auto is = [&p](const char* prefix) {
-            return p.name.starts_with(prefix) && p.name.size() > std::string_view(prefix).size() &&
-                   std::isdigit(static_cast<unsigned char>(p.name[std::string_view(prefix).size()]));
-        };
-        if (is("VEL") || is("CLE") || is("CLR") || is("L")) {
-            continue;
-        }
-        if (is("S")) {
-            p.values = {0, 1, 2, 3, 4, 5};
-        } else if (is("C")) {
-            p.values = {0, 1, 2, 3, 4, 5};
-        } else if (is("P")) {
-            p.activeWhen[0].values = {0, 1, 2, 5};
-        }
-        kept.push_back(std::move(p));
-    }
-    space.parameters_ = std::move(kept);
-    return space;
-}
-
-int ParameterSpace::indexOf(const std::string& name) const {
-    for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        if (parameters_[i].name == name) {
-            return static_cast<int>(i);
-        }
-    }
-    return -1;
-}
-
-bool ParameterSpace::isActive(std::size_t i, const Configuration& c) const {
-    for (const ActivationTest& t : parameters_[i].activeWhen) {
-        const int j = indexOf(t.parameter);
-        if (j < 0 || std::isnan(c[static_cast<std::size_t>(j)])) {
-            return false;
-        }
-        const double v = c[static_cast<std::size_t>(j)];
-        const bool ok = t.kind == ActivationTest::Kind::GreaterThan
-                            ? v > t.values[0]
-                            : std::find(t.values.begin(), t.values.end(), v) != t.values.end();
-        if (!ok) {
-            return false;
-        }
-    }
-    return true;
-}
-
-double ParameterSpace::upperBound(std::size_t i, const Configuration& c) const {
-    const Parameter& p = parameters_[i];
-    if (p.upperFrom.empty()) {
-        return p.upper;
-    }
-    const int j = indexOf(p.upperFrom);
-    return j < 0 ? p.upper : c[static_cast<std::size_t>(j)] + p.upperOffset;
-}
-
-ParameterSpace::Configuration ParameterSpace::sample(sim::RandomGenerator& rng) const {
-    Configuration c = emptyConfiguration(parameters_.size());
-    for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        if (!isActive(i, c)) {
-            continue;
-        }
-        const Parameter& p = parameters_[i];
-        switch (p.type) {
-        case ParameterType::Integer:
-            c[i] = static_cast<double>(rng.uniformInt(static_cast<std::int64_t>(p.lower),
-                                                      static_cast<std::int64_t>(upperBound(i, c))));
-            break;
-        case ParameterType::Real:
-            c[i] = rng.uniform(p.lower, p.upper);
-            break;
-        case ParameterType::Categorical:
-            c[i] = p.values[static_cast<std::size_t>(
-                rng.uniformInt(0, static_cast<std::int64_t>(p.values.size()) - 1))];
-            break;
-        }
-    }
-    return c;
-}
-
-std::string ParameterSpace::problem(const Configuration& c) const {
-    if (c.size() != parameters_.size()) {
-        return "a configuration of " + name_ + " has " + std::to_string(parameters_.size()) +
-               " values, not " + std::to_string(c.size());
-    }
-    for (std::size_t i = 0; i < parameters_.size(); ++i) {
-        const Parameter& p = parameters_[i];
-        const bool active = isActive(i, c);
-        if (active == std::isnan(c[i])) {
-            return p.name + (active ? " is active but has no value" : " is inactive but has a value");
-        }
-        if (!active) {
-            continue;
-        }
-        const double v = c[i];
-        switch (p.type) {
-        case ParameterType::Integer:
-            if (v != std::floor(v)) {
-                return p.name + " = " + text(v) + " is not an integer";
-            }
-            [[fallthrough]];
-        case ParameterType::Real:
-            if (v < p.lower || v > upperBound(i, c)) {
-                return p.name + " = " + text(v) + " is outside [" + text(p.lower) + ", " +
-                       text(upperBound(i, c)) + "]";
-            }
-            break;
-        case ParameterType::Categorical:
-            if (std::find(p.values.begin(), p.values.end(), v) == p.values.end()) {
-                return p.name + " = " + text(v) + " is not one of its values";
-            }
-            break;
-        }
-    }
-    return "";
 }
 
 StateMachine ParameterSpace::toMachine(const Configuration& c) const {
-    if (const std::string p = problem(c); !p.empty()) {
+    if (const std::string p = space_.problem(c); !p.empty()) {
         throw std::invalid_argument(name_ + " configuration: " + p);
     }
-    const auto value = [&](const std::string& n) {
-        const int i = indexOf(n);
-        return i < 0 ? kInactive : c[static_cast<std::size_t>(i)];
-    };
-    const auto has = [&](const std::string& n) { return !std::isnan(value(n)); };
+    const auto has = [&](int slot) { return slot >= 0 && !c[static_cast<std::size_t>(slot)].isNa(); };
+    const auto value = [&](int slot) { return numberOf(c[static_cast<std::size_t>(slot)]); };
+    const auto integer = [&](int slot) { return static_cast<int>(value(slot)); };
     StateMachine m;
-    const int states = static_cast<int>(value("NumStates"));
+    const int states = integer(numStates_);
     for (int k = 0; k < states; ++k) {
-        const std::string K = std::to_string(k);
+        const StateSlots& slot = slots_[static_cast<std::size_t>(k)];
         sim::State s;
         Behaviour& b = s.behaviour;
-        b.type = static_cast<BehaviourType>(static_cast<int>(value("S" + K)));
-        if (has("RWM" + K)) {
-            b.randomWalkSteps = static_cast<int>(value("RWM" + K));
+        b.type = static_cast<BehaviourType>(integer(slot.behaviour));
+        if (has(slot.randomWalk)) {
+            b.randomWalkSteps = integer(slot.randomWalk);
         }
-        if (has("ATT" + K)) {
-            b.attraction = value("ATT" + K);
+        if (has(slot.attraction)) {
+            b.attraction = value(slot.attraction);
         }
-        if (has("REP" + K)) {
-            b.repulsion = value("REP" + K);
+        if (has(slot.repulsion)) {
+            b.repulsion = value(slot.repulsion);
         }
-        if (has("VEL" + K)) {
-            b.velocity = value("VEL" + K);
+        if (has(slot.velocity)) {
+            b.velocity = value(slot.velocity);
         }
-        if (has("CLE" + K)) {
-            b.emitted = static_cast<Colour>(static_cast<int>(value("CLE" + K)));
+        if (has(slot.emitted)) {
+            b.emitted = static_cast<Colour>(integer(slot.emitted));
         }
-        if (has("CLR" + K)) {
-            b.colour = static_cast<Colour>(static_cast<int>(value("CLR" + K)));
+        if (has(slot.followed)) {
+            b.colour = static_cast<Colour>(integer(slot.followed));
         }
-        const int transitions = has("NumConnections" + K) ? static_cast<int>(value("NumConnections" + K)) : 0;
+        const int transitions = has(slot.transitions) ? integer(slot.transitions) : 0;
         for (int j = 0; j < transitions; ++j) {
-            const std::string KJ = K + "x" + std::to_string(j);
-            sim::Transition t;
-            t.destination = sim::destinationFromIndex(k, static_cast<int>(value("N" + KJ)));
-            Condition& cond = t.condition;
-            cond.type = static_cast<ConditionType>(static_cast<int>(value("C" + KJ)));
-            if (has("P" + KJ)) {
-                cond.probability = value("P" + KJ);
+            const TransitionSlots& t = slot.transition[static_cast<std::size_t>(j)];
+            sim::Transition out;
+            out.destination = sim::destinationFromIndex(k, integer(t.destination));
+            Condition& cond = out.condition;
+            cond.type = static_cast<ConditionType>(integer(t.condition));
+            if (has(t.probability)) {
+                cond.probability = value(t.probability);
             }
-            if (has("B" + KJ)) {
-                cond.threshold = static_cast<int>(value("B" + KJ));
-                cond.steepness = value("W" + KJ);
+            if (has(t.threshold)) {
+                cond.threshold = integer(t.threshold);
+                cond.steepness = value(t.steepness);
             }
-            if (has("BI" + KJ)) {
-                cond.threshold = static_cast<int>(value("BI" + KJ));
-                cond.steepness = value("WI" + KJ);
+            if (has(t.invertedThreshold)) {
+                cond.threshold = integer(t.invertedThreshold);
+                cond.steepness = value(t.invertedSteepness);
             }
-            if (has("L" + KJ)) {
-                cond.colour = static_cast<Colour>(static_cast<int>(value("L" + KJ)));
+            if (has(t.colour)) {
+                cond.colour = static_cast<Colour>(integer(t.colour));
             }
-            s.transitions.push_back(t);
+            s.transitions.push_back(out);
         }
         m.states.push_back(std::move(s));
     }
     return m;
 }
 
-ParameterSpace::Configuration ParameterSpace::fromMachine(const StateMachine& m) const {
+Configuration ParameterSpace::fromMachine(const StateMachine& m) const {
     if (const std::string p = m.problem(); !p.empty()) {
         throw std::invalid_argument("invalid machine: " + p);
     }
-    Configuration c = emptyConfiguration(parameters_.size());
-    const auto set = [&](const std::string& n, double v) {
-        const int i = indexOf(n);
-        if (i < 0) {
-            throw std::invalid_argument("the machine needs " + n + ", which " + name_ + " does not have");
+    Configuration c(space_.parameters().size(), Value::na());
+    const auto set = [&](int slot, const char* what, double v) {
+        if (slot < 0) {
+            throw std::invalid_argument(std::string("the machine needs ") + what + ", which " + name_ +
+                                        " does not have");
         }
-        c[static_cast<std::size_t>(i)] = v;
+        const TuningParameter& p = space_.parameters()[static_cast<std::size_t>(slot)];
+        if (p.isNumeric()) {
+            c[static_cast<std::size_t>(slot)] = Value::of(v);
+            return;
+        }
+        // A categorical value: the text of the parameter's own value that is this number ("1.0" for 1).
+        for (const std::string& text : p.values) {
+            if (std::stod(text) == v) {
+                c[static_cast<std::size_t>(slot)] = Value::of(text);
+                return;
+            }
+        }
+        throw std::invalid_argument(std::string("the machine's ") + what + " " + Value::of(v).str() +
+                                    " is not one of " + name_ + "'s values of " + p.name);
     };
-    set("NumStates", static_cast<double>(m.states.size()));
+    set(numStates_, "a number of states", static_cast<double>(m.states.size()));
     for (std::size_t k = 0; k < m.states.size(); ++k) {
-        const std::string K = std::to_string(k);
+        const StateSlots& slot = slots_[k];
         const sim::State& s = m.states[k];
         const Behaviour& b = s.behaviour;
-        set("S" + K, static_cast<int>(b.type));
+        set(slot.behaviour, "behaviour", static_cast<int>(b.type));
         switch (b.type) {
         case BehaviourType::Exploration:
-            set("RWM" + K, b.randomWalkSteps);
+            set(slot.randomWalk, "random-walk steps", b.randomWalkSteps);
             break;
         case BehaviourType::Attraction:
-            set("ATT" + K, b.attraction);
+            set(slot.attraction, "attraction", b.attraction);
             break;
         case BehaviourType::Repulsion:
-            set("REP" + K, b.repulsion);
+            set(slot.repulsion, "repulsion", b.repulsion);
             break;
         case BehaviourType::ColourFollowing:
         case BehaviourType::ColourElusion:
-            set("VEL" + K, b.velocity);
-            set("CLR" + K, static_cast<int>(b.colour));
+            set(slot.velocity, "colour velocity", b.velocity);
+            set(slot.followed, "followed colour", static_cast<int>(b.colour));
             break;
         default:
             break;
         }
-        if (indexOf("CLE" + K) >= 0 && isActive(static_cast<std::size_t>(indexOf("CLE" + K)), c)) {
-            set("CLE" + K, static_cast<int>(b.emitted));
+        if (slot.emitted >= 0 && space_.isActive(slot.emitted, c)) {
+            set(slot.emitted, "LED colour", static_cast<int>(b.emitted));
         } else if (b.emitted != Colour::Off) {
-            throw std::invalid_argument("state " + K + " emits a colour, which " + name_ + " cannot");
+            throw std::invalid_argument("state " + std::to_string(k) + " emits a colour, which " + name_ +
+                                        " cannot");
         }
         if (m.states.size() > 1) {
-            set("NumConnections" + K, static_cast<double>(s.transitions.size()));
+            set(slot.transitions, "transitions", static_cast<double>(s.transitions.size()));
         }
         for (std::size_t j = 0; j < s.transitions.size(); ++j) {
-            const std::string KJ = K + "x" + std::to_string(j);
-            const sim::Transition& t = s.transitions[j];
-            set("N" + KJ, sim::destinationIndex(static_cast<int>(k), t.destination));
-            const Condition& cond = t.condition;
-            set("C" + KJ, static_cast<int>(cond.type));
+            const TransitionSlots& t = slot.transition[j];
+            const sim::Transition& tr = s.transitions[j];
+            set(t.destination, "destination", sim::destinationIndex(static_cast<int>(k), tr.destination));
+            const Condition& cond = tr.condition;
+            set(t.condition, "condition", static_cast<int>(cond.type));
             switch (cond.type) {
             case ConditionType::NeighbourCount:
-                set("B" + KJ, cond.threshold);
-                set("W" + KJ, cond.steepness);
+                set(t.threshold, "neighbour threshold", cond.threshold);
+                set(t.steepness, "steepness", cond.steepness);
                 break;
             case ConditionType::InvertedNeighbourCount:
-                set("BI" + KJ, cond.threshold);
-                set("WI" + KJ, cond.steepness);
+                set(t.invertedThreshold, "neighbour threshold", cond.threshold);
+                set(t.invertedSteepness, "steepness", cond.steepness);
                 break;
             case ConditionType::ColourDetection:
-                set("L" + KJ, static_cast<int>(cond.colour));
+                set(t.colour, "detected colour", static_cast<int>(cond.colour));
                 [[fallthrough]];
             default:
-                set("P" + KJ, cond.probability);
+                set(t.probability, "probability", cond.probability);
                 break;
             }
         }
     }
-    if (const std::string p = problem(c); !p.empty()) {
+    if (const std::string p = space_.problem(c); !p.empty()) {
         throw std::invalid_argument("the machine is not in " + name_ + ": " + p);
     }
     return c;
-}
-
-std::string ParameterSpace::iraceParameterFile() const {
-    std::ostringstream out;
-    out << "# " << name_ << " finite-state machines, written by DTF Studio\n";
-    out << "# name switch type domain | condition\n";
-    for (const Parameter& p : parameters_) {
-        out << p.name << " \"" << p.flag << " \" ";
-        switch (p.type) {
-        case ParameterType::Integer:
-            out << "i (" << text(p.lower) << ", ";
-            if (p.upperFrom.empty()) {
-                out << text(p.upper);
-            } else {
-                out << '"' << p.upperFrom << (p.upperOffset < 0 ? "-" : "+") << text(std::abs(p.upperOffset))
-                    << '"';
-            }
-            out << ")";
-            break;
-        case ParameterType::Real:
-            out << "r (" << text(p.lower) << ", " << text(p.upper) << ")";
-            break;
-        case ParameterType::Categorical: {
-            out << "c (";
-            for (std::size_t i = 0; i < p.values.size(); ++i) {
-                const double v = p.values[i];
-                out << (i ? ", " : "")
-                    << (v == std::floor(v) && p.name.starts_with("VEL") ? text(v) + ".0" : text(v));
-            }
-            out << ")";
-            break;
-        }
-        }
-        for (std::size_t i = 0; i < p.activeWhen.size(); ++i) {
-            const ActivationTest& t = p.activeWhen[i];
-            out << (i == 0 ? " | " : " & ") << t.parameter;
-            if (t.kind == ActivationTest::Kind::GreaterThan) {
-                out << " > " << text(t.values[0]);
-            } else if (t.values.size() == 1) {
-                out << " == " << text(t.values[0]);
-            } else {
-                out << " %in% c(";
-                for (std::size_t j = 0; j < t.values.size(); ++j) {
-                    out << (j ? ", " : "") << text(t.values[j]);
-                }
-                out << ")";
-            }
-        }
-        out << "\n";
-    }
-    return out.str();
 }
 
 } // namespace dtf::core

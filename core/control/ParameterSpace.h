@@ -2,76 +2,56 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/tuning/TuningSpace.h"
 #include "sim/control/StateMachine.h"
-#include "sim/random/RandomGenerator.h"
 
+#include <array>
 #include <string>
-#include <vector>
 
 namespace dtf::core {
 
-enum class ParameterType { Integer, Real, Categorical };
-
-/// One test of a parameter's activation condition: `parameter > value` or `parameter in {values}`. A
-/// test on a parameter that is itself inactive is false.
-struct ActivationTest {
-    enum class Kind { GreaterThan, OneOf };
-    std::string parameter;
-    Kind kind = Kind::OneOf;
-    std::vector<double> values;
-};
-
-/// One parameter of a module set's machines, as irace sees it (automode-reference.md §2.5).
-struct Parameter {
-    std::string name; ///< irace's name, e.g. "RWM0", "N1x2"
-    std::string flag; ///< the FSM-string switch, e.g. "--rwm0" (several parameters may share one)
-    ParameterType type = ParameterType::Integer;
-    double lower = 0.0; ///< Integer and Real
-    double upper = 0.0;
-    std::vector<double> values; ///< Categorical: the allowed (numeric) values
-    /// A dependent upper bound: when set, upper = value of this parameter + upperOffset.
-    std::string upperFrom;
-    double upperOffset = 0.0;
-    std::vector<ActivationTest> activeWhen; ///< all must hold
-};
-
-/// The space of valid machines of one module set, as data: every parameter with its type, domain and
-/// activation condition, listed so that a condition refers only to parameters before it. The optimiser
-/// samples and races points of this space; toMachine() turns a point into a machine.
+/// AutoMoDe's machines of one module set as a tuning space (docs/model.md, "Parameter space"): the irace
+/// parameter file that describes them, which `dtf fsm parameters` prints, read once into a TuningSpace,
+/// and the mapping between that space's configurations and machines. The race samples and races
+/// configurations of space(); toMachine() turns each into the machine it simulates.
 class ParameterSpace {
 public:
-    /// A point: one value per parameter, in parameters() order; NaN for an inactive one.
-    using Configuration = std::vector<double>;
-
     /// TuttiFrutti (design): behaviours 0, 1, 4, 5, 8, 9 with LED colours, conditions 0-5 and 7.
-    static ParameterSpace tuttiFrutti();
+    static const ParameterSpace& tuttiFrutti();
     /// Chocolate (the manual baseline): behaviours 0-5, conditions 0-5, no colours.
-    static ParameterSpace chocolate();
+    static const ParameterSpace& chocolate();
 
     const std::string& name() const { return name_; }
-    const std::vector<Parameter>& parameters() const { return parameters_; }
-    /// Index of the parameter with this irace name, or -1.
-    int indexOf(const std::string& name) const;
+    const TuningSpace& space() const { return space_; }
+    /// The space in irace's parameter-file syntax (name, "switch ", type, domain, | condition).
+    const std::string& iraceParameterFile() const { return text_; }
 
-    /// Whether parameter i is active given the values of the parameters before it.
-    bool isActive(std::size_t i, const Configuration& c) const;
-    /// The bounds of parameter i given the values before it (the dependent destination bound).
-    double upperBound(std::size_t i, const Configuration& c) const;
-    /// A configuration drawn uniformly, parameter by parameter (irace's first-iteration sampling).
-    Configuration sample(sim::RandomGenerator& rng) const;
-    /// Empty when c is a valid point of the space, else which parameter is wrong.
-    std::string problem(const Configuration& c) const;
-
+    /// The machine of a configuration of space() (throws std::invalid_argument for one outside it).
     sim::StateMachine toMachine(const Configuration& c) const;
-    /// The point of a machine of this module set (throws std::invalid_argument for one outside it).
+    /// The configuration of a machine of this module set (throws std::invalid_argument for one outside it).
     Configuration fromMachine(const sim::StateMachine& m) const;
 
-    /// The space in irace's parameter-file syntax (name, "switch ", type, domain, | condition).
-    std::string iraceParameterFile() const;
+    ParameterSpace(const ParameterSpace&) = delete;
+    ParameterSpace& operator=(const ParameterSpace&) = delete;
 
 private:
+    ParameterSpace(std::string name, std::string text);
+
+    /// Where each of a machine's fields sits in a configuration (-1: not in this module set).
+    struct TransitionSlots {
+        int destination, condition, probability, threshold, steepness, invertedThreshold, invertedSteepness,
+            colour;
+    };
+    struct StateSlots {
+        int behaviour, randomWalk, attraction, repulsion, velocity, emitted, followed, transitions;
+        std::array<TransitionSlots, sim::StateMachine::kMaxTransitions> transition;
+    };
+
     std::string name_;
-    std::vector<Parameter> parameters_;
+    std::string text_;
+    TuningSpace space_;
+    int numStates_ = -1;
+    std::array<StateSlots, sim::StateMachine::kMaxStates> slots_{};
 };
 
 } // namespace dtf::core

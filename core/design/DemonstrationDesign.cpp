@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/design/DemonstrationDesign.h"
 
+#include "base/AtomicFile.h"
+#include "base/JsonFile.h"
 #include "core/Version.h"
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
@@ -9,14 +11,13 @@
 #include "core/design/RaceDesigner.h"
 #include "core/evaluation/Evaluation.h"
 #include "core/mission/MissionFile.h"
-#include "sim/io/AtomicFile.h"
-#include "sim/io/ReadFile.h"
+#include "core/tuning/SamplingModel.h"
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 namespace fs = std::filesystem;
 
@@ -34,21 +35,17 @@ double seconds() {
 /// Unwinds the apprenticeship loop when the stop token stops a race.
 struct Stopped {};
 
-nlohmann::json iterationJson(int loop, const learning::LearningIteration& it) {
+nlohmann::json iterationJson(int loop, const LearningIteration& it) {
     return {
         {"loop", loop}, {"iteration", it.iteration}, {"weights", it.weights}, {"margins", it.margins},
         {"mu", it.mu},  {"distances", it.distances}, {"l2", it.l2},           {"controller", it.controller}};
 }
 
 nlohmann::json readJson(const std::string& path) {
-    const std::optional<std::string> text = sim::readFile(path);
-    if (!text) {
-        throw RunFolderError(path + ": cannot be read");
-    }
     try {
-        return nlohmann::json::parse(*text);
-    } catch (const nlohmann::json::exception& e) {
-        throw RunFolderError(path + ": not valid JSON (" + e.what() + ")");
+        return base::loadJson(path);
+    } catch (const base::JsonFileError& e) {
+        throw RunFolderError(e.what());
     }
 }
 } // namespace
@@ -86,7 +83,7 @@ DemonstrationDesign DemonstrationDesign::create(const std::string& folder, const
         nlohmann::json j = s.json();
         j["program"] = std::string(programVersion());
         // Written last: a folder with settings.json is a run that can be resumed.
-        sim::AtomicFile::writeAll(d.path("settings.json"), j.dump(2) + "\n");
+        base::AtomicFile::writeAll(d.path("settings.json"), j.dump(2) + "\n");
     } catch (const std::runtime_error& e) {
         throw RunFolderError(folder + ": " + e.what());
     }
@@ -132,14 +129,14 @@ Mission DemonstrationDesign::loopMission(int loop) const {
                                                    : mission_;
 }
 
-void DemonstrationDesign::record(int loop, const learning::LearningIteration& it) {
+void DemonstrationDesign::record(int loop, const LearningIteration& it) {
     lines_.push_back(iterationJson(loop, it).dump());
     if (lines_.size() > persisted_) { // a resumed run rewrites nothing it had already written
         std::string text;
         for (const std::string& l : lines_) {
             text += l + "\n";
         }
-        sim::AtomicFile::writeAll(path("iterations.jsonl"), text);
+        base::AtomicFile::writeAll(path("iterations.jsonl"), text);
         persisted_ = lines_.size();
     }
     if (iteration_) {
@@ -147,7 +144,7 @@ void DemonstrationDesign::record(int loop, const learning::LearningIteration& it
     }
 }
 
-std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, int loops) {
+std::vector<LearningIteration> DemonstrationDesign::runLoop(int loop, int loops) {
     const Mission mission = loopMission(loop);
     SimulationPool& pool = *using_;
     // The whole mission is in the pool already (run() put it there for the final score).
@@ -158,20 +155,20 @@ std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, 
     }
     const auto estimate = [&](const std::string& fsm) {
         EvaluationSettings es;
-        es.runs = settings_.estimationRuns;
+        es.runs = settings_.budget.estimationRuns;
         es.seed = runSeed(settings_.seed, kEstimateStream + loop);
         ControllerDescription c;
         c.first = parseFsmString(fsm);
-        const Evaluation ev = evaluate(pool, missionId, mission, c.json().dump(), es);
+        const Evaluation ev = evaluate(pool, missionId, mission, c, es);
         std::vector<std::vector<double>> mu;
         for (const SubMissionScore& s : ev.subMissions) {
             mu.push_back(s.mean);
         }
         return mu;
     };
-    const long long total = static_cast<long long>(loops) * settings_.iterations * settings_.budget;
+    const long long total = static_cast<long long>(loops) * settings_.budget.experimentsPerLoop();
     const auto design = [&](const std::vector<std::vector<double>>& weights, int iteration) {
-        tuning::Scenario scenario = settings_.raceScenario();
+        Scenario scenario = settings_.raceScenario();
         scenario.seed = runSeed(settings_.seed, kRaceStream + 100 * loop + iteration);
         RaceDesigner race(pool, missionId, mission, scenario, settings_.objective());
         race.setLog(path("races/loop-" + std::to_string(loop) + "-iteration-" + std::to_string(iteration) +
@@ -179,7 +176,7 @@ std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, 
         race.setStopToken(stop_);
         long long lastUsed = 0;
         double lastTime = seconds();
-        race.onProgress([&](const tuning::TuningProgress& p) {
+        race.onProgress([&](const TuningProgress& p) {
             // Replayed steps take no time: count only what ran here towards the time estimate.
             const double now = seconds();
             const long long done = p.used - lastUsed;
@@ -195,7 +192,7 @@ std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, 
             d.loop = loop;
             d.loops = loops;
             d.iteration = iteration;
-            d.iterations = settings_.iterations;
+            d.iterations = settings_.budget.iterations;
             d.race = p;
             d.used = used_ + p.used;
             d.budget = total;
@@ -211,20 +208,22 @@ std::vector<learning::LearningIteration> DemonstrationDesign::runLoop(int loop, 
         used_ += out.used;
         return out.fsm;
     };
-    sim::RandomGenerator rng(runSeed(settings_.seed, kInitialStream + loop));
-    const std::string initial =
-        formatFsmString(ParameterSpace::tuttiFrutti().toMachine(ParameterSpace::tuttiFrutti().sample(rng)));
-    learning::ApprenticeshipLearning al(expert, estimate, design);
-    return al.run(initial, settings_.iterations,
-                  [&](const learning::LearningIteration& it) { record(loop, it); });
+    // The initial random machine: drawn as the races draw their first configurations.
+    base::RandomGenerator rng(runSeed(settings_.seed, kInitialStream + loop));
+    const ParameterSpace& machines = ParameterSpace::tuttiFrutti();
+    const std::string initial = formatFsmString(
+        machines.toMachine(sampleUniform(machines.space(), rng, settings_.raceScenario().digits)));
+    ApprenticeshipLearning al(expert, estimate, design);
+    return al.run(initial, settings_.budget.iterations,
+                  [&](const LearningIteration& it) { record(loop, it); });
 }
 
 nlohmann::json DemonstrationDesign::finish(const ControllerDescription& controller,
                                            const nlohmann::json& best) {
     EvaluationSettings es;
-    es.runs = settings_.scoreRuns;
+    es.runs = settings_.budget.scoreRuns;
     es.seed = runSeed(settings_.seed, kScoreStream);
-    const Evaluation ev = evaluate(*using_, missionId_, mission_, controller.json().dump(), es);
+    const Evaluation ev = evaluate(*using_, missionId_, mission_, controller, es);
     nlohmann::json score;
     score["runs"] = es.runs;
     for (const SubMissionScore& s : ev.subMissions) {
@@ -239,22 +238,22 @@ nlohmann::json DemonstrationDesign::finish(const ControllerDescription& controll
     r["method"] = std::string(methodKey(settings_.method));
     r["methodLabel"] = std::string(methodLabel(settings_.method));
     r["seed"] = settings_.seed;
-    r["iterations"] = settings_.method == DesignMethod::Manual ? 0 : settings_.iterations;
-    r["budget"] = settings_.method == DesignMethod::Manual ? 0 : settings_.budget;
+    r["iterations"] = settings_.method == DesignMethod::Manual ? 0 : settings_.budget.iterations;
+    r["budget"] = settings_.method == DesignMethod::Manual ? 0 : settings_.budget.experimentsPerRace;
     r["experiments"] = used_;
     r["best"] = best;
     r["controller"] = controller.json();
     r["score"] = score;
     controller.save(path("controller.json"));
     // How long it took goes beside the result, not in it: a resumed run's result is the same file.
-    sim::AtomicFile::writeAll(path("timing.json"), nlohmann::json{{"seconds", seconds() - start_},
-                                                                  {"experimentsRunHere", runHere_},
-                                                                  {"threads", threads_},
-                                                                  {"resumed", persistedAtOpen_ > 0}}
-                                                           .dump(2) +
-                                                       "\n");
+    base::AtomicFile::writeAll(path("timing.json"), nlohmann::json{{"seconds", seconds() - start_},
+                                                                   {"experimentsRunHere", runHere_},
+                                                                   {"threads", threads_},
+                                                                   {"resumed", persistedAtOpen_ > 0}}
+                                                            .dump(2) +
+                                                        "\n");
     // Written last: its presence marks a finished run.
-    sim::AtomicFile::writeAll(path("result.json"), r.dump(2) + "\n");
+    base::AtomicFile::writeAll(path("result.json"), r.dump(2) + "\n");
     return r;
 }
 
@@ -277,11 +276,11 @@ nlohmann::json DemonstrationDesign::run() {
     }
     const int loops = settings_.method == DesignMethod::TwoSo ? 2 : 1;
     try {
-        std::vector<learning::LearningIteration> bests;
+        std::vector<LearningIteration> bests;
         nlohmann::json best = nlohmann::json::array();
         for (int loop = 1; loop <= loops; ++loop) {
             const auto history = runLoop(loop, loops);
-            const learning::LearningIteration& b = learning::ApprenticeshipLearning::best(history);
+            const LearningIteration& b = ApprenticeshipLearning::best(history);
             bests.push_back(b);
             best.push_back(
                 {{"loop", loop}, {"iteration", b.iteration}, {"l2", b.l2}, {"controller", b.controller}});
@@ -299,4 +298,4 @@ nlohmann::json DemonstrationDesign::run() {
     }
 }
 
-} // namespace dtf::core::design
+} // namespace dtf::core

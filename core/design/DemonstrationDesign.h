@@ -16,7 +16,7 @@
 #include <stop_token>
 #include <string>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 /// A run folder that cannot be used: holds another run, holds no run, cannot be written.
 class RunFolderError : public std::runtime_error {
@@ -30,7 +30,7 @@ struct DesignProgress {
     int loops = 1;
     int iteration = 0; ///< the apprenticeship iteration whose race runs (1 ...)
     int iterations = 0;
-    tuning::TuningProgress race;
+    TuningProgress race;
     long long used = 0; ///< experiments of the whole design, done
     long long budget = 0;
     double elapsedSeconds = 0.0;
@@ -68,9 +68,7 @@ public:
     void setPool(SimulationPool* pool) { pool_ = pool; }
     void onProgress(std::function<void(const DesignProgress&)> f) { progress_ = std::move(f); }
     /// Called after each apprenticeship iteration, with its loop (1 ...).
-    void onIteration(std::function<void(int, const learning::LearningIteration&)> f) {
-        iteration_ = std::move(f);
-    }
+    void onIteration(std::function<void(int, const LearningIteration&)> f) { iteration_ = std::move(f); }
     void setStopToken(std::stop_token t) { stop_ = std::move(t); }
 
     /// Runs (or continues) the design; returns the content of result.json, or a null json when stopped
@@ -85,8 +83,8 @@ private:
     std::string path(const std::string& name) const;
     /// The mission loop `loop` designs on: the whole mission, or DTF-2SO's sub-mission alone.
     Mission loopMission(int loop) const;
-    std::vector<learning::LearningIteration> runLoop(int loop, int loops);
-    void record(int loop, const learning::LearningIteration& it);
+    std::vector<LearningIteration> runLoop(int loop, int loops);
+    void record(int loop, const LearningIteration& it);
     nlohmann::json finish(const ControllerDescription& controller, const nlohmann::json& best);
 
     std::string folder_;
@@ -97,7 +95,7 @@ private:
     SimulationPool* using_ = nullptr; ///< pool_, or a local pool while run() runs
     int missionId_ = 0;               ///< mission_ in using_
     std::function<void(const DesignProgress&)> progress_;
-    std::function<void(int, const learning::LearningIteration&)> iteration_;
+    std::function<void(int, const LearningIteration&)> iteration_;
     std::stop_token stop_;
     // The iteration lines, and how many of them the file already held when the run began.
     std::vector<std::string> lines_;
@@ -108,4 +106,4 @@ private:
     long long runHere_ = 0; ///< experiments run by this process (not replayed), for the time estimate
 };
 
-} // namespace dtf::core::design
+} // namespace dtf::core

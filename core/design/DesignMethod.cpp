@@ -4,7 +4,7 @@
 
 #include <array>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 namespace {
 struct Names {
@@ -43,4 +43,4 @@ const std::vector<DesignMethod>& allMethods() {
     return all;
 }
 
-} // namespace dtf::core::design
+} // namespace dtf::core

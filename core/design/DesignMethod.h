@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 /// The ways of getting control software for a composite mission (spec README "Methods").
 enum class DesignMethod {
@@ -25,4 +25,4 @@ std::optional<DesignMethod> methodFromKey(std::string_view key);
 /// Every method, in the order tables list them.
 const std::vector<DesignMethod>& allMethods();
 
-} // namespace dtf::core::design
+} // namespace dtf::core

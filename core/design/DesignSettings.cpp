@@ -4,46 +4,38 @@
 
 #include "core/design/RaceDesigner.h"
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 nlohmann::json DesignSettings::json() const {
-    return {{"format", "dtf-design-settings"},  {"version", kVersion},
-            {"mission", missionPath},           {"method", std::string(methodKey(method))},
-            {"iterations", iterations},         {"budget", budget},
-            {"raceIterations", raceIterations}, {"seed", seed},
-            {"estimationRuns", estimationRuns}, {"scoreRuns", scoreRuns},
-            {"baselineFolder", baselineFolder}};
+    nlohmann::json j = {{"format", "dtf-design-settings"},
+                        {"version", kVersion},
+                        {"mission", missionPath},
+                        {"method", std::string(methodKey(method))},
+                        {"seed", seed},
+                        {"baselineFolder", baselineFolder}};
+    budget.writeTo(j);
+    return j;
 }
 
 DesignSettings DesignSettings::fromJson(const nlohmann::json& j, const std::string& source) {
-    const auto fail = [&](const std::string& field, const std::string& problem) {
-        return DesignSettingsError(source + ": " + field + ": " + problem);
-    };
-    if (!j.is_object() || j.value("format", "") != "dtf-design-settings") {
-        throw fail("format", "not a dtf-design-settings file");
-    }
-    if (j.value("version", 0) != kVersion) {
-        throw fail("version", "this program reads version " + std::to_string(kVersion));
-    }
-    DesignSettings s;
     try {
-        s.missionPath = j.at("mission").get<std::string>();
-        const auto method = methodFromKey(j.at("method").get<std::string>());
-        if (!method) {
-            throw fail("method", "unknown method \"" + j.at("method").get<std::string>() + "\"");
+        const base::JsonField root(j, source);
+        base::checkFormatVersion(root, "dtf-design-settings", kVersion);
+        DesignSettings s;
+        s.missionPath = root["mission"].string();
+        const std::string method = root["method"].string();
+        const auto m = methodFromKey(method);
+        if (!m) {
+            root["method"].fail("unknown method \"" + method + "\"");
         }
-        s.method = *method;
-        s.iterations = j.at("iterations").get<int>();
-        s.budget = j.at("budget").get<long long>();
-        s.raceIterations = j.at("raceIterations").get<int>();
-        s.seed = j.at("seed").get<std::uint64_t>();
-        s.estimationRuns = j.at("estimationRuns").get<int>();
-        s.scoreRuns = j.at("scoreRuns").get<int>();
-        s.baselineFolder = j.value("baselineFolder", "");
-    } catch (const nlohmann::json::exception& e) {
-        throw DesignSettingsError(source + ": " + e.what());
+        s.method = *m;
+        s.budget = DesignBudget::readFrom(root);
+        s.seed = root["seed"].unsignedInteger();
+        s.baselineFolder = root.optionalString("baselineFolder");
+        return s;
+    } catch (const base::JsonFileError& e) {
+        throw DesignSettingsError(e.what());
     }
-    return s;
 }
 
 RaceDesigner::Objective DesignSettings::objective() const {
@@ -51,15 +43,15 @@ RaceDesigner::Objective DesignSettings::objective() const {
                                           : RaceDesigner::Objective::WeightedSum;
 }
 
-tuning::Scenario DesignSettings::raceScenario() const {
-    tuning::Scenario scenario = RaceDesigner::scenarioFor(objective());
-    scenario.maxExperiments = budget;
-    scenario.nbIterations = raceIterations;
+Scenario DesignSettings::raceScenario() const {
+    Scenario scenario = RaceDesigner::scenarioFor(objective());
+    scenario.maxExperiments = budget.experimentsPerRace;
+    scenario.nbIterations = budget.raceIterations;
     return scenario;
 }
 
 long long DesignSettings::minimumBudget() const {
-    return tuning::IteratedRace(RaceDesigner::space(), raceScenario(), 1).minimumBudget();
+    return RaceBudget(raceScenario(), RaceDesigner::space().freeCount()).minimum();
 }
 
 void DesignSettings::check(const Mission& mission) const {
@@ -72,24 +64,26 @@ void DesignSettings::check(const Mission& mission) const {
         throw DesignSettingsError("--method manual joins at most two sub-missions; mission " + mission.name +
                                   " has " + std::to_string(mission.subMissions.size()));
     }
-    if (iterations < 1) {
-        throw DesignSettingsError("--iterations must be at least 1 (got " + std::to_string(iterations) + ")");
+    if (budget.iterations < 1) {
+        throw DesignSettingsError("--iterations must be at least 1 (got " +
+                                  std::to_string(budget.iterations) + ")");
     }
-    if (estimationRuns < 1 || scoreRuns < 1) {
+    if (budget.estimationRuns < 1 || budget.scoreRuns < 1) {
         throw DesignSettingsError("--estimation-runs and --score-runs must be at least 1");
     }
-    if (raceIterations < 0) {
+    if (budget.raceIterations < 0) {
         throw DesignSettingsError("--race-iterations must not be negative");
     }
     if (method != DesignMethod::Manual) {
-        if (const long long least = minimumBudget(); budget < least) {
-            throw DesignSettingsError("--budget " + std::to_string(budget) +
-                                      " is below one race: Iterated F-race on the TuttiFrutti space needs at "
-                                      "least " +
-                                      std::to_string(least) + " experiments" +
-                                      (raceIterations == 0 ? " (fewer with --race-iterations 2)" : ""));
+        if (const long long least = minimumBudget(); budget.experimentsPerRace < least) {
+            throw DesignSettingsError(
+                "--budget " + std::to_string(budget.experimentsPerRace) +
+                " is below one race: Iterated F-race on the TuttiFrutti space needs at "
+                "least " +
+                std::to_string(least) + " experiments" +
+                (budget.raceIterations == 0 ? " (fewer with --race-iterations 2)" : ""));
         }
     }
 }
 
-} // namespace dtf::core::design
+} // namespace dtf::core

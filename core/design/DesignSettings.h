@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/design/DesignBudget.h"
 #include "core/design/DesignMethod.h"
 #include "core/design/RaceDesigner.h"
 #include "core/mission/Mission.h"
@@ -12,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 /// A design's settings that cannot be used; what() names the setting and the problem.
 class DesignSettingsError : public std::invalid_argument {
@@ -27,17 +28,13 @@ struct DesignSettings {
 
     std::string missionPath; ///< as given; the run directory keeps its own copy of the mission
     DesignMethod method = DesignMethod::Mo;
-    int iterations = 15;        ///< apprenticeship-learning iterations (each one Iterated F-race)
-    long long budget = 100'000; ///< experiments per race
-    int raceIterations = 0;     ///< irace's nbIterations; 0: irace's default for the space
+    DesignBudget budget;
     std::uint64_t seed = 1;
-    int estimationRuns = 10;    ///< simulations per estimate of mu(pi)
-    int scoreRuns = 10;         ///< fresh-seed simulations that score the final controller
     std::string baselineFolder; ///< manual: the folder of the hand-made machines (default: baseline/ beside
                                 ///< the mission)
 
     nlohmann::json json() const;
-    /// `source` names the file in messages.
+    /// `source` names the file in messages. Reads this version and older ones (base/JsonFile.h).
     static DesignSettings fromJson(const nlohmann::json& j, const std::string& source);
 
     /// Throws DesignSettingsError naming the problem when these settings cannot design for `mission`: a
@@ -49,7 +46,7 @@ struct DesignSettings {
     RaceDesigner::Objective objective() const;
     /// The scenario of this method's races: its objective's settings, the budget and race iterations (the
     /// seed is each race's own).
-    tuning::Scenario raceScenario() const;
+    Scenario raceScenario() const;
 };
 
-} // namespace dtf::core::design
+} // namespace dtf::core

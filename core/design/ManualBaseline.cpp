@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 std::string defaultBaselineFolder(const std::string& missionPath) {
     return (std::filesystem::path(missionPath).parent_path() / "baseline").string();
@@ -31,4 +31,4 @@ ControllerDescription manualBaseline(const Mission& mission, const std::string& 
     return d;
 }
 
-} // namespace dtf::core::design
+} // namespace dtf::core

@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 /// Where the hand-made machines of a mission file are: baseline/ beside it (missions/AB.json ->
 /// missions/baseline/).
@@ -17,4 +17,4 @@ std::string defaultBaselineFolder(const std::string& missionPath);
 /// composite mission joined by the switch. Throws ControllerFileError naming the file and problem.
 ControllerDescription manualBaseline(const Mission& mission, const std::string& folder);
 
-} // namespace dtf::core::design
+} // namespace dtf::core

@@ -10,9 +10,9 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
-RaceDesigner::RaceDesigner(SimulationPool& pool, int missionId, Mission mission, tuning::Scenario scenario,
+RaceDesigner::RaceDesigner(SimulationPool& pool, int missionId, Mission mission, Scenario scenario,
                            Objective objective)
     : pool_(pool), missionId_(missionId), mission_(std::move(mission)), scenario_(scenario),
       objective_(objective) {
@@ -21,14 +21,12 @@ RaceDesigner::RaceDesigner(SimulationPool& pool, int missionId, Mission mission,
     }
 }
 
-const tuning::TuningSpace& RaceDesigner::space() {
-    static const tuning::TuningSpace s =
-        tuning::TuningSpace::parse(ParameterSpace::tuttiFrutti().iraceParameterFile(), "tuttifrutti");
-    return s;
+const TuningSpace& RaceDesigner::space() {
+    return ParameterSpace::tuttiFrutti().space();
 }
 
-tuning::Scenario RaceDesigner::scenarioFor(Objective objective) {
-    tuning::Scenario s;
+Scenario RaceDesigner::scenarioFor(Objective objective) {
+    Scenario s;
     s.digits = 2;
     if (objective == Objective::ByRank) {
         // The public rank-based scenario: instances in file order, each at most once, tests every 2.
@@ -80,7 +78,7 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
                                     " reward vectors for " + std::to_string(mission_.subMissions.size()) +
                                     " sub-missions");
     }
-    tuning::IteratedRace race(space(), scenario_, instanceCount());
+    IteratedRace race(space(), scenario_, instanceCount());
     if (!log_.empty()) {
         race.setLog(log_);
     }
@@ -88,30 +86,30 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
         race.onProgress(progress_);
     }
     race.setStopToken(stop_);
-    const tuning::TuningSpace& sp = space();
-    const int digits = scenario_.digits;
-    const tuning::TuningResult r =
-        race.run(tuning::BatchTargetFunction([&](const std::vector<tuning::ExperimentRequest>& requests) {
-            std::vector<SimulationJob> jobs;
-            for (const tuning::ExperimentRequest& q : requests) {
-                ControllerDescription c;
-                c.first = parseFsmString(sp.commandLine(*q.configuration, digits));
-                jobs.push_back({missionId_, c.json().dump(), simulationSeed(q.instance, q.seed)});
-            }
-            const std::vector<RunFeatures> phi = pool_.run(jobs);
-            std::vector<double> costs;
-            for (std::size_t n = 0; n < requests.size(); ++n) {
-                costs.push_back(cost(objective_, phi[n], weights, requests[n].instance));
-            }
-            return costs;
-        }));
+    const ParameterSpace& machines = ParameterSpace::tuttiFrutti();
+    const TuningResult r = race.run(BatchTargetFunction([&](const std::vector<ExperimentRequest>& requests) {
+        // Each configuration straight into the machine it stands for: no text between the race and the
+        // simulation.
+        std::vector<SimulationJob> jobs;
+        for (const ExperimentRequest& q : requests) {
+            ControllerDescription c;
+            c.first = machines.toMachine(*q.configuration);
+            jobs.push_back({missionId_, std::move(c), simulationSeed(q.instance, q.seed)});
+        }
+        const std::vector<RunFeatures> phi = pool_.run(jobs);
+        std::vector<double> costs;
+        for (std::size_t n = 0; n < requests.size(); ++n) {
+            costs.push_back(cost(objective_, phi[n], weights, requests[n].instance));
+        }
+        return costs;
+    }));
     Outcome out;
     out.used = r.used;
     out.cancelled = r.cancelled;
     if (!r.cancelled) {
-        out.fsm = sp.commandLine(r.best(), digits);
+        out.fsm = formatFsmString(machines.toMachine(r.best()));
     }
     return out;
 }
 
-} // namespace dtf::core::design
+} // namespace dtf::core

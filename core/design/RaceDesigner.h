@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace dtf::core::design {
+namespace dtf::core {
 
 /// One Iterated F-race that designs a TuttiFrutti PFSM for learned rewards on a mission: each experiment
 /// is one simulation with the seed the race gives it, its cost the negated reward of the swarm's
@@ -26,19 +26,20 @@ public:
     enum class Objective { WeightedSum, ByRank };
 
     /// The race's simulations run in `pool`, which knows the mission as `missionId`.
-    RaceDesigner(SimulationPool& pool, int missionId, Mission mission, tuning::Scenario scenario,
+    RaceDesigner(SimulationPool& pool, int missionId, Mission mission, Scenario scenario,
                  Objective objective);
 
-    /// The TuttiFrutti space, as irace reads it from ParameterSpace::tuttiFrutti().iraceParameterFile().
-    static const tuning::TuningSpace& space();
-    /// The scenario settings of the public Demo-Fruit code for each objective (automode-reference.md §5).
-    static tuning::Scenario scenarioFor(Objective objective);
+    /// The TuttiFrutti space (ParameterSpace::tuttiFrutti()).
+    static const TuningSpace& space();
+    /// The scenario settings of the public Demo-Fruit code for each objective (docs/model.md, "Design
+    /// methods").
+    static Scenario scenarioFor(Objective objective);
     /// The instances the race gets (K x the pairs the budget can use, for ByRank).
     int instanceCount() const;
 
     /// The experiment log and its checkpoint (resumed when the log exists).
     void setLog(std::string path) { log_ = std::move(path); }
-    void onProgress(std::function<void(const tuning::TuningProgress&)> f) { progress_ = std::move(f); }
+    void onProgress(std::function<void(const TuningProgress&)> f) { progress_ = std::move(f); }
     void setStopToken(std::stop_token t) { stop_ = std::move(t); }
 
     struct Outcome {
@@ -59,11 +60,11 @@ private:
     SimulationPool& pool_;
     int missionId_;
     Mission mission_;
-    tuning::Scenario scenario_;
+    Scenario scenario_;
     Objective objective_;
     std::string log_;
-    std::function<void(const tuning::TuningProgress&)> progress_;
+    std::function<void(const TuningProgress&)> progress_;
     std::stop_token stop_;
 };
 
-} // namespace dtf::core::design
+} // namespace dtf::core

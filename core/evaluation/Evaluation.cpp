@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/evaluation/Evaluation.h"
 
-#include "core/ParallelFor.h"
+#include "base/ParallelFor.h"
 #include "core/features/FeatureMap.h"
 #include "sim/Simulation.h"
 
@@ -115,7 +115,7 @@ Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& contro
     e.runs.resize(e.seeds.size());
     const sim::Arena arena = mission.arena(); // built once: its floor cache costs as much as a short run
     // Each run writes only its own slot.
-    parallelFor(e.seeds.size(), e.threads, [&](std::size_t k) {
+    base::parallelFor(e.seeds.size(), e.threads, [&](std::size_t k) {
         e.runs[k] = simulateFeatures(mission, arena, controllers, e.seeds[k]);
     });
     score(mission, e);
@@ -123,7 +123,7 @@ Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& contro
 }
 
 Evaluation evaluate(SimulationPool& pool, int missionId, const Mission& mission,
-                    const std::string& controller, const EvaluationSettings& settings) {
+                    const ControllerDescription& controller, const EvaluationSettings& settings) {
     Evaluation e;
     e.seeds = seedsOf(settings);
     std::vector<SimulationJob> jobs;

@@ -57,6 +57,6 @@ Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& contro
 /// The same through a pool, for a controller given as dtf-controller JSON text and a mission the pool
 /// knows as `missionId` (settings.threads is the pool's business).
 Evaluation evaluate(SimulationPool& pool, int missionId, const Mission& mission,
-                    const std::string& controller, const EvaluationSettings& settings);
+                    const ControllerDescription& controller, const EvaluationSettings& settings);
 
 } // namespace dtf::core

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/evaluation/SimulationPool.h"
 
-#include "core/ParallelFor.h"
+#include "base/ParallelFor.h"
 #include "core/control/ControllerFile.h"
 #include "core/evaluation/Evaluation.h"
 
@@ -11,11 +11,9 @@
 
 namespace dtf::core {
 
-RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena, const std::string& controller,
-                        std::uint64_t seed) {
-    const ControllerDescription c =
-        ControllerDescription::fromJson(nlohmann::json::parse(controller), "simulation job");
-    return simulateFeatures(mission, arena, c.factory(), seed);
+RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena,
+                        const ControllerDescription& controller, std::uint64_t seed) {
+    return simulateFeatures(mission, arena, controller.factory(), seed);
 }
 
 LocalSimulationPool::LocalSimulationPool(int threads)
@@ -34,7 +32,7 @@ std::vector<RunFeatures> LocalSimulationPool::run(const std::vector<SimulationJo
             throw std::out_of_range("simulation job for unknown mission " + std::to_string(j.mission));
         }
     }
-    parallelFor(jobs.size(), threads_, [&](std::size_t i) {
+    base::parallelFor(jobs.size(), threads_, [&](std::size_t i) {
         const Entry& e = missions_[static_cast<std::size_t>(jobs[i].mission)];
         out[i] = simulateJob(e.mission, e.arena, jobs[i].controller, jobs[i].seed);
     });

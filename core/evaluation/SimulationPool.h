@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/control/ControllerFile.h"
 #include "core/mission/Mission.h"
 
 #include <cstdint>
@@ -11,10 +12,10 @@
 
 namespace dtf::core {
 
-/// One simulation to run: a registered mission, a controller (a dtf-controller JSON text) and a seed.
+/// One simulation to run: a registered mission, a controller and a seed.
 struct SimulationJob {
     int mission = 0;
-    std::string controller;
+    ControllerDescription controller;
     std::uint64_t seed = 0;
 };
 
@@ -37,8 +38,8 @@ public:
 };
 
 /// Runs one simulation of a job's controller on a mission (what every pool does in the end).
-RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena, const std::string& controller,
-                        std::uint64_t seed);
+RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena,
+                        const ControllerDescription& controller, std::uint64_t seed);
 
 /// The simulations on threads of this process.
 class LocalSimulationPool final : public SimulationPool {

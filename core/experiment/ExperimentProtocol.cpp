@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/experiment/ExperimentProtocol.h"
 
+#include "base/AtomicFile.h"
+#include "base/ReadFile.h"
 #include "core/mission/MissionFile.h"
-#include "sim/io/AtomicFile.h"
-#include "sim/io/ReadFile.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -12,10 +12,9 @@
 #include <map>
 #include <stdexcept>
 
-namespace dtf::core::experiment {
+namespace dtf::core {
 
 namespace fs = std::filesystem;
-using design::DesignMethod;
 
 const std::vector<std::string>& ProtocolPreset::paperMissions() {
     static const std::vector<std::string> all{"AB", "BA", "CB", "BC", "CD", "DC",
@@ -24,44 +23,28 @@ const std::vector<std::string>& ProtocolPreset::paperMissions() {
 }
 
 std::optional<ProtocolPreset> ProtocolPreset::named(const std::string& name) {
+    const std::optional<DesignBudget> budget = DesignBudget::named(name);
+    if (!budget) {
+        return std::nullopt;
+    }
     ProtocolPreset p;
     p.name = name;
     p.missions = paperMissions();
-    if (name == "paper") {
-        return p; // the defaults are the paper's
-    }
-    if (name == "quick") {
-        // 12 missions x 3 designs x (DTF-MO + DTF-2SO) x 4 x 2,500 experiments: about 3.3 hours on 2 cores.
-        p.designs = 3;
-        p.iterations = 4;
-        p.budget = 2'500;
-        return p;
-    }
-    if (name == "smoke") {
-        // One design per mission and method on two short races: a few minutes for all 12 missions.
-        p.designs = 1;
-        p.iterations = 2;
-        p.budget = 300;
-        p.raceIterations = 2;
-        p.estimationRuns = 5;
-        p.scoreRuns = 5;
-        return p;
-    }
-    return std::nullopt;
+    p.budget = *budget;
+    // paper: 10 designs; quick: 3, about 3.3 hours of DTF-MO and DTF-2SO for the 12 missions on 2 cores;
+    // smoke: one per mission and method, a few minutes for all 12.
+    p.designs = name == "paper" ? 10 : name == "quick" ? 3 : 1;
+    return p;
 }
 
 nlohmann::json ProtocolPreset::json() const {
     nlohmann::json methodKeys = nlohmann::json::array();
     for (DesignMethod m : methods) {
-        methodKeys.push_back(std::string(design::methodKey(m)));
+        methodKeys.push_back(std::string(methodKey(m)));
     }
-    return {{"protocol", name},
-            {"iterations", iterations},
-            {"budget", budget},
-            {"raceIterations", raceIterations},
-            {"estimationRuns", estimationRuns},
-            {"scoreRuns", scoreRuns},
-            {"methods", methodKeys}};
+    nlohmann::json j = {{"protocol", name}, {"methods", methodKeys}};
+    budget.writeTo(j);
+    return j;
 }
 
 ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missionsFolder, std::string out)
@@ -71,7 +54,7 @@ ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missio
     mine["format"] = "dtf-experiment";
     mine["version"] = 1;
     if (fs::exists(marker)) {
-        const std::optional<std::string> text = sim::readFile(marker.string());
+        const std::optional<std::string> text = base::readFile(marker.string());
         nlohmann::json theirs = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
         if (theirs != mine) {
             throw std::invalid_argument(out_ + " holds an experiment of other settings (" + marker.string() +
@@ -93,7 +76,7 @@ ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missio
         for (const std::string& m : preset_.missions) {
             for (DesignMethod method : preset_.methods) {
                 entries_.push_back({m, method, n,
-                                    (fs::path(out_) / "runs" / m / std::string(design::methodKey(method)) /
+                                    (fs::path(out_) / "runs" / m / std::string(methodKey(method)) /
                                      ("design-" + std::to_string(n)))
                                         .string()});
             }
@@ -108,10 +91,9 @@ ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missio
         for (DesignMethod method : preset_.methods) {
             try {
                 settingsFor({m, method, 1, {}}).check(mission);
-            } catch (const design::DesignSettingsError& e) {
+            } catch (const DesignSettingsError& e) {
                 throw std::invalid_argument("protocol " + preset_.name + ", " +
-                                            std::string(design::methodKey(method)) + " on " + m + ": " +
-                                            e.what());
+                                            std::string(methodKey(method)) + " on " + m + ": " + e.what());
             }
         }
     }
@@ -120,19 +102,15 @@ ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missio
     if (ec) {
         throw std::invalid_argument(out_ + ": cannot create the folder (" + ec.message() + ")");
     }
-    sim::AtomicFile::writeAll(marker.string(), mine.dump(2) + "\n");
+    base::AtomicFile::writeAll(marker.string(), mine.dump(2) + "\n");
 }
 
-design::DesignSettings ExperimentProtocol::settingsFor(const ExperimentEntry& e) const {
-    design::DesignSettings s;
+DesignSettings ExperimentProtocol::settingsFor(const ExperimentEntry& e) const {
+    DesignSettings s;
     s.missionPath = (fs::path(missions_) / (e.mission + ".json")).string();
     s.method = e.method;
-    s.iterations = preset_.iterations;
     s.budget = preset_.budget;
-    s.raceIterations = preset_.raceIterations;
     s.seed = static_cast<std::uint64_t>(e.design);
-    s.estimationRuns = preset_.estimationRuns;
-    s.scoreRuns = preset_.scoreRuns;
     s.baselineFolder = (fs::path(missions_) / "baseline").string();
     return s;
 }
@@ -147,11 +125,11 @@ bool ExperimentProtocol::run() {
         if (start_) {
             start_(e, index, static_cast<int>(entries_.size()));
         }
-        std::optional<design::DemonstrationDesign> d;
+        std::optional<DemonstrationDesign> d;
         if (fs::exists(fs::path(e.folder) / "settings.json")) {
-            d.emplace(design::DemonstrationDesign::open(e.folder));
+            d.emplace(DemonstrationDesign::open(e.folder));
         } else {
-            d.emplace(design::DemonstrationDesign::create(e.folder, settingsFor(e), loaded_.at(e.mission)));
+            d.emplace(DemonstrationDesign::create(e.folder, settingsFor(e), loaded_.at(e.mission)));
         }
         d->setThreads(threads_);
         d->setPool(pool_);
@@ -182,7 +160,7 @@ nlohmann::json ExperimentProtocol::collect(const std::string& out) {
     }
     std::sort(folders.begin(), folders.end());
     for (const fs::path& folder : folders) {
-        const nlohmann::json r = design::DemonstrationDesign::readResult(folder.string());
+        const nlohmann::json r = DemonstrationDesign::readResult(folder.string());
         nlohmann::json d;
         d["mission"] = r["mission"];
         d["method"] = r["method"];
@@ -191,7 +169,7 @@ nlohmann::json ExperimentProtocol::collect(const std::string& out) {
         d["score"] = r["score"];
         d["best"] = r["best"];
         nlohmann::json its = nlohmann::json::array();
-        for (const nlohmann::json& it : design::DemonstrationDesign::readIterations(folder.string())) {
+        for (const nlohmann::json& it : DemonstrationDesign::readIterations(folder.string())) {
             its.push_back({{"loop", it["loop"]},
                            {"iteration", it["iteration"]},
                            {"weights", it["weights"]},
@@ -203,7 +181,7 @@ nlohmann::json ExperimentProtocol::collect(const std::string& out) {
         designs.push_back(d);
     }
     nlohmann::json all;
-    const std::optional<std::string> marker = sim::readFile((fs::path(out) / "protocol.json").string());
+    const std::optional<std::string> marker = base::readFile((fs::path(out) / "protocol.json").string());
     all["protocol"] = marker ? nlohmann::json::parse(*marker, nullptr, false) : nlohmann::json();
     all["designs"] = designs;
     return all;
@@ -279,8 +257,8 @@ std::string ExperimentProtocol::csv(const nlohmann::json& results) {
 
 void ExperimentProtocol::writeResults(const std::string& out) {
     const nlohmann::json r = collect(out);
-    sim::AtomicFile::writeAll((fs::path(out) / "results.json").string(), r.dump(1) + "\n");
-    sim::AtomicFile::writeAll((fs::path(out) / "results.csv").string(), csv(r));
+    base::AtomicFile::writeAll((fs::path(out) / "results.json").string(), r.dump(1) + "\n");
+    base::AtomicFile::writeAll((fs::path(out) / "results.csv").string(), csv(r));
 }
 
 std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
@@ -299,10 +277,10 @@ std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
         return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     };
     std::string s = "median L2 on fresh seeds (designs)\nmission";
-    const std::vector<DesignMethod>& methods = design::allMethods();
+    const std::vector<DesignMethod>& methods = allMethods();
     for (DesignMethod m : methods) {
         char t[64];
-        std::snprintf(t, sizeof t, " %16s", std::string(design::methodLabel(m)).c_str());
+        std::snprintf(t, sizeof t, " %16s", std::string(methodLabel(m)).c_str());
         s += t;
     }
     s += "\n";
@@ -311,7 +289,7 @@ std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
         std::snprintf(t, sizeof t, "%-7s", m.c_str());
         s += t;
         for (DesignMethod method : methods) {
-            const auto it = l2[m].find(std::string(design::methodKey(method)));
+            const auto it = l2[m].find(std::string(methodKey(method)));
             if (it == l2[m].end()) {
                 std::snprintf(t, sizeof t, " %16s", "-");
             } else {
@@ -324,4 +302,4 @@ std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
     return s;
 }
 
-} // namespace dtf::core::experiment
+} // namespace dtf::core

@@ -13,23 +13,19 @@
 #include <string>
 #include <vector>
 
-namespace dtf::core::experiment {
+namespace dtf::core {
 
-/// The budgets of a protocol: how many designs of each method per mission, and each design's settings.
+/// The budgets of a protocol: how many designs of each method per mission, and each design's budget.
 struct ProtocolPreset {
     std::string name;
     std::vector<std::string> missions; ///< by default
     int designs = 10;
-    int iterations = 15;
-    long long budget = 100'000;
-    int raceIterations = 0;
-    int estimationRuns = 10;
-    int scoreRuns = 10;
-    std::vector<design::DesignMethod> methods{design::DesignMethod::Mo, design::DesignMethod::TwoSo,
-                                              design::DesignMethod::Manual};
+    DesignBudget budget;
+    std::vector<DesignMethod> methods{DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::Manual};
 
-    /// paper: the paper's protocol (12 missions x 10 designs, 15 iterations of 100,000 experiments); quick:
-    /// the same shape in a few hours on a 2-core machine; smoke: a few minutes, to see that all works.
+    /// paper: the paper's protocol (12 missions x 10 designs of DesignBudget::paper()); quick: 3 designs of
+    /// DesignBudget::quick(), the same shape in a few hours on a 2-core machine; smoke: 1 design of
+    /// DesignBudget::smoke(), a few minutes, to see that all works.
     static std::optional<ProtocolPreset> named(const std::string& name);
     static const std::vector<std::string>& paperMissions();
     nlohmann::json json() const;
@@ -38,7 +34,7 @@ struct ProtocolPreset {
 /// One design of an experiment, as the results file lists it.
 struct ExperimentEntry {
     std::string mission;
-    design::DesignMethod method = design::DesignMethod::Mo;
+    DesignMethod method = DesignMethod::Mo;
     int design = 0; ///< 1 ...
     std::string folder;
 };
@@ -60,7 +56,7 @@ public:
     void onDesignStart(std::function<void(const ExperimentEntry&, int index, int count)> f) {
         start_ = std::move(f);
     }
-    void onProgress(std::function<void(const design::DesignProgress&)> f) { progress_ = std::move(f); }
+    void onProgress(std::function<void(const DesignProgress&)> f) { progress_ = std::move(f); }
     void setStopToken(std::stop_token t) { stop_ = std::move(t); }
 
     /// Runs what is not done yet; false when stopped by the stop token.
@@ -74,7 +70,7 @@ public:
     static std::string medianTable(const nlohmann::json& results);
 
 private:
-    design::DesignSettings settingsFor(const ExperimentEntry& e) const;
+    DesignSettings settingsFor(const ExperimentEntry& e) const;
 
     ProtocolPreset preset_;
     std::string missions_;
@@ -84,8 +80,8 @@ private:
     int threads_ = 0;
     SimulationPool* pool_ = nullptr;
     std::function<void(const ExperimentEntry&, int, int)> start_;
-    std::function<void(const design::DesignProgress&)> progress_;
+    std::function<void(const DesignProgress&)> progress_;
     std::stop_token stop_;
 };
 
-} // namespace dtf::core::experiment
+} // namespace dtf::core

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <set>
 
-namespace dtf::core::experiment {
+namespace dtf::core {
 
 namespace fs = std::filesystem;
 
@@ -98,7 +98,7 @@ ResultsTable ResultsTable::fromJson(const nlohmann::json& j, const std::string& 
         try {
             DesignRecord r;
             r.mission = d.at("mission").get<std::string>();
-            const auto method = design::methodFromKey(d.at("method").get<std::string>());
+            const auto method = methodFromKey(d.at("method").get<std::string>());
             if (!method) {
                 throw fail(at + "/method", "unknown method '" + d.at("method").get<std::string>() + "'");
             }
@@ -158,10 +158,9 @@ std::vector<std::string> ResultsTable::missions() const {
     return out;
 }
 
-std::vector<design::DesignMethod> ResultsTable::methods() const {
-    std::vector<design::DesignMethod> out;
-    for (auto m : {design::DesignMethod::Mo, design::DesignMethod::TwoSo, design::DesignMethod::MoRank,
-                   design::DesignMethod::Manual}) {
+std::vector<DesignMethod> ResultsTable::methods() const {
+    std::vector<DesignMethod> out;
+    for (auto m : {DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::MoRank, DesignMethod::Manual}) {
         if (std::any_of(designs_.begin(), designs_.end(),
                         [m](const DesignRecord& d) { return d.method == m; })) {
             out.push_back(m);
@@ -171,7 +170,7 @@ std::vector<design::DesignMethod> ResultsTable::methods() const {
 }
 
 std::vector<const DesignRecord*> ResultsTable::designs(const std::string& mission,
-                                                       design::DesignMethod method) const {
+                                                       DesignMethod method) const {
     std::vector<const DesignRecord*> out;
     for (const DesignRecord& d : designs_) {
         if (d.mission == mission && d.method == method) {
@@ -182,7 +181,7 @@ std::vector<const DesignRecord*> ResultsTable::designs(const std::string& missio
     return out;
 }
 
-std::vector<double> ResultsTable::l2(const std::string& mission, design::DesignMethod method) const {
+std::vector<double> ResultsTable::l2(const std::string& mission, DesignMethod method) const {
     std::vector<double> out;
     for (const DesignRecord* d : designs(mission, method)) {
         out.push_back(d->l2);
@@ -190,4 +189,4 @@ std::vector<double> ResultsTable::l2(const std::string& mission, design::DesignM
     return out;
 }
 
-} // namespace dtf::core::experiment
+} // namespace dtf::core

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace dtf::core::experiment {
+namespace dtf::core {
 
 /// A results file that cannot be used; what() names the file, the field and the problem.
 class ResultsError : public std::runtime_error {
@@ -35,7 +35,7 @@ struct IterationRecord {
 /// One finished design: its fresh-seed score and its iterations.
 struct DesignRecord {
     std::string mission;
-    design::DesignMethod method = design::DesignMethod::Mo;
+    DesignMethod method = DesignMethod::Mo;
     int design = 0;
     std::string folder; ///< relative to the experiment folder
     std::vector<std::string> subMissions;
@@ -73,9 +73,9 @@ public:
     const std::vector<DesignRecord>& designs() const { return designs_; }
     /// Missions in the order of the paper's list (others after, by name); methods in DesignMethod order.
     std::vector<std::string> missions() const;
-    std::vector<design::DesignMethod> methods() const;
-    std::vector<const DesignRecord*> designs(const std::string& mission, design::DesignMethod method) const;
-    std::vector<double> l2(const std::string& mission, design::DesignMethod method) const;
+    std::vector<DesignMethod> methods() const;
+    std::vector<const DesignRecord*> designs(const std::string& mission, DesignMethod method) const;
+    std::vector<double> l2(const std::string& mission, DesignMethod method) const;
     /// The experiment folder (empty when read from JSON alone).
     const std::string& folder() const { return folder_; }
 
@@ -84,4 +84,4 @@ private:
     std::string folder_;
 };
 
-} // namespace dtf::core::experiment
+} // namespace dtf::core

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace dtf::core::learning {
+namespace dtf::core {
 
 ApprenticeshipLearning::ApprenticeshipLearning(std::vector<std::vector<double>> expert, Estimator estimate,
                                                Designer design)
@@ -80,4 +80,4 @@ const LearningIteration& ApprenticeshipLearning::best(const std::vector<Learning
     return *b;
 }
 
-} // namespace dtf::core::learning
+} // namespace dtf::core

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace dtf::core::learning {
+namespace dtf::core {
 
 /// One iteration of the loop: the reward weights and margin learned per sub-mission from all the policies so
 /// far, the controller designed for them, its feature means and its distances to the demonstrations.
@@ -57,4 +57,4 @@ private:
     Designer design_;
 };
 
-} // namespace dtf::core::learning
+} // namespace dtf::core

@@ -10,7 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
-namespace dtf::core::learning {
+namespace dtf::core {
 
 namespace {
 void quiet(const char*) {
@@ -101,4 +101,4 @@ MaxMarginResult maxMarginStep(std::span<const double> expert,
     return out;
 }
 
-} // namespace dtf::core::learning
+} // namespace dtf::core

@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-namespace dtf::core::learning {
+namespace dtf::core {
 
 /// The max-margin step of apprenticeship learning (spec README "Learning"; automode-reference.md §4.3):
 /// a linear SVM, class-balanced, C = 1 (scikit-learn's SVC defaults, as the public code uses), separating
@@ -23,4 +23,4 @@ struct MaxMarginResult {
 MaxMarginResult maxMarginStep(std::span<const double> expert,
                               const std::vector<std::vector<double>>& policies);
 
-} // namespace dtf::core::learning
+} // namespace dtf::core

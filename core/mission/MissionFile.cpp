@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/mission/MissionFile.h"
 
+#include "base/AtomicFile.h"
+#include "base/JsonFile.h"
+#include "base/ReadFile.h"
 #include "core/Version.h"
-#include "sim/io/AtomicFile.h"
-#include "sim/io/ReadFile.h"
 #include "sim/robot/Epuck.h"
 
 #include <cmath>
@@ -21,88 +22,15 @@ using sim::Vec2;
 
 namespace {
 
-/// A JSON value and where it is: every accessor checks the type and names the path when it is wrong.
-class Field {
-public:
-    Field(const json& value, std::string path, const std::string& source)
-        : value_(value), path_(std::move(path)), source_(source) {}
+using Field = base::JsonField;
 
-    [[noreturn]] void fail(const std::string& problem) const {
-        throw MissionFileError(source_ + ": " + (path_.empty() ? "/" : path_) + ": " + problem);
+/// A point written [x, y].
+Vec2 pointOf(const Field& f) {
+    if (f.size() != 2) {
+        f.fail("must be [x, y]");
     }
-    const std::string& path() const { return path_; }
-    const json& raw() const { return value_; }
-
-    bool has(const std::string& key) const { return value_.is_object() && value_.contains(key); }
-    Field operator[](const std::string& key) const {
-        if (!value_.is_object()) {
-            fail("must be an object");
-        }
-        if (!value_.contains(key)) {
-            Field(value_, path_ + "/" + key, source_).fail("missing");
-        }
-        return Field(value_.at(key), path_ + "/" + key, source_);
-    }
-    Field operator[](std::size_t i) const {
-        return Field(value_.at(i), path_ + "/" + std::to_string(i), source_);
-    }
-
-    std::size_t size() const {
-        if (!value_.is_array()) {
-            fail("must be an array");
-        }
-        return value_.size();
-    }
-    std::string string() const {
-        if (!value_.is_string()) {
-            fail("must be a string");
-        }
-        return value_.get<std::string>();
-    }
-    double number() const {
-        if (!value_.is_number()) {
-            fail("must be a number");
-        }
-        const double v = value_.get<double>();
-        if (!std::isfinite(v)) {
-            fail("must be a finite number");
-        }
-        return v;
-    }
-    double numberIn(double lo, double hi, const char* range) const {
-        const double v = number();
-        if (v < lo || v > hi) {
-            fail("must be in " + std::string(range) + ", not " + format(v));
-        }
-        return v;
-    }
-    int integerIn(int lo, int hi) const {
-        const double v = number();
-        if (v != std::floor(v) || v < lo || v > hi) {
-            fail("must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", not " +
-                 format(v));
-        }
-        return static_cast<int>(v);
-    }
-    Vec2 point() const {
-        if (size() != 2) {
-            fail("must be [x, y]");
-        }
-        return {(*this)[0].number(), (*this)[1].number()};
-    }
-    std::string optionalString(const std::string& key) const { return has(key) ? (*this)[key].string() : ""; }
-
-    static std::string format(double v) {
-        std::ostringstream s;
-        s << v;
-        return s.str();
-    }
-
-private:
-    const json& value_;
-    std::string path_;
-    const std::string& source_;
-};
+    return {f[0].number(), f[1].number()};
+}
 
 double greyOf(const Field& f) {
     if (f.raw().is_string()) {
@@ -139,7 +67,7 @@ FloorPatch patchOf(const Field& f, bool withColour) {
     const std::string name = f.optionalString("name");
     const double grey = withColour ? greyOf(f["colour"]) : FloorPatch::kWhite;
     if (kind == "disc") {
-        const Vec2 c = f["centre"].point();
+        const Vec2 c = pointOf(f["centre"]);
         const double r = f["radius"].number();
         if (r <= 0.0) {
             f["radius"].fail("must be positive");
@@ -153,7 +81,7 @@ FloorPatch patchOf(const Field& f, bool withColour) {
         }
         std::vector<Vec2> points;
         for (std::size_t i = 0; i < v.size(); ++i) {
-            points.push_back(v[i].point());
+            points.push_back(pointOf(v[i]));
         }
         try {
             return FloorPatch::polygon(name, points, grey);
@@ -162,7 +90,7 @@ FloorPatch patchOf(const Field& f, bool withColour) {
         }
     }
     if (kind == "half-plane") {
-        const Vec2 n = f["normal"].point();
+        const Vec2 n = pointOf(f["normal"]);
         if (n.squaredLength() == 0.0) {
             f["normal"].fail("must not be zero");
         }
@@ -206,30 +134,21 @@ Colour colourOf(const Field& f) {
     f.fail("must be a colour: off, green, blue, red, yellow, magenta or cyan, not \"" + s + "\"");
 }
 
-void checkVersion(const Field& f) {
-    const std::string v = f.string();
-    int major = 0, minor = 0;
-    char dot = 0;
-    std::istringstream in(v);
-    if (!(in >> major >> dot >> minor) || dot != '.' || !in.eof() || major < 1) {
-        f.fail("must be a version \"major.minor\" such as \"1.0\", not \"" + v + "\"");
-    }
-    if (major > MissionFile::kMajorVersion) {
-        f.fail("version " + v + " is newer than this program reads (1.x): update DTF Studio");
-    }
-}
-
 } // namespace
 
 Mission MissionFile::fromJson(const json& j, const std::string& source) {
-    const Field root(j, "", source);
-    if (!j.is_object()) {
-        root.fail("a mission file is a JSON object");
+    try {
+        return read(j, source);
+    } catch (const base::JsonFileError& e) {
+        throw MissionFileError(e.what());
+    } catch (const json::exception& e) { // a type the checks did not foresee
+        throw MissionFileError(source + ": " + std::string(e.what()));
     }
-    if (root["format"].string() != "dtf-mission") {
-        root["format"].fail("must be \"dtf-mission\"");
-    }
-    checkVersion(root["version"]);
+}
+
+Mission MissionFile::read(const json& j, const std::string& source) {
+    const Field root(j, source);
+    base::checkFormatVersion(root, "dtf-mission", kMajorVersion, base::VersionForm::Text);
     Mission m;
     m.name = root.optionalString("name");
     m.description = root.optionalString("description");
@@ -353,7 +272,7 @@ Mission MissionFile::fromJson(const json& j, const std::string& source) {
             Demonstration out;
             out.note = demo.optionalString("note");
             for (std::size_t r = 0; r < robots.size(); ++r) {
-                const Vec2 p = robots[r].point();
+                const Vec2 p = pointOf(robots[r]);
                 if (world.signedDistanceToOutline(p) < 0.0) {
                     robots[r].fail("robot " + std::to_string(r) + " at (" + Field::format(p.x) + ", " +
                                    Field::format(p.y) + ") is outside the arena");
@@ -378,20 +297,15 @@ Mission MissionFile::fromJson(const json& j, const std::string& source) {
 Mission MissionFile::parse(const std::string& text, const std::string& source) {
     json j;
     try {
-        j = json::parse(text);
-    } catch (const json::exception& e) {
-        // nlohmann's message carries the line and column (also for a number too large for a double).
-        throw MissionFileError(source + ": not valid JSON: " + std::string(e.what()));
+        j = base::parseJson(text, source); // the line and column (also of a number too large for a double)
+    } catch (const base::JsonFileError& e) {
+        throw MissionFileError(e.what());
     }
-    try {
-        return fromJson(j, source);
-    } catch (const json::exception& e) { // a type the checks above did not foresee
-        throw MissionFileError(source + ": " + std::string(e.what()));
-    }
+    return fromJson(j, source);
 }
 
 Mission MissionFile::load(const std::string& path) {
-    const std::optional<std::string> text = sim::readFile(path);
+    const std::optional<std::string> text = base::readFile(path);
     if (!text) {
         throw MissionFileError(path + ": cannot be read");
     }
@@ -461,7 +375,7 @@ json MissionFile::toJson(const Mission& m) {
 }
 
 void MissionFile::save(const Mission& m, const std::string& path) {
-    sim::AtomicFile::writeAll(path, toJson(m).dump(1) + "\n");
+    base::AtomicFile::writeAll(path, toJson(m).dump(1) + "\n");
 }
 
 std::vector<std::string> MissionFile::warnings(const Mission& m) {

@@ -36,7 +36,8 @@ public:
 ///      "subMissions": [{"label": "A", "description": "...", "end": 60,
 ///                       "demonstrations": [{"robots": [[x, y], ... 20 of them], "note": "..."}, ...]}, ...]}
 ///
-/// Readers ignore fields they do not know and accept any 1.x version; a newer major version is refused.
+/// Readers ignore fields they do not know and accept any 1.x version; a newer major version is refused (the
+/// rule of every versioned file, base/JsonFile.h).
 /// Floor colours are "black", "gray" or "white" or a grey level in [0, 1]; wall colours are the colour
 /// table's names. Demonstrated robots must lie inside the arena and be at least one body radius apart
 /// (closer, two robots would be more than half on top of each other); see warnings() for milder problems.
@@ -58,6 +59,9 @@ public:
     /// What a careful reader would want to know but that does not make the mission unusable: robots
     /// closer than a body diameter, robots whose body crosses a wall (as hand-placed demonstrations have).
     static std::vector<std::string> warnings(const Mission& m);
+
+private:
+    static Mission read(const nlohmann::json& j, const std::string& source);
 };
 
 } // namespace dtf::core

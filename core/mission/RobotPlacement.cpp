@@ -148,7 +148,7 @@ bool Region::contains(Vec2 p) const {
 }
 
 std::vector<Vec2> scattered(const sim::Arena& arena, const Region& region, int count,
-                            sim::RandomGenerator& rng, const PlacementRules& rules) {
+                            base::RandomGenerator& rng, const PlacementRules& rules) {
     Vec2 lo = region.centre - Vec2{region.radius, region.radius},
          hi = region.centre + Vec2{region.radius, region.radius};
     if (!region.polygon.empty()) {

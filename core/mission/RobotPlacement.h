@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/RandomGenerator.h"
 #include "sim/arena/Arena.h"
-#include "sim/random/RandomGenerator.h"
 #include "sim/robot/Epuck.h"
 
 #include <string>
@@ -61,6 +61,6 @@ struct Region {
 /// `count` robots at uniformly random allowed places inside `region` (rejection sampling). Throws
 /// std::invalid_argument naming the region when it cannot hold them (after many tries).
 std::vector<sim::Vec2> scattered(const sim::Arena& arena, const Region& region, int count,
-                                 sim::RandomGenerator& rng, const PlacementRules& rules = {});
+                                 base::RandomGenerator& rng, const PlacementRules& rules = {});
 
 } // namespace dtf::core

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace dtf::core::mpi {
+namespace dtf::core {
 
 namespace {
 enum Tag : int { kConfig = 1, kMission, kJobs, kResults, kError, kStop };
@@ -117,7 +117,9 @@ int MpiSession::serve() {
             std::vector<double> indices;
             for (const nlohmann::json& job : j) {
                 indices.push_back(job[0].get<double>());
-                jobs.push_back({job[1].get<int>(), job[3].get<std::string>(), job[2].get<std::uint64_t>()});
+                jobs.push_back({job[1].get<int>(),
+                                ControllerDescription::fromJson(job[3], "the job rank 0 sent"),
+                                job[2].get<std::uint64_t>()});
             }
             const double unpacked = now();
             const std::vector<RunFeatures> features = pool.run(jobs);
@@ -189,7 +191,8 @@ std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>
         nlohmann::json batch = nlohmann::json::array();
         for (std::size_t n = 0; n < chunk && next < jobs.size(); ++n, ++next) {
             const SimulationJob& j = jobs[next];
-            batch.push_back({static_cast<double>(next), j.mission, j.seed, j.controller});
+            // Between processes the controller travels as its file's JSON.
+            batch.push_back({static_cast<double>(next), j.mission, j.seed, j.controller.json()});
         }
         texts.push_back(batch.dump());
         requests.emplace_back();
@@ -257,4 +260,4 @@ std::string MpiSimulationPool::describe() const {
            std::to_string(threadsPerRank_) + (threadsPerRank_ == 1 ? " thread" : " threads");
 }
 
-} // namespace dtf::core::mpi
+} // namespace dtf::core

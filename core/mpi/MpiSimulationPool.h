@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-namespace dtf::core::mpi {
+namespace dtf::core {
 
 /// The MPI job this process is part of. MPI is started only when the process was launched by mpirun
 /// (or srun), so the same `dtf` runs alone without it.
@@ -67,4 +67,4 @@ private:
     std::function<bool()> interrupted_;
 };
 
-} // namespace dtf::core::mpi
+} // namespace dtf::core

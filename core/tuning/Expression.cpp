@@ -8,7 +8,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 std::string Value::str() const {
     switch (kind) {
@@ -452,4 +452,4 @@ Value Expression::evaluateWith(const std::vector<Value>& values) const {
     return root_ ? evaluateNode(*root_, values) : Value::na();
 }
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

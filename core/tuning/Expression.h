@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 /// A value of a parameter or of an expression: a number, a text (categorical and ordinal values are
 /// texts, as in irace), a truth value, or NA (an inactive parameter).
@@ -70,4 +70,4 @@ private:
 /// R's truth of a condition's value: TRUE only; FALSE and NA are false.
 bool isTrue(const Value& v);
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

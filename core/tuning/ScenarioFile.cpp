@@ -11,7 +11,7 @@
 #include <map>
 #include <sstream>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 namespace fs = std::filesystem;
 
@@ -158,4 +158,4 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
     return s;
 }
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 class ScenarioFileError : public std::runtime_error {
 public:
@@ -32,4 +32,4 @@ struct ScenarioFile {
     static ScenarioFile load(const std::string& path);
 };
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

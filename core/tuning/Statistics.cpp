@@ -12,7 +12,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 std::vector<double> ranks(std::span<const double> values) {
     const std::size_t n = values.size();
@@ -196,4 +196,4 @@ WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double>
     return out;
 }
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

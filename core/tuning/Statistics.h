@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 /// The statistics of irace's races (iterated-frace.md §1.6): the Friedman test with Conover's post-hoc
 /// comparison for more than two configurations, the paired Wilcoxon signed-rank test for two.
@@ -46,4 +46,4 @@ struct WilcoxonResult {
 /// The paired Wilcoxon signed-rank test of x against y, as R's wilcox.test(x, y, paired = TRUE).
 WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double> y);
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

@@ -13,7 +13,7 @@
 
 extern char** environ;
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 TargetRunner::TargetRunner(std::string runner, std::string execDir, std::vector<std::string> instances,
                            const TuningSpace& space, int digits)
@@ -114,4 +114,4 @@ double TargetRunner::operator()(const Configuration& c, int id, int instance, st
     return numbers[0];
 }
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

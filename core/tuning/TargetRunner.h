@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 class TargetRunnerError : public std::runtime_error {
 public:
@@ -39,4 +39,4 @@ private:
     int digits_;
 };
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 /// The line without its comment: from the first # that is not inside quotes (irace's files).
 inline std::string withoutComment(const std::string& line) {
@@ -31,4 +31,4 @@ inline std::string trim(const std::string& s) {
     return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
 }
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

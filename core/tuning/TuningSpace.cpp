@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/tuning/TuningSpace.h"
 
+#include "base/ReadFile.h"
 #include "core/tuning/TextLines.h"
-#include "sim/io/ReadFile.h"
 
 #include <algorithm>
 #include <cctype>
@@ -15,7 +15,7 @@
 #include <set>
 #include <sstream>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 bool TuningParameter::isFixed() const {
     if (!isNumeric()) {
@@ -302,7 +302,7 @@ TuningSpace TuningSpace::parse(const std::string& text, const std::string& sourc
 }
 
 TuningSpace TuningSpace::load(const std::string& path) {
-    const std::optional<std::string> text = sim::readFile(path);
+    const std::optional<std::string> text = base::readFile(path);
     if (!text) {
         throw ParameterFileError(path + ": cannot be read");
     }
@@ -414,4 +414,4 @@ std::string TuningSpace::commandLine(const Configuration& c, int digits) const {
     return out;
 }
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace dtf::core::tuning {
+namespace dtf::core {
 
 /// An irace parameter file that cannot be used; what() names the file, the line and the problem.
 class ParameterFileError : public std::runtime_error {
@@ -76,4 +76,4 @@ private:
     std::vector<int> order_;
 };
 
-} // namespace dtf::core::tuning
+} // namespace dtf::core

@@ -91,7 +91,7 @@ void BehaviourRunner::reset() {
     turnStepsLeft_ = 0;
 }
 
-void BehaviourRunner::step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) {
+void BehaviourRunner::step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out) {
     const Behaviour& b = behaviour_;
     const Vec2 prox = rm3.proximityVector();
     out.led = b.emitted;

@@ -54,7 +54,7 @@ public:
     const Behaviour& behaviour() const { return behaviour_; }
     /// On (re-)entering the behaviour: Exploration starts again going straight.
     void reset();
-    void step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out);
+    void step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out);
 
     /// Exploration's state, for tests: the spin steps left (0 when going straight).
     int turnStepsLeft() const { return turnStepsLeft_; }

@@ -67,7 +67,7 @@ double Condition::chance(const ReferenceModel3& rm3) const {
     return 0.0;
 }
 
-bool Condition::holds(const ReferenceModel3& rm3, RandomGenerator& rng) const {
+bool Condition::holds(const ReferenceModel3& rm3, base::RandomGenerator& rng) const {
     switch (type) {
     case ConditionType::BlackFloor:
     case ConditionType::GrayFloor:

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/RandomGenerator.h"
 #include "sim/arena/Colour.h"
-#include "sim/random/RandomGenerator.h"
 #include "sim/robot/ReferenceModel3.h"
 
 #include <optional>
@@ -43,7 +43,7 @@ struct Condition {
     double chance(const ReferenceModel3& rm3) const;
     /// Draws whether it holds: one random number, except that the floors and colour detection draw only
     /// once their floor or colour is there, as the reference does.
-    bool holds(const ReferenceModel3& rm3, RandomGenerator& rng) const;
+    bool holds(const ReferenceModel3& rm3, base::RandomGenerator& rng) const;
 };
 
 } // namespace dtf::sim

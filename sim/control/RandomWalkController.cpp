@@ -6,7 +6,7 @@
 
 namespace dtf::sim {
 
-void RandomWalkController::step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) {
+void RandomWalkController::step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out) {
     constexpr double v = epuck::kMaxWheelSpeed;
     if (turnStepsLeft_ <= 0) {
         const Vec2 prox = rm3.proximityVector();

@@ -18,7 +18,7 @@ public:
         : maxTurnSteps_(maxTurnSteps), readsCamera_(readsCamera) {}
 
     void reset() override { turnStepsLeft_ = 0; }
-    void step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) override;
+    void step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out) override;
     int stateIndex() const override { return turnStepsLeft_ > 0 ? 1 : 0; }
     bool readsCameraNextStep() const override { return readsCamera_; }
 

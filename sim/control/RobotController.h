@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/RandomGenerator.h"
 #include "sim/arena/Colour.h"
-#include "sim/random/RandomGenerator.h"
 #include "sim/robot/ReferenceModel3.h"
 
 #include <functional>
@@ -26,7 +26,7 @@ public:
     virtual ~RobotController() = default;
     /// Called before the first step of a run.
     virtual void reset() = 0;
-    virtual void step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) = 0;
+    virtual void step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out) = 0;
     /// A small number describing the controller's state (a PFSM's current state), for recordings.
     virtual int stateIndex() const { return 0; }
     /// Whether the next step() will read the camera (RM3's colour sums). The camera is the costliest

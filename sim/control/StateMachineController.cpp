@@ -29,7 +29,7 @@ void StateMachineController::reset() {
     entering_ = true;
 }
 
-void StateMachineController::step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) {
+void StateMachineController::step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out) {
     BehaviourRunner& runner = runners_[static_cast<std::size_t>(state_)];
     if (entering_) {
         runner.reset();

@@ -20,7 +20,7 @@ public:
     explicit StateMachineController(std::shared_ptr<const StateMachine> machine);
 
     void reset() override;
-    void step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) override;
+    void step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out) override;
     int stateIndex() const override { return state_; }
     bool readsCameraNextStep() const override;
 

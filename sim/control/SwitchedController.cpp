@@ -17,7 +17,7 @@ void SwitchedController::reset() {
     switched_ = false;
 }
 
-void SwitchedController::step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) {
+void SwitchedController::step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out) {
     if (!switched_ && rm3.colourBlobCount(Colour::Blue) > 0) {
         switched_ = true;
         second_.reset();

@@ -19,7 +19,7 @@ public:
     SwitchedController(std::shared_ptr<const StateMachine> first, std::shared_ptr<const StateMachine> second);
 
     void reset() override;
-    void step(const ReferenceModel3& rm3, RandomGenerator& rng, Actuation& out) override;
+    void step(const ReferenceModel3& rm3, base::RandomGenerator& rng, Actuation& out) override;
     int stateIndex() const override;
     /// Always while in the first machine: it watches for blue.
     bool readsCameraNextStep() const override;

@@ -6,7 +6,7 @@
 
 namespace dtf::sim {
 
-void GroundSensor::read(const RobotBody& self, const Arena& arena, RandomGenerator& rng,
+void GroundSensor::read(const RobotBody& self, const Arena& arena, base::RandomGenerator& rng,
                         Readings& out) const {
     for (int i = 0; i < kCount; ++i) {
         out[i] = arena.floorGrey(self.toWorld(kPositions[i]));

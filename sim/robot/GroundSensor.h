@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/RandomGenerator.h"
 #include "sim/arena/Arena.h"
-#include "sim/random/RandomGenerator.h"
 #include "sim/robot/Epuck.h"
 
 #include <array>
@@ -22,7 +22,7 @@ public:
 
     explicit GroundSensor(double noiseLevel = 0.05) : noise_(noiseLevel) {}
 
-    void read(const RobotBody& self, const Arena& arena, RandomGenerator& rng, Readings& out) const;
+    void read(const RobotBody& self, const Arena& arena, base::RandomGenerator& rng, Readings& out) const;
 
 private:
     double noise_;

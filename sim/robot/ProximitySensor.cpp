@@ -52,7 +52,7 @@ double ProximitySensor::valueAtDistance(double x) {
 }
 
 void ProximitySensor::read(const RobotBody& self, std::span<const Neighbour> near, const Arena& arena,
-                           RandomGenerator& rng, Readings& out) const {
+                           base::RandomGenerator& rng, Readings& out) const {
     constexpr double reach = kRingRadius + kRayLength;
     const std::vector<Wall>& walls = arena.walls();
     // Most of the time nothing is within 8.6 cm: find out cheaply before casting any ray.

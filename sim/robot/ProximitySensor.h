@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/RandomGenerator.h"
 #include "sim/arena/Arena.h"
-#include "sim/random/RandomGenerator.h"
 #include "sim/robot/Epuck.h"
 
 #include <array>
@@ -43,7 +43,7 @@ public:
 
     /// Reads the sensors of `self`; `near` must hold every robot within kRobotReach.
     void read(const RobotBody& self, std::span<const Neighbour> near, const Arena& arena,
-              RandomGenerator& rng, Readings& out) const;
+              base::RandomGenerator& rng, Readings& out) const;
 
 private:
     static void castRays(const RobotBody& self, std::span<const Neighbour> near,

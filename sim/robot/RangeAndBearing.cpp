@@ -47,8 +47,8 @@ bool RangeAndBearing::occluded(const Neighbour& sender, std::span<const Neighbou
     return false;
 }
 
-void RangeAndBearing::receive(const RobotBody& self, std::span<const Neighbour> near, RandomGenerator& rng,
-                              std::vector<RabPacket>& out) const {
+void RangeAndBearing::receive(const RobotBody& self, std::span<const Neighbour> near,
+                              base::RandomGenerator& rng, std::vector<RabPacket>& out) const {
     // Loss is drawn first for every sender in range (it is independent of occlusion, so the order of the
     // two tests changes no distribution), and only the few packets that survive it are traced.
     for (const Neighbour& n : near) {

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "sim/random/RandomGenerator.h"
+#include "base/RandomGenerator.h"
 #include "sim/robot/Epuck.h"
 
 #include <cmath>
@@ -42,7 +42,7 @@ public:
     static bool occluded(const Neighbour& sender, std::span<const Neighbour> near);
 
     /// The packets `self` receives this step from the robots in `near` (in their order), appended to out.
-    void receive(const RobotBody& self, std::span<const Neighbour> near, RandomGenerator& rng,
+    void receive(const RobotBody& self, std::span<const Neighbour> near, base::RandomGenerator& rng,
                  std::vector<RabPacket>& out) const;
 
 private:

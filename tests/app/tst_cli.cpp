@@ -390,7 +390,7 @@ void TestCli::simulateControllerFile() {
     }
     const Run bad = runDtf({QStringLiteral("simulate"), QStringLiteral("--controller"), path});
     QCOMPARE(bad.exitCode, 2);
-    QVERIFY2(bad.err.contains(path) && bad.err.contains(QStringLiteral("\"second\": missing")),
+    QVERIFY2(bad.err.contains(path) && bad.err.contains(QStringLiteral("/second: missing")),
              qPrintable(bad.err));
 }
 

@@ -5,6 +5,7 @@
 #include "core/control/FsmExplanation.h"
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
+#include "core/tuning/SamplingModel.h"
 #include "sim/control/StateMachineController.h"
 
 #include <QTemporaryDir>
@@ -233,14 +234,17 @@ void TestControlFormats::malformedStrings() {
 }
 
 void TestControlFormats::randomMachinesRoundTrip() {
-    sim::RandomGenerator rng(2026);
+    // Machines drawn as the races draw their first configurations (reals to 2 decimals): valid, and back
+    // through the FSM string and through fromMachine() to the very same configuration.
+    dtf::base::RandomGenerator rng(2026);
     std::set<std::size_t> stateCounts;
     std::set<int> behaviours, conditions;
-    for (const auto& space : {core::ParameterSpace::tuttiFrutti(), core::ParameterSpace::chocolate()}) {
+    for (const core::ParameterSpace* space :
+         {&core::ParameterSpace::tuttiFrutti(), &core::ParameterSpace::chocolate()}) {
         for (int i = 0; i < 10000; ++i) {
-            const core::ParameterSpace::Configuration c = space.sample(rng);
-            QVERIFY2(space.problem(c).empty(), space.problem(c).c_str());
-            const sim::StateMachine m = space.toMachine(c);
+            const core::Configuration c = core::sampleUniform(space->space(), rng, 2);
+            QVERIFY2(space->space().problem(c).empty(), space->space().problem(c).c_str());
+            const sim::StateMachine m = space->toMachine(c);
             QVERIFY2(m.problem().empty(), m.problem().c_str());
             const std::string text = formatFsmString(m);
             const sim::StateMachine back = parseFsmString(text);
@@ -248,11 +252,10 @@ void TestControlFormats::randomMachinesRoundTrip() {
                 QFAIL(qPrintable(
                     QString::fromStdString("round trip changed " + text + " into " + formatFsmString(back))));
             }
-            // And back to the very same point of the space.
-            const core::ParameterSpace::Configuration again = space.fromMachine(m);
-            for (std::size_t k = 0; k < c.size(); ++k) {
-                QVERIFY((std::isnan(c[k]) && std::isnan(again[k])) || c[k] == again[k]);
-            }
+            // The machine is what irace would pass a target runner for that configuration.
+            QCOMPARE(parseFsmString(space->space().commandLine(c, 2)), m);
+            const core::Configuration again = space->fromMachine(m);
+            QVERIFY(again == c);
             stateCounts.insert(m.states.size());
             for (const auto& s : m.states) {
                 behaviours.insert(static_cast<int>(s.behaviour.type));
@@ -268,48 +271,51 @@ void TestControlFormats::randomMachinesRoundTrip() {
 }
 
 void TestControlFormats::parameterSpaceShape() {
-    const core::ParameterSpace tf = core::ParameterSpace::tuttiFrutti();
+    const core::TuningSpace& tf = core::ParameterSpace::tuttiFrutti().space();
     // 1 + 4 states x (S, RWM, ATT, REP, VEL, CLE, CLR, NumConnections + 4 transitions x 8).
     QCOMPARE(tf.parameters().size(), std::size_t{1 + 4 * (8 + 4 * 8)});
     // Conditions refer only to parameters listed before them.
     for (std::size_t i = 0; i < tf.parameters().size(); ++i) {
-        for (const auto& t : tf.parameters()[i].activeWhen) {
-            const int j = tf.indexOf(t.parameter);
-            QVERIFY2(j >= 0 && static_cast<std::size_t>(j) < i, tf.parameters()[i].name.c_str());
+        if (const auto& when = tf.parameters()[i].condition) {
+            for (const std::string& name : when->names()) {
+                const int j = tf.indexOf(name);
+                QVERIFY2(j >= 0 && static_cast<std::size_t>(j) < i, tf.parameters()[i].name.c_str());
+            }
         }
     }
     // The destination bound depends on the number of states.
-    const auto n = static_cast<std::size_t>(tf.indexOf("N1x0"));
-    core::ParameterSpace::Configuration c(tf.parameters().size(), std::nan(""));
-    c[static_cast<std::size_t>(tf.indexOf("NumStates"))] = 3;
+    const int n = tf.indexOf("N1x0");
+    core::Configuration c(tf.parameters().size(), core::Value::na());
+    c[static_cast<std::size_t>(tf.indexOf("NumStates"))] = core::Value::of(3.0);
     QCOMPARE(tf.upperBound(n, c), 1.0);
     // Destination indices sampled over many machines stay below NumStates - 1 and reach it.
-    sim::RandomGenerator rng(3);
+    dtf::base::RandomGenerator rng(3);
     double largest = 0;
     for (int i = 0; i < 2000; ++i) {
-        const auto s = tf.sample(rng);
-        const double states = s[0];
+        const core::Configuration s = core::sampleUniform(tf, rng, 2);
+        const double states = s[0].number;
         for (std::size_t k = 0; k < tf.parameters().size(); ++k) {
             if (tf.parameters()[k].name.starts_with("N") &&
-                tf.parameters()[k].name.find('x') != std::string::npos && !std::isnan(s[k])) {
-                QVERIFY(s[k] <= states - 2);
-                largest = std::max(largest, s[k]);
+                tf.parameters()[k].name.find('x') != std::string::npos && !s[k].isNa()) {
+                QVERIFY(s[k].number <= states - 2);
+                largest = std::max(largest, s[k].number);
             }
         }
     }
     QCOMPARE(largest, 2.0);
-    // An inactive parameter with a value, or an active one without, is named.
-    auto bad = tf.sample(rng);
-    bad[static_cast<std::size_t>(tf.indexOf("ATT3"))] = 2.0;
-    if (bad[0] < 4 || bad[static_cast<std::size_t>(tf.indexOf("S3"))] != 4) {
-        QVERIFY(tf.problem(bad).find("ATT3") != std::string::npos);
-    }
+    // A parameter that is inactive but has a value is named.
+    core::Configuration bad = core::ParameterSpace::tuttiFrutti().fromMachine(parseFsmString(kChocolate));
+    const auto att3 = static_cast<std::size_t>(tf.indexOf("ATT3"));
+    QVERIFY(bad[att3].isNa());
+    bad[att3] = core::Value::of(2.0);
+    QVERIFY(tf.problem(bad).find("ATT3") != std::string::npos);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::ParameterSpace::tuttiFrutti().toMachine(bad));
 }
 
 void TestControlFormats::chocolateSpace() {
-    const core::ParameterSpace ch = core::ParameterSpace::chocolate();
-    QCOMPARE(ch.indexOf("CLE0"), -1);
-    QCOMPARE(ch.indexOf("L0x0"), -1);
+    const core::ParameterSpace& ch = core::ParameterSpace::chocolate();
+    QCOMPARE(ch.space().indexOf("CLE0"), -1);
+    QCOMPARE(ch.space().indexOf("L0x0"), -1);
     // A TuttiFrutti machine with colours is not a Chocolate machine.
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, ch.fromMachine(parseFsmString(kAggregation)));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, ch.fromMachine(parseFsmString(kPlaceholder)));
@@ -367,26 +373,26 @@ void TestControlFormats::controllerFileErrors_data() {
     QTest::newRow("not an object") << "[1]"
                                    << "JSON object";
     QTest::newRow("wrong format") << R"({"format": "x", "version": 1})"
-                                  << "\"format\"";
+                                  << "/format: must be \"dtf-controller\"";
     QTest::newRow("no version") << R"({"format": "dtf-controller"})"
-                                << "\"version\"";
+                                << "/version: missing";
     QTest::newRow("future version")
         << R"({"format": "dtf-controller", "version": 9, "kind": "state-machine"})"
-        << "9 is not supported";
+        << "/version: version 9 is newer than this program reads";
     QTest::newRow("unknown kind") << R"({"format": "dtf-controller", "version": 1, "kind": "neural"})"
-                                  << "\"kind\"";
+                                  << "/kind: must be";
     QTest::newRow("no fsm") << R"({"format": "dtf-controller", "version": 1, "kind": "state-machine"})"
-                            << "\"fsm\": missing";
+                            << "/fsm: missing";
     QTest::newRow("bad fsm") << R"({"format": "dtf-controller", "version": 1, "kind": "state-machine",
                                     "fsm": "--nstates 1 --s0 7"})"
-                             << "\"fsm\": FSM string: --s0 7";
+                             << "/fsm: FSM string: --s0 7";
     QTest::newRow("switched without second")
         << R"({"format": "dtf-controller", "version": 1, "kind": "switched", "first": "--nstates 1 --s0 1"})"
-        << "\"second\": missing";
+        << "/second: missing";
     QTest::newRow("unknown modules")
         << R"({"format": "dtf-controller", "version": 1, "kind": "state-machine", "modules": "x",
               "fsm": "--nstates 1 --s0 1"})"
-        << "\"modules\"";
+        << "/modules: must be";
 }
 
 void TestControlFormats::controllerFileErrors() {

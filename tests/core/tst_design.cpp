@@ -4,13 +4,13 @@
 // written; the same seed gives the same design on 1 or 2 threads; a run stopped in its second iteration
 // resumes to the same result file; the result is the iteration of smallest L2; the experiment protocol
 // skips what is done and writes its results. (tst_rewardlearning checks what the rewards learn.)
+#include "base/AtomicFile.h"
+#include "base/ReadFile.h"
 #include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/ManualBaseline.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
-#include "sim/io/AtomicFile.h"
-#include "sim/io/ReadFile.h"
 #include "tests/ShippedMissions.h"
 
 #include <QTemporaryDir>
@@ -20,7 +20,7 @@
 #include <stop_token>
 
 using namespace dtf;
-using namespace dtf::core::design;
+using namespace dtf::core;
 namespace fs = std::filesystem;
 
 using dtf::test::shipped;
@@ -28,7 +28,7 @@ using dtf::test::shipped;
 namespace {
 
 std::string text(const std::string& path) {
-    return sim::readFile(path).value_or("<missing " + path + ">");
+    return dtf::base::readFile(path).value_or("<missing " + path + ">");
 }
 
 using dtf::test::shortDE;
@@ -38,12 +38,8 @@ DesignSettings tiny(DesignMethod method) {
     DesignSettings s;
     s.missionPath = shipped("DE");
     s.method = method;
-    s.iterations = 2;
-    s.budget = 60;
-    s.raceIterations = 1;
+    s.budget = {2, 60, 1, 2, 2}; // iterations, experiments per race, race iterations, estimation, score runs
     s.seed = 7;
-    s.estimationRuns = 2;
-    s.scoreRuns = 2;
     return s;
 }
 
@@ -122,8 +118,8 @@ void TestDesign::refusedSettings() {
     DesignSettings s;
     s.missionPath = shipped(mission.toStdString());
     s.method = *methodFromKey(method.toStdString());
-    s.iterations = iterations;
-    s.budget = budget;
+    s.budget.iterations = iterations;
+    s.budget.experimentsPerRace = budget;
     try {
         DemonstrationDesign::create(folder, s, core::MissionFile::load(s.missionPath));
         QFAIL("accepted");
@@ -151,7 +147,7 @@ void TestDesign::occupiedFolderIsNotOverwritten() {
     // A folder with anything else in it is not a place for a run either.
     const std::string stranger = tmp.path().toStdString() + "/stranger";
     fs::create_directories(stranger);
-    sim::AtomicFile::writeAll(stranger + "/notes.txt", "mine\n");
+    dtf::base::AtomicFile::writeAll(stranger + "/notes.txt", "mine\n");
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::create(stranger, other, m));
     QCOMPARE(text(stranger + "/notes.txt"), std::string("mine\n"));
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::open(stranger));
@@ -170,7 +166,7 @@ void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
     const core::Mission m = shortDE();
     DesignSettings s = tiny(*methodFromKey(method.toStdString()));
     if (s.method == DesignMethod::MoRank) {
-        s.budget = 200; // its race tests first after 10 entries
+        s.budget.experimentsPerRace = 200; // its race tests first after 10 entries
     }
     const std::string one = tmp.path().toStdString() + "/one", two = tmp.path().toStdString() + "/two";
     const nlohmann::json r1 = runIn(one, s, m, 1);
@@ -183,7 +179,7 @@ void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
     // for, w changing from iteration to iteration; the result is the iteration of smallest L2.
     const auto lines = DemonstrationDesign::readIterations(one);
     const int loops = s.method == DesignMethod::TwoSo ? 2 : 1;
-    QCOMPARE(static_cast<int>(lines.size()), loops * (s.iterations + 1));
+    QCOMPARE(static_cast<int>(lines.size()), loops * (s.budget.iterations + 1));
     QCOMPARE(static_cast<int>(r1["best"].size()), loops);
     for (int loop = 1; loop <= loops; ++loop) {
         std::vector<nlohmann::json> its;
@@ -192,7 +188,7 @@ void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
                 its.push_back(l);
             }
         }
-        QCOMPARE(static_cast<int>(its.size()), s.iterations + 1);
+        QCOMPARE(static_cast<int>(its.size()), s.budget.iterations + 1);
         QVERIFY(its[0]["weights"].empty());
         QCOMPARE(its[1]["weights"].size(), std::size_t(loops == 2 ? 1 : 2));
         QVERIFY(its[1]["weights"] != its[2]["weights"]);
@@ -284,17 +280,13 @@ void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {
         fs::copy_file(std::string(DTF_MISSIONS_DIR) + "/baseline/" + label + ".json",
                       missions + "/baseline/" + label + ".json");
     }
-    core::experiment::ProtocolPreset p;
+    core::ProtocolPreset p;
     p.name = "test";
     p.missions = {"DE"};
     p.designs = 2;
-    p.iterations = 1;
-    p.budget = 60;
-    p.raceIterations = 1;
-    p.estimationRuns = 2;
-    p.scoreRuns = 2;
+    p.budget = {1, 60, 1, 2, 2};
     const std::string out = tmp.path().toStdString() + "/experiment";
-    core::experiment::ExperimentProtocol first(p, missions, out);
+    core::ExperimentProtocol first(p, missions, out);
     QCOMPARE(first.entries().size(), std::size_t{6});
     int started = 0;
     first.onDesignStart([&](const auto&, int, int) { ++started; });
@@ -308,19 +300,19 @@ void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {
     QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), std::ptrdiff_t{1 + 6 + 2 * (2 + 4)});
     QVERIFY(csv.rfind("mission,method,design,row,loop,iteration,d1,d2,l2,t1,t2,w1_1,", 0) == 0);
     QVERIFY(csv.find("\nDE,manual,2,final,,,") != std::string::npos);
-    const std::string table = core::experiment::ExperimentProtocol::medianTable(r);
+    const std::string table = core::ExperimentProtocol::medianTable(r);
     QVERIFY2(table.find("DE") != std::string::npos && table.find("( 2)") != std::string::npos, table.c_str());
 
     // Rerun: nothing left to do, the same results.
-    core::experiment::ExperimentProtocol again(p, missions, out);
+    core::ExperimentProtocol again(p, missions, out);
     started = 0;
     again.onDesignStart([&](const auto&, int, int) { ++started; });
     QVERIFY(again.run());
     QCOMPARE(started, 0);
     QCOMPARE(text(out + "/results.json"), json);
     // Other settings in the same folder are refused.
-    p.budget = 80;
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::experiment::ExperimentProtocol(p, missions, out));
+    p.budget.experimentsPerRace = 80;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::ExperimentProtocol(p, missions, out));
 }
 
 QTEST_GUILESS_MAIN(TestDesign)

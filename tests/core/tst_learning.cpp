@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-using namespace dtf::core::learning;
+using namespace dtf::core;
 
 class TestLearning : public QObject {
     Q_OBJECT

@@ -1,10 +1,10 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The mission file format (issue 4): the shipped missions, round trips, malformed files, killed writers.
-#include "tests/ShippedMissions.h"
+#include "base/AtomicFile.h"
 #include "core/mission/MissionFile.h"
-#include "sim/io/AtomicFile.h"
 #include "sim/robot/Epuck.h"
+#include "tests/ShippedMissions.h"
 
 #include <QDir>
 #include <QTemporaryDir>
@@ -120,7 +120,7 @@ void TestMissionFile::regionAndFixedStarts() {
     writeText(path, j.dump());
     const core::Mission m = core::MissionFile::load(path);
     QVERIFY(m.start.region().has_value());
-    sim::RandomGenerator rng(3);
+    dtf::base::RandomGenerator rng(3);
     for (const sim::Pose& p : m.start.draw(m.arena(), 20, sim::epuck::kBodyRadius, rng)) {
         QVERIFY(p.position.length() <= 0.3);
     }
@@ -262,7 +262,7 @@ void TestMissionFile::killedWriterKeepsPreviousFile() {
     const pid_t child = fork();
     if (child == 0) {
         // Half of a new version, then killed before commit(): as a crash or kill -9 mid-save would.
-        sim::AtomicFile f(path);
+        dtf::base::AtomicFile f(path);
         f.write(before.substr(0, before.size() / 2));
         std::raise(SIGKILL);
         _exit(0);

@@ -12,7 +12,7 @@ using sim::Vec2;
 
 namespace {
 std::vector<Vec2> swarm(std::uint64_t seed) {
-    sim::RandomGenerator rng(seed);
+    dtf::base::RandomGenerator rng(seed);
     core::Region everywhere;
     everywhere.radius = 1.0;
     return core::scattered(sim::Arena::paperHexagon(), everywhere, 20, rng);
@@ -94,7 +94,7 @@ void TestPlacement::mirrorKeepsRobotsAllowed() {
 
 void TestPlacement::scatterInARegion() {
     const sim::Arena arena = sim::Arena::paperHexagon();
-    sim::RandomGenerator rng(3);
+    dtf::base::RandomGenerator rng(3);
     core::Region disc;
     disc.centre = {-0.5, 0.0};
     disc.radius = 0.3;

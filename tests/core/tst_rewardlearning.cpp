@@ -5,10 +5,10 @@
 // sub-mission 1 (D) and on the right triangle's for sub-mission 2 (E), as the paper's Fig. 4 shows.
 // Some 25 s of designs: labelled "slow", so the sanitizer preset, which runs the same code in tst_design,
 // leaves it out.
-#include "tests/ShippedMissions.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
+#include "tests/ShippedMissions.h"
 
 #include <QTemporaryDir>
 #include <QTest>
@@ -16,7 +16,7 @@
 #include <algorithm>
 
 using namespace dtf;
-using namespace dtf::core::design;
+using namespace dtf::core;
 
 using dtf::test::shipped;
 
@@ -60,15 +60,11 @@ void TestRewardLearning::learnedRewardsPointAtTheTriangles() {
     // The smoke protocol's design settings on the real mission DE: D = aggregate in the left triangle
     // (features 40-59), E = in the right one (features 20-39).
     QFETCH(QString, method);
-    const auto smoke = *core::experiment::ProtocolPreset::named("smoke");
+    const auto smoke = *core::ProtocolPreset::named("smoke");
     DesignSettings s;
     s.missionPath = shipped("DE");
     s.method = *methodFromKey(method.toStdString());
-    s.iterations = smoke.iterations;
     s.budget = smoke.budget;
-    s.raceIterations = smoke.raceIterations;
-    s.estimationRuns = smoke.estimationRuns;
-    s.scoreRuns = smoke.scoreRuns;
     QTemporaryDir tmp;
     runIn(tmp.path().toStdString() + "/run", s, core::MissionFile::load(s.missionPath), 0);
     for (const nlohmann::json& it : DemonstrationDesign::readIterations(tmp.path().toStdString() + "/run")) {

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-using namespace dtf::core::tuning;
+using namespace dtf::core;
 
 namespace {
 BlockDesign design(int columns, std::vector<std::vector<double>> rows) {

@@ -17,7 +17,7 @@
 #include <thread>
 #include <unistd.h>
 
-using namespace dtf::core::tuning;
+using namespace dtf::core;
 
 namespace {
 // A mixed space with a conditional parameter: the optimum is x = 1.3, n = 7, algo = b, y = 0.2.
@@ -42,7 +42,7 @@ double syntheticCost(const TuningSpace& s, const Configuration& c, int instance,
         cost += 2.0;
     }
     // Noise that depends on the instance and seed only: the same experiment always costs the same.
-    dtf::sim::RandomGenerator noise(seed * 1000003ULL + static_cast<std::uint64_t>(instance));
+    dtf::base::RandomGenerator noise(seed * 1000003ULL + static_cast<std::uint64_t>(instance));
     return cost + 0.1 * noise.normal() + 0.05 * instance;
 }
 
@@ -119,12 +119,10 @@ void TestTuning::expressions() {
 void TestTuning::fsmGrammarFromItsOwnFile() {
     // The TuttiFrutti grammar, written as an irace parameter file and read back, samples machines whose
     // command lines are valid AutoMoDe strings; no inactive parameter ever gets a value.
-    for (const auto& fsm :
-         {dtf::core::ParameterSpace::tuttiFrutti(), dtf::core::ParameterSpace::chocolate()}) {
-        const TuningSpace s = TuningSpace::parse(fsm.iraceParameterFile(), "grammar.txt");
-        QCOMPARE(s.parameters().size(), fsm.parameters().size());
-        IteratedRace race(s, scenario(100000, 5), 10);
-        dtf::sim::RandomGenerator rng(2);
+    for (const dtf::core::ParameterSpace* fsm :
+         {&dtf::core::ParameterSpace::tuttiFrutti(), &dtf::core::ParameterSpace::chocolate()}) {
+        const TuningSpace s = TuningSpace::parse(fsm->iraceParameterFile(), "grammar.txt");
+        QCOMPARE(s.parameters().size(), fsm->space().parameters().size());
         // Uniform sampling goes through the race's own sampler: run iteration 1 only on a dummy target.
         Scenario one = scenario(5000, 9);
         one.nbIterations = 1;
@@ -184,20 +182,20 @@ void TestTuning::badParameterFiles() {
 void TestTuning::modelUpdateRules() {
     // p <- p (1 - (j-1)/N), p[v] += (j-1)/N, normalised; then (elitist) capped at 0.2^(1/d).
     std::vector<double> p{0.25, 0.25, 0.25, 0.25};
-    IteratedRace::updateProbabilities(p, 2, 3, 4, 6, false);
+    SamplingModel::updateProbabilities(p, 2, 3, 4, 6, false);
     QVERIFY(std::abs(p[2] - (0.25 * 0.5 + 0.5)) < 1e-12);
     QVERIFY(std::abs(p[0] - 0.125) < 1e-12);
     // With d = 1 the cap is 0.2: 0.025 0.025 0.95 -> 0.025 0.025 0.2 -> normalised 0.1 0.1 0.8.
     std::vector<double> q{0.1, 0.1, 0.8};
-    IteratedRace::updateProbabilities(q, 2, 4, 4, 1, true);
+    SamplingModel::updateProbabilities(q, 2, 4, 4, 1, true);
     QVERIFY(std::abs(q[0] - 0.1) < 1e-12 && std::abs(q[1] - 0.1) < 1e-12 && std::abs(q[2] - 0.8) < 1e-12);
     // With d = 6 the cap 0.2^(1/6) = 0.765 leaves 0.25 0.25 0.5 (after j = 2 of 4 towards value 2) as it is.
     std::vector<double> r{1.0 / 3, 1.0 / 3, 1.0 / 3};
-    IteratedRace::updateProbabilities(r, 2, 2, 4, 6, true);
+    SamplingModel::updateProbabilities(r, 2, 2, 4, 6, true);
     QVERIFY(std::abs(r[2] - (0.75 / 3 + 0.25)) < 1e-12);
     // sigma <- sigma (1 / N_new)^(1/d).
-    QVERIFY(std::abs(IteratedRace::shrunkSigma(2.0, 16, 4) - 1.0) < 1e-12);
-    QVERIFY(std::abs(IteratedRace::shrunkSigma(2.0, 16, 2) - 0.5) < 1e-12);
+    QVERIFY(std::abs(SamplingModel::shrunkSigma(2.0, 16, 4) - 1.0) < 1e-12);
+    QVERIFY(std::abs(SamplingModel::shrunkSigma(2.0, 16, 2) - 0.5) < 1e-12);
 }
 
 void TestTuning::budgetFormulas() {
@@ -206,9 +204,9 @@ void TestTuning::budgetFormulas() {
         TuningSpace::parse("a \"--a \" r (0, 1)\nb \"--b \" r (0, 1)\nc \"--c \" r (0, 1)\nd \"--d \" r (0, "
                            "1)\ne \"--e \" r (0, 1)\nf \"--f \" r (0, 1)\n",
                            "six.txt");
-    QCOMPARE(IteratedRace::defaultIterations(6), 4);
-    IteratedRace r(s, scenario(2000, 1), 10);
-    QCOMPARE(r.minimumBudget(), 180LL); // 5 * 4 * 9
+    QCOMPARE(RaceBudget::defaultIterations(6), 4);
+    const RaceBudget r(scenario(2000, 1), s.freeCount());
+    QCOMPARE(r.minimum(), 180LL); // 5 * 4 * 9
     QCOMPARE(r.configurationsFor(1, 500, 0, 0), 83);
     QCOMPARE(r.configurationsFor(2, 520, 8, 4), 61);
     QCOMPARE(r.configurationsFor(3, 614, 10, 4), 59);
@@ -299,7 +297,7 @@ void TestTuning::killedAndResumed() {
     int status = 0;
     QCOMPARE(waitpid(child, &status, 0), child);
     QVERIFY(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
-    const std::size_t before = IteratedRace::readLog(killed).size();
+    const std::size_t before = ExperimentLog::read(killed).size();
     QVERIFY2(before > 0 && before < 700, qPrintable(QString::number(before)));
     { // and a last line cut short, as a kill during a write would leave it
         std::ofstream out(killed, std::ios::app);

@@ -47,7 +47,7 @@ public:
         : led_(led), left_(left), right_(right) {}
 
     void reset() override {}
-    void step(const sim::ReferenceModel3&, sim::RandomGenerator&, sim::Actuation& out) override {
+    void step(const sim::ReferenceModel3&, dtf::base::RandomGenerator&, sim::Actuation& out) override {
         out.leftWheel = left_;
         out.rightWheel = right_;
         out.led = led_;

@@ -385,7 +385,7 @@ void TestArena::startDistributionKeepsClearance() {
     double closestWall = 1.0;
     double closestPair = 1.0;
     for (std::uint64_t seed = 1; seed <= 50; ++seed) {
-        RandomGenerator rng(seed);
+        dtf::base::RandomGenerator rng(seed);
         const std::vector<Pose> poses = start.draw(arena, 20, epuck::kBodyRadius, rng);
         QCOMPARE(poses.size(), std::size_t{20});
         for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -401,15 +401,15 @@ void TestArena::startDistributionKeepsClearance() {
     QVERIFY2(closestPair >= 0.08, qPrintable(QString::number(closestPair)));
 
     // The same seed gives the same poses; another seed others.
-    RandomGenerator a(7), b(7), c(8);
+    dtf::base::RandomGenerator a(7), b(7), c(8);
     QVERIFY(start.draw(arena, 20, epuck::kBodyRadius, a) == start.draw(arena, 20, epuck::kBodyRadius, b));
-    RandomGenerator a2(7);
+    dtf::base::RandomGenerator a2(7);
     QVERIFY(start.draw(arena, 20, epuck::kBodyRadius, a2) != start.draw(arena, 20, epuck::kBodyRadius, c));
 }
 
 void TestArena::startDistributionRejectsTooManyRobots() {
     const Arena arena = Arena::paperHexagon();
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     try {
         (void)StartDistribution{}.draw(arena, 5000, epuck::kBodyRadius, rng);
         QFAIL("5000 robots were placed");
@@ -428,7 +428,7 @@ void TestArena::startDistributionRejectsTooManyRobots() {
 
 void TestArena::fixedStartDistribution() {
     const Arena arena = Arena::paperHexagon();
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     const std::vector<Pose> poses = {{{0.0, 0.0}, 0.5}, {{0.2, 0.0}, -1.0}};
     const StartDistribution fixed = StartDistribution::fixed(poses);
     QVERIFY(fixed.isFixed());

@@ -4,11 +4,11 @@
 // time; the random generator matches the published xoshiro256++ / splitmix64 algorithms.
 
 #include "SimTestSupport.h"
+#include "base/RandomGenerator.h"
 #include "sim/Simulation.h"
 #include "sim/arena/Arena.h"
 #include "sim/control/RandomWalkController.h"
 #include "sim/control/StateMachineController.h"
-#include "sim/random/RandomGenerator.h"
 
 #include <QTest>
 
@@ -69,7 +69,7 @@ constexpr std::uint64_t kGoldenCrowdHash = 0xdb84166cd24120b0ull;
 
 std::uint64_t crowdHash() {
     const Arena arena = Arena::paperHexagon();
-    RandomGenerator rng(4);
+    dtf::base::RandomGenerator rng(4);
     std::vector<Pose> poses = StartDistribution{}.draw(arena, 20, epuck::kBodyRadius, rng);
     for (Pose& p : poses) {
         p.heading = (Vec2{1.0, 0.0} - p.position).angle();
@@ -267,20 +267,20 @@ void TestDeterminism::capturesAtTheSubMissionEnds() {
 void TestDeterminism::generatorMatchesReference() {
     // First outputs of xoshiro256++ seeded by four splitmix64 draws, from an independent implementation of
     // the published algorithms (Blackman & Vigna).
-    RandomGenerator g0(0);
+    dtf::base::RandomGenerator g0(0);
     QCOMPARE(g0.next(), 0x53175d61490b23dfull);
     QCOMPARE(g0.next(), 0x61da6f3dc380d507ull);
     QCOMPARE(g0.next(), 0x5c0fdf91ec9a7bfcull);
     QCOMPARE(g0.next(), 0x02eebf8c3bbe5e1aull);
-    RandomGenerator g42(42);
+    dtf::base::RandomGenerator g42(42);
     QCOMPARE(g42.next(), 0xd0764d4f4476689full);
     QCOMPARE(g42.next(), 0x519e4174576f3791ull);
     // uniform() takes the top 53 bits.
-    RandomGenerator u(42);
+    dtf::base::RandomGenerator u(42);
     QCOMPARE(u.uniform(), 0.8143051451229099);
     QCOMPARE(u.uniform(), 0.3188210400616611);
     // uniformPair() splits one draw into its high and low 32 bits.
-    RandomGenerator p(42);
+    dtf::base::RandomGenerator p(42);
     double hi = 0.0, lo = 0.0;
     p.uniformPair(hi, lo);
     QCOMPARE(hi, double(0xd0764d4full) / 4294967296.0);
@@ -291,7 +291,7 @@ void TestDeterminism::generatorMatchesReference() {
 }
 
 void TestDeterminism::generatorDistributions() {
-    RandomGenerator rng(123);
+    dtf::base::RandomGenerator rng(123);
     const int n = 200000;
     int counts[7] = {};
     double sum = 0.0, sum2 = 0.0;

@@ -172,7 +172,7 @@ void TestModules::explorationTurnsAwayFromObstacleOnItsRight() {
     Behaviour b = behaviour(BehaviourType::Exploration);
     b.randomWalkSteps = 10;
     BehaviourRunner runner(b);
-    RandomGenerator rng(3);
+    dtf::base::RandomGenerator rng(3);
     runner.reset();
     Inputs clear;
     ReferenceModel3 free = settled(clear);
@@ -202,7 +202,7 @@ void TestModules::explorationTurnStepsWithinRange() {
     wall.proximity[0] = 0.9; // +17 degrees: obstacle on the left, spin right
     const ReferenceModel3 blocked = settled(wall);
     const ReferenceModel3 free = settled(Inputs{});
-    RandomGenerator rng(11);
+    dtf::base::RandomGenerator rng(11);
     std::map<int, int> lengths;
     for (int trial = 0; trial < 2000; ++trial) {
         BehaviourRunner runner(b);
@@ -340,7 +340,7 @@ void TestModules::colourFollowingSeeingNothingGoesStraight() {
             b.velocity = 1.0;
             b.colour = Colour::Green;
             BehaviourRunner runner(b);
-            RandomGenerator rng(1);
+            dtf::base::RandomGenerator rng(1);
             Actuation a;
             runner.step(rm3, rng, a);
             QVERIFY2(a.leftWheel > 0.0 && a.leftWheel == a.rightWheel,
@@ -369,7 +369,7 @@ void TestModules::ledColourShown() {
         b.randomWalkSteps = 5;
         b.emitted = c;
         BehaviourRunner runner(b);
-        RandomGenerator rng(1);
+        dtf::base::RandomGenerator rng(1);
         Actuation a;
         runner.step(settled(Inputs{}), rng, a);
         QCOMPARE(a.led, c);
@@ -379,7 +379,7 @@ void TestModules::ledColourShown() {
 void TestModules::phototaxisWithoutLightGoesStraight() {
     for (const BehaviourType t : {BehaviourType::Phototaxis, BehaviourType::AntiPhototaxis}) {
         BehaviourRunner runner(behaviour(t));
-        RandomGenerator rng(1);
+        dtf::base::RandomGenerator rng(1);
         Actuation a;
         runner.step(settled(Inputs{}), rng, a);
         QCOMPARE(a.leftWheel, epuck::kMaxWheelSpeed);
@@ -446,7 +446,7 @@ void TestModules::conditionFrequencies() {
     const ReferenceModel3 rm3 = settled(in);
     QCOMPARE(rm3.neighbourCount(), neighbours);
     DTF_VERIFY_NEAR(c.chance(rm3), expected, 1e-12);
-    RandomGenerator rng(static_cast<std::uint64_t>(1000 + type));
+    dtf::base::RandomGenerator rng(static_cast<std::uint64_t>(1000 + type));
     constexpr int trials = 10000;
     int fired = 0;
     for (int i = 0; i < trials; ++i) {
@@ -474,7 +474,7 @@ void TestModules::everyStateLastsAtLeastTwoSteps() {
     m.states.push_back({behaviour(BehaviourType::Stop), {always(0)}});
     StateMachineController c(std::make_shared<const StateMachine>(m));
     c.reset();
-    RandomGenerator rng(5);
+    dtf::base::RandomGenerator rng(5);
     const ReferenceModel3 rm3 = settled(Inputs{});
     std::vector<int> states;
     for (int s = 0; s < 8; ++s) {
@@ -514,7 +514,7 @@ void TestModules::transitionsTriedInRandomOrder() {
     m.states.push_back({behaviour(BehaviourType::Stop), {always(0)}});
     m.states.push_back({behaviour(BehaviourType::Stop), {always(0)}});
     auto shared = std::make_shared<const StateMachine>(m);
-    RandomGenerator rng(9);
+    dtf::base::RandomGenerator rng(9);
     const ReferenceModel3 rm3 = settled(Inputs{});
     int toOne = 0;
     constexpr int trials = 10000;
@@ -547,7 +547,7 @@ void TestModules::destinationIndexSkipsOrigin() {
     m.states.push_back({behaviour(BehaviourType::Stop), {always(destinationFromIndex(1, 1))}});
     m.states.push_back({behaviour(BehaviourType::Stop), {always(0)}});
     StateMachineController c(std::make_shared<const StateMachine>(m));
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     const ReferenceModel3 rm3 = settled(Inputs{});
     Actuation a;
     for (int s = 0; s < 4; ++s) {
@@ -573,7 +573,7 @@ void TestModules::cameraReadOnlyWhenNeeded() {
     Inputs green;
     green.camera.count[static_cast<std::size_t>(Colour::Green)] = 1;
     const ReferenceModel3 rm3 = settled(green);
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     Actuation a;
     c.step(rm3, rng, a);
     QVERIFY(c.readsCameraNextStep()); // now the detection will be tested
@@ -591,7 +591,7 @@ void TestModules::switchOnBlueIsForGood() {
     SwitchedController c(std::make_shared<const StateMachine>(first),
                          std::make_shared<const StateMachine>(second));
     c.reset();
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     const ReferenceModel3 red = settled(Inputs{});
     Inputs blueSeen;
     blueSeen.camera.count[static_cast<std::size_t>(Colour::Blue)] = 2;

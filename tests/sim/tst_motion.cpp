@@ -42,7 +42,7 @@ public:
         : simulation_(simulation), index_(index), target_(target) {}
 
     void reset() override {}
-    void step(const ReferenceModel3&, RandomGenerator&, Actuation& out) override {
+    void step(const ReferenceModel3&, dtf::base::RandomGenerator&, Actuation& out) override {
         const RobotBody& self = (*simulation_)->robot(index_);
         const double error = normalizeAngle((target_ - self.position).angle() - self.heading);
         const double forward = std::max(0.0, std::cos(error));
@@ -392,7 +392,7 @@ void TestMotion::crowdInCorner() {
     // 20 robots at full speed towards the vertex (1, 0) for 1,000 steps.
     const Vec2 corner{1.0, 0.0};
     const Arena arena = Arena::paperHexagon();
-    RandomGenerator rng(static_cast<std::uint64_t>(seed));
+    dtf::base::RandomGenerator rng(static_cast<std::uint64_t>(seed));
     std::vector<Pose> poses = StartDistribution{}.draw(arena, 20, epuck::kBodyRadius, rng);
     for (Pose& p : poses) {
         p.heading = (corner - p.position).angle();
@@ -476,7 +476,7 @@ void TestMotion::normalizeAngleIsRemainder() {
         qWarning("normalizeAngle(%.17g) = %.17g, remainder = %.17g", a, got, want);
         return false;
     };
-    RandomGenerator rng(7);
+    dtf::base::RandomGenerator rng(7);
     for (int i = 0; i < 1'000'000; ++i) {
         QVERIFY(same(rng.uniform(-1e4, 1e4)));
     }

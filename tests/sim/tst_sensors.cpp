@@ -52,7 +52,7 @@ RobotBody facingWall(const Arena& arena, int wall, int sensor, double gap, doubl
 
 ProximitySensor::Readings readProximity(const RobotBody& self, const Arena& arena) {
     const ProximitySensor sensor(0.0);
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     ProximitySensor::Readings out{};
     sensor.read(self, {}, arena, rng, out);
     return out;
@@ -205,7 +205,7 @@ void TestSensors::neighbourGridMatchesAllPairs() {
     QFETCH(int, robots);
     QFETCH(double, halfWidth);
     constexpr double reach = 0.5;
-    RandomGenerator rng(7);
+    dtf::base::RandomGenerator rng(7);
     std::vector<RobotBody> bodies(static_cast<std::size_t>(robots));
     for (RobotBody& b : bodies) {
         b.position = {halfWidth * (2.0 * rng.uniform() - 1.0), halfWidth * (2.0 * rng.uniform() - 1.0)};
@@ -262,7 +262,7 @@ void TestSensors::groundReadingsWithoutNoise() {
     QFETCH(double, expected);
     const Arena arena = Arena::paperHexagon();
     const GroundSensor sensor(0.0);
-    RandomGenerator rng(3);
+    dtf::base::RandomGenerator rng(3);
     GroundSensor::Readings r{};
     sensor.read(body(position, heading), arena, rng, r);
     for (double v : r) {
@@ -283,7 +283,7 @@ void TestSensors::groundReadingsWithNoise() {
     QFETCH(double, expected);
     const Arena arena = Arena::paperHexagon();
     const GroundSensor sensor(0.05);
-    RandomGenerator rng(5);
+    dtf::base::RandomGenerator rng(5);
     const RobotBody robot = body(position, 0.0);
     double lo = 1.0, hi = 0.0, sum = 0.0;
     int clamped = 0;
@@ -524,7 +524,7 @@ void TestSensors::proximityRobotInFront() {
     }
 
     const ProximitySensor proximity(0.0);
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     ProximitySensor::Readings out{};
     const std::vector<Neighbour> near = neighboursOf(robots, 0);
     proximity.read(self, near, arena, rng, out);
@@ -579,7 +579,7 @@ void TestSensors::proximityRayStartingInsideABody() {
     // As in the reference's ray queries, a shape is hit only where the ray enters it.
     const Arena arena = Arena::paperHexagon();
     const ProximitySensor proximity(0.0);
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     const Vec2 ray = ProximitySensor::rayDirections()[0];
     // The ring is 1 mm outside the body, so a robot touching another starts its ray 1 mm inside it: only
     // a gap of more than 1 mm lets the ray straight at it see it.
@@ -607,7 +607,7 @@ void TestSensors::proximityNoise() {
     const Arena arena = Arena::paperHexagon();
     const RobotBody robot = facingWall(arena, 1, 0, 0.02, 0.0);
     const ProximitySensor proximity(0.05);
-    RandomGenerator rng(9);
+    dtf::base::RandomGenerator rng(9);
     const double expected = ProximitySensor::valueAtDistance(0.02);
     int zeros = 0;
     double lo = 1.0, hi = 0.0;
@@ -642,7 +642,7 @@ void TestSensors::rabInsideAndOutsideRange() {
     }
     const RangeAndBearing rab(0.5, 0.0);
     QCOMPARE(rab.range(), 0.5);
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     std::vector<RabPacket> packets;
     const std::vector<Neighbour> near = neighboursOf(robots, 0);
     rab.receive(receiver, near, rng, packets);
@@ -679,7 +679,7 @@ void TestSensors::rabBearingInReceiverFrame() {
         receiver.position + Vec2{std::cos(heading + bearing), std::sin(heading + bearing)} * 0.25;
     const std::vector<RobotBody> robots = {receiver, body(sender, 0.0)};
     std::vector<RabPacket> packets;
-    RandomGenerator rng(1);
+    dtf::base::RandomGenerator rng(1);
     const std::vector<Neighbour> near = neighboursOf(robots, 0);
     RangeAndBearing(0.5, 0.0).receive(receiver, near, rng, packets);
     QCOMPARE(packets.size(), std::size_t{1});
@@ -698,7 +698,7 @@ void TestSensors::rabLossRate() {
     const std::vector<Neighbour> near = neighboursOf(robots, 0);
     for (double loss : {0.85, 0.5, 0.0, 1.0}) {
         const RangeAndBearing rab(0.5, loss);
-        RandomGenerator rng(2024);
+        dtf::base::RandomGenerator rng(2024);
         std::vector<RabPacket> packets;
         int perSender[5] = {};
         const int rounds = 5000; // 20,000 packet opportunities
@@ -792,7 +792,7 @@ void TestSensors::rabLineOfSight() {
     std::vector<RobotBody> robots = {receiver, body({0.3, 0.0}, 0.0), body({0.15, 0.0}, 1.0)};
     const auto heard = [&](bool occlusion) {
         std::vector<RabPacket> packets;
-        RandomGenerator rng(3);
+        dtf::base::RandomGenerator rng(3);
         RangeAndBearing(0.5, 0.0, occlusion).receive(receiver, neighboursOf(robots, 0), rng, packets);
         std::set<int> senders;
         for (const RabPacket& p : packets) {
@@ -820,7 +820,7 @@ void TestSensors::rabLineOfSight() {
         row.push_back(body({0.0701 * k, 0.0}, 0.0));
     }
     std::vector<RabPacket> packets;
-    RandomGenerator rng(3);
+    dtf::base::RandomGenerator rng(3);
     RangeAndBearing(0.5, 0.0).receive(row[2], neighboursOf(row, 2), rng, packets);
     std::set<int> senders;
     for (const RabPacket& p : packets) {

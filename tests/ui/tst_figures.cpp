@@ -25,8 +25,8 @@
 #include <cmath>
 
 using namespace dtf;
-using core::experiment::BoxStatistics;
-using core::experiment::ResultsTable;
+using core::BoxStatistics;
+using core::ResultsTable;
 
 namespace {
 
@@ -160,19 +160,19 @@ private slots:
         QCOMPARE(r.designs().size(), std::size_t{30});
         QCOMPARE(r.missions(), (std::vector<std::string>{"AB", "DE"})); // the paper's order
         QCOMPARE(r.methods().size(), std::size_t{3});
-        QCOMPARE(r.l2("DE", core::design::DesignMethod::TwoSo).size(), std::size_t{5});
+        QCOMPARE(r.l2("DE", core::DesignMethod::TwoSo).size(), std::size_t{5});
         // DTF-2SO's second loop kept its initial random controller: its last learned weights stand for it.
-        const auto kept = r.designs("DE", core::design::DesignMethod::TwoSo)[0]->keptWeights();
+        const auto kept = r.designs("DE", core::DesignMethod::TwoSo)[0]->keptWeights();
         QCOMPARE(kept.size(), std::size_t{2});
         QCOMPARE(kept[1][24], 0.9);
-        QVERIFY(r.designs("DE", core::design::DesignMethod::Manual)[0]->keptWeights().empty());
+        QVERIFY(r.designs("DE", core::DesignMethod::Manual)[0]->keptWeights().empty());
 
         nlohmann::json bad = syntheticResults();
         bad["designs"][7]["method"] = "nope";
         try {
             (void)ResultsTable::fromJson(bad, "x/results.json");
             QFAIL("accepted an unknown method");
-        } catch (const core::experiment::ResultsError& e) {
+        } catch (const core::ResultsError& e) {
             QVERIFY2(
                 QString::fromUtf8(e.what()).contains(QStringLiteral("x/results.json: /designs/7/method")),
                 e.what());
@@ -182,7 +182,7 @@ private slots:
         try {
             (void)ResultsTable::fromJson(bad, "results.json");
             QFAIL("accepted a design without a score");
-        } catch (const core::experiment::ResultsError& e) {
+        } catch (const core::ResultsError& e) {
             QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("/designs/3")), e.what());
         }
     }
@@ -190,11 +190,11 @@ private slots:
     void boxPlotDrawsANotchedBoxPerMissionAndMethod() {
         const ResultsTable r = ResultsTable::fromJson(syntheticResults(), "results.json");
         ui::L2BoxPlot plot(r);
-        ui::NotchedBoxPlot* mo = plot.boxes(core::design::DesignMethod::Mo);
+        ui::NotchedBoxPlot* mo = plot.boxes(core::DesignMethod::Mo);
         QVERIFY(mo != nullptr);
         QCOMPARE(mo->data()->size(), 2); // AB and DE
         const double key = mo->data()->at(0)->key;
-        const BoxStatistics s = BoxStatistics::of(r.l2("AB", core::design::DesignMethod::Mo));
+        const BoxStatistics s = BoxStatistics::of(r.l2("AB", core::DesignMethod::Mo));
         QCOMPARE(mo->data()->at(0)->median, s.median);
         QCOMPARE(mo->notch(key).first, s.notchLow);
         QCOMPARE(mo->notch(key).second, s.notchHigh);
@@ -251,7 +251,7 @@ private slots:
     void convergencePlotFollowsIterations() {
         ui::ConvergencePlot plot;
         plot.reset(QStringLiteral("DTF-MO on DE"));
-        core::experiment::IterationRecord it;
+        core::IterationRecord it;
         it.loop = 1;
         it.iteration = 1;
         it.distances = {2.0, 3.0};

@@ -159,8 +159,8 @@ private slots:
 
         // A switched controller: both machines and the switch.
         const core::Mission de = core::MissionFile::load(missionPath().toStdString());
-        const core::ControllerDescription manual = core::design::manualBaseline(
-            de, core::design::defaultBaselineFolder(missionPath().toStdString()));
+        const core::ControllerDescription manual =
+            core::manualBaseline(de, core::defaultBaselineFolder(missionPath().toStdString()));
         QVERIFY(manual.switched());
         view.setController(manual, QStringLiteral("manual"));
         QCOMPARE(view.automodeText().split('\n').size(), 2);

@@ -25,8 +25,8 @@
 #include <QTimer>
 
 using namespace dtf;
-using core::design::DesignMethod;
-using core::design::DesignSettings;
+using core::DesignMethod;
+using core::DesignSettings;
 
 namespace {
 
@@ -35,12 +35,8 @@ using dtf::test::shortDE;
 DesignSettings smoke(int iterations, long long budget, int raceIterations) {
     DesignSettings s;
     s.method = DesignMethod::Mo;
-    s.iterations = iterations;
-    s.budget = budget;
-    s.raceIterations = raceIterations;
+    s.budget = {iterations, budget, raceIterations, 2, 2};
     s.seed = 3;
-    s.estimationRuns = 2;
-    s.scoreRuns = 2;
     return s;
 }
 
@@ -160,7 +156,7 @@ private slots:
         QVERIFY(!QDir(folder + QStringLiteral("/races"))
                      .entryList({QStringLiteral("*.checkpoint")}, QDir::Files)
                      .isEmpty());
-        QVERIFY(!core::design::DemonstrationDesign::open(folder.toStdString()).finished());
+        QVERIFY(!core::DemonstrationDesign::open(folder.toStdString()).finished());
         // Resumed from the panel, it finishes.
         QVERIFY(s.panel()->resume(folder));
         QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 180000);
@@ -181,8 +177,8 @@ private slots:
         QCOMPARE(finished[0][0].toString(), first);
         QCOMPARE(finished[1][0].toString(), second);
         // The same seed gave the same design.
-        QCOMPARE(core::design::DemonstrationDesign::readResult(first.toStdString()),
-                 core::design::DemonstrationDesign::readResult(second.toStdString()));
+        QCOMPARE(core::DemonstrationDesign::readResult(first.toStdString()),
+                 core::DemonstrationDesign::readResult(second.toStdString()));
     }
 
     void settingsThatDoNotFitAreRefused() {

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/DemonstrationEditor.h"
 
+#include "base/RandomGenerator.h"
 #include "core/mission/Mission.h"
-#include "sim/random/RandomGenerator.h"
 #include "ui/editor/AddRemoveDemonstration.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
@@ -263,7 +263,7 @@ void DemonstrationEditor::addEmptyDemonstration() {
 }
 
 std::vector<sim::Vec2> DemonstrationEditor::randomLayout(const core::Region& region) {
-    sim::RandomGenerator rng(seed_++);
+    base::RandomGenerator rng(seed_++);
     return core::scattered(document_->arena(), region, core::Mission::kRobots, rng);
 }
 

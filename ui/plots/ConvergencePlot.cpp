@@ -42,7 +42,7 @@ void ConvergencePlot::reset(const QString& title) {
     rescale();
 }
 
-void ConvergencePlot::addIteration(const core::experiment::IterationRecord& it) {
+void ConvergencePlot::addIteration(const core::IterationRecord& it) {
     iterations_.push_back(it);
     const double x = static_cast<double>(iterations_.size() - 1);
     l2_->addData(x, it.l2);
@@ -63,7 +63,7 @@ void ConvergencePlot::addIteration(const core::experiment::IterationRecord& it) 
     rescale();
 }
 
-void ConvergencePlot::setIterations(const std::vector<core::experiment::IterationRecord>& its) {
+void ConvergencePlot::setIterations(const std::vector<core::IterationRecord>& its) {
     const QString t = title();
     reset(t);
     for (const auto& it : its) {

@@ -16,14 +16,14 @@ public:
     explicit ConvergencePlot(QWidget* parent = nullptr);
     /// Starts over, titled for this design.
     void reset(const QString& title);
-    void addIteration(const core::experiment::IterationRecord& it);
-    void setIterations(const std::vector<core::experiment::IterationRecord>& its);
+    void addIteration(const core::IterationRecord& it);
+    void setIterations(const std::vector<core::IterationRecord>& its);
     int iterationCount() const { return static_cast<int>(iterations_.size()); }
     QString csv() const override;
 
 private:
     void rescale();
-    std::vector<core::experiment::IterationRecord> iterations_;
+    std::vector<core::IterationRecord> iterations_;
     QCPGraph *l2_, *d1_, *d2_, *t1_, *t2_;
 };
 

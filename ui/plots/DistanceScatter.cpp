@@ -4,7 +4,7 @@
 
 namespace dtf::ui {
 
-DistanceScatter::DistanceScatter(const core::experiment::ResultsTable& results, const std::string& mission,
+DistanceScatter::DistanceScatter(const core::ResultsTable& results, const std::string& mission,
                                  QWidget* parent)
     : Figure(parent) {
     setTitle(
@@ -12,7 +12,7 @@ DistanceScatter::DistanceScatter(const core::experiment::ResultsTable& results, 
     csv_ = QStringLiteral("mission,method,design,d1,d2,l2\n");
     double top = 0.0;
     QStringList subs;
-    for (core::design::DesignMethod m : results.methods()) {
+    for (core::DesignMethod m : results.methods()) {
         const auto designs = results.designs(mission, m);
         if (designs.empty()) {
             continue;
@@ -23,15 +23,14 @@ DistanceScatter::DistanceScatter(const core::experiment::ResultsTable& results, 
         const QColor c = methodColour(m);
         g->setScatterStyle(
             QCPScatterStyle(methodMarker(m), c.darker(130), QColor(c.red(), c.green(), c.blue(), 120), 9));
-        for (const core::experiment::DesignRecord* d : designs) {
+        for (const core::DesignRecord* d : designs) {
             if (d->distances.size() < 2) {
                 continue;
             }
             g->addData(d->distances[0], d->distances[1]);
             top = std::max({top, d->distances[0], d->distances[1]});
             csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6\n")
-                        .arg(QString::fromStdString(mission),
-                             QString::fromUtf8(core::design::methodKey(m).data()))
+                        .arg(QString::fromStdString(mission), QString::fromUtf8(core::methodKey(m).data()))
                         .arg(d->design)
                         .arg(d->distances[0], 0, 'g', 10)
                         .arg(d->distances[1], 0, 'g', 10)

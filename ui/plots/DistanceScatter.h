@@ -13,8 +13,7 @@ namespace dtf::ui {
 class DistanceScatter : public Figure {
     Q_OBJECT
 public:
-    DistanceScatter(const core::experiment::ResultsTable& results, const std::string& mission,
-                    QWidget* parent = nullptr);
+    DistanceScatter(const core::ResultsTable& results, const std::string& mission, QWidget* parent = nullptr);
     QString csv() const override;
 
 private:

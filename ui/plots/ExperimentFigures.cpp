@@ -17,10 +17,9 @@
 namespace dtf::ui {
 
 namespace {
-std::vector<std::string> featureLabels(const core::experiment::ResultsTable& results,
-                                       const std::string& mission) {
-    for (core::design::DesignMethod m : results.methods()) {
-        for (const core::experiment::DesignRecord* d : results.designs(mission, m)) {
+std::vector<std::string> featureLabels(const core::ResultsTable& results, const std::string& mission) {
+    for (core::DesignMethod m : results.methods()) {
+        for (const core::DesignRecord* d : results.designs(mission, m)) {
             const std::filesystem::path file =
                 std::filesystem::path(results.folder()) / d->folder / "mission.json";
             if (!results.folder().empty() && std::filesystem::exists(file)) {
@@ -40,12 +39,12 @@ std::vector<std::string> featureLabels(const core::experiment::ResultsTable& res
 /// by method.
 class MissionConvergence : public Figure {
 public:
-    MissionConvergence(const core::experiment::ResultsTable& results, const std::string& mission) {
+    MissionConvergence(const core::ResultsTable& results, const std::string& mission) {
         setTitle(QObject::tr("Convergence of each design, mission %1").arg(QString::fromStdString(mission)));
         csv_ = QStringLiteral("mission,method,design,step,loop,iteration,l2\n");
-        for (core::design::DesignMethod m : results.methods()) {
+        for (core::DesignMethod m : results.methods()) {
             bool named = false;
-            for (const core::experiment::DesignRecord* d : results.designs(mission, m)) {
+            for (const core::DesignRecord* d : results.designs(mission, m)) {
                 if (d->iterations.empty()) {
                     continue;
                 }
@@ -71,7 +70,7 @@ public:
                     g->addData(static_cast<double>(i), d->iterations[i].l2);
                     csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n")
                                 .arg(QString::fromStdString(mission),
-                                     QString::fromUtf8(core::design::methodKey(m).data()))
+                                     QString::fromUtf8(core::methodKey(m).data()))
                                 .arg(d->design)
                                 .arg(i)
                                 .arg(d->iterations[i].loop)
@@ -95,7 +94,7 @@ private:
 };
 } // namespace
 
-std::vector<ExperimentFigures::Item> ExperimentFigures::build(const core::experiment::ResultsTable& results) {
+std::vector<ExperimentFigures::Item> ExperimentFigures::build(const core::ResultsTable& results) {
     std::vector<Item> out;
     out.push_back({QStringLiteral("l2-boxplot"), std::make_unique<L2BoxPlot>(results)});
     for (const std::string& m : results.missions()) {
@@ -109,7 +108,7 @@ std::vector<ExperimentFigures::Item> ExperimentFigures::build(const core::experi
     return out;
 }
 
-QStringList ExperimentFigures::exportAll(const core::experiment::ResultsTable& results, const QString& folder,
+QStringList ExperimentFigures::exportAll(const core::ResultsTable& results, const QString& folder,
                                          int formats, QSize pngSize) {
     if (!QDir().mkpath(folder)) {
         throw std::runtime_error("cannot create the folder " + folder.toStdString());

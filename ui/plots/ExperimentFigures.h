@@ -25,12 +25,12 @@ public:
     };
     /// Feature labels come from the mission of each design's run folder (mission.json), or the paper's
     /// floor when that is missing.
-    static std::vector<Item> build(const core::experiment::ResultsTable& results);
+    static std::vector<Item> build(const core::ResultsTable& results);
 
     /// Writes every figure into folder (created when needed) in the given formats (FigureExport::Format);
     /// returns the files written.
-    static QStringList exportAll(const core::experiment::ResultsTable& results, const QString& folder,
-                                 int formats, QSize pngSize = {1200, 800});
+    static QStringList exportAll(const core::ResultsTable& results, const QString& folder, int formats,
+                                 QSize pngSize = {1200, 800});
 };
 
 } // namespace dtf::ui

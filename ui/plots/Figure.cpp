@@ -4,7 +4,7 @@
 
 namespace dtf::ui {
 
-using core::design::DesignMethod;
+using core::DesignMethod;
 
 void Figure::setTitle(const QString& title) {
     title_ = title;
@@ -47,8 +47,8 @@ QCPScatterStyle::ScatterShape methodMarker(DesignMethod m) {
 }
 
 QString methodName(DesignMethod m) {
-    return QString::fromUtf8(core::design::methodLabel(m).data(),
-                             static_cast<qsizetype>(core::design::methodLabel(m).size()));
+    return QString::fromUtf8(core::methodLabel(m).data(),
+                             static_cast<qsizetype>(core::methodLabel(m).size()));
 }
 
 QString csvField(const QString& s) {

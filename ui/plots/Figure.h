@@ -29,9 +29,9 @@ private:
 };
 
 /// One colour and one marker per design method, the same in every figure.
-QColor methodColour(core::design::DesignMethod m);
-QCPScatterStyle::ScatterShape methodMarker(core::design::DesignMethod m);
-QString methodName(core::design::DesignMethod m);
+QColor methodColour(core::DesignMethod m);
+QCPScatterStyle::ScatterShape methodMarker(core::DesignMethod m);
+QString methodName(core::DesignMethod m);
 
 /// Quotes a CSV field when it needs it.
 QString csvField(const QString& s);

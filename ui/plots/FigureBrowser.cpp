@@ -70,7 +70,7 @@ FigureBrowser::FigureBrowser(QWidget* parent)
 
 bool FigureBrowser::openExperiment(const QString& folder) {
     try {
-        results_ = core::experiment::ResultsTable::load(folder.toStdString());
+        results_ = core::ResultsTable::load(folder.toStdString());
     } catch (const std::exception& e) {
         message_->setText(QString::fromUtf8(e.what()));
         emit statusMessage(message_->text(), 0);

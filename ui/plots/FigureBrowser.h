@@ -35,7 +35,7 @@ signals:
     void statusMessage(const QString& text, int timeoutMs = 0);
 
 private:
-    core::experiment::ResultsTable results_;
+    core::ResultsTable results_;
     std::vector<ExperimentFigures::Item> items_;
     QListWidget* list_;
     QStackedWidget* stack_;

@@ -6,9 +6,9 @@
 
 namespace dtf::ui {
 
-using core::experiment::BoxStatistics;
+using core::BoxStatistics;
 
-L2BoxPlot::L2BoxPlot(const core::experiment::ResultsTable& results, QWidget* parent) : Figure(parent) {
+L2BoxPlot::L2BoxPlot(const core::ResultsTable& results, QWidget* parent) : Figure(parent) {
     setTitle(tr("L2 distance to the demonstrations (lower is better)"));
     const std::vector<std::string> missions = results.missions();
     const auto methods = results.methods();
@@ -44,7 +44,7 @@ L2BoxPlot::L2BoxPlot(const core::experiment::ResultsTable& results, QWidget* par
             }
             csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10,%11\n")
                         .arg(QString::fromStdString(missions[k]),
-                             QString::fromUtf8(core::design::methodKey(methods[mi]).data()))
+                             QString::fromUtf8(core::methodKey(methods[mi]).data()))
                         .arg(s.n)
                         .arg(s.lowerWhisker, 0, 'g', 10)
                         .arg(s.q1, 0, 'g', 10)
@@ -76,7 +76,7 @@ QString L2BoxPlot::csv() const {
     return csv_;
 }
 
-NotchedBoxPlot* L2BoxPlot::boxes(core::design::DesignMethod m) const {
+NotchedBoxPlot* L2BoxPlot::boxes(core::DesignMethod m) const {
     for (const auto& [method, box] : boxes_) {
         if (method == m) {
             return box;

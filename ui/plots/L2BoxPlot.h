@@ -14,12 +14,12 @@ class NotchedBoxPlot;
 class L2BoxPlot : public Figure {
     Q_OBJECT
 public:
-    explicit L2BoxPlot(const core::experiment::ResultsTable& results, QWidget* parent = nullptr);
+    explicit L2BoxPlot(const core::ResultsTable& results, QWidget* parent = nullptr);
     QString csv() const override;
-    NotchedBoxPlot* boxes(core::design::DesignMethod m) const;
+    NotchedBoxPlot* boxes(core::DesignMethod m) const;
 
 private:
-    std::vector<std::pair<core::design::DesignMethod, NotchedBoxPlot*>> boxes_;
+    std::vector<std::pair<core::DesignMethod, NotchedBoxPlot*>> boxes_;
     QString csv_;
 };
 

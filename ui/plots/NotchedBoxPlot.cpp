@@ -7,7 +7,7 @@ namespace dtf::ui {
 NotchedBoxPlot::NotchedBoxPlot(QCPAxis* keyAxis, QCPAxis* valueAxis) : QCPStatisticalBox(keyAxis, valueAxis) {
 }
 
-void NotchedBoxPlot::addBox(double key, const core::experiment::BoxStatistics& s) {
+void NotchedBoxPlot::addBox(double key, const core::BoxStatistics& s) {
     addData(key, s.lowerWhisker, s.q1, s.median, s.q3, s.upperWhisker,
             QVector<double>(s.outliers.begin(), s.outliers.end()));
     notches_[key] = {s.notchLow, s.notchHigh};

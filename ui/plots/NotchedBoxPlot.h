@@ -12,14 +12,14 @@ namespace dtf::ui {
 
 /// QCustomPlot's box plot with notches, which the library does not draw: the box narrows to half its width
 /// at the median, from median - 1.58 IQR / sqrt(n) to median + 1.58 IQR / sqrt(n)
-/// (core::experiment::BoxStatistics), as the paper's figures and ggplot2 draw them.
+/// (core::BoxStatistics), as the paper's figures and ggplot2 draw them.
 class NotchedBoxPlot : public QCPStatisticalBox {
     Q_OBJECT
 public:
     NotchedBoxPlot(QCPAxis* keyAxis, QCPAxis* valueAxis);
 
     /// One box at `key` from the statistics of a sample.
-    void addBox(double key, const core::experiment::BoxStatistics& s);
+    void addBox(double key, const core::BoxStatistics& s);
     /// The notch of the box at key (low, high); (0, 0) when there is none.
     std::pair<double, double> notch(double key) const;
 

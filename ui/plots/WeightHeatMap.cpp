@@ -6,9 +6,9 @@
 
 namespace dtf::ui {
 
-using core::design::DesignMethod;
+using core::DesignMethod;
 
-WeightHeatMap::WeightHeatMap(const core::experiment::ResultsTable& results, const std::string& mission,
+WeightHeatMap::WeightHeatMap(const core::ResultsTable& results, const std::string& mission,
                              const std::vector<std::string>& featureLabels, QWidget* parent)
     : Figure(parent), labels_(featureLabels), mission_(QString::fromStdString(mission)) {
     setTitle(tr("Learned weights, mission %1").arg(mission_));
@@ -20,7 +20,7 @@ WeightHeatMap::WeightHeatMap(const core::experiment::ResultsTable& results, cons
         }
         std::vector<std::vector<double>> sum;
         int n = 0;
-        for (const core::experiment::DesignRecord* d : results.designs(mission, m)) {
+        for (const core::DesignRecord* d : results.designs(mission, m)) {
             const auto w = d->keptWeights();
             if (w.empty()) {
                 continue;

@@ -15,7 +15,7 @@ class WeightHeatMap : public Figure {
     Q_OBJECT
 public:
     /// `featureLabels`: the 80 names (core::FeatureMap::labels of the mission's floor).
-    WeightHeatMap(const core::experiment::ResultsTable& results, const std::string& mission,
+    WeightHeatMap(const core::ResultsTable& results, const std::string& mission,
                   const std::vector<std::string>& featureLabels, QWidget* parent = nullptr);
     QString csv() const override;
     /// The rows drawn, bottom to top: label and weights.

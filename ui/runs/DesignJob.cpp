@@ -20,12 +20,12 @@ long long nowMs() {
 }
 } // namespace
 
-DesignJob::DesignJob(QString folder, core::design::DesignSettings settings, core::Mission mission,
-                     int threads, QObject* parent)
+DesignJob::DesignJob(QString folder, core::DesignSettings settings, core::Mission mission, int threads,
+                     QObject* parent)
     : QObject(parent), folder_(std::move(folder)), settings_(std::move(settings)),
       mission_(std::move(mission)), threads_(threads) {
     label_ = QStringLiteral("%1 %2 seed %3")
-                 .arg(QString::fromUtf8(core::design::methodLabel(settings_.method).data()),
+                 .arg(QString::fromUtf8(core::methodLabel(settings_.method).data()),
                       QString::fromStdString(mission_.name))
                  .arg(settings_.seed);
 }
@@ -46,8 +46,8 @@ void DesignJob::start() {
     if (running_) {
         return;
     }
-    qRegisterMetaType<core::design::DesignProgress>();
-    qRegisterMetaType<core::experiment::IterationRecord>();
+    qRegisterMetaType<core::DesignProgress>();
+    qRegisterMetaType<core::IterationRecord>();
     running_ = true;
     thread_ = std::jthread([this](std::stop_token stop) { work(std::move(stop)); });
 }
@@ -66,12 +66,12 @@ void DesignJob::work(std::stop_token stop) {
     // Everything the worker tells the GUI goes through the event loop of this object's thread.
     const auto post = [this](auto f) { QMetaObject::invokeMethod(this, std::move(f), Qt::QueuedConnection); };
     try {
-        core::design::DemonstrationDesign run =
-            resume_ ? core::design::DemonstrationDesign::open(folder_.toStdString())
-                    : core::design::DemonstrationDesign::create(folder_.toStdString(), settings_, mission_);
+        core::DemonstrationDesign run =
+            resume_ ? core::DemonstrationDesign::open(folder_.toStdString())
+                    : core::DemonstrationDesign::create(folder_.toStdString(), settings_, mission_);
         run.setThreads(threads_);
         run.setStopToken(stop);
-        run.onProgress([this, post](const core::design::DesignProgress& p) {
+        run.onProgress([this, post](const core::DesignProgress& p) {
             const long long now = nowMs();
             if (now - lastProgressMs_.load() < 50 && p.used < p.budget) {
                 return;
@@ -79,8 +79,8 @@ void DesignJob::work(std::stop_token stop) {
             lastProgressMs_ = now;
             post([this, p] { emit progressed(p); });
         });
-        run.onIteration([post, this](int loop, const core::learning::LearningIteration& it) {
-            core::experiment::IterationRecord r;
+        run.onIteration([post, this](int loop, const core::LearningIteration& it) {
+            core::IterationRecord r;
             r.loop = loop;
             r.iteration = it.iteration;
             r.weights = it.weights;

@@ -13,12 +13,12 @@
 #include <memory>
 #include <thread>
 
-Q_DECLARE_METATYPE(dtf::core::design::DesignProgress)
-Q_DECLARE_METATYPE(dtf::core::experiment::IterationRecord)
+Q_DECLARE_METATYPE(dtf::core::DesignProgress)
+Q_DECLARE_METATYPE(dtf::core::IterationRecord)
 
 namespace dtf::ui {
 
-/// One design run off the GUI thread: core::design::DemonstrationDesign in its run folder on a thread of its
+/// One design run off the GUI thread: core::DemonstrationDesign in its run folder on a thread of its
 /// own. The core's callbacks come back as queued signals (progress at most 20 times a second, so the event
 /// loop never floods), and cancel() asks the core's stop token to stop at the next race step; what is done
 /// stays in the folder and resume() continues it.
@@ -26,7 +26,7 @@ class DesignJob : public QObject {
     Q_OBJECT
 public:
     /// A new run in `folder` (created; it must not exist or be empty).
-    DesignJob(QString folder, core::design::DesignSettings settings, core::Mission mission, int threads,
+    DesignJob(QString folder, core::DesignSettings settings, core::Mission mission, int threads,
               QObject* parent = nullptr);
     /// Continues the run in `folder`.
     DesignJob(QString folder, int threads, QObject* parent = nullptr);
@@ -39,8 +39,8 @@ public:
     void cancel();
 
 signals:
-    void progressed(const dtf::core::design::DesignProgress& p);
-    void iterationDone(const dtf::core::experiment::IterationRecord& it);
+    void progressed(const dtf::core::DesignProgress& p);
+    void iterationDone(const dtf::core::IterationRecord& it);
     /// completed: result.json written; otherwise stopped (resumable) or failed with `message`.
     void finished(bool completed, const QString& message);
 
@@ -50,7 +50,7 @@ private:
     QString folder_;
     QString label_;
     bool resume_ = false;
-    core::design::DesignSettings settings_;
+    core::DesignSettings settings_;
     core::Mission mission_;
     int threads_ = 0;
     bool running_ = false;

@@ -77,8 +77,8 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
         }
         QString method;
         if (settings.is_object()) {
-            const auto m = core::design::methodFromKey(settings.value("method", ""));
-            method = m ? QString::fromUtf8(core::design::methodLabel(*m).data()) : QString();
+            const auto m = core::methodFromKey(settings.value("method", ""));
+            method = m ? QString::fromUtf8(core::methodLabel(*m).data()) : QString();
         }
         auto* item = new QTreeWidgetItem(
             this,

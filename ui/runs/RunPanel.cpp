@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/runs/RunPanel.h"
 
-#include "core/Duration.h"
+#include "base/Duration.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "ui/editor/MissionDocument.h"
@@ -29,12 +29,12 @@
 
 namespace dtf::ui {
 
-using core::design::DesignMethod;
-using core::design::DesignSettings;
+using core::DesignMethod;
+using core::DesignSettings;
 
 namespace {
 QString duration(double seconds) {
-    return QString::fromStdString(core::formatDuration(seconds));
+    return QString::fromStdString(base::formatDuration(seconds));
 }
 
 QSpinBox* spin(int lo, int hi, int value, const QString& tip) {
@@ -53,7 +53,7 @@ RunPanel::RunPanel(QWidget* parent)
       result_(new QPlainTextEdit), rootLabel_(new QLabel) {
     for (DesignMethod m :
          {DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::MoRank, DesignMethod::Manual}) {
-        method_->addItem(QString::fromUtf8(core::design::methodLabel(m).data()), static_cast<int>(m));
+        method_->addItem(QString::fromUtf8(core::methodLabel(m).data()), static_cast<int>(m));
     }
     iterations_ = spin(1, 100, 15, tr("Apprenticeship-learning iterations, each one Iterated F-race"));
     budget_ = spin(1, 100'000'000, 100'000, tr("Experiments (simulations) per race"));
@@ -197,12 +197,12 @@ QString RunPanel::runsRoot() const {
 DesignSettings RunPanel::settings() const {
     DesignSettings s;
     s.method = static_cast<DesignMethod>(method_->currentData().toInt());
-    s.iterations = iterations_->value();
-    s.budget = budget_->value();
-    s.raceIterations = raceIterations_->value();
+    s.budget.iterations = iterations_->value();
+    s.budget.experimentsPerRace = budget_->value();
+    s.budget.raceIterations = raceIterations_->value();
     s.seed = static_cast<std::uint64_t>(seed_->value());
-    s.estimationRuns = estimationRuns_->value();
-    s.scoreRuns = scoreRuns_->value();
+    s.budget.estimationRuns = estimationRuns_->value();
+    s.budget.scoreRuns = scoreRuns_->value();
     if (document_ != nullptr) {
         s.missionPath = document_->filePath().toStdString();
         // The manual baseline's machines are found beside the mission file.
@@ -217,12 +217,12 @@ DesignSettings RunPanel::settings() const {
 
 void RunPanel::setSettings(const DesignSettings& s) {
     method_->setCurrentIndex(method_->findData(static_cast<int>(s.method)));
-    iterations_->setValue(s.iterations);
-    budget_->setValue(static_cast<int>(s.budget));
-    raceIterations_->setValue(s.raceIterations);
+    iterations_->setValue(s.budget.iterations);
+    budget_->setValue(static_cast<int>(s.budget.experimentsPerRace));
+    raceIterations_->setValue(s.budget.raceIterations);
     seed_->setValue(static_cast<int>(s.seed));
-    estimationRuns_->setValue(s.estimationRuns);
-    scoreRuns_->setValue(s.scoreRuns);
+    estimationRuns_->setValue(s.budget.estimationRuns);
+    scoreRuns_->setValue(s.budget.scoreRuns);
 }
 
 void RunPanel::setThreads(int threads) {
@@ -230,16 +230,12 @@ void RunPanel::setThreads(int threads) {
 }
 
 void RunPanel::applyPreset(const QString& name) {
-    const auto p = core::experiment::ProtocolPreset::named(name.toStdString());
-    if (!p) {
+    const auto budget = core::DesignBudget::named(name.toStdString());
+    if (!budget) {
         return;
     }
     DesignSettings s = settings();
-    s.iterations = p->iterations;
-    s.budget = p->budget;
-    s.raceIterations = p->raceIterations;
-    s.estimationRuns = p->estimationRuns;
-    s.scoreRuns = p->scoreRuns;
+    s.budget = *budget;
     setSettings(s);
 }
 
@@ -265,7 +261,7 @@ QString RunPanel::start() {
     const QString base =
         QDir(runsRoot())
             .filePath(QStringLiteral("%1/%2-seed%3")
-                          .arg(missionName, QString::fromUtf8(core::design::methodKey(s.method).data()))
+                          .arg(missionName, QString::fromUtf8(core::methodKey(s.method).data()))
                           .arg(s.seed));
     QString folder = base;
     const auto taken = [this](const QString& f) {
@@ -330,27 +326,26 @@ void RunPanel::startNext() {
     convergence_->reset(job->label());
     progress_->setValue(0);
     progressLabel_->setText(tr("Starting %1…").arg(job->label()));
-    connect(job, &DesignJob::progressed, this,
-            [this, listed = false](const core::design::DesignProgress& p) mutable {
-                if (!listed) { // its folder and settings exist now
-                    listed = true;
-                    refreshList();
-                }
-                progress_->setValue(p.budget > 0 ? static_cast<int>(1000.0 * static_cast<double>(p.used) /
-                                                                    static_cast<double>(p.budget))
-                                                 : 0);
-                progressLabel_->setText(
-                    tr("%1iteration %2 of %3 · race step %4 · %5 of %6 experiments · %7 elapsed · %8 left")
-                        .arg(p.loops > 1 ? tr("loop %1 of %2 · ").arg(p.loop).arg(p.loops) : QString())
-                        .arg(p.iteration)
-                        .arg(p.iterations)
-                        .arg(p.race.raceStep)
-                        .arg(QLocale().toString(p.used), QLocale().toString(p.budget))
-                        .arg(duration(p.elapsedSeconds),
-                             p.estimatedSecondsLeft > 0 ? duration(p.estimatedSecondsLeft) : tr("—")));
-            });
+    connect(job, &DesignJob::progressed, this, [this, listed = false](const core::DesignProgress& p) mutable {
+        if (!listed) { // its folder and settings exist now
+            listed = true;
+            refreshList();
+        }
+        progress_->setValue(p.budget > 0 ? static_cast<int>(1000.0 * static_cast<double>(p.used) /
+                                                            static_cast<double>(p.budget))
+                                         : 0);
+        progressLabel_->setText(
+            tr("%1iteration %2 of %3 · race step %4 · %5 of %6 experiments · %7 elapsed · %8 left")
+                .arg(p.loops > 1 ? tr("loop %1 of %2 · ").arg(p.loop).arg(p.loops) : QString())
+                .arg(p.iteration)
+                .arg(p.iterations)
+                .arg(p.race.raceStep)
+                .arg(QLocale().toString(p.used), QLocale().toString(p.budget))
+                .arg(duration(p.elapsedSeconds),
+                     p.estimatedSecondsLeft > 0 ? duration(p.estimatedSecondsLeft) : tr("—")));
+    });
     connect(job, &DesignJob::iterationDone, this,
-            [this](const core::experiment::IterationRecord& it) { convergence_->addIteration(it); });
+            [this](const core::IterationRecord& it) { convergence_->addIteration(it); });
     connect(job, &DesignJob::finished, this, [this](bool completed, const QString& message) {
         const QString folder = running_->folder();
         const QString label = running_->label();
@@ -388,11 +383,10 @@ void RunPanel::openRun(const QString& folder) {
     const nlohmann::json settings = readRunFile(folder, "settings.json");
     const nlohmann::json result = readRunFile(folder, "result.json");
     // The iterations so far (a run being written may end in a line not yet complete: shown up to there).
-    std::vector<core::experiment::IterationRecord> its;
+    std::vector<core::IterationRecord> its;
     try {
-        for (const nlohmann::json& j :
-             core::design::DemonstrationDesign::readIterations(folder.toStdString())) {
-            its.push_back(core::experiment::IterationRecord::fromJson(j));
+        for (const nlohmann::json& j : core::DemonstrationDesign::readIterations(folder.toStdString())) {
+            its.push_back(core::IterationRecord::fromJson(j));
         }
     } catch (const nlohmann::json::exception&) {
     }

@@ -37,8 +37,8 @@ public:
     void setRunsRoot(const QString& folder);
     QString runsRoot() const;
 
-    core::design::DesignSettings settings() const;
-    void setSettings(const core::design::DesignSettings& s);
+    core::DesignSettings settings() const;
+    void setSettings(const core::DesignSettings& s);
     void setThreads(int threads);
 
     /// Queues a design of the document's mission with the panel's settings; returns its folder, or an empty

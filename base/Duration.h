@@ -4,10 +4,10 @@
 
 #include <string>
 
-namespace dtf::core {
+namespace dtf::base {
 
 /// A length of time as the progress lines show it, on the command line and in the desktop program alike:
 /// "1 h 02 min", "3 min 05 s", "12 s".
 std::string formatDuration(double seconds);
 
-} // namespace dtf::core
+} // namespace dtf::base

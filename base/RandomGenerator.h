@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace dtf::sim {
+namespace dtf::base {
 
 __extension__ using UInt128 = unsigned __int128; // GCC/Clang extension, spelled so -Wpedantic accepts it
 
@@ -116,4 +116,4 @@ private:
     bool hasSpareNormal_ = false;
 };
 
-} // namespace dtf::sim
+} // namespace dtf::base

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sim/io/AtomicFile.h"
+#include "base/AtomicFile.h"
 
 #include <cerrno>
 #include <cstring>
@@ -9,7 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace dtf::sim {
+namespace dtf::base {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     if (path_.empty()) {
@@ -68,4 +68,4 @@ void AtomicFile::writeAll(const std::string& path, std::string_view content, boo
     f.commit(durable);
 }
 
-} // namespace dtf::sim
+} // namespace dtf::base

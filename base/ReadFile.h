@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-namespace dtf::sim {
+namespace dtf::base {
 
 /// The whole content of a file, byte for byte, or nothing when it cannot be opened: the readers of every
 /// file format start here and name the file in their own errors.
@@ -19,4 +19,4 @@ inline std::optional<std::string> readFile(const std::string& path) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-} // namespace dtf::sim
+} // namespace dtf::base

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace dtf::sim {
+namespace dtf::base {
 
 /// Writes a file so that readers only ever see the old content or the complete new content: the bytes go
 /// to a temporary file in the same folder, which commit() flushes to disk and renames over the target.
@@ -41,4 +41,4 @@ private:
     bool failed_ = false;
 };
 
-} // namespace dtf::sim
+} // namespace dtf::base

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-namespace dtf::core {
+namespace dtf::base {
 
 /// Runs job(i) for every i in [0, count) on up to `threads` threads, the calling one included, handing
 /// the indices out one at a time. Each job must write only its own results, so that what the caller
@@ -54,4 +54,4 @@ void parallelFor(std::size_t count, int threads, const Job& job) {
     }
 }
 
-} // namespace dtf::core
+} // namespace dtf::base

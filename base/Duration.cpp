@@ -1,10 +1,10 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "core/Duration.h"
+#include "base/Duration.h"
 
 #include <cstdio>
 
-namespace dtf::core {
+namespace dtf::base {
 
 std::string formatDuration(double seconds) {
     const long long s = static_cast<long long>(seconds + 0.5);
@@ -19,4 +19,4 @@ std::string formatDuration(double seconds) {
     return text;
 }
 
-} // namespace dtf::core
+} // namespace dtf::base
