@@ -96,7 +96,10 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
             c.first = machines.toMachine(*q.configuration);
             jobs.push_back({missionId_, std::move(c), simulationSeed(q.instance, q.seed)});
         }
-        const std::vector<RunFeatures> phi = pool_.run(jobs);
+        const std::vector<RunFeatures> phi = pool_.run(jobs, stop_);
+        if (stop_.stop_requested()) {
+            return std::vector<double>(requests.size(), 0.0); // the race drops the step (IteratedRace)
+        }
         std::vector<double> costs;
         for (std::size_t n = 0; n < requests.size(); ++n) {
             costs.push_back(cost(objective_, phi[n], weights, requests[n].instance));

@@ -25,7 +25,8 @@ int LocalSimulationPool::addMission(const Mission& mission) {
     return static_cast<int>(missions_.size()) - 1;
 }
 
-std::vector<RunFeatures> LocalSimulationPool::run(const std::vector<SimulationJob>& jobs) {
+std::vector<RunFeatures> LocalSimulationPool::run(const std::vector<SimulationJob>& jobs,
+                                                  std::stop_token stop) {
     std::vector<RunFeatures> out(jobs.size());
     for (const SimulationJob& j : jobs) {
         if (j.mission < 0 || j.mission >= static_cast<int>(missions_.size())) {
@@ -33,6 +34,9 @@ std::vector<RunFeatures> LocalSimulationPool::run(const std::vector<SimulationJo
         }
     }
     base::parallelFor(jobs.size(), threads_, [&](std::size_t i) {
+        if (stop.stop_requested()) {
+            return;
+        }
         const Entry& e = missions_[static_cast<std::size_t>(jobs[i].mission)];
         out[i] = simulateJob(e.mission, e.arena, jobs[i].controller, jobs[i].seed);
     });

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,10 @@ public:
     virtual ~SimulationPool() = default;
     /// Makes a mission known to the pool (and to its workers); jobs name it by the id returned.
     virtual int addMission(const Mission& mission) = 0;
-    /// Runs every job; element i of the result is job i's.
-    virtual std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs) = 0;
+    /// Runs every job; element i of the result is job i's. Once `stop` is requested, jobs not yet begun
+    /// are left out (their results empty), so that a cancel need not wait for a whole batch.
+    virtual std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs,
+                                         std::stop_token stop = {}) = 0;
     /// "2 threads", "MPI: 2 worker ranks x 1 thread".
     virtual std::string describe() const = 0;
 };
@@ -47,7 +50,7 @@ public:
     /// threads <= 0: every core.
     explicit LocalSimulationPool(int threads = 0);
     int addMission(const Mission& mission) override;
-    std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs) override;
+    std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs, std::stop_token stop = {}) override;
     std::string describe() const override;
     int threads() const { return threads_; }
 

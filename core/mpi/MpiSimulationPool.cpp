@@ -175,7 +175,7 @@ int MpiSimulationPool::addMission(const Mission& mission) {
     return missions_++;
 }
 
-std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>& jobs) {
+std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>& jobs, std::stop_token) {
     std::vector<RunFeatures> out(jobs.size());
     // Chunks of a rank's thread count, two in flight per rank so that none waits for the next.
     const std::size_t chunk = static_cast<std::size_t>(std::max(1, threadsPerRank_));

@@ -44,7 +44,9 @@ public:
     ~MpiSimulationPool() override; ///< tells the workers to stop
 
     int addMission(const Mission& mission) override;
-    std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs) override;
+    /// The batch runs to its end whatever `stop` says (its chunks are out on the ranks): under MPI a cancel
+    /// takes effect at the next race step.
+    std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs, std::stop_token stop = {}) override;
     std::string describe() const override;
 
     /// Checked while waiting for results: when it returns true, run() gives up with a

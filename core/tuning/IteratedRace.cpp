@@ -152,6 +152,12 @@ void IteratedRace::runStep(const std::vector<int>& ids, int entry, const BatchTa
     }
     if (!requests.empty()) {
         const std::vector<double> got = target(requests);
+        if (stop_.stop_requested()) {
+            // Stopped while the step ran: its costs may be incomplete, so none is kept or logged; the run
+            // resumes from the step before, as if stopped before it.
+            cancelled_ = true;
+            return;
+        }
         if (got.size() != requests.size()) {
             throw std::logic_error("the target returned " + std::to_string(got.size()) + " costs for " +
                                    std::to_string(requests.size()) + " experiments");
@@ -288,6 +294,9 @@ std::vector<int> IteratedRace::race(std::vector<int> ids, long long budget, int 
             continue;
         }
         runStep(toRun, entry, target);
+        if (cancelled_) {
+            break;
+        }
         spent += static_cast<long long>(toRun.size());
         if (entry >= nextEntry_) {
             nextEntry_ = entry + 1;

@@ -76,7 +76,8 @@ public:
     IteratedRace& operator=(const IteratedRace&) = delete;
 
     void onProgress(std::function<void(const TuningProgress&)> callback) { progress_ = std::move(callback); }
-    /// Checked between race steps; a stopped run returns with `cancelled` and can be resumed from its log.
+    /// Checked between race steps, and after a step's target returns (a stop requested while it ran drops
+    /// the step); a stopped run returns with `cancelled` and can be resumed from its log.
     void setStopToken(std::stop_token token) { stop_ = std::move(token); }
     /// The experiment log (JSON lines); `path + ".checkpoint"` is the checkpoint.
     void setLog(std::string path) { logPath_ = std::move(path); }

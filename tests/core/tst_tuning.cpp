@@ -76,6 +76,7 @@ private slots:
     void sameResultOnAnyNumberOfThreads();
     void killedAndResumed();
     void cancelAndResume();
+    void cancelDuringAStepDropsTheStep();
 };
 
 void TestTuning::parsesAParameterFile() {
@@ -345,6 +346,45 @@ void TestTuning::cancelAndResume() {
     const TuningResult done = second.run(target);
     IteratedRace straight(s, scenario(800, 4), 10);
     QCOMPARE(done.elites, straight.run(target).elites);
+}
+
+void TestTuning::cancelDuringAStepDropsTheStep() {
+    // A stop requested while a race step's experiments run (a cancel that does not wait for the step):
+    // the step's costs are neither kept nor logged, and the resumed run ends as an uninterrupted one.
+    const TuningSpace s = TuningSpace::parse(kSynthetic, "synthetic.txt");
+    const auto target = [&](const Configuration& c, int, int i, std::uint64_t seed) {
+        return syntheticCost(s, c, i, seed);
+    };
+    QTemporaryDir dir;
+    const std::string log = dir.filePath("t.log").toStdString();
+    std::stop_source stop;
+    IteratedRace first(s, scenario(800, 4), 10);
+    first.setLog(log);
+    first.setStopToken(stop.get_token());
+    long long batches = 0, loggedBefore = 0;
+    const TuningResult partial =
+        first.run(BatchTargetFunction([&](const std::vector<ExperimentRequest>& requests) {
+            std::vector<double> costs;
+            for (const ExperimentRequest& r : requests) {
+                costs.push_back(target(*r.configuration, r.configurationId, r.instance, r.seed));
+            }
+            if (++batches == 20) {
+                loggedBefore = static_cast<long long>(ExperimentLog::read(log).size());
+                stop.request_stop(); // while this step "runs"
+            }
+            return costs;
+        }));
+    QVERIFY(partial.cancelled);
+    QCOMPARE(batches, 20LL);
+    QCOMPARE(static_cast<long long>(ExperimentLog::read(log).size()), loggedBefore); // step 20 not logged
+    QCOMPARE(static_cast<long long>(partial.experiments.size()), loggedBefore);
+    IteratedRace second(s, scenario(800, 4), 10);
+    second.setLog(log);
+    const TuningResult done = second.run(target);
+    IteratedRace straight(s, scenario(800, 4), 10);
+    const TuningResult whole = straight.run(target);
+    QCOMPARE(done.elites, whole.elites);
+    QCOMPARE(done.experiments, whole.experiments);
 }
 
 QTEST_GUILESS_MAIN(TestTuning)
