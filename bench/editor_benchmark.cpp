@@ -9,11 +9,11 @@
 // Target: under 8 ms per mouse-move event.
 #include "ThreadCpuTime.h"
 #include "ui/MainWindow.h"
-#include "ui/editor/ArenaItem.h"
+#include "ui/arena/ArenaItem.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
-#include "ui/editor/MissionDocument.h"
+#include "ui/document/MissionDocument.h"
 
 #include <QAction>
 #include <QApplication>

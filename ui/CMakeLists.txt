@@ -3,27 +3,28 @@
 add_library(dtf_ui STATIC
   ColourPalette.cpp
   MainWindow.cpp
+  arena/ArenaItem.cpp
+  arena/EpuckPainter.cpp
+  arena/RobotItem.cpp
   controller/ControllerView.cpp
   controller/StateDiagram.cpp
+  document/MissionDocument.cpp
+  document/RecoveryFile.cpp
   editor/AddRemoveDemonstration.cpp
-  editor/ArenaItem.cpp
   editor/ArenaScene.cpp
   editor/ArenaView.cpp
   editor/DemonstrationEditor.cpp
   editor/FeaturePanel.cpp
   editor/MissionBrowser.cpp
-  editor/MissionDocument.cpp
   editor/MoveRobots.cpp
   editor/NewMissionDialog.cpp
-  editor/RecoveryFile.cpp
   editor/ReorderDemonstration.cpp
-  editor/RobotItem.cpp
   editor/ShortcutsDialog.cpp
   plots/ConvergencePlot.cpp
   plots/DistanceScatter.cpp
   plots/ExperimentFigures.cpp
-  plots/FigureBrowser.cpp
   plots/Figure.cpp
+  plots/FigureBrowser.cpp
   plots/FigureExport.cpp
   plots/L2BoxPlot.cpp
   plots/NotchedBoxPlot.cpp
@@ -31,8 +32,11 @@ add_library(dtf_ui STATIC
   replay/ReplayRobotItem.cpp
   replay/ReplayView.cpp
   runs/DesignJob.cpp
+  runs/DesignQueue.cpp
+  runs/DesignSettingsForm.cpp
   runs/RunList.cpp
   runs/RunPanel.cpp
+  runs/RunSummary.cpp
 )
 set_target_properties(dtf_ui PROPERTIES AUTOMOC ON)
 target_include_directories(dtf_ui PUBLIC ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "ui/editor/RecoveryFile.h"
+#include "ui/document/RecoveryFile.h"
 
 #include <QMainWindow>
 #include <QMessageBox>

@@ -11,7 +11,7 @@
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
-#include "ui/editor/MissionDocument.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/replay/ReplayView.h"

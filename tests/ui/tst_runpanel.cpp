@@ -8,7 +8,7 @@
 #include "core/mission/MissionFile.h"
 #include "tests/ShippedMissions.h"
 #include "ui/MainWindow.h"
-#include "ui/editor/MissionDocument.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/runs/RunList.h"

@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/ArenaScene.h"
 
-#include "ui/editor/ArenaItem.h"
-#include "ui/editor/MissionDocument.h"
+#include "ui/arena/ArenaItem.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/editor/MoveRobots.h"
-#include "ui/editor/RobotItem.h"
+#include "ui/arena/RobotItem.h"
 
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>

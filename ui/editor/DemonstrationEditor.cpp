@@ -8,7 +8,7 @@
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/FeaturePanel.h"
-#include "ui/editor/MissionDocument.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/editor/MoveRobots.h"
 #include "ui/editor/ReorderDemonstration.h"
 

@@ -3,7 +3,7 @@
 #include "ui/editor/FeaturePanel.h"
 
 #include "core/features/FeatureMap.h"
-#include "ui/editor/MissionDocument.h"
+#include "ui/document/MissionDocument.h"
 
 #include <QLabel>
 #include <QVBoxLayout>

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/editor/MoveRobots.h"
 
-#include "ui/editor/MissionDocument.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/editor/UndoCommandIds.h"
 
 namespace dtf::ui {

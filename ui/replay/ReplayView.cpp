@@ -3,8 +3,8 @@
 #include "ui/replay/ReplayView.h"
 
 #include "core/evaluation/RecordedRun.h"
-#include "ui/editor/ArenaItem.h"
-#include "ui/editor/RobotItem.h"
+#include "ui/arena/ArenaItem.h"
+#include "ui/arena/RobotItem.h"
 #include "ui/replay/ReplayRobotItem.h"
 
 #include <QCheckBox>

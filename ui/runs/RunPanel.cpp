@@ -4,28 +4,26 @@
 
 #include "base/Duration.h"
 #include "core/design/DemonstrationDesign.h"
-#include "core/experiment/ExperimentProtocol.h"
-#include "ui/editor/MissionDocument.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/runs/DesignJob.h"
+#include "ui/runs/DesignQueue.h"
+#include "ui/runs/DesignSettingsForm.h"
 #include "ui/runs/RunList.h"
+#include "ui/runs/RunSummary.h"
 
-#include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
-#include <QFormLayout>
+#include <QFileInfo>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QRegularExpression>
-#include <QSpinBox>
 #include <QSplitter>
 #include <QVBoxLayout>
-
-#include <thread>
 
 namespace dtf::ui {
 
@@ -36,53 +34,13 @@ namespace {
 QString duration(double seconds) {
     return QString::fromStdString(base::formatDuration(seconds));
 }
-
-QSpinBox* spin(int lo, int hi, int value, const QString& tip) {
-    auto* s = new QSpinBox;
-    s->setRange(lo, hi);
-    s->setValue(value);
-    s->setGroupSeparatorShown(true);
-    s->setToolTip(tip);
-    return s;
-}
 } // namespace
 
 RunPanel::RunPanel(QWidget* parent)
-    : QWidget(parent), method_(new QComboBox), progress_(new QProgressBar), progressLabel_(new QLabel),
-      message_(new QLabel), convergence_(new ConvergencePlot), list_(new RunList),
-      result_(new QPlainTextEdit), rootLabel_(new QLabel) {
-    for (DesignMethod m :
-         {DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::MoRank, DesignMethod::Manual}) {
-        method_->addItem(QString::fromUtf8(core::methodLabel(m).data()), static_cast<int>(m));
-    }
-    iterations_ = spin(1, 100, 15, tr("Apprenticeship-learning iterations, each one Iterated F-race"));
-    budget_ = spin(1, 100'000'000, 100'000, tr("Experiments (simulations) per race"));
-    raceIterations_ = spin(0, 100, 0, tr("irace's nbIterations; 0: irace's default for the space"));
-    raceIterations_->setSpecialValueText(tr("irace's default"));
-    seed_ = spin(0, 2'000'000'000, 1, tr("The same seed gives the same design, on any number of threads"));
-    threads_ = spin(1, 4096, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
-                    tr("Simulations in parallel"));
-    estimationRuns_ = spin(1, 1000, 10, tr("Simulations per estimate of the feature means"));
-    scoreRuns_ = spin(1, 1000, 10, tr("Fresh-seed simulations that score the final controller"));
-
-    auto* form = new QFormLayout;
-    form->addRow(tr("Method:"), method_);
-    form->addRow(tr("Iterations:"), iterations_);
-    form->addRow(tr("Budget per race:"), budget_);
-    form->addRow(tr("Race iterations:"), raceIterations_);
-    form->addRow(tr("Seed:"), seed_);
-    form->addRow(tr("Threads:"), threads_);
-    form->addRow(tr("Estimation runs:"), estimationRuns_);
-    form->addRow(tr("Score runs:"), scoreRuns_);
-    auto* presets = new QHBoxLayout;
-    for (const char* name : {"smoke", "quick", "paper"}) {
-        auto* b = new QPushButton(QString::fromLatin1(name));
-        b->setToolTip(tr("The budgets of the %1 protocol").arg(QString::fromLatin1(name)));
-        connect(b, &QPushButton::clicked, this, [this, name] { applyPreset(QString::fromLatin1(name)); });
-        presets->addWidget(b);
-    }
-    form->addRow(tr("Presets:"), presets);
-
+    : QWidget(parent), form_(new DesignSettingsForm), queue_(new DesignQueue(this)),
+      progress_(new QProgressBar), progressLabel_(new QLabel), message_(new QLabel),
+      convergence_(new ConvergencePlot), list_(new RunList), result_(new QPlainTextEdit),
+      rootLabel_(new QLabel) {
     startButton_ = new QPushButton(tr("Start design"));
     startButton_->setDefault(true);
     cancelButton_ = new QPushButton(tr("Cancel"));
@@ -109,7 +67,7 @@ RunPanel::RunPanel(QWidget* parent)
 
     auto* settingsBox = new QGroupBox(tr("Design"));
     auto* settingsLayout = new QVBoxLayout(settingsBox);
-    settingsLayout->addLayout(form);
+    settingsLayout->addWidget(form_);
     settingsLayout->addLayout(buttons);
     settingsLayout->addWidget(progress_);
     settingsLayout->addWidget(progressLabel_);
@@ -171,11 +129,17 @@ RunPanel::RunPanel(QWidget* parent)
     layout->addWidget(right, 1);
     cancelButton_->setEnabled(false);
     resumeButton_->setEnabled(false);
+
+    connect(queue_, &DesignQueue::started, this, &RunPanel::watch);
+    connect(queue_, &DesignQueue::finished, this, &RunPanel::jobFinished);
+    connect(queue_, &DesignQueue::changed, this, [this] {
+        cancelButton_->setEnabled(queue_->running() != nullptr);
+        refreshList();
+    });
 }
 
 RunPanel::~RunPanel() {
-    queue_.clear();
-    running_.reset(); // stops and joins
+    delete queue_; // stops and joins the running job while the widgets it reports to still exist
 }
 
 void RunPanel::setDocument(MissionDocument* document) {
@@ -195,14 +159,7 @@ QString RunPanel::runsRoot() const {
 }
 
 DesignSettings RunPanel::settings() const {
-    DesignSettings s;
-    s.method = static_cast<DesignMethod>(method_->currentData().toInt());
-    s.budget.iterations = iterations_->value();
-    s.budget.experimentsPerRace = budget_->value();
-    s.budget.raceIterations = raceIterations_->value();
-    s.seed = static_cast<std::uint64_t>(seed_->value());
-    s.budget.estimationRuns = estimationRuns_->value();
-    s.budget.scoreRuns = scoreRuns_->value();
+    DesignSettings s = form_->settings();
     if (document_ != nullptr) {
         s.missionPath = document_->filePath().toStdString();
         // The manual baseline's machines are found beside the mission file.
@@ -216,27 +173,11 @@ DesignSettings RunPanel::settings() const {
 }
 
 void RunPanel::setSettings(const DesignSettings& s) {
-    method_->setCurrentIndex(method_->findData(static_cast<int>(s.method)));
-    iterations_->setValue(s.budget.iterations);
-    budget_->setValue(static_cast<int>(s.budget.experimentsPerRace));
-    raceIterations_->setValue(s.budget.raceIterations);
-    seed_->setValue(static_cast<int>(s.seed));
-    estimationRuns_->setValue(s.budget.estimationRuns);
-    scoreRuns_->setValue(s.budget.scoreRuns);
+    form_->setSettings(s);
 }
 
 void RunPanel::setThreads(int threads) {
-    threads_->setValue(threads);
-}
-
-void RunPanel::applyPreset(const QString& name) {
-    const auto budget = core::DesignBudget::named(name.toStdString());
-    if (!budget) {
-        return;
-    }
-    DesignSettings s = settings();
-    s.budget = *budget;
-    setSettings(s);
+    form_->setThreads(threads);
 }
 
 QString RunPanel::start() {
@@ -251,37 +192,10 @@ QString RunPanel::start() {
         showMessage(QString::fromUtf8(e.what()), true);
         return {};
     }
-    // runs/<mission>/<method>-seed<seed>, with -2, -3 ... when taken; the mission's name made safe as a
-    // folder name (it is free text, and may be empty).
-    QString missionName = QString::fromStdString(document_->mission().name);
-    missionName.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_.-]")), QStringLiteral("_"));
-    if (missionName.isEmpty() || missionName.startsWith('.')) {
-        missionName.prepend(QStringLiteral("mission"));
-    }
-    const QString base =
-        QDir(runsRoot())
-            .filePath(QStringLiteral("%1/%2-seed%3")
-                          .arg(missionName, QString::fromUtf8(core::methodKey(s.method).data()))
-                          .arg(s.seed));
-    QString folder = base;
-    const auto taken = [this](const QString& f) {
-        if (QDir(f).exists() && !QDir(f).isEmpty()) {
-            return true;
-        }
-        for (const auto& j : queue_) {
-            if (j->folder() == f) {
-                return true;
-            }
-        }
-        return running_ && running_->folder() == f;
-    };
-    for (int n = 2; taken(folder); ++n) {
-        folder = base + QStringLiteral("-%1").arg(n);
-    }
-    queue_.push_back(std::make_unique<DesignJob>(folder, s, document_->mission(), threads_->value()));
-    showMessage(tr("Queued %1").arg(queue_.back()->label()), false);
-    startNext();
-    refreshList();
+    const QString folder = queue_->freeFolder(runsRoot(), document_->mission().name, s.method, s.seed);
+    auto job = std::make_unique<DesignJob>(folder, s, document_->mission(), form_->threads());
+    showMessage(tr("Queued %1").arg(job->label()), false);
+    queue_->add(std::move(job));
     return folder;
 }
 
@@ -290,39 +204,25 @@ bool RunPanel::resume(const QString& folder) {
         showMessage(tr("Select a stopped run to resume."), true);
         return false;
     }
-    queue_.push_back(std::make_unique<DesignJob>(folder, threads_->value()));
-    startNext();
-    refreshList();
+    queue_->add(std::make_unique<DesignJob>(folder, form_->threads()));
     return true;
 }
 
 void RunPanel::stopAll() {
-    queue_.clear();
-    if (running_) {
-        running_->cancel();
-    }
-    refreshList();
+    queue_->stopAll();
 }
 
 void RunPanel::cancel() {
-    if (running_) {
-        running_->cancel();
+    if (queue_->cancel()) {
         progressLabel_->setText(tr("Stopping at the next race step…"));
     }
 }
 
 bool RunPanel::isBusy() const {
-    return running_ != nullptr || !queue_.empty();
+    return queue_->isBusy();
 }
 
-void RunPanel::startNext() {
-    if (running_ || queue_.empty()) {
-        cancelButton_->setEnabled(running_ != nullptr);
-        return;
-    }
-    running_ = std::move(queue_.front());
-    queue_.pop_front();
-    DesignJob* job = running_.get();
+void RunPanel::watch(DesignJob* job) {
     convergence_->reset(job->label());
     progress_->setValue(0);
     progressLabel_->setText(tr("Starting %1…").arg(job->label()));
@@ -346,37 +246,25 @@ void RunPanel::startNext() {
     });
     connect(job, &DesignJob::iterationDone, this,
             [this](const core::IterationRecord& it) { convergence_->addIteration(it); });
-    connect(job, &DesignJob::finished, this, [this](bool completed, const QString& message) {
-        const QString folder = running_->folder();
-        const QString label = running_->label();
-        // Deleted once this slot returns: the job's thread has ended (it posted this as its last act).
-        running_.release()->deleteLater();
-        progressLabel_->setText(completed ? tr("%1: finished, %2").arg(label, message)
-                                          : tr("%1: %2").arg(label, message));
-        if (completed) {
-            progress_->setValue(1000);
-        }
-        showMessage(completed ? tr("Finished %1: %2").arg(label, message) : tr("%1: %2").arg(label, message),
-                    false);
-        openRun(folder); // before the next job takes the convergence plot
-        startNext();
-        refreshList();
-        list_->selectFolder(folder);
-        emit runFinished(folder, completed);
-    });
-    cancelButton_->setEnabled(true);
-    job->start();
+}
+
+void RunPanel::jobFinished(const QString& folder, const QString& label, bool completed,
+                           const QString& message) {
+    progressLabel_->setText(completed ? tr("%1: finished, %2").arg(label, message)
+                                      : tr("%1: %2").arg(label, message));
+    if (completed) {
+        progress_->setValue(1000);
+    }
+    showMessage(completed ? tr("Finished %1: %2").arg(label, message) : tr("%1: %2").arg(label, message),
+                false);
+    openRun(folder); // before the next job takes the convergence plot
+    refreshList();
+    list_->selectFolder(folder);
+    emit runFinished(folder, completed);
 }
 
 void RunPanel::refreshList() {
-    QStringList running, queued;
-    if (running_) {
-        running << running_->folder();
-    }
-    for (const auto& j : queue_) {
-        queued << j->folder();
-    }
-    list_->refresh(running, queued);
+    list_->refresh(queue_->runningFolders(), queue_->queuedFolders());
 }
 
 void RunPanel::openRun(const QString& folder) {
@@ -390,33 +278,11 @@ void RunPanel::openRun(const QString& folder) {
         }
     } catch (const nlohmann::json::exception&) {
     }
-    if (!running_ || running_->folder() != folder) {
+    if (queue_->running() == nullptr || queue_->running()->folder() != folder) {
         convergence_->reset(QDir(runsRoot()).relativeFilePath(folder));
         convergence_->setIterations(its);
     }
-    QString text = tr("Run %1\n").arg(folder);
-    if (settings.is_object()) {
-        text += tr("Settings: %1\n").arg(QString::fromStdString(settings.dump()));
-    }
-    if (result.is_object() && result.contains("score")) {
-        QStringList d;
-        for (const auto& v : result["score"].value("distances", std::vector<double>{})) {
-            d << QString::number(v, 'f', 3);
-        }
-        text += tr("Score on %1 fresh seeds: L2 %2 (d = %3)\n")
-                    .arg(result["score"].value("runs", 0))
-                    .arg(result["score"].value("l2", 0.0), 0, 'f', 3)
-                    .arg(d.join(QStringLiteral(", ")));
-        for (const auto& b : result.value("best", nlohmann::json::array())) {
-            text += tr("Loop %1 kept iteration %2: %3\n")
-                        .arg(b.value("loop", 1))
-                        .arg(b.value("iteration", 0))
-                        .arg(QString::fromStdString(b.value("controller", "")));
-        }
-    } else {
-        text += tr("Not finished: %1 iterations so far. Resume it to go on.\n").arg(its.size());
-    }
-    result_->setPlainText(text);
+    result_->setPlainText(runSummary(folder, settings, result, its.size()));
 }
 
 QString RunPanel::progressText() const {

@@ -6,27 +6,25 @@
 
 #include <QWidget>
 
-#include <deque>
-#include <memory>
-
-class QComboBox;
 class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
-class QSpinBox;
 
 namespace dtf::ui {
 
 class ConvergencePlot;
 class DesignJob;
+class DesignQueue;
+class DesignSettingsForm;
 class MissionDocument;
 class RunList;
 
-/// Designs from the open mission: the method and its budgets, a queue of runs executed one after the other
-/// off the GUI thread (DesignJob), a progress bar with the iteration, race step, experiments used of the
-/// budget, elapsed and remaining time, cancel (what is done stays, resumable), the live convergence plot,
-/// and the list of the runs in the runs folder with the result of the one selected.
+/// Designs from the open mission: the method and its budgets (DesignSettingsForm), a queue of runs executed
+/// one after the other off the GUI thread (DesignQueue of DesignJob), a progress bar with the iteration, race
+/// step, experiments used of the budget, elapsed and remaining time, cancel (what is done stays, resumable),
+/// the live convergence plot, and the list of the runs in the runs folder with the result of the one
+/// selected.
 class RunPanel : public QWidget {
     Q_OBJECT
 public:
@@ -69,14 +67,14 @@ signals:
     void statusMessage(const QString& text, int timeoutMs = 0);
 
 private:
-    void startNext();
+    void watch(DesignJob* job);
+    void jobFinished(const QString& folder, const QString& label, bool completed, const QString& message);
     void refreshList();
     void showMessage(const QString& text, bool error);
-    void applyPreset(const QString& name);
 
     MissionDocument* document_ = nullptr;
-    QComboBox* method_;
-    QSpinBox *iterations_, *budget_, *raceIterations_, *seed_, *threads_, *estimationRuns_, *scoreRuns_;
+    DesignSettingsForm* form_;
+    DesignQueue* queue_;
     QPushButton *startButton_, *cancelButton_, *resumeButton_;
     QProgressBar* progress_;
     QLabel* progressLabel_;
@@ -85,8 +83,6 @@ private:
     RunList* list_;
     QPlainTextEdit* result_;
     QLabel* rootLabel_;
-    std::unique_ptr<DesignJob> running_;
-    std::deque<std::unique_ptr<DesignJob>> queue_;
 };
 
 } // namespace dtf::ui

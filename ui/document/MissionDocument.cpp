@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "ui/editor/MissionDocument.h"
+#include "ui/document/MissionDocument.h"
 
 #include "core/mission/MissionFile.h"
 

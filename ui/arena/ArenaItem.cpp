@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "ui/editor/ArenaItem.h"
+#include "ui/arena/ArenaItem.h"
 
 #include "ui/ColourPalette.h"
 
