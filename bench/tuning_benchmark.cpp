@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The tuner's own cost per experiment (issue 5): Iterated F-race on the peer space of iterated-frace.md
+// The tuner's own cost per experiment (issue 5): Iterated F-race on the peer space of docs/iterated-frace.md
 // with an in-process target that costs nothing, so all the time is sampling, racing, tests and
 // bookkeeping; with and without the experiment log. irace's own figure for the same measurement is
-// about 0.5 ms per experiment (iterated-frace.md §2.6, in-process R target).
+// about 0.5 ms per experiment (docs/iterated-frace.md, "The peer scenario": in-process R target).
 //
 //   dtf_bench_tuning [--runs N] [--budget B] [--parameters FILE]
 #include "core/tuning/IteratedRace.h"
@@ -33,7 +33,8 @@ double median(std::vector<double> v) {
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-/// The peer target's formula (iterated-frace.md §2.2) with noise from the seed: a cost that takes no time.
+/// The peer target's formula (docs/iterated-frace.md, "The peer scenario") with noise from the seed: a cost
+/// that takes no time.
 double peerCost(const TuningSpace& s, const Configuration& c, int instance, std::uint64_t seed) {
     const auto num = [&](const char* n) {
         const Value& v = c[static_cast<std::size_t>(s.indexOf(n))];

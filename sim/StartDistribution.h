@@ -18,7 +18,7 @@ struct Pose {
     bool operator==(const Pose&) const = default;
 };
 
-/// Where robots start (spec README "Start").
+/// Where robots start (docs/model.md, "Start positions").
 ///
 /// Uniform: each robot in turn is drawn uniformly in the arena (rejection sampling: a point in the
 /// bounding box, heading uniform in [-pi, pi)) until it is at least `clearance` from every wall and from

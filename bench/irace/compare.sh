@@ -69,7 +69,7 @@ for s in $(seq 1 "$seeds"); do
   rows+=("$ih $dh $iper $dper")
 done
 # The tuners' own work apart from starting processes: irace with an in-process R target of the same
-# formula (iterated-frace.md §2.6, method ii), and dtf_bench_tuning (the same for dtf, no process either).
+# formula (docs/iterated-frace.md, "The peer scenario"), and dtf_bench_tuning (the same for dtf, no process either).
 rpure=$(Rscript -e "suppressMessages(library(irace))
   target <- function(experiment, scenario) {
     x <- experiment\$configuration; k <- as.numeric(sub('inst', '', experiment\$instance))

@@ -17,7 +17,7 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// Reads AutoMoDe's command-line description of a machine (automode-reference.md §2.2), e.g.
+/// Reads AutoMoDe's command-line description of a machine (docs/model.md, "FSM strings"), e.g.
 /// "--nstates 2 --s0 4 --att0 3.5 --cle0 0 --n0 1 --n0x0 0 --c0x0 2 --p0x0 0.8 --s1 1 ...".
 ///
 /// Accepts what AutoMoDe's builder accepts: flag/value pairs in any order; parameters the machine does

@@ -37,7 +37,8 @@ struct DesignProgress {
     double estimatedSecondsLeft = 0.0;
 };
 
-/// One design from demonstrations in its run folder (spec README "Learning", "Methods"):
+/// One design from demonstrations in its run folder (docs/model.md, "Apprenticeship learning", "Design
+/// methods"):
 ///
 ///     settings.json      what decides the result (mission, method, budgets, seed) and the program version
 ///     mission.json       the mission as it was when the run began

@@ -9,7 +9,7 @@
 
 namespace dtf::core {
 
-/// The ways of getting control software for a composite mission (spec README "Methods").
+/// The ways of getting control software for a composite mission (docs/model.md, "Design methods").
 enum class DesignMethod {
     Mo,     ///< DTF-MO: one PFSM for the whole mission, the race on the weighted sum of both rewards
     TwoSo,  ///< DTF-2SO: one PFSM per sub-mission (own loop, own 60-s mission), joined by the switch

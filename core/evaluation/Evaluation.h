@@ -26,7 +26,8 @@ struct SubMissionScore {
     double distance = 0.0;      ///< d = |mu(pi) - mu*|
 };
 
-/// A controller's score on a mission: d per sub-mission and L2 = sqrt(sum d^2) (spec README "Scores").
+/// A controller's score on a mission: d per sub-mission and L2 = sqrt(sum d^2) (docs/model.md, "Features and
+/// scores").
 struct Evaluation {
     std::vector<SubMissionScore> subMissions;
     double l2 = 0.0;

@@ -10,7 +10,7 @@
 
 namespace dtf::core {
 
-/// The feature map phi of a swarm's positions (spec README "Features"; automode-reference.md §4.2): for
+/// The feature map phi of a swarm's positions (docs/model.md, "Features and scores"): for
 /// each floor patch in order, the values 10^(-2 D / d) of each robot's distance D to the patch (0 inside),
 /// sorted in decreasing order; then the same of each robot's distance to its nearest peer. d = sqrt(3) m,
 /// the arena's flat-to-flat width. With the paper's 3 patches and 20 robots: 80 values in [0, 1].

@@ -22,7 +22,7 @@ struct LearningIteration {
     double l2 = 0.0;                          ///< sqrt(sum d^2)
 };
 
-/// Apprenticeship learning as DemoTuttiFrutti does it (spec README "Learning"; automode-reference.md §4.3):
+/// Apprenticeship learning as DemoTuttiFrutti does it (docs/model.md, "Apprenticeship learning"):
 /// start from one random controller; then, a fixed number of times, learn w per sub-mission by the
 /// max-margin step against every policy so far, design a controller for those rewards, estimate its
 /// feature means, and add them to the history. The result is the controller with the smallest L2 over all

@@ -7,7 +7,7 @@
 
 namespace dtf::core {
 
-/// The max-margin step of apprenticeship learning (spec README "Learning"; automode-reference.md §4.3):
+/// The max-margin step of apprenticeship learning (docs/model.md, "Apprenticeship learning"):
 /// a linear SVM, class-balanced, C = 1 (scikit-learn's SVC defaults, as the public code uses), separating
 /// the demonstrations' mean feature vector mu* (label +1) from the mean feature vectors of all earlier
 /// policies (label -1). The reward weights are the SVM's normal vector, pointing towards mu*, of unit

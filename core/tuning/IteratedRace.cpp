@@ -482,7 +482,8 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
         if (cancelled_) {
             break;
         }
-        // The elites: the best min(alive, N^min), duplicates dropped (the lowest id kept).
+        // The elites: the best min(alive, N^min), duplicates dropped (the better-ranked copy kept; irace
+        // keeps the lowest id, see docs/iterated-frace.md).
         std::vector<int> elites;
         for (int id : ranked) {
             const bool duplicate = std::any_of(elites.begin(), elites.end(), [&](int e) {

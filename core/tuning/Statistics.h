@@ -7,8 +7,9 @@
 
 namespace dtf::core {
 
-/// The statistics of irace's races (iterated-frace.md §1.6): the Friedman test with Conover's post-hoc
-/// comparison for more than two configurations, the paired Wilcoxon signed-rank test for two.
+/// The statistics of irace's races (docs/iterated-frace.md, "Statistical tests"): the Friedman test with
+/// Conover's post-hoc comparison for more than two configurations, the paired Wilcoxon signed-rank test for
+/// two.
 ///
 /// A block design is n rows (instances) by k columns (configurations), costs to minimise, row-major.
 struct BlockDesign {

@@ -15,10 +15,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// An external target runner called exactly as irace calls it (iterated-frace.md §1.9): in `execDir`,
-/// `runner <configuration id> <instance id> <seed> <instance> <switches of the active parameters>`;
-/// standard output and error together must hold one number (a second, a time, is allowed and ignored),
-/// the cost to minimise; a non-zero exit status or anything else is an error that names the call.
+/// An external target runner called exactly as irace calls it (docs/iterated-frace.md, "Target runner"): in
+/// `execDir`, `runner <configuration id> <instance id> <seed> <instance> <switches of the active
+/// parameters>`; standard output and error together must hold one number (a second, a time, is allowed and
+/// ignored), the cost to minimise; a non-zero exit status or anything else is an error that names the call.
 class TargetRunner {
 public:
     TargetRunner(std::string runner, std::string execDir, std::vector<std::string> instances,

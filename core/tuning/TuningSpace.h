@@ -39,10 +39,10 @@ struct TuningParameter {
 /// A configuration: one value per parameter of its space, NA for the inactive ones.
 using Configuration = std::vector<Value>;
 
-/// A space of parameters as irace reads it from a parameter file (iterated-frace.md §2): one parameter per
-/// line, `name "switch" type (domain) | condition`, `#` comments. Conditions and dependent bounds are R
-/// expressions (see Expression). The parameters are kept in file order; order() gives an evaluation order in
-/// which every parameter comes after those its condition and bounds refer to.
+/// A space of parameters as irace reads it from a parameter file (docs/iterated-frace.md, "Parameter files"):
+/// one parameter per line, `name "switch" type (domain) | condition`, `#` comments. Conditions and dependent
+/// bounds are R expressions (see Expression). The parameters are kept in file order; order() gives an
+/// evaluation order in which every parameter comes after those its condition and bounds refer to.
 class TuningSpace {
 public:
     /// `source` names the file in messages ("parameters.txt:12: ...").

@@ -20,7 +20,7 @@ std::vector<int> Arena::paperGreenBlocks() {
 }
 
 std::vector<Vec2> Arena::paperHexagonVertices() {
-    // Exact values, so the floor patches and walls meet where the spec says.
+    // Exact values, so the floor patches and walls meet where docs/model.md, "Arena", says.
     return {{1.0, 0.0},  {0.5, kHalfSqrt3},   {-0.5, kHalfSqrt3},
             {-1.0, 0.0}, {-0.5, -kHalfSqrt3}, {0.5, -kHalfSqrt3}};
 }

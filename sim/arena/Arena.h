@@ -45,7 +45,7 @@ struct WallLed {
 /// colour) are answered here, for physics, sensors and features alike.
 class Arena {
 public:
-    /// Side of one wall block (m), LED spacing along a block and LED height (automode-reference §3.9).
+    /// Side of one wall block (m), LED spacing along a block and LED height (docs/model.md, "Arena").
     static constexpr double kBlockLength = 0.25;
     static constexpr double kLedOffset = 0.0625;
     static constexpr double kLedHeight = 0.067;
@@ -56,7 +56,7 @@ public:
     /// inner faces are 0.861 m from the centre.
     static constexpr double kPaperWallThickness = 0.01;
 
-    /// The paper's arena (spec README "Arena", "Floor"): hexagon of side 1 m with vertices at (+-1, 0),
+    /// The paper's arena (docs/model.md, "Arena"): hexagon of side 1 m with vertices at (+-1, 0),
     /// white disc r = 0.65 m, black triangles at x >= 0.5 and x <= -0.5, four green blocks at the right
     /// vertex and the other twenty red before 60 s and blue after.
     static Arena paperHexagon();

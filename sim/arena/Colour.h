@@ -8,10 +8,10 @@
 
 namespace dtf::sim {
 
-/// The one colour table used for emitting and perceiving (spec README "Colours", AutoMoDe codes).
+/// The one colour table used for emitting and perceiving (AutoMoDe's codes; docs/model.md, "The e-puck").
 ///
 /// The public AutoMoDe tip commit emits tuned RGB values for real LEDs that no longer match what the
-/// simulated camera perceives; we use the simulation table for both, as the spec says.
+/// simulated camera perceives; we use the simulation table for both (docs/model.md, "The e-puck").
 enum class Colour : std::uint8_t { Off = 0, Green = 1, Blue = 2, Red = 3, Yellow = 4, Magenta = 5, Cyan = 6 };
 
 inline constexpr int kColourCount = 7;

@@ -9,7 +9,7 @@
 
 namespace dtf::sim {
 
-/// The low-level behaviours of AutoMoDe, by their command-line ids (automode-reference.md §1.1). 0-5 are
+/// The low-level behaviours of AutoMoDe, by their command-line ids (docs/model.md, "Behaviours"). 0-5 are
 /// Chocolate's, 0, 1, 4, 5, 8, 9 TuttiFrutti's; 6 and 7 are unused.
 enum class BehaviourType : int {
     Exploration = 0,

@@ -11,7 +11,7 @@
 
 namespace dtf::sim {
 
-/// The transition conditions of AutoMoDe, by their command-line ids (automode-reference.md §1.1, §1.4).
+/// The transition conditions of AutoMoDe, by their command-line ids (docs/model.md, "Conditions").
 /// 0-5 are Chocolate's; TuttiFrutti adds 7; 6 is unused.
 enum class ConditionType : int {
     BlackFloor = 0,

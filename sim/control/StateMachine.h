@@ -24,8 +24,8 @@ struct State {
     bool operator==(const State&) const = default;
 };
 
-/// A probabilistic finite-state machine of AutoMoDe (automode-reference.md §2): 1 to 4 states, state 0
-/// initial, each state of a machine with more than one state having 1 to 4 outgoing transitions.
+/// A probabilistic finite-state machine of AutoMoDe (docs/model.md, "Finite-state machines"): 1 to 4 states,
+/// state 0 initial, each state of a machine with more than one state having 1 to 4 outgoing transitions.
 struct StateMachine {
     static constexpr int kMaxStates = 4;
     static constexpr int kMaxTransitions = 4;

@@ -9,10 +9,10 @@
 
 namespace dtf::sim {
 
-/// Runs a StateMachine on one robot with the reference's step semantics (automode-reference.md §2.3):
-/// on the step a state is entered its behaviour is reset and run, and no condition is tested; on later
-/// steps the behaviour runs, then the state's transitions are tried in a fresh random order and the first
-/// whose condition holds fires. So every state lasts at least two steps, and a new behaviour first acts
+/// Runs a StateMachine on one robot with the reference's step semantics (docs/model.md, "Finite-state
+/// machines"): on the step a state is entered its behaviour is reset and run, and no condition is tested; on
+/// later steps the behaviour runs, then the state's transitions are tried in a fresh random order and the
+/// first whose condition holds fires. So every state lasts at least two steps, and a new behaviour first acts
 /// on the step after its transition fired.
 class StateMachineController final : public RobotController {
 public:

@@ -6,8 +6,8 @@
 
 namespace dtf::sim {
 
-/// Two state machines joined by a fixed switch (DTF-2SO and the manual baseline, spec README "Methods"):
-/// a robot runs the first until its camera first sees a blue block, then the second for good.
+/// Two state machines joined by a fixed switch (DTF-2SO and the manual baseline, docs/model.md, "Finite-state
+/// machines"): a robot runs the first until its camera first sees a blue block, then the second for good.
 ///
 /// The switch is tested at the start of each step on what the camera saw in that step's sensing, and the
 /// second machine then starts in its state 0 on that same step. Recorded states are the first machine's

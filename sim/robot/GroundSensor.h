@@ -10,7 +10,7 @@
 
 namespace dtf::sim {
 
-/// The three ground sensors under the front of the e-puck (automode-reference.md §3.5): each reads the
+/// The three ground sensors under the front of the e-puck (docs/model.md, "Ground"): each reads the
 /// floor's grey level under it plus uniform noise, clamped to [0, 1].
 class GroundSensor {
 public:

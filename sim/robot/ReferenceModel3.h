@@ -13,8 +13,8 @@
 
 namespace dtf::sim {
 
-/// What reference model RM3 makes of the raw sensor readings, per robot (automode-reference.md §3):
-/// the proximity vector, the 5-step ground majority, the neighbour count of this step, a 10-step
+/// What reference model RM3 makes of the raw sensor readings, per robot (docs/model.md, "Reference model
+/// RM3"): the proximity vector, the 5-step ground majority, the neighbour count of this step, a 10-step
 /// buffer of range-and-bearing messages, and the camera's blobs summed per colour.
 ///
 /// This is everything a controller may read; controllers never see the world.

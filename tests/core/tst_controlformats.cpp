@@ -21,7 +21,8 @@ using core::formatFsmString;
 using core::parseFsmString;
 
 namespace {
-// The reference's examples (automode-reference.md §2.4), with the sloppy Chocolate one corrected.
+// The reference's examples (strings as AutoMoDe's tools write them; docs/model.md, "FSM strings"), with the
+// sloppy Chocolate one corrected.
 const char* const kAggregation =
     "--nstates 2 --s0 8 --vel0 1.0 --cle0 4 --clr0 6 --n0 1 --n0x0 0 --c0x0 7 --p0x0 0.6 --l0x0 2 --s1 8 "
     "--vel1 1.0 --cle1 6 --clr1 2 --n1 4 --n1x0 0 --c1x0 5 --p1x0 0.29 --n1x1 0 --c1x1 2 --p1x1 0.66 "

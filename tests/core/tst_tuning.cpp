@@ -200,7 +200,8 @@ void TestTuning::modelUpdateRules() {
 }
 
 void TestTuning::budgetFormulas() {
-    // The peer run of iterated-frace.md §1.3: B = 2000, d = 6, N^min = N^iter = 4, mu' = 5, T_e = T_n = 1.
+    // The peer run of docs/iterated-frace.md ("The peer scenario"): B = 2000, d = 6, N^min = N^iter = 4, mu'
+    // = 5, T_e = T_n = 1.
     const TuningSpace s =
         TuningSpace::parse("a \"--a \" r (0, 1)\nb \"--b \" r (0, 1)\nc \"--c \" r (0, 1)\nd \"--d \" r (0, "
                            "1)\ne \"--e \" r (0, 1)\nf \"--f \" r (0, 1)\n",

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The e-puck's sensors and what RM3 makes of them, for robots placed by hand (automode-reference.md §3):
-// ground, proximity, range-and-bearing and the omnidirectional camera.
+// The e-puck's sensors and what RM3 makes of them, for robots placed by hand (docs/model.md, "Proximity" to
+// "Reference model RM3"): ground, proximity, range-and-bearing and the omnidirectional camera.
 
 #include "SimTestSupport.h"
 #include "sim/Simulation.h"
