@@ -10,10 +10,10 @@
 #include "ThreadCpuTime.h"
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
-#include "ui/document/MissionDocument.h"
 
 #include <QAction>
 #include <QApplication>

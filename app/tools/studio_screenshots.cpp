@@ -8,10 +8,10 @@
 // scripts/screenshots.sh).
 #include "core/control/ControllerFile.h"
 #include "ui/MainWindow.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
-#include "ui/document/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/replay/ReplayView.h"

@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Evaluation (issue 4): d1, d2 and L2 reproducible whatever the thread count; the manual baseline beats a
 // random walk on every sub-mission.
-#include "tests/ShippedMissions.h"
 #include "core/control/ControllerFile.h"
 #include "core/control/FsmString.h"
 #include "core/evaluation/Evaluation.h"
@@ -10,6 +9,7 @@
 #include "core/mission/MissionFile.h"
 #include "sim/control/StateMachineController.h"
 #include "sim/control/SwitchedController.h"
+#include "tests/ShippedMissions.h"
 
 #include <QTest>
 

@@ -8,14 +8,14 @@
 #include "core/mission/RobotPlacement.h"
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
+#include "ui/arena/RobotItem.h"
+#include "ui/document/MissionDocument.h"
+#include "ui/document/StudioSettings.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
 #include "ui/editor/FeaturePanel.h"
 #include "ui/editor/MissionBrowser.h"
-#include "ui/document/MissionDocument.h"
-#include "ui/arena/RobotItem.h"
-#include "ui/document/StudioSettings.h"
 
 #include <QAction>
 #include <QApplication>

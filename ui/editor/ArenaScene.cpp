@@ -3,9 +3,9 @@
 #include "ui/editor/ArenaScene.h"
 
 #include "ui/arena/ArenaItem.h"
+#include "ui/arena/RobotItem.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/editor/MoveRobots.h"
-#include "ui/arena/RobotItem.h"
 
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>

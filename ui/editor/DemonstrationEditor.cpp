@@ -4,11 +4,11 @@
 
 #include "base/RandomGenerator.h"
 #include "core/mission/Mission.h"
+#include "ui/document/MissionDocument.h"
 #include "ui/editor/AddRemoveDemonstration.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/FeaturePanel.h"
-#include "ui/document/MissionDocument.h"
 #include "ui/editor/MoveRobots.h"
 #include "ui/editor/ReorderDemonstration.h"
 
