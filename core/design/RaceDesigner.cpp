@@ -7,6 +7,7 @@
 #include "core/control/ParameterSpace.h"
 #include "core/evaluation/Evaluation.h"
 
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
@@ -78,6 +79,8 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
                                     " reward vectors for " + std::to_string(mission_.subMissions.size()) +
                                     " sub-missions");
     }
+    twins_.clear();
+    simulations_ = 0;
     IteratedRace race(space(), scenario_, instanceCount());
     if (!log_.empty()) {
         race.setLog(log_);
@@ -90,11 +93,30 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
     const TuningResult r = race.run(BatchTargetFunction([&](const std::vector<ExperimentRequest>& requests) {
         // Each configuration straight into the machine it stands for: no text between the race and the
         // simulation.
+        // One simulation per configuration and simulation seed. The rank-based race's instances k i ..
+        // k i + k - 1 are the k sub-missions of one simulation: its race asks for them in consecutive steps
+        // (one instance per step), so the features of a step are kept for the steps of the other
+        // sub-missions of the same simulation, and then dropped. A simulation is a pure function of the
+        // controller and the seed, so every cost is the one its own simulation would give.
+        const int k = static_cast<int>(mission_.subMissions.size());
         std::vector<SimulationJob> jobs;
-        for (const ExperimentRequest& q : requests) {
-            ControllerDescription c;
-            c.first = machines.toMachine(*q.configuration);
-            jobs.push_back({missionId_, std::move(c), simulationSeed(q.instance, q.seed)});
+        std::vector<std::size_t> jobOf(requests.size());
+        std::vector<const RunFeatures*> known(requests.size(), nullptr);
+        std::map<std::pair<int, std::uint64_t>, std::size_t> simulated;
+        for (std::size_t n = 0; n < requests.size(); ++n) {
+            const ExperimentRequest& q = requests[n];
+            const std::uint64_t seed = simulationSeed(q.instance, q.seed);
+            if (const auto kept = twins_.find({q.configurationId, seed}); kept != twins_.end()) {
+                known[n] = &kept->second;
+                continue;
+            }
+            const auto [it, added] = simulated.try_emplace({q.configurationId, seed}, jobs.size());
+            if (added) {
+                ControllerDescription c;
+                c.first = machines.toMachine(*q.configuration);
+                jobs.push_back({missionId_, std::move(c), seed});
+            }
+            jobOf[n] = it->second;
         }
         const std::vector<RunFeatures> phi = pool_.run(jobs, stop_);
         if (stop_.stop_requested()) {
@@ -102,12 +124,28 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
         }
         std::vector<double> costs;
         for (std::size_t n = 0; n < requests.size(); ++n) {
-            costs.push_back(cost(objective_, phi[n], weights, requests[n].instance));
+            const RunFeatures& f = known[n] != nullptr ? *known[n] : phi[jobOf[n]];
+            costs.push_back(cost(objective_, f, weights, requests[n].instance));
         }
+        if (objective_ == Objective::ByRank) {
+            // Keep this step's simulations for their other sub-missions, and only those: anything older
+            // belongs to simulations whose instances are done (a miss only costs a simulation again).
+            std::map<std::pair<int, std::uint64_t>, RunFeatures> next;
+            for (std::size_t n = 0; n < requests.size(); ++n) {
+                const ExperimentRequest& q = requests[n];
+                if (q.instance % k != k - 1) {
+                    const RunFeatures& f = known[n] != nullptr ? *known[n] : phi[jobOf[n]];
+                    next.try_emplace({q.configurationId, simulationSeed(q.instance, q.seed)}, f);
+                }
+            }
+            twins_ = std::move(next);
+        }
+        simulations_ += static_cast<long long>(jobs.size());
         return costs;
     }));
     Outcome out;
     out.used = r.used;
+    out.simulations = simulations_;
     out.cancelled = r.cancelled;
     if (!r.cancelled) {
         out.fsm = formatFsmString(machines.toMachine(r.best()));

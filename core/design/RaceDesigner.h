@@ -7,6 +7,7 @@
 #include "core/tuning/IteratedRace.h"
 
 #include <functional>
+#include <map>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -43,8 +44,9 @@ public:
     void setStopToken(std::stop_token t) { stop_ = std::move(t); }
 
     struct Outcome {
-        std::string fsm; ///< the best of the last iteration's elites, as an AutoMoDe FSM string
-        long long used = 0;
+        std::string fsm;           ///< the best of the last iteration's elites, as an AutoMoDe FSM string
+        long long used = 0;        ///< experiments of the race
+        long long simulations = 0; ///< simulations run for them here (a rank-based pair shares one)
         bool cancelled = false;
     };
     /// weights[k]: w of sub-mission k (each the length of a feature vector).
@@ -65,6 +67,10 @@ private:
     std::string log_;
     std::function<void(const TuningProgress&)> progress_;
     std::stop_token stop_;
+    long long simulations_ = 0;
+    /// Rank-based races: the features of the last step's simulations, by configuration and seed, for the
+    /// instances of their other sub-missions.
+    std::map<std::pair<int, std::uint64_t>, RunFeatures> twins_;
 };
 
 } // namespace dtf::core

@@ -9,14 +9,19 @@
 #include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/ManualBaseline.h"
+#include "core/design/RaceDesigner.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
+#include "core/tuning/ExperimentLog.h"
 #include "tests/ShippedMissions.h"
 
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <bit>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <stop_token>
 
 using namespace dtf;
@@ -64,6 +69,7 @@ private slots:
     void sameSeedSameDesignOnOneOrTwoThreads();
     void stoppedInSecondIterationResumesToSameResult();
     void manualBaselineIsTheShippedMachines();
+    void rankPairsShareOneSimulation();
     void protocolSkipsWhatIsDoneAndWritesResults();
 };
 
@@ -151,6 +157,64 @@ void TestDesign::occupiedFolderIsNotOverwritten() {
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::create(stranger, other, m));
     QCOMPARE(text(stranger + "/notes.txt"), std::string("mine\n"));
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::open(stranger));
+}
+
+/// Counts the simulations a race asks for.
+class CountingPool final : public core::SimulationPool {
+public:
+    int addMission(const core::Mission& mission) override { return inner.addMission(mission); }
+    std::vector<core::RunFeatures> run(const std::vector<core::SimulationJob>& jobs,
+                                       std::stop_token stop) override {
+        simulations += static_cast<long long>(jobs.size());
+        return inner.run(jobs, stop);
+    }
+    std::string describe() const override { return inner.describe(); }
+    core::LocalSimulationPool inner{2};
+    long long simulations = 0;
+};
+
+void TestDesign::rankPairsShareOneSimulation() {
+    // The rank-based race's instances 2i and 2i+1 are the two sub-missions of one simulation: it runs once
+    // per configuration and pair, and each experiment costs what its own simulation would give.
+    QTemporaryDir tmp;
+    const core::Mission m = shortDE();
+    CountingPool pool;
+    const int id = pool.addMission(m);
+    core::Scenario scenario = core::RaceDesigner::scenarioFor(core::RaceDesigner::Objective::ByRank);
+    scenario.maxExperiments = 500;
+    scenario.nbIterations = 2;
+    scenario.seed = 5;
+    core::RaceDesigner race(pool, id, m, scenario, core::RaceDesigner::Objective::ByRank);
+    const std::string log = tmp.path().toStdString() + "/race.jsonl";
+    race.setLog(log);
+    const std::vector<std::vector<double>> weights(2, std::vector<double>(80, 0.0125));
+    const core::RaceDesigner::Outcome out = race.design(weights);
+    QVERIFY(out.used > 100);
+    QCOMPARE(out.used % 2, 0LL);
+    QCOMPARE(pool.simulations, out.used / 2);
+    QCOMPARE(out.simulations, out.used / 2);
+    // Ten experiments, simulated alone: the same cost to the last bit.
+    const std::vector<core::Experiment> experiments = core::ExperimentLog::read(log);
+    QCOMPARE(static_cast<long long>(experiments.size()), out.used);
+    std::map<int, std::string> switches;
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        const nlohmann::json j = nlohmann::json::parse(line);
+        if (j.contains("switches")) {
+            switches[j["configuration"].get<int>()] = j["switches"].get<std::string>();
+        }
+    }
+    const sim::Arena arena = m.arena();
+    for (std::size_t k = 0; k < experiments.size(); k += experiments.size() / 10) {
+        const core::Experiment& x = experiments[k];
+        core::ControllerDescription c;
+        c.first = core::parseFsmString(switches.at(x.configuration));
+        const std::uint64_t seed = race.simulationSeed(x.instance, x.seed);
+        const core::RunFeatures phi = core::simulateJob(m, arena, c, seed);
+        const double alone =
+            core::RaceDesigner::cost(core::RaceDesigner::Objective::ByRank, phi, weights, x.instance);
+        QCOMPARE(std::bit_cast<std::uint64_t>(alone), std::bit_cast<std::uint64_t>(x.cost));
+    }
 }
 
 void TestDesign::sameSeedSameDesignOnOneOrTwoThreads_data() {
