@@ -11,6 +11,7 @@ add_library(dtf_sim STATIC
   control/StateMachine.cpp
   control/StateMachineController.cpp
   control/SwitchedController.cpp
+  physics/FreeMotion.cpp
   physics/PhysicsWorld.cpp
   robot/GroundSensor.cpp
   robot/NeighbourGrid.cpp

@@ -112,6 +112,7 @@ public:
     std::span<const Colour> blockColours() const { return blockColours_; }
     const std::vector<Capture>& captures() const { return captures_; }
     const StepProfile& profile() const { return profile_; }
+    const PhysicsWorld& physics() const { return physics_; }
 
     /// The wheel speeds (m/s, left and right per robot, after noise) of the last step.
     std::span<const double> appliedWheelSpeeds() const { return wheelSpeeds_; }

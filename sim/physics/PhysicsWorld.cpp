@@ -7,6 +7,7 @@
 #include <box2d/b2_timer.h>
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -38,7 +39,8 @@ b2Vec2 toBox2d(Vec2 p) {
 } // namespace
 
 PhysicsWorld::PhysicsWorld(const Arena& arena, int robotCount, double robotRadius, PhysicsSettings settings)
-    : world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))), settings_(settings) {
+    : world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))), settings_(settings), walls_(arena.walls()),
+      robotRadius_(robotRadius) {
     if (settings_.substeps < 1 || settings_.velocityIterations < 1 || settings_.positionIterations < 0) {
         throw std::invalid_argument("physics: at least one step and one velocity iteration per step");
     }
@@ -111,6 +113,11 @@ PhysicsWorld::PhysicsWorld(const Arena& arena, int robotCount, double robotRadiu
         drives_.push_back(static_cast<b2MotorJoint*>(world_->CreateJoint(&joint)));
     }
     commands_.resize(bodies_.size());
+    free_.assign(bodies_.size(), 0);
+    at_.resize(bodies_.size());
+    now_.resize(bodies_.size());
+    commanded_.resize(bodies_.size());
+    freeVelocities_.resize(bodies_.size());
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -121,6 +128,7 @@ void PhysicsWorld::setPose(int robot, Vec2 position, double heading) {
     b->SetLinearVelocity({0.0f, 0.0f});
     b->SetAngularVelocity(0.0f);
     commands_[static_cast<std::size_t>(robot)] = {};
+    freeVelocities_[static_cast<std::size_t>(robot)] = {};
 }
 
 void PhysicsWorld::setVelocity(int robot, Vec2 velocity, double angularVelocity) {
@@ -129,19 +137,162 @@ void PhysicsWorld::setVelocity(int robot, Vec2 velocity, double angularVelocity)
                                                   static_cast<float>(angularVelocity)};
 }
 
+void PhysicsWorld::plan(double dt) {
+    const std::size_t n = bodies_.size();
+    // Where each robot is and how fast it goes, now and as commanded (m, m/s). Within the step every
+    // robot's velocity lies between the two unless a contact changes it: the drive pulls it from one
+    // towards the other along a straight line (the command is fixed in the world frame for the step).
+    for (std::size_t k = 0; k < n; ++k) {
+        const b2Vec2 p = bodies_[k]->GetPosition();
+        const b2Vec2 v = bodies_[k]->GetLinearVelocity();
+        at_[k] = {p.x / S, p.y / S};
+        now_[k] = free_[k] ? freeVelocities_[k].velocity / S : Vec2{v.x / S, v.y / S};
+        commanded_[k] = Vec2{commands_[k].vx, commands_[k].vy} / S;
+    }
+    // 1. Free robots. No body moves faster than the fastest current or commanded speed (contacts without
+    // restitution only share momentum), so in dt none travels farther than `reach`. A robot alone in
+    // Box2D's terms closes on a wall or a body at most by its own speed towards it (its velocity stays
+    // between the two above), and the other body closes on it by at most `reach`. Box2D keeps a free robot
+    // asleep at its start pose during the step, which the bound covers too (the other body cannot reach it
+    // there either). The margin covers what the position correction moves on top (overlaps of a few mm).
+    double fastest = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        fastest = std::max({fastest, now_[k].length(), commanded_[k].length()});
+    }
+    constexpr double kMargin = 0.01; // m
+    const double reach = fastest * dt;
+    const auto towards = [&](std::size_t k, Vec2 u) {
+        return std::max({now_[k].dot(u), commanded_[k].dot(u), 0.0});
+    };
+    const double pairGap = 2.0 * robotRadius_ + 2.0 * reach + kMargin; // beyond it no pair can meet
+    for (std::size_t k = 0; k < n; ++k) {
+        bool alone = settings_.freeMotion;
+        for (const Wall& w : walls_) {
+            const double gap = w.signedDistance(at_[k]) - robotRadius_;
+            alone = alone && gap > towards(k, -w.inwardNormal) * dt + 0.5 * kMargin;
+        }
+        free_[k] = alone;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const Vec2 d = at_[j] - at_[i];
+            const double d2 = d.squaredLength();
+            if (d2 >= pairGap * pairGap || (!free_[i] && !free_[j])) {
+                continue;
+            }
+            const double dist = std::sqrt(d2);
+            const double gap = dist - 2.0 * robotRadius_;
+            const Vec2 u = d / dist;
+            if (gap <= towards(i, u) * dt + reach + kMargin) {
+                free_[i] = 0;
+            }
+            if (gap <= towards(j, -u) * dt + reach + kMargin) {
+                free_[j] = 0;
+            }
+        }
+    }
+    // 2. Sub-steps for the rest. A new contact is found only once bodies overlap, so it sinks in by up to
+    // the closing speed times one sub-step; the configured sub-steps keep that within one sub-step's travel
+    // at full speed (2.4 mm). Fewer are taken when no pair that can meet in this step closes that fast
+    // (pairs moving apart or out of reach do not meet). Touching pairs count like the others: a contact
+    // that a drive presses on sinks in as far with long sub-steps (1.7 cm with one sub-step of 100 ms).
+    if (!settings_.adaptiveSubsteps) {
+        substeps_ = settings_.substeps;
+        return;
+    }
+    double closing = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (free_[i]) {
+            continue;
+        }
+        for (const Wall& w : walls_) {
+            const double gap = w.signedDistance(at_[i]) - robotRadius_;
+            const double c = towards(i, -w.inwardNormal);
+            if (c > 0.0 && gap <= c * dt + kMargin) {
+                closing = std::max(closing, c);
+            }
+        }
+        for (std::size_t j = i + 1; j < n; ++j) {
+            if (free_[j]) {
+                continue;
+            }
+            const Vec2 d = at_[j] - at_[i];
+            const double d2 = d.squaredLength();
+            if (d2 >= pairGap * pairGap) {
+                continue;
+            }
+            const double dist = std::sqrt(d2);
+            const double gap = dist - 2.0 * robotRadius_;
+            const Vec2 u = d / dist;
+            const double c = towards(i, u) + towards(j, -u);
+            if (c > 0.0 && gap <= c * dt + kMargin) {
+                closing = std::max(closing, c);
+            }
+        }
+    }
+    const double maxSink = epuck::kMaxWheelSpeed * dt / settings_.substeps;
+    substeps_ = std::clamp(static_cast<int>(std::ceil(closing * dt / maxSink - 1e-9)), 1, settings_.substeps);
+}
+
 void PhysicsWorld::step(double dt) {
+    const std::size_t n = bodies_.size();
     const float h = static_cast<float>(dt / settings_.substeps);
-    for (int i = 0; i < settings_.substeps; ++i) {
+    // Robots no contact can reach this step sleep in Box2D, which then skips them, and move by FreeMotion;
+    // the rest are handed back to Box2D with their velocities (asleep, it zeroed them).
+    std::vector<char> wasFree = free_;
+    plan(dt);
+    const float hBox2d = static_cast<float>(dt / substeps_);
+    for (std::size_t k = 0; k < n; ++k) {
+        b2Body* b = bodies_[k];
+        if (free_[k] && !wasFree[k]) {
+            const b2Vec2 v = b->GetLinearVelocity();
+            freeVelocities_[k].velocity = {v.x, v.y};
+            freeVelocities_[k].angularVelocity = b->GetAngularVelocity();
+            b->SetAwake(false);
+        } else if (!free_[k] && wasFree[k]) {
+            b->SetAwake(true);
+            const FreeMotion::State& s = freeVelocities_[k];
+            b->SetLinearVelocity({static_cast<float>(s.velocity.x), static_cast<float>(s.velocity.y)});
+            b->SetAngularVelocity(static_cast<float>(s.angularVelocity));
+        }
+    }
+    for (int i = 0; i < substeps_; ++i) {
         // A motor joint aims at a pose: velocity error + (pose error) / h. Aiming each step at the pose one
         // step of the commanded velocity ahead makes that exactly "reach the commanded velocity", with no
         // pull back to any earlier path (as the reference's joints, which have no position correction).
-        for (std::size_t k = 0; k < bodies_.size(); ++k) {
+        // (Setting the aim wakes a body: sleeping ones keep theirs.)
+        for (std::size_t k = 0; k < n; ++k) {
+            if (free_[k]) {
+                continue;
+            }
             const b2Body* b = bodies_[k];
             const Command& c = commands_[k];
-            drives_[k]->SetLinearOffset(b->GetPosition() + h * b2Vec2(c.vx, c.vy));
-            drives_[k]->SetAngularOffset(b->GetAngle() + h * c.w);
+            drives_[k]->SetLinearOffset(b->GetPosition() + hBox2d * b2Vec2(c.vx, c.vy));
+            drives_[k]->SetAngularOffset(b->GetAngle() + hBox2d * c.w);
         }
-        world_->Step(h, settings_.velocityIterations, settings_.positionIterations);
+        world_->Step(hBox2d, settings_.velocityIterations, settings_.positionIterations);
+    }
+    const FreeMotion drive{epuck::kMaxDriveForce * S / epuck::kMass * h,
+                           epuck::kMaxDriveTorque / epuck::kMomentOfInertia * h};
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!free_[k]) {
+            continue;
+        }
+        b2Body* b = bodies_[k];
+        if (b->IsAwake()) {
+            // A contact reached it after all: Box2D moved it (from rest) and keeps it.
+            ++wakeUps_;
+            free_[k] = 0;
+            continue;
+        }
+        FreeMotion::State& s = freeVelocities_[k];
+        const b2Vec2 p = b->GetPosition();
+        s.position = {p.x, p.y};
+        s.angle = b->GetAngle();
+        drive.advance(s, {commands_[k].vx, commands_[k].vy}, commands_[k].w, h, settings_.substeps);
+        b->SetTransform({static_cast<float>(s.position.x), static_cast<float>(s.position.y)},
+                        static_cast<float>(s.angle));
+        ++freeRobotSteps_;
     }
 }
 

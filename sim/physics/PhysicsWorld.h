@@ -4,6 +4,7 @@
 
 #include "sim/arena/Arena.h"
 #include "sim/math/Vec2.h"
+#include "sim/physics/FreeMotion.h"
 
 #include <memory>
 #include <vector>
@@ -21,6 +22,12 @@ struct PhysicsSettings {
     int velocityIterations = 4;
     /// Overlaps beyond Box2D's slop (0.5 mm here) are pushed apart by one position iteration per step.
     int positionIterations = 1;
+    /// Robots that nothing can reach in the coming step move by FreeMotion instead of the solver (the
+    /// same motion: tst_motion compares them); off steps every robot in Box2D.
+    bool freeMotion = true;
+    /// Fewer Box2D sub-steps (down to one) in steps where no pair can meet fast (PhysicsWorld::plan);
+    /// off takes `substeps` always.
+    bool adaptiveSubsteps = true;
 };
 
 /// The robots as rigid discs in a Box2D world with the arena's walls (their inner faces), driven as the
@@ -52,6 +59,12 @@ public:
     Vec2 headingDirection(int robot) const;
     /// What Box2D's own profile says the last step took: 0, since its timers are replaced (see the .cpp).
     double box2dProfiledMilliseconds() const;
+    /// Robot steps taken by FreeMotion so far, and robots Box2D had to wake in one (a contact reached a
+    /// robot judged out of reach: never, if the bound in step() holds; tests check it stays 0).
+    long long freeRobotSteps() const { return freeRobotSteps_; }
+    long long wakeUps() const { return wakeUps_; }
+    /// Box2D sub-steps taken in the last step.
+    int lastSubsteps() const { return substeps_; }
 
 private:
     std::unique_ptr<b2World> world_;
@@ -62,6 +75,17 @@ private:
     };
     std::vector<Command> commands_;
     PhysicsSettings settings_;
+
+    /// Marks free_ the robots no body or wall can touch within dt, and sets the sub-steps the others need.
+    void plan(double dt);
+    std::vector<Vec2> at_, now_, commanded_; // per robot, m and m/s: plan()'s scratch
+    int substeps_ = 1;
+    std::vector<Wall> walls_;
+    double robotRadius_ = 0.0;
+    std::vector<char> free_;                        // this step: moved by FreeMotion, asleep in Box2D
+    std::vector<FreeMotion::State> freeVelocities_; // their velocities while Box2D sleeps (it zeroes them)
+    long long freeRobotSteps_ = 0;
+    long long wakeUps_ = 0;
 };
 
 } // namespace dtf::sim

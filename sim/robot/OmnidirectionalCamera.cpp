@@ -107,6 +107,16 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         if (lo > hi) {
             continue;
         }
+        // Only robots near this wall's LEDs can hide one: those within the largest reach below of the LED
+        // line (offsets from the camera, relative to which the LEDs are taken).
+        constexpr double kLongestSight = kHalfRange * 1.41421357;
+        const double maxReach = (1.0 - kBelowTop) * kLongestSight + epuck::kBodyRadius;
+        occluders_.clear();
+        for (const Neighbour& n : near) {
+            if (wall.signedDistance(self.position + n.offset) - Arena::kLedInset <= maxReach) {
+                occluders_.push_back(n.offset);
+            }
+        }
         const auto& leds = arena.wallLeds(static_cast<int>(w));
         const auto first = std::lower_bound(leds.begin(), leds.end(), lo,
                                             [](const WallLed& l, double v) { return l.along < v; });
@@ -119,8 +129,8 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
             // Only a robot whose disc reaches the last (1 - kBelowTop) of the line can hide the LED.
             const double reach = (1.0 - kBelowTop) * q.length() + epuck::kBodyRadius;
             bool hidden = false;
-            for (const Neighbour& n : near) {
-                if ((n.offset - q).squaredLength() <= reach * reach && hidesWallLed(n.offset, q)) {
+            for (const Vec2& o : occluders_) {
+                if ((o - q).squaredLength() <= reach * reach && hidesWallLed(o, q)) {
                     hidden = true;
                     break;
                 }

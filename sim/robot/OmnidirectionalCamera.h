@@ -68,6 +68,7 @@ public:
 
 private:
     void add(const RobotBody& self, Vec2 q, Colour c, CameraSummary& summary, std::vector<CameraBlob>* blobs);
+    std::vector<Vec2> occluders_; // scratch: the neighbours near the wall being looked at
 };
 
 } // namespace dtf::sim

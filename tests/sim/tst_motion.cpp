@@ -158,6 +158,8 @@ private slots:
     void crowdInCorner_data();
     void crowdInCorner();
     void randomWalkStaysInside();
+    void freeMotionIsTheSolversMotion();
+    void adaptiveSubstepsKeepTheContacts();
     void box2dProfileTimersAreOff();
     void normalizeAngleIsRemainder();
 };
@@ -419,7 +421,8 @@ void TestMotion::crowdInCorner() {
         meanDistance += (b.position - corner).length() / sim.robotCount();
     }
     QVERIFY2(meanDistance < 0.35, qPrintable(QString::number(meanDistance)));
-    QVERIFY(c.worstOverlap > -0.001); // some robots touched
+    QVERIFY(c.worstOverlap > -0.001);       // some robots touched
+    QCOMPARE(sim.physics().wakeUps(), 0LL); // no robot judged out of reach was reached
 }
 
 void TestMotion::randomWalkStaysInside() {
@@ -431,6 +434,87 @@ void TestMotion::randomWalkStaysInside() {
           "tolerance",
           1000.0 * c.worstWallPenetration, 1000.0 * c.worstOverlap, c.badSteps);
     QCOMPARE(c.badSteps, 0);
+    QCOMPARE(sim.physics().wakeUps(), 0LL);
+    QVERIFY(sim.physics().freeRobotSteps() > 1200 * 10); // most robots, most of the time
+}
+
+/// Wheel speeds that change every step: starts, stops, turns on the spot and reversals.
+class ChangingWheels final : public RobotController {
+public:
+    void reset() override { step_ = 0; }
+    void step(const ReferenceModel3&, dtf::base::RandomGenerator&, Actuation& out) override {
+        ++step_;
+        out.leftWheel = kV * std::sin(0.31 * step_);
+        out.rightWheel = kV * std::cos(0.17 * step_);
+        if (step_ % 23 < 3) {
+            out.leftWheel = out.rightWheel = 0.0;
+        }
+    }
+
+private:
+    int step_ = 0;
+};
+
+void TestMotion::freeMotionIsTheSolversMotion() {
+    // A robot alone in the middle of the arena moves by FreeMotion; stepped by Box2D's solver instead
+    // (motor joint, five sub-steps) it must go the same way: the two differ by float rounding only.
+    for (const Vec2 start : {Vec2{0.0, 0.0}, Vec2{-0.2, 0.3}}) {
+        PhysicsSettings solver;
+        solver.freeMotion = false;
+        solver.adaptiveSubsteps = false;
+        SimulationSettings a = placedRobots({{start, 0.4}}, NoiseModel::none());
+        SimulationSettings b = a;
+        b.physics = solver;
+        const ControllerFactory wheels = [](int) { return std::make_unique<ChangingWheels>(); };
+        Simulation free(Arena::paperHexagon(), a, wheels), solved(Arena::paperHexagon(), b, wheels);
+        double worst = 0.0, worstHeading = 0.0;
+        for (int s = 0; s < 150; ++s) {
+            free.step();
+            solved.step();
+            worst = std::max(worst, (free.robot(0).position - solved.robot(0).position).length());
+            worstHeading = std::max(
+                worstHeading, std::abs(normalizeAngle(free.robot(0).heading - solved.robot(0).heading)));
+        }
+        qInfo("from (%.1f, %.1f): %.3f m travelled; largest difference %.2g m, %.2g rad", start.x, start.y,
+              (free.robot(0).position - start).length(), worst, worstHeading);
+        QCOMPARE(free.physics().freeRobotSteps(), 150LL);
+        QCOMPARE(solved.physics().freeRobotSteps(), 0LL);
+        QVERIFY(worst < 1e-5);
+        QVERIFY(worstHeading < 1e-5);
+    }
+}
+
+void TestMotion::adaptiveSubstepsKeepTheContacts() {
+    // Fewer sub-steps only where no pair closes fast: the crowd in the corner with the fixed five
+    // sub-steps and with the adaptive ones sinks no deeper than the tolerance either way, and the adaptive
+    // run does take fewer.
+    for (const bool adaptive : {false, true}) {
+        const Arena arena = Arena::paperHexagon();
+        dtf::base::RandomGenerator rng(7);
+        std::vector<Pose> poses = StartDistribution{}.draw(arena, 20, epuck::kBodyRadius, rng);
+        for (Pose& p : poses) {
+            p.heading = (Vec2{1.0, 0.0} - p.position).angle();
+        }
+        SimulationSettings settings = placedRobots(poses);
+        settings.physics.adaptiveSubsteps = adaptive;
+        Simulation sim(arena, std::move(settings), drive(kV, kV));
+        long long substeps = 0;
+        Crowding c;
+        for (int s = 0; s < 400; ++s) {
+            const Crowding one = checkCrowd(sim, 1);
+            c.badSteps += one.badSteps;
+            c.worstOverlap = std::max(c.worstOverlap, one.worstOverlap);
+            substeps += sim.physics().lastSubsteps();
+        }
+        qInfo("%s sub-steps: %.2f per step on average, worst overlap %.3f mm",
+              adaptive ? "adaptive" : "fixed", substeps / 400.0, 1000.0 * c.worstOverlap);
+        QCOMPARE(c.badSteps, 0);
+        if (adaptive) {
+            QVERIFY(substeps < 400 * 5);
+        } else {
+            QCOMPARE(substeps, 400LL * 5);
+        }
+    }
 }
 
 void TestMotion::box2dProfileTimersAreOff() {
