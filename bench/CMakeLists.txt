@@ -25,3 +25,9 @@ target_link_libraries(dtf_bench_fidelity PRIVATE dtf_core)
 target_compile_definitions(dtf_bench_fidelity
                            PRIVATE DTF_FIDELITY_REFERENCE="${PROJECT_SOURCE_DIR}/bench/fidelity/argos-reference.json")
 dtf_configure_target(dtf_bench_fidelity)
+
+add_executable(dtf_bench_workload workload/workload_benchmark.cpp workload/WorkloadRun.cpp)
+target_link_libraries(dtf_bench_workload PRIVATE dtf_core)
+target_compile_definitions(dtf_bench_workload
+                           PRIVATE DTF_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/bench/workload/design-workload.json")
+dtf_configure_target(dtf_bench_workload)

@@ -5,19 +5,30 @@
 // figure to read (runs only: a Simulation's set-up is not timed). Then every step of three seeds is hashed
 // on both sides (poses and RM3 outputs): "identical" means the two trees gave these runs to the last bit.
 //
+// With a design workload (bench/workload/design-workload.json) the experiments are those of real designs
+// instead of the random-walk test runs: each experiment once on each side, alternating, then the first
+// ten hashed on both.
+//
 //   ab-compare [SIMULATIONS]
+//   ab-compare --workload FILE
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <numeric>
 #include <vector>
 
 namespace dtfA {
 double runSimulation(std::uint64_t seed, std::uint64_t* hash);
-}
+int workloadSize(const char* path);
+double runWorkload(const char* path, int index, std::uint64_t* hash);
+} // namespace dtfA
 namespace dtfB {
 double runSimulation(std::uint64_t seed, std::uint64_t* hash);
-}
+int workloadSize(const char* path);
+double runWorkload(const char* path, int index, std::uint64_t* hash);
+} // namespace dtfB
 
 namespace {
 double quantile(std::vector<double> v, double q) {
@@ -26,7 +37,46 @@ double quantile(std::vector<double> v, double q) {
 }
 } // namespace
 
+int compareWorkload(const char* path) {
+    const int n = dtfB::workloadSize(path);
+    if (dtfA::workloadSize(path) != n || n == 0) {
+        std::fprintf(stderr, "ab-compare: %s: the two sides read different workloads\n", path);
+        return 2;
+    }
+    std::vector<double> a, b, ratio;
+    for (int i = 0; i < n; ++i) {
+        const bool aFirst = i % 2 != 0;
+        const double first =
+            aFirst ? dtfA::runWorkload(path, i, nullptr) : dtfB::runWorkload(path, i, nullptr);
+        const double second =
+            aFirst ? dtfB::runWorkload(path, i, nullptr) : dtfA::runWorkload(path, i, nullptr);
+        a.push_back(aFirst ? first : second);
+        b.push_back(aFirst ? second : first);
+        ratio.push_back(b.back() / a.back());
+    }
+    std::uint64_t ha = 0xcbf29ce484222325ull, hb = ha;
+    for (int i = 0; i < std::min(n, 10); ++i) {
+        dtfA::runWorkload(path, i, &ha);
+        dtfB::runWorkload(path, i, &hb);
+    }
+    const double sa = std::accumulate(a.begin(), a.end(), 0.0), sb = std::accumulate(b.begin(), b.end(), 0.0);
+    std::printf("design workload: %d experiments of real designs (%s)\n", n, path);
+    std::printf("A (base)          : %6.2f ms cpu per experiment (mean; median %.2f)\n", 1e3 * sa / n,
+                1e3 * quantile(a, 0.5));
+    std::printf("B (working tree)  : %6.2f ms cpu per experiment (mean; median %.2f)\n", 1e3 * sb / n,
+                1e3 * quantile(b, 0.5));
+    std::printf("B / A, total CPU  : %6.3f\n", sb / sa);
+    std::printf("B / A, paired     : %6.3f  (quartiles %.3f .. %.3f)\n", quantile(ratio, 0.5),
+                quantile(ratio, 0.25), quantile(ratio, 0.75));
+    std::printf("runs (first 10 experiments, every step's poses and RM3 outputs): %s\n",
+                ha == hb ? "identical" : "DIFFERENT");
+    return 0;
+}
+
 int main(int argc, char** argv) {
+    if (argc > 2 && std::strcmp(argv[1], "--workload") == 0) {
+        return compareWorkload(argv[2]);
+    }
     const int n = argc > 1 ? std::max(4, std::atoi(argv[1])) : 40;
     std::vector<double> a, b, ratio;
     for (int i = 0; i < n; ++i) {

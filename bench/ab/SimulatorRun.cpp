@@ -3,6 +3,7 @@
 // One simulation for scripts/ab-simulator.sh. This file is compiled twice, once against each simulator
 // tree, with the namespace `dtf` renamed to AB_NAMESPACE (dtfA, dtfB), so both live in one program.
 #include "../ThreadCpuTime.h"
+#include "bench/workload/WorkloadRun.h"
 #include "sim/Simulation.h"
 #include "sim/control/RandomWalkController.h"
 
@@ -55,6 +56,25 @@ double runSimulation(std::uint64_t seed, std::uint64_t* hash) {
         }
     }
     return 0.0;
+}
+
+namespace {
+const std::vector<bench::WorkloadExperiment>& workload(const char* path) {
+    static const std::vector<bench::WorkloadExperiment> w = bench::readWorkload(path);
+    return w;
+}
+} // namespace
+
+/// The number of experiments in a design workload (bench/workload/).
+int workloadSize(const char* path) {
+    return static_cast<int>(workload(path).size());
+}
+
+/// Runs experiment `index` of the workload; returns its thread CPU time, or hashes every step into `hash`
+/// (untimed) when that is not null.
+double runWorkload(const char* path, int index, std::uint64_t* hash) {
+    const bench::WorkloadExperiment& x = workload(path)[static_cast<std::size_t>(index)];
+    return bench::runWorkloadExperiment(x, false, hash).cpuSeconds;
 }
 
 } // namespace AB_NAMESPACE
