@@ -117,18 +117,23 @@ PhysicsWorld::PhysicsWorld(const Arena& arena, int robotCount, double robotRadiu
     at_.resize(bodies_.size());
     now_.resize(bodies_.size());
     commanded_.resize(bodies_.size());
-    freeVelocities_.resize(bodies_.size());
+    freeStates_.resize(bodies_.size());
+    freeDirections_.resize(bodies_.size());
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
 
 void PhysicsWorld::setPose(int robot, Vec2 position, double heading) {
     b2Body* b = bodies_[static_cast<std::size_t>(robot)];
+    if (free_[static_cast<std::size_t>(robot)]) { // back into Box2D, where the new pose is checked
+        free_[static_cast<std::size_t>(robot)] = 0;
+        b->SetEnabled(true);
+    }
     b->SetTransform(toBox2d(position), static_cast<float>(heading));
     b->SetLinearVelocity({0.0f, 0.0f});
     b->SetAngularVelocity(0.0f);
     commands_[static_cast<std::size_t>(robot)] = {};
-    freeVelocities_[static_cast<std::size_t>(robot)] = {};
+    freeStates_[static_cast<std::size_t>(robot)] = {};
 }
 
 void PhysicsWorld::setVelocity(int robot, Vec2 velocity, double angularVelocity) {
@@ -143,52 +148,69 @@ void PhysicsWorld::plan(double dt) {
     // robot's velocity lies between the two unless a contact changes it: the drive pulls it from one
     // towards the other along a straight line (the command is fixed in the world frame for the step).
     for (std::size_t k = 0; k < n; ++k) {
-        const b2Vec2 p = bodies_[k]->GetPosition();
-        const b2Vec2 v = bodies_[k]->GetLinearVelocity();
-        at_[k] = {p.x / S, p.y / S};
-        now_[k] = free_[k] ? freeVelocities_[k].velocity / S : Vec2{v.x / S, v.y / S};
+        if (free_[k]) {
+            at_[k] = freeStates_[k].position / S;
+            now_[k] = freeStates_[k].velocity / S;
+        } else {
+            const b2Vec2 p = bodies_[k]->GetPosition();
+            const b2Vec2 v = bodies_[k]->GetLinearVelocity();
+            at_[k] = {p.x / S, p.y / S};
+            now_[k] = {v.x / S, v.y / S};
+        }
         commanded_[k] = Vec2{commands_[k].vx, commands_[k].vy} / S;
     }
     // 1. Free robots. No body moves faster than the fastest current or commanded speed (contacts without
     // restitution only share momentum), so in dt none travels farther than `reach`. A robot alone in
     // Box2D's terms closes on a wall or a body at most by its own speed towards it (its velocity stays
-    // between the two above), and the other body closes on it by at most `reach`. Box2D keeps a free robot
-    // asleep at its start pose during the step, which the bound covers too (the other body cannot reach it
-    // there either). The margin covers what the position correction moves on top (overlaps of a few mm).
-    double fastest = 0.0;
+    // between the two above), and the other body closes on it by at most `reach`. (A free robot is out of
+    // Box2D for the step, so nothing there holds it back: the bound is all that keeps bodies out of it.)
+    // The margin covers what the position correction moves on top (overlaps of a few mm).
+    double fastest2 = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
-        fastest = std::max({fastest, now_[k].length(), commanded_[k].length()});
+        fastest2 = std::max({fastest2, now_[k].squaredLength(), commanded_[k].squaredLength()});
     }
     constexpr double kMargin = 0.01; // m
-    const double reach = fastest * dt;
+    const double reach = std::sqrt(fastest2) * dt;
     const auto towards = [&](std::size_t k, Vec2 u) {
         return std::max({now_[k].dot(u), commanded_[k].dot(u), 0.0});
     };
-    const double pairGap = 2.0 * robotRadius_ + 2.0 * reach + kMargin; // beyond it no pair can meet
+    // Only walls and pairs within reach matter below; they are few, so they are listed once.
+    nearWalls_.clear();
+    nearPairs_.clear();
     for (std::size_t k = 0; k < n; ++k) {
-        bool alone = settings_.freeMotion;
         for (const Wall& w : walls_) {
             const double gap = w.signedDistance(at_[k]) - robotRadius_;
-            alone = alone && gap > towards(k, -w.inwardNormal) * dt + 0.5 * kMargin;
+            if (gap <= reach + kMargin) {
+                nearWalls_.push_back({k, k, gap, -w.inwardNormal});
+            }
         }
-        free_[k] = alone;
     }
+    const double pairGap = 2.0 * robotRadius_ + 2.0 * reach + kMargin; // beyond it no pair can meet
     for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = i + 1; j < n; ++j) {
             const Vec2 d = at_[j] - at_[i];
             const double d2 = d.squaredLength();
-            if (d2 >= pairGap * pairGap || (!free_[i] && !free_[j])) {
-                continue;
+            if (d2 < pairGap * pairGap) {
+                const double dist = std::sqrt(d2);
+                nearPairs_.push_back({i, j, dist - 2.0 * robotRadius_, d / dist});
             }
-            const double dist = std::sqrt(d2);
-            const double gap = dist - 2.0 * robotRadius_;
-            const Vec2 u = d / dist;
-            if (gap <= towards(i, u) * dt + reach + kMargin) {
-                free_[i] = 0;
-            }
-            if (gap <= towards(j, -u) * dt + reach + kMargin) {
-                free_[j] = 0;
-            }
+        }
+    }
+    std::fill(free_.begin(), free_.end(), static_cast<char>(settings_.freeMotion));
+    // (A robot moved freely in the last step that now overlaps a wall or body was reached after all.)
+    for (const Near& w : nearWalls_) {
+        missedContacts_ += wasFree_[w.i] && w.gap < 0.0;
+        if (w.gap <= towards(w.i, w.u) * dt + 0.5 * kMargin) {
+            free_[w.i] = 0;
+        }
+    }
+    for (const Near& p : nearPairs_) {
+        missedContacts_ += (wasFree_[p.i] || wasFree_[p.j]) && p.gap < 0.0;
+        if (p.gap <= towards(p.i, p.u) * dt + reach + kMargin) {
+            free_[p.i] = 0;
+        }
+        if (p.gap <= towards(p.j, -p.u) * dt + reach + kMargin) {
+            free_[p.j] = 0;
         }
     }
     // 2. Sub-steps for the rest. A new contact is found only once bodies overlap, so it sinks in by up to
@@ -201,33 +223,16 @@ void PhysicsWorld::plan(double dt) {
         return;
     }
     double closing = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (free_[i]) {
-            continue;
+    for (const Near& w : nearWalls_) {
+        const double c = towards(w.i, w.u);
+        if (!free_[w.i] && c > 0.0 && w.gap <= c * dt + kMargin) {
+            closing = std::max(closing, c);
         }
-        for (const Wall& w : walls_) {
-            const double gap = w.signedDistance(at_[i]) - robotRadius_;
-            const double c = towards(i, -w.inwardNormal);
-            if (c > 0.0 && gap <= c * dt + kMargin) {
-                closing = std::max(closing, c);
-            }
-        }
-        for (std::size_t j = i + 1; j < n; ++j) {
-            if (free_[j]) {
-                continue;
-            }
-            const Vec2 d = at_[j] - at_[i];
-            const double d2 = d.squaredLength();
-            if (d2 >= pairGap * pairGap) {
-                continue;
-            }
-            const double dist = std::sqrt(d2);
-            const double gap = dist - 2.0 * robotRadius_;
-            const Vec2 u = d / dist;
-            const double c = towards(i, u) + towards(j, -u);
-            if (c > 0.0 && gap <= c * dt + kMargin) {
-                closing = std::max(closing, c);
-            }
+    }
+    for (const Near& p : nearPairs_) {
+        const double c = towards(p.i, p.u) + towards(p.j, -p.u);
+        if (!free_[p.i] && !free_[p.j] && c > 0.0 && p.gap <= c * dt + kMargin) {
+            closing = std::max(closing, c);
         }
     }
     const double maxSink = epuck::kMaxWheelSpeed * dt / settings_.substeps;
@@ -237,30 +242,32 @@ void PhysicsWorld::plan(double dt) {
 void PhysicsWorld::step(double dt) {
     const std::size_t n = bodies_.size();
     const float h = static_cast<float>(dt / settings_.substeps);
-    // Robots no contact can reach this step sleep in Box2D, which then skips them, and move by FreeMotion;
-    // the rest are handed back to Box2D with their velocities (asleep, it zeroed them).
-    std::vector<char> wasFree = free_;
+    // Robots no contact can reach this step leave Box2D (disabled: no solver, no broad phase) and move by
+    // FreeMotion; robots that can be reached again return to it with their pose and velocities.
+    wasFree_ = free_;
     plan(dt);
-    const float hBox2d = static_cast<float>(dt / substeps_);
     for (std::size_t k = 0; k < n; ++k) {
         b2Body* b = bodies_[k];
-        if (free_[k] && !wasFree[k]) {
+        if (free_[k] && !wasFree_[k]) {
+            const b2Vec2 p = b->GetPosition();
             const b2Vec2 v = b->GetLinearVelocity();
-            freeVelocities_[k].velocity = {v.x, v.y};
-            freeVelocities_[k].angularVelocity = b->GetAngularVelocity();
-            b->SetAwake(false);
-        } else if (!free_[k] && wasFree[k]) {
-            b->SetAwake(true);
-            const FreeMotion::State& s = freeVelocities_[k];
+            freeStates_[k] = {{p.x, p.y}, b->GetAngle(), {v.x, v.y}, b->GetAngularVelocity()};
+            b->SetEnabled(false);
+        } else if (!free_[k] && wasFree_[k]) {
+            const FreeMotion::State& s = freeStates_[k];
+            b->SetTransform({static_cast<float>(s.position.x), static_cast<float>(s.position.y)},
+                            static_cast<float>(s.angle));
+            b->SetEnabled(true);
             b->SetLinearVelocity({static_cast<float>(s.velocity.x), static_cast<float>(s.velocity.y)});
             b->SetAngularVelocity(static_cast<float>(s.angularVelocity));
         }
     }
-    for (int i = 0; i < substeps_; ++i) {
+    const float hBox2d = static_cast<float>(dt / substeps_);
+    const bool anyInBox2d = std::find(free_.begin(), free_.end(), 0) != free_.end();
+    for (int i = 0; i < substeps_ && anyInBox2d; ++i) {
         // A motor joint aims at a pose: velocity error + (pose error) / h. Aiming each step at the pose one
         // step of the commanded velocity ahead makes that exactly "reach the commanded velocity", with no
         // pull back to any earlier path (as the reference's joints, which have no position correction).
-        // (Setting the aim wakes a body: sleeping ones keep theirs.)
         for (std::size_t k = 0; k < n; ++k) {
             if (free_[k]) {
                 continue;
@@ -275,34 +282,30 @@ void PhysicsWorld::step(double dt) {
     const FreeMotion drive{epuck::kMaxDriveForce * S / epuck::kMass * h,
                            epuck::kMaxDriveTorque / epuck::kMomentOfInertia * h};
     for (std::size_t k = 0; k < n; ++k) {
-        if (!free_[k]) {
-            continue;
+        if (free_[k]) {
+            FreeMotion::State& s = freeStates_[k];
+            drive.advance(s, {commands_[k].vx, commands_[k].vy}, commands_[k].w, h, settings_.substeps);
+            freeDirections_[k] = {std::cos(s.angle), std::sin(s.angle)};
+            ++freeRobotSteps_;
         }
-        b2Body* b = bodies_[k];
-        if (b->IsAwake()) {
-            // A contact reached it after all: Box2D moved it (from rest) and keeps it.
-            ++wakeUps_;
-            free_[k] = 0;
-            continue;
-        }
-        FreeMotion::State& s = freeVelocities_[k];
-        const b2Vec2 p = b->GetPosition();
-        s.position = {p.x, p.y};
-        s.angle = b->GetAngle();
-        drive.advance(s, {commands_[k].vx, commands_[k].vy}, commands_[k].w, h, settings_.substeps);
-        b->SetTransform({static_cast<float>(s.position.x), static_cast<float>(s.position.y)},
-                        static_cast<float>(s.angle));
-        ++freeRobotSteps_;
     }
 }
 
 Vec2 PhysicsWorld::position(int robot) const {
-    const b2Vec2 p = bodies_[static_cast<std::size_t>(robot)]->GetPosition();
+    const auto k = static_cast<std::size_t>(robot);
+    if (free_[k]) {
+        return freeStates_[k].position / S;
+    }
+    const b2Vec2 p = bodies_[k]->GetPosition();
     return {p.x / S, p.y / S};
 }
 
 Vec2 PhysicsWorld::headingDirection(int robot) const {
-    const b2Rot& q = bodies_[static_cast<std::size_t>(robot)]->GetTransform().q;
+    const auto k = static_cast<std::size_t>(robot);
+    if (free_[k]) {
+        return freeDirections_[k];
+    }
+    const b2Rot& q = bodies_[k]->GetTransform().q;
     return {q.c, q.s};
 }
 
@@ -311,7 +314,8 @@ double PhysicsWorld::box2dProfiledMilliseconds() const {
 }
 
 double PhysicsWorld::heading(int robot) const {
-    return bodies_[static_cast<std::size_t>(robot)]->GetAngle();
+    const auto k = static_cast<std::size_t>(robot);
+    return free_[k] ? freeStates_[k].angle : bodies_[k]->GetAngle();
 }
 
 } // namespace dtf::sim

@@ -59,10 +59,10 @@ public:
     Vec2 headingDirection(int robot) const;
     /// What Box2D's own profile says the last step took: 0, since its timers are replaced (see the .cpp).
     double box2dProfiledMilliseconds() const;
-    /// Robot steps taken by FreeMotion so far, and robots Box2D had to wake in one (a contact reached a
-    /// robot judged out of reach: never, if the bound in step() holds; tests check it stays 0).
+    /// Robot steps taken by FreeMotion so far, and contacts met by a robot judged out of reach (found as
+    /// an overlap after its free step: never, if the bound in plan() holds; tests check it stays 0).
     long long freeRobotSteps() const { return freeRobotSteps_; }
-    long long wakeUps() const { return wakeUps_; }
+    long long missedContacts() const { return missedContacts_; }
     /// Box2D sub-steps taken in the last step.
     int lastSubsteps() const { return substeps_; }
 
@@ -79,13 +79,21 @@ private:
     /// Marks free_ the robots no body or wall can touch within dt, and sets the sub-steps the others need.
     void plan(double dt);
     std::vector<Vec2> at_, now_, commanded_; // per robot, m and m/s: plan()'s scratch
+    struct Near {
+        std::size_t i, j; // robots (j = i for a wall)
+        double gap;       // m between the surfaces
+        Vec2 u;           // unit vector from robot i towards the other (the wall: its outward normal)
+    };
+    std::vector<Near> nearWalls_, nearPairs_; // plan()'s scratch: what can be touched in this step
     int substeps_ = 1;
     std::vector<Wall> walls_;
     double robotRadius_ = 0.0;
-    std::vector<char> free_;                        // this step: moved by FreeMotion, asleep in Box2D
-    std::vector<FreeMotion::State> freeVelocities_; // their velocities while Box2D sleeps (it zeroes them)
+    std::vector<char> free_;                    // this step: moved by FreeMotion, disabled in Box2D
+    std::vector<char> wasFree_;                 // the same, last step
+    std::vector<FreeMotion::State> freeStates_; // their poses and velocities (Box2D units) while free
+    std::vector<Vec2> freeDirections_;          // cosine and sine of their headings
     long long freeRobotSteps_ = 0;
-    long long wakeUps_ = 0;
+    long long missedContacts_ = 0;
 };
 
 } // namespace dtf::sim

@@ -28,7 +28,7 @@ namespace {
 ///
 /// When a change to the simulator is meant to change runs, update this value from the test's output
 /// ("golden hash of seed 42: ...") and say why in the commit message.
-constexpr std::uint64_t kGoldenHashSeed42 = 0x6d4e0823835e4c8bull;
+constexpr std::uint64_t kGoldenHashSeed42 = 0xf74d9443bebe8675ull;
 
 class Fnv1a {
 public:
@@ -65,7 +65,7 @@ std::uint64_t runHash(std::uint64_t seed, bool readsCamera = true) {
 /// The same hash for a run that exercises the contacts, which the random walk of seed 42 never does (its
 /// robots turn away before touching anything): 20 robots from seed 4's start driving straight at the vertex
 /// (1, 0) for 600 steps, with the reference's noise.
-constexpr std::uint64_t kGoldenCrowdHash = 0x54c49952af0d2bb8ull;
+constexpr std::uint64_t kGoldenCrowdHash = 0x316a54b3c503e1d0ull;
 
 std::uint64_t crowdHash() {
     const Arena arena = Arena::paperHexagon();
@@ -97,7 +97,7 @@ std::uint64_t crowdHash() {
 /// The same for a run whose robots act on what their cameras see (the random walk only computes it): a
 /// two-state machine that follows cyan LEDs while lit magenta and flees the green corner while lit cyan,
 /// switching on seeing magenta and at random. Every camera summary goes into the hash as well.
-constexpr std::uint64_t kGoldenCameraHash = 0x61bbdf6a5aa92cb4ull;
+constexpr std::uint64_t kGoldenCameraHash = 0x9cd9e72fff08edd1ull;
 
 std::uint64_t cameraRunHash() {
     StateMachine m;

@@ -422,7 +422,7 @@ void TestMotion::crowdInCorner() {
     }
     QVERIFY2(meanDistance < 0.35, qPrintable(QString::number(meanDistance)));
     QVERIFY(c.worstOverlap > -0.001);       // some robots touched
-    QCOMPARE(sim.physics().wakeUps(), 0LL); // no robot judged out of reach was reached
+    QCOMPARE(sim.physics().missedContacts(), 0LL); // no robot judged out of reach was reached
 }
 
 void TestMotion::randomWalkStaysInside() {
@@ -434,7 +434,7 @@ void TestMotion::randomWalkStaysInside() {
           "tolerance",
           1000.0 * c.worstWallPenetration, 1000.0 * c.worstOverlap, c.badSteps);
     QCOMPARE(c.badSteps, 0);
-    QCOMPARE(sim.physics().wakeUps(), 0LL);
+    QCOMPARE(sim.physics().missedContacts(), 0LL);
     QVERIFY(sim.physics().freeRobotSteps() > 1200 * 10); // most robots, most of the time
 }
 
