@@ -36,11 +36,11 @@ def design(method, preset):
     experiments = json.load(open(f"{out}/result.json"))["experiments"]
     print(f"{method:4s} AB {preset:6s}: {experiments:7d} experiments  {wall:8.1f} s wall  {cpu:8.1f} s cpu  "
           f"({1000 * wall / experiments:.2f} ms wall, {1000 * cpu / experiments:.2f} ms cpu per experiment)")
-    return wall / experiments, cpu / experiments
+    return wall / experiments, cpu / experiments, wall
 print(f"# {os.cpu_count()} cores; every design on all of them")
 design("mo", "smoke")
-mo_wall, mo_cpu = design("mo", "quick")
-so_wall, so_cpu = design("2so", "quick")
+mo_wall, mo_cpu, mo_quick = design("mo", "quick")
+so_wall, so_cpu, so_quick = design("2so", "quick")
 paper = 15 * 100_000
 def hours(s): return f"{s / 3600:8.1f} h"
 print(f"paper budget, one DTF-MO design  : {paper} experiments -> {hours(mo_wall * paper)} wall on this machine "
@@ -51,5 +51,14 @@ protocol_wall = 12 * 10 * (mo_wall * paper + so_wall * 2 * paper)
 protocol_cpu = 12 * 10 * (mo_cpu * paper + so_cpu * 2 * paper)
 print(f"paper protocol (12 x 10 x MO+2SO): {hours(protocol_wall)} wall ({protocol_wall / 86400:.0f} days) on this "
       f"machine, {hours(protocol_cpu)} cpu ({protocol_cpu / 3600 / 100:.1f} h on 100 such cores)")
+quick_protocol = 12 * 3 * (mo_quick + so_quick)
+print(f"quick protocol (12 x 3 x MO+2SO, the designs above): {hours(quick_protocol)} wall on this machine "
+      "(the manual baseline only scores: seconds a design)")
+# Issue 18's targets, against this file's figures before it (161.8 s for the quick DTF-MO design of AB).
+def verdict(ok): return "met" if ok else "NOT met"
+print(f"target: quick DTF-MO of AB <= 161.8 / 3 = 53.9 s wall: {verdict(mo_quick <= 161.8 / 3)} ({mo_quick:.1f} s)")
+print(f"target: paper-budget DTF-MO <= 2.5 h wall: {verdict(mo_wall * paper <= 2.5 * 3600)} "
+      f"({mo_wall * paper / 3600:.1f} h)")
+print(f"target: quick protocol <= 1.2 h wall: {verdict(quick_protocol <= 1.2 * 3600)} ({quick_protocol / 3600:.1f} h)")
 PY
 } | tee bench/results/design-timing.txt

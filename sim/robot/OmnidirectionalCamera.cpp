@@ -82,7 +82,9 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
     // 1. The robots' lit LEDs in the square: none is ever hidden.
     for (const Neighbour& n : near) {
         const RobotBody& other = robots[static_cast<std::size_t>(n.index)];
-        if (other.led == Colour::Off || n.distance > kRobotReach) {
+        constexpr double kCentreRange = kHalfRange + epuck::kLedReach; // beyond it no LED of the robot is in
+        if (other.led == Colour::Off || n.distance > kRobotReach || std::abs(n.offset.x) > kCentreRange ||
+            std::abs(n.offset.y) > kCentreRange) {
             continue;
         }
         for (const Vec2& led : other.ledOffsets) {
