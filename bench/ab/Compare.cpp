@@ -23,11 +23,13 @@ namespace dtfA {
 double runSimulation(std::uint64_t seed, std::uint64_t* hash);
 int workloadSize(const char* path);
 double runWorkload(const char* path, int index, std::uint64_t* hash);
+void profileWorkload(const char* path, int index, double* parts);
 } // namespace dtfA
 namespace dtfB {
 double runSimulation(std::uint64_t seed, std::uint64_t* hash);
 int workloadSize(const char* path);
 double runWorkload(const char* path, int index, std::uint64_t* hash);
+void profileWorkload(const char* path, int index, double* parts);
 } // namespace dtfB
 
 namespace {
@@ -70,6 +72,20 @@ int compareWorkload(const char* path) {
                 quantile(ratio, 0.25), quantile(ratio, 0.75));
     std::printf("runs (first 10 experiments, every step's poses and RM3 outputs): %s\n",
                 ha == hb ? "identical" : "DIFFERENT");
+    // The split per part of the step, each side's every experiment profiled once (the profile's clock
+    // reads add to the parts: compare the sides, not these with the unprofiled means above).
+    double pa[8] = {}, pb[8] = {};
+    for (int i = 0; i < n; ++i) {
+        dtfA::profileWorkload(path, i, pa);
+        dtfB::profileWorkload(path, i, pb);
+    }
+    const char* names[] = {"physics",           "neighbours", "proximity", "ground",
+                           "range-and-bearing", "camera",     "RM3",       "control"};
+    std::printf("\nsplit, ms per 120 s of simulated time (profiled)   A        B    B / A\n");
+    for (int k = 0; k < 8; ++k) {
+        std::printf("  %-18s %28.2f %8.2f %8.3f\n", names[k], 1e3 * pa[k] / n, 1e3 * pb[k] / n,
+                    pb[k] / pa[k]);
+    }
     return 0;
 }
 

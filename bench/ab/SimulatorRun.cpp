@@ -77,4 +77,18 @@ double runWorkload(const char* path, int index, std::uint64_t* hash) {
     return bench::runWorkloadExperiment(x, false, hash).cpuSeconds;
 }
 
+/// Runs experiment `index` profiled and adds its seconds per part of the step, scaled to 120 s of
+/// simulated time, to parts[0..7]: physics, neighbours, proximity, ground, range-and-bearing, camera, RM3,
+/// control.
+void profileWorkload(const char* path, int index, double* parts) {
+    const bench::WorkloadExperiment& x = workload(path)[static_cast<std::size_t>(index)];
+    const sim::StepProfile p = bench::runWorkloadExperiment(x, true).profile;
+    const double scale = 1200.0 / x.steps;
+    const double values[] = {p.physics,         p.neighbours, p.proximity,      p.ground,
+                             p.rangeAndBearing, p.camera,     p.referenceModel, p.control};
+    for (int k = 0; k < 8; ++k) {
+        parts[k] += values[k] * scale;
+    }
+}
+
 } // namespace AB_NAMESPACE
