@@ -8,20 +8,8 @@
 #include "sim/control/RandomWalkController.h"
 
 #include <cstdint>
-#include <cstring>
 
 namespace AB_NAMESPACE {
-
-namespace {
-/// FNV-1a, byte by byte (a whole word at a time would let two sign flips cancel).
-void mix(std::uint64_t& h, double v) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    for (int byte = 0; byte < 8; ++byte, bits >>= 8) {
-        h = (h ^ (bits & 0xffu)) * 0x100000001b3ull;
-    }
-}
-} // namespace
 
 /// Runs seed's 20-robot, 120-s simulation (random walk, all sensors) and returns its thread CPU time.
 /// When `hash` is not null, every step's poses and RM3 outputs (proximity, ground, neighbours and their
@@ -39,21 +27,7 @@ double runSimulation(std::uint64_t seed, std::uint64_t* hash) {
     }
     while (simulation.stepsDone() < settings.steps) {
         simulation.step();
-        for (int i = 0; i < simulation.robotCount(); ++i) {
-            const RobotBody& b = simulation.robot(i);
-            const ReferenceModel3& m = simulation.referenceModel(i);
-            for (double v : {b.position.x, b.position.y, b.heading, m.proximityVector().x,
-                             m.proximityVector().y, m.groundValue(), static_cast<double>(m.neighbourCount()),
-                             m.neighbourAttraction().x, m.neighbourAttraction().y}) {
-                mix(*hash, v);
-            }
-            for (int c = 0; c < kColourCount; ++c) {
-                const auto colour = static_cast<Colour>(c);
-                mix(*hash, m.colourBlobCount(colour));
-                mix(*hash, m.colourVector(colour).x);
-                mix(*hash, m.colourVector(colour).y);
-            }
-        }
+        AB_NAMESPACE::bench::hashStep(simulation, *hash);
     }
     return 0.0;
 }

@@ -20,6 +20,17 @@ void mix(std::uint64_t& h, double v) {
     }
 }
 
+int closePairs(const sim::Simulation& s) {
+    int pairs = 0;
+    for (int i = 0; i < s.robotCount(); ++i) {
+        for (int j = i + 1; j < s.robotCount(); ++j) {
+            pairs += (s.robot(i).position - s.robot(j).position).length() < 0.08;
+        }
+    }
+    return pairs;
+}
+} // namespace
+
 void hashStep(const sim::Simulation& s, std::uint64_t& h) {
     for (int i = 0; i < s.robotCount(); ++i) {
         const sim::RobotBody& b = s.robot(i);
@@ -37,17 +48,6 @@ void hashStep(const sim::Simulation& s, std::uint64_t& h) {
         }
     }
 }
-
-int closePairs(const sim::Simulation& s) {
-    int pairs = 0;
-    for (int i = 0; i < s.robotCount(); ++i) {
-        for (int j = i + 1; j < s.robotCount(); ++j) {
-            pairs += (s.robot(i).position - s.robot(j).position).length() < 0.08;
-        }
-    }
-    return pairs;
-}
-} // namespace
 
 WorkloadRun runWorkloadExperiment(const WorkloadExperiment& x, bool profile, std::uint64_t* hash) {
     sim::Arena arena = sim::Arena::paperHexagon();

@@ -21,6 +21,10 @@ struct WorkloadRun {
 /// Runs one experiment as a design's race runs it. With `profile`, the simulation times its parts and the
 /// crowding is measured after every step (both outside `cpuSeconds`' meaning: use an unprofiled run for
 /// the time). With `hash`, every step's poses and RM3 outputs are hashed into it (FNV-1a), untimed.
+/// Hashes one step's poses and RM3 outputs (proximity, ground, neighbours and their attraction, the
+/// camera's counts and vectors) into h: FNV-1a over the bytes of every value.
+void hashStep(const sim::Simulation& s, std::uint64_t& h);
+
 WorkloadRun runWorkloadExperiment(const WorkloadExperiment& x, bool profile, std::uint64_t* hash = nullptr);
 
 } // namespace dtf::bench
