@@ -42,6 +42,20 @@ std::pair<double, double> stretchInSquare(Vec2 a, Vec2 u, Vec2 p) {
     }
     return {lo, hi};
 }
+
+/// One seen LED into the summary (and the blob list). Inlined: each LED's square root and division are a
+/// long chain, and only inlined can the next LED's start before this one's ends.
+[[gnu::always_inline]] inline void addBlob(const RobotBody& self, Vec2 q, Colour c, CameraSummary& summary,
+                                           std::vector<CameraBlob>* blobs) {
+    const double d = q.length();
+    const auto k = static_cast<std::size_t>(c);
+    ++summary.count[k];
+    // (q / d) / (d_cm + 1), summed in the world frame and turned into the robot's once per colour.
+    summary.vector[k] += q * (1.0 / (d * (100.0 * d + 1.0)));
+    if (blobs != nullptr) {
+        blobs->push_back({c, d * 100.0, self.toLocalDirection(q * (1.0 / d))});
+    }
+}
 } // namespace
 
 bool OmnidirectionalCamera::hidesWallLed(Vec2 occluder, Vec2 led) {
@@ -62,18 +76,6 @@ bool OmnidirectionalCamera::hidesWallLed(Vec2 occluder, Vec2 led) {
     return t >= kBelowTop && t <= 1.0;
 }
 
-void OmnidirectionalCamera::add(const RobotBody& self, Vec2 q, Colour c, CameraSummary& summary,
-                                std::vector<CameraBlob>* blobs) {
-    const double d = q.length();
-    const auto k = static_cast<std::size_t>(c);
-    ++summary.count[k];
-    // (q / d) / (d_cm + 1), summed in the world frame and turned into the robot's once per colour.
-    summary.vector[k] += q * (1.0 / (d * (100.0 * d + 1.0)));
-    if (blobs != nullptr) {
-        blobs->push_back({c, d * 100.0, self.toLocalDirection(q * (1.0 / d))});
-    }
-}
-
 void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neighbour> near,
                                     std::span<const RobotBody> robots, const Arena& arena,
                                     std::span<const Colour> blockColours, CameraSummary& summary,
@@ -90,7 +92,7 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         for (const Vec2& led : other.ledOffsets) {
             const Vec2 q = n.offset + led;
             if (inSquare(q) && q.squaredLength() >= kMinimum2) {
-                add(self, q, other.led, summary, blobs);
+                addBlob(self, q, other.led, summary, blobs);
             }
         }
     }
@@ -138,7 +140,7 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
                 }
             }
             if (!hidden) {
-                add(self, q, c, summary, blobs);
+                addBlob(self, q, c, summary, blobs);
             }
         }
     }

@@ -67,7 +67,6 @@ public:
     static bool hidesWallLed(Vec2 occluder, Vec2 led);
 
 private:
-    void add(const RobotBody& self, Vec2 q, Colour c, CameraSummary& summary, std::vector<CameraBlob>* blobs);
     std::vector<Vec2> occluders_; // scratch: the neighbours near the wall being looked at
 };
 
