@@ -101,7 +101,7 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
         const int k = static_cast<int>(mission_.subMissions.size());
         std::vector<SimulationJob> jobs;
         std::vector<std::size_t> jobOf(requests.size());
-        std::vector<const RunFeatures*> known(requests.size(), nullptr);
+        std::vector<const RunFeatures*> known(requests.size(), nullptr); // each request's features
         std::map<std::pair<int, std::uint64_t>, std::size_t> simulated;
         for (std::size_t n = 0; n < requests.size(); ++n) {
             const ExperimentRequest& q = requests[n];
@@ -124,8 +124,10 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
         }
         std::vector<double> costs;
         for (std::size_t n = 0; n < requests.size(); ++n) {
-            const RunFeatures& f = known[n] != nullptr ? *known[n] : phi[jobOf[n]];
-            costs.push_back(cost(objective_, f, weights, requests[n].instance));
+            if (known[n] == nullptr) {
+                known[n] = &phi[jobOf[n]];
+            }
+            costs.push_back(cost(objective_, *known[n], weights, requests[n].instance));
         }
         if (objective_ == Objective::ByRank) {
             // Keep this step's simulations for their other sub-missions, and only those: anything older
@@ -134,8 +136,7 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
             for (std::size_t n = 0; n < requests.size(); ++n) {
                 const ExperimentRequest& q = requests[n];
                 if (q.instance % k != k - 1) {
-                    const RunFeatures& f = known[n] != nullptr ? *known[n] : phi[jobOf[n]];
-                    next.try_emplace({q.configurationId, simulationSeed(q.instance, q.seed)}, f);
+                    next.try_emplace({q.configurationId, simulationSeed(q.instance, q.seed)}, *known[n]);
                 }
             }
             twins_ = std::move(next);

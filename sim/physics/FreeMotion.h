@@ -27,12 +27,6 @@ struct FreeMotion {
 
     /// Advances s by `substeps` sub-steps of h seconds towards the commanded velocities.
     void advance(State& s, Vec2 velocity, double angularVelocity, double h, int substeps) const;
-
-    /// The farthest a body can travel in those sub-steps: its speed never exceeds the larger of its
-    /// current and its commanded speed (each sub-step's velocity lies between the two).
-    static double reach(double speed, double commandedSpeed, double duration) {
-        return (speed > commandedSpeed ? speed : commandedSpeed) * duration;
-    }
 };
 
 } // namespace dtf::sim

@@ -101,7 +101,7 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
     const auto& walls = arena.walls();
     for (std::size_t w = 0; w < walls.size(); ++w) {
         const Wall& wall = walls[w];
-        if (wall.signedDistance(self.position) > kHalfRange * 1.41421357 + Arena::kLedInset) {
+        if (wall.signedDistance(self.position) > kLongestSight + Arena::kLedInset) {
             continue;
         }
         const Vec2 along{wall.inwardNormal.y, -wall.inwardNormal.x}; // unit vector from a to b
@@ -113,7 +113,6 @@ void OmnidirectionalCamera::capture(const RobotBody& self, std::span<const Neigh
         }
         // Only robots near this wall's LEDs can hide one: those within the largest reach below of the LED
         // line (offsets from the camera, relative to which the LEDs are taken).
-        constexpr double kLongestSight = kHalfRange * 1.41421357;
         const double maxReach = (1.0 - kBelowTop) * kLongestSight + epuck::kBodyRadius;
         occluders_.clear();
         for (const Neighbour& n : near) {

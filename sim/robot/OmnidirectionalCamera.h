@@ -53,8 +53,10 @@ public:
     /// Half the side of the square seen on the ground: 0.122 tan(70 deg).
     static constexpr double kHalfRange = 0.33519;
     static constexpr double kMinimumDistance = 0.06;
+    /// Half the square's diagonal: the farthest any seen LED can be.
+    static constexpr double kLongestSight = kHalfRange * 1.41421357;
     /// Beyond this centre-to-centre distance no LED of another robot can be seen (the square's corner).
-    static constexpr double kRobotReach = kHalfRange * 1.41421357 + epuck::kLedReach;
+    static constexpr double kRobotReach = kLongestSight + epuck::kLedReach;
 
     /// Sums what `self` sees into summary and, when blobs is not null, appends every blob to it.
     /// `near` must hold every robot within kRobotReach; blockColours the current colour of each block.
