@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 workload=""
 if [ "${1:-}" = "--workload" ]; then
-  workload="${DTF_WORKLOAD:-$PWD/bench/workload/design-workload.json}"
+  workload="${DTF_WORKLOAD:-bench/workload/design-workload.json}"
   shift
 fi
 revision=${1:-HEAD}

@@ -10,6 +10,6 @@ out=bench/results/design-workload.txt
 {
   echo "# machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(date -u +%F)"
   echo "# command: bash bench/workload/run.sh"
-  build/release/bench/dtf_bench_workload
+  build/release/bench/dtf_bench_workload | sed "s|$PWD/||"
 } | tee "$out.tmp"
 mv "$out.tmp" "$out"
