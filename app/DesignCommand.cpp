@@ -65,14 +65,15 @@ int design(const DesignOptions& o) {
             run = std::make_unique<DemonstrationDesign>(DemonstrationDesign::open(o.resume));
         } else {
             if (o.mission.empty() || o.method.empty() || o.out.empty()) {
-                std::cerr << "dtf design: needs --mission FILE, --method mo|2so|mo-rank|manual and --out DIR "
+                std::cerr << "dtf design: needs --mission FILE, --method mo|2so|2so-seq|mo-rank|manual and "
+                             "--out DIR "
                              "(or --resume DIR)\n";
                 return 2;
             }
             const auto method = methodFromKey(o.method);
             if (!method) {
                 std::cerr << "dtf design: --method: unknown method \"" << o.method
-                          << "\" (known: mo, 2so, mo-rank, manual)\n";
+                          << "\" (known: mo, 2so, 2so-seq, mo-rank, manual)\n";
                 return 2;
             }
             const core::Mission mission = core::MissionFile::load(o.mission);
@@ -138,7 +139,9 @@ std::function<int()> addDesignCommand(CLI::App& dtf) {
         "design", "Design control software from a mission's demonstrations (apprenticeship learning with "
                   "Iterated F-race), into a run folder that --resume continues");
     cmd->add_option("--mission", o->mission, "The mission file (dtf-mission JSON)");
-    cmd->add_option("--method", o->method, "mo (DTF-MO), 2so (DTF-2SO), mo-rank (DTF-MO-rank) or manual");
+    cmd->add_option(
+        "--method", o->method,
+        "mo (DTF-MO), 2so (DTF-2SO), 2so-seq (DTF-2SO-seq, ours), mo-rank (DTF-MO-rank) or manual");
     cmd->add_option("--iterations", o->budget.iterations, "Apprenticeship-learning iterations (default 15)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--budget", o->budget.experimentsPerRace,

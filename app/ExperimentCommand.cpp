@@ -54,7 +54,7 @@ int experiment(const ExperimentOptions& o) {
             const auto method = core::methodFromKey(m);
             if (!method) {
                 std::cerr << "dtf experiment: --methods: unknown method \"" << m
-                          << "\" (known: mo, 2so, mo-rank, manual)\n";
+                          << "\" (known: mo, 2so, 2so-seq, mo-rank, manual)\n";
                 return 2;
             }
             preset->methods.push_back(*method);
@@ -135,7 +135,8 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
         ->delimiter(',');
     cmd->add_option("--designs", o->designs, "Designs per mission and method (default: the protocol's)")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--methods", o->methods, "Methods (default mo,2so,manual; also mo-rank)")->delimiter(',');
+    cmd->add_option("--methods", o->methods, "Methods (default mo,2so,manual; also 2so-seq, mo-rank)")
+        ->delimiter(',');
     cmd->add_option("--missions-dir", o->missionsDir,
                     "Where the mission files and baseline/ are (default: the bundled missions)");
     cmd->add_option("--threads", o->threads,

@@ -25,6 +25,12 @@ StartDistribution StartDistribution::fixed(std::vector<Pose> poses) {
     return d;
 }
 
+StartDistribution StartDistribution::continued(std::vector<Pose> poses) {
+    StartDistribution d = fixed(std::move(poses));
+    d.continued_ = true;
+    return d;
+}
+
 StartDistribution StartDistribution::uniformIn(FloorPatch region, double clearance) {
     StartDistribution d;
     d.clearance_ = clearance;
@@ -53,6 +59,9 @@ std::vector<Pose> StartDistribution::draw(const Arena& arena, int count, double 
                                         std::to_string(count) + " robots");
         }
         std::vector<Pose> poses = poses_;
+        if (continued_) {
+            return poses;
+        }
         for (std::size_t i = 0; i < poses_.size(); ++i) {
             // The body must lie inside the arena as drawn; where it reaches into a wall's thickness it
             // starts touching the wall's inner face instead.

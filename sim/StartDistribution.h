@@ -25,7 +25,9 @@ struct Pose {
 /// every robot already placed; at most kAttemptsPerRobot draws per robot. Uniform in a region: the same,
 /// keeping only points inside the region (a disc, polygon or half-plane) as well. Fixed: the given poses,
 /// whose bodies must lie inside the arena as drawn (a body reaching into a wall's thickness is moved in to
-/// touch its inner face).
+/// touch its inner face). Continued: the poses where an earlier simulation left the robots, taken as they
+/// are (robots pressed together or against a wall overlap by a few millimetres there, which the physics
+/// resolves in the first step), for a run that carries on from another.
 class StartDistribution {
 public:
     static constexpr int kAttemptsPerRobot = 1000;
@@ -36,8 +38,11 @@ public:
     static StartDistribution uniform(double clearance = kDefaultClearance);
     static StartDistribution fixed(std::vector<Pose> poses);
     static StartDistribution uniformIn(FloorPatch region, double clearance = kDefaultClearance);
+    static StartDistribution continued(std::vector<Pose> poses);
 
+    /// Fixed or continued: the poses are given.
     bool isFixed() const { return fixed_; }
+    bool isContinued() const { return continued_; }
     const std::vector<Pose>& poses() const { return poses_; }
     const std::optional<FloorPatch>& region() const { return region_; }
     double clearance() const { return clearance_; }
@@ -53,6 +58,7 @@ public:
 
 private:
     bool fixed_ = false;
+    bool continued_ = false;
     double clearance_ = kDefaultClearance;
     std::vector<Pose> poses_;
     std::optional<FloorPatch> region_;

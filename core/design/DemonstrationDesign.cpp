@@ -125,8 +125,17 @@ std::vector<nlohmann::json> DemonstrationDesign::readIterations(const std::strin
 }
 
 Mission DemonstrationDesign::loopMission(int loop) const {
-    return settings_.method == DesignMethod::TwoSo ? mission_.alone(static_cast<std::size_t>(loop - 1))
-                                                   : mission_;
+    if (!designsPerSubMission(settings_.method)) {
+        return mission_;
+    }
+    Mission m = mission_.alone(static_cast<std::size_t>(loop - 1));
+    if (settings_.method == DesignMethod::TwoSoSeq && loop > 1) {
+        // The loop before's controller runs its own sub-mission first; this loop's experiments start where
+        // it leaves the swarm when the walls change, the poses the switch hands this loop's controller.
+        const Mission before = mission_.alone(static_cast<std::size_t>(loop - 2));
+        m.leadIn = LeadIn{leadInController_, before.walls, before.start, before.duration};
+    }
+    return m;
 }
 
 void DemonstrationDesign::record(int loop, const LearningIteration& it) {
@@ -148,7 +157,7 @@ std::vector<LearningIteration> DemonstrationDesign::runLoop(int loop, int loops)
     const Mission mission = loopMission(loop);
     SimulationPool& pool = *using_;
     // The whole mission is in the pool already (run() put it there for the final score).
-    const int missionId = settings_.method == DesignMethod::TwoSo ? pool.addMission(mission) : missionId_;
+    const int missionId = designsPerSubMission(settings_.method) ? pool.addMission(mission) : missionId_;
     std::vector<std::vector<double>> expert;
     for (const SubMission& s : mission.subMissions) {
         expert.push_back(demonstrationMean(mission, s));
@@ -274,7 +283,7 @@ nlohmann::json DemonstrationDesign::run() {
     if (settings_.method == DesignMethod::Manual) {
         return finish(manualBaseline(mission_, settings_.baselineFolder), nlohmann::json::array());
     }
-    const int loops = settings_.method == DesignMethod::TwoSo ? 2 : 1;
+    const int loops = designsPerSubMission(settings_.method) ? 2 : 1;
     try {
         std::vector<LearningIteration> bests;
         nlohmann::json best = nlohmann::json::array();
@@ -282,6 +291,7 @@ nlohmann::json DemonstrationDesign::run() {
             const auto history = runLoop(loop, loops);
             const LearningIteration& b = ApprenticeshipLearning::best(history);
             bests.push_back(b);
+            leadInController_ = b.controller;
             best.push_back(
                 {{"loop", loop}, {"iteration", b.iteration}, {"l2", b.l2}, {"controller", b.controller}});
         }

@@ -104,7 +104,8 @@ private:
     std::size_t persistedAtOpen_ = 0;
     long long used_ = 0;
     double start_ = 0.0;
-    long long runHere_ = 0; ///< experiments run by this process (not replayed), for the time estimate
+    long long runHere_ = 0;        ///< experiments run by this process (not replayed), for the time estimate
+    std::string leadInController_; ///< DTF-2SO-seq: the best controller of the loop before
 };
 
 } // namespace dtf::core

@@ -17,6 +17,7 @@ constexpr std::array kNames{
     Names{DesignMethod::TwoSo, "2so", "DTF-2SO"},
     Names{DesignMethod::MoRank, "mo-rank", "DTF-MO-rank"},
     Names{DesignMethod::Manual, "manual", "manual"},
+    Names{DesignMethod::TwoSoSeq, "2so-seq", "DTF-2SO-seq"},
 };
 } // namespace
 
@@ -38,9 +39,13 @@ std::optional<DesignMethod> methodFromKey(std::string_view key) {
 }
 
 const std::vector<DesignMethod>& allMethods() {
-    static const std::vector<DesignMethod> all{DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::MoRank,
-                                               DesignMethod::Manual};
+    static const std::vector<DesignMethod> all{DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::TwoSoSeq,
+                                               DesignMethod::MoRank, DesignMethod::Manual};
     return all;
+}
+
+bool designsPerSubMission(DesignMethod m) {
+    return m == DesignMethod::TwoSo || m == DesignMethod::TwoSoSeq;
 }
 
 } // namespace dtf::core

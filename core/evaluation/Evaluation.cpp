@@ -3,11 +3,13 @@
 #include "core/evaluation/Evaluation.h"
 
 #include "base/ParallelFor.h"
+#include "core/evaluation/LeadInStarts.h"
 #include "core/features/FeatureMap.h"
 #include "sim/Simulation.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -44,12 +46,12 @@ std::vector<double> demonstrationMean(const Mission& mission, const SubMission& 
 
 std::vector<std::vector<double>> simulateFeatures(const Mission& mission, const sim::Arena& arena,
                                                   const sim::ControllerFactory& controllers,
-                                                  std::uint64_t seed) {
+                                                  std::uint64_t seed, LeadInStarts* leadIn) {
     sim::SimulationSettings s;
     s.robotCount = Mission::kRobots;
     s.steps = mission.steps();
     s.seed = seed;
-    s.start = mission.start;
+    s.start = startOf(mission, seed, leadIn);
     s.captureSteps = mission.endSteps();
     sim::Simulation simulation(arena, s, controllers);
     simulation.run();
@@ -114,9 +116,13 @@ Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& contro
     e.threads = std::clamp(settings.threads > 0 ? settings.threads : cores, 1, settings.runs);
     e.runs.resize(e.seeds.size());
     const sim::Arena arena = mission.arena(); // built once: its floor cache costs as much as a short run
+    std::optional<LeadInStarts> leadIn;
+    if (mission.leadIn) {
+        leadIn.emplace(mission);
+    }
     // Each run writes only its own slot.
     base::parallelFor(e.seeds.size(), e.threads, [&](std::size_t k) {
-        e.runs[k] = simulateFeatures(mission, arena, controllers, e.seeds[k]);
+        e.runs[k] = simulateFeatures(mission, arena, controllers, e.seeds[k], leadIn ? &*leadIn : nullptr);
     });
     score(mission, e);
     return e;

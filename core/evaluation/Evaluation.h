@@ -45,10 +45,14 @@ std::vector<double> demonstrationMean(const Mission& mission, const SubMission& 
 /// The feature vector of one demonstration.
 std::vector<double> demonstrationFeatures(const Mission& mission, const Demonstration& d);
 
+class LeadInStarts;
+
 /// The feature vectors (one per sub-mission) of one simulation of the mission with the given controller.
+/// A mission with a lead-in starts where the lead-in leaves the robots (from `leadIn` when given); the
+/// controllers are used as given (controllerIn() makes the switched controller a lead-in asks for).
 std::vector<std::vector<double>> simulateFeatures(const Mission& mission, const sim::Arena& arena,
                                                   const sim::ControllerFactory& controllers,
-                                                  std::uint64_t seed);
+                                                  std::uint64_t seed, LeadInStarts* leadIn = nullptr);
 
 /// Runs the controller `settings.runs` times on `settings.threads` threads and scores it. The same
 /// seed gives the same result, bit for bit, whatever the number of threads.

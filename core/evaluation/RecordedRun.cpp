@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/evaluation/RecordedRun.h"
 
+#include "core/evaluation/LeadInStarts.h"
+
 namespace dtf::core {
 
 sim::Recording recordRun(const Mission& mission, const ControllerDescription& controller,
@@ -10,9 +12,9 @@ sim::Recording recordRun(const Mission& mission, const ControllerDescription& co
     settings.seed = seed;
     settings.robotCount = Mission::kRobots;
     settings.steps = mission.steps();
-    settings.start = mission.start;
+    settings.start = startOf(mission, seed);
     settings.captureSteps = mission.endSteps();
-    sim::Simulation simulation(mission.arena(), settings, controller.factory());
+    sim::Simulation simulation(mission.arena(), settings, controllerIn(mission, controller).factory());
     sim::RecordingCollector collector;
     simulation.setObserver(&collector);
     simulation.run();

@@ -5,6 +5,7 @@
 #include "base/ParallelFor.h"
 #include "core/control/ControllerFile.h"
 #include "core/evaluation/Evaluation.h"
+#include "core/evaluation/LeadInStarts.h"
 
 #include <stdexcept>
 #include <thread>
@@ -12,16 +13,20 @@
 namespace dtf::core {
 
 RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena,
-                        const ControllerDescription& controller, std::uint64_t seed) {
-    return simulateFeatures(mission, arena, controller.factory(), seed);
+                        const ControllerDescription& controller, std::uint64_t seed, LeadInStarts* leadIn) {
+    return simulateFeatures(mission, arena, controllerIn(mission, controller, leadIn).factory(), seed,
+                            leadIn);
 }
 
 LocalSimulationPool::LocalSimulationPool(int threads)
     : threads_(threads > 0 ? threads : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()))) {
 }
 
+LocalSimulationPool::~LocalSimulationPool() = default;
+
 int LocalSimulationPool::addMission(const Mission& mission) {
-    missions_.push_back({mission, mission.arena()});
+    missions_.push_back(
+        {mission, mission.arena(), mission.leadIn ? std::make_unique<LeadInStarts>(mission) : nullptr});
     return static_cast<int>(missions_.size()) - 1;
 }
 
@@ -38,7 +43,7 @@ std::vector<RunFeatures> LocalSimulationPool::run(const std::vector<SimulationJo
             return;
         }
         const Entry& e = missions_[static_cast<std::size_t>(jobs[i].mission)];
-        out[i] = simulateJob(e.mission, e.arena, jobs[i].controller, jobs[i].seed);
+        out[i] = simulateJob(e.mission, e.arena, jobs[i].controller, jobs[i].seed, e.leadIn.get());
     });
     return out;
 }

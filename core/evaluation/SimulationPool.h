@@ -7,11 +7,14 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <stop_token>
 #include <string>
 #include <vector>
 
 namespace dtf::core {
+
+class LeadInStarts;
 
 /// One simulation to run: a registered mission, a controller and a seed.
 struct SimulationJob {
@@ -42,13 +45,15 @@ public:
 
 /// Runs one simulation of a job's controller on a mission (what every pool does in the end).
 RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena,
-                        const ControllerDescription& controller, std::uint64_t seed);
+                        const ControllerDescription& controller, std::uint64_t seed,
+                        LeadInStarts* leadIn = nullptr);
 
 /// The simulations on threads of this process.
 class LocalSimulationPool final : public SimulationPool {
 public:
     /// threads <= 0: every core.
     explicit LocalSimulationPool(int threads = 0);
+    ~LocalSimulationPool() override;
     int addMission(const Mission& mission) override;
     std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs, std::stop_token stop = {}) override;
     std::string describe() const override;
@@ -57,7 +62,8 @@ public:
 private:
     struct Entry {
         Mission mission;
-        sim::Arena arena; // built once: its floor cache costs as much as a short run
+        sim::Arena arena;                     // built once: its floor cache costs as much as a short run
+        std::unique_ptr<LeadInStarts> leadIn; // the mission's lead-in poses, kept per seed
     };
     int threads_;
     std::deque<Entry> missions_;

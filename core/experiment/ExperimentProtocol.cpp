@@ -5,6 +5,7 @@
 #include "base/AtomicFile.h"
 #include "base/ReadFile.h"
 #include "core/mission/MissionFile.h"
+#include "core/tuning/Statistics.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -217,7 +218,8 @@ std::string ExperimentProtocol::csv(const nlohmann::json& results) {
         s += row + "\n";
         for (const nlohmann::json& it : d["iterations"]) {
             const int loop = it["loop"];
-            const bool twoLoops = d["method"] == "2so";
+            const auto method = methodFromKey(d["method"].get<std::string>());
+            const bool twoLoops = method && designsPerSubMission(*method);
             // Which sub-mission columns this iteration's vectors go in.
             const int first = twoLoops ? loop - 1 : 0;
             std::string dcol[2], tcol[2], wcol[2];
@@ -262,43 +264,107 @@ void ExperimentProtocol::writeResults(const std::string& out) {
 }
 
 std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
-    std::map<std::string, std::map<std::string, std::vector<double>>> l2; // mission -> method -> L2s
+    // mission -> method -> design number -> L2 (designs of one number share their seed across methods)
+    std::map<std::string, std::map<std::string, std::map<long long, double>>> l2;
     std::vector<std::string> missionOrder;
     for (const nlohmann::json& d : results["designs"]) {
         const std::string m = d["mission"];
         if (!l2.count(m)) {
             missionOrder.push_back(m);
         }
-        l2[m][d["method"].get<std::string>()].push_back(d["score"]["l2"].get<double>());
+        l2[m][d["method"].get<std::string>()][d["design"].get<long long>()] = d["score"]["l2"].get<double>();
     }
-    const auto median = [](std::vector<double> v) {
+    const auto median = [](const std::map<long long, double>& byDesign) {
+        std::vector<double> v;
+        for (const auto& [design, x] : byDesign) {
+            v.push_back(x);
+        }
         std::sort(v.begin(), v.end());
         const std::size_t n = v.size();
         return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     };
-    std::string s = "median L2 on fresh seeds (designs)\nmission";
+    // The paired Wilcoxon signed-rank test over the design numbers both methods have.
+    const auto paired = [](const std::map<long long, double>& a, const std::map<long long, double>& b) {
+        std::vector<double> x, y;
+        for (const auto& [design, v] : a) {
+            if (const auto it = b.find(design); it != b.end()) {
+                x.push_back(v);
+                y.push_back(it->second);
+            }
+        }
+        return std::pair{x.size(), x.empty() ? WilcoxonResult{} : wilcoxonPaired(x, y)};
+    };
     const std::vector<DesignMethod>& methods = allMethods();
+    std::vector<DesignMethod> present;
     for (DesignMethod m : methods) {
-        char t[64];
+        for (const std::string& mission : missionOrder) {
+            if (l2[mission].count(std::string(methodKey(m)))) {
+                present.push_back(m);
+                break;
+            }
+        }
+    }
+    std::string s = "median L2 on fresh seeds (designs); lowest: the method of lowest median, and the paired "
+                    "Wilcoxon signed-rank test against the runner-up over the designs of the same seed "
+                    "(significant: p < 0.05; with 5 pairs p cannot go below 0.0625)\nmission";
+    char t[160];
+    for (DesignMethod m : present) {
         std::snprintf(t, sizeof t, " %16s", std::string(methodLabel(m)).c_str());
         s += t;
     }
-    s += "\n";
+    s += "   lowest       runner-up       p (pairs)\n";
+    const auto label = [](const std::string& key) { return std::string(methodLabel(*methodFromKey(key))); };
     for (const std::string& m : missionOrder) {
-        char t[64];
         std::snprintf(t, sizeof t, "%-7s", m.c_str());
         s += t;
-        for (DesignMethod method : methods) {
+        std::vector<std::pair<double, std::string>> ranked;
+        for (DesignMethod method : present) {
             const auto it = l2[m].find(std::string(methodKey(method)));
             if (it == l2[m].end()) {
                 std::snprintf(t, sizeof t, " %16s", "-");
             } else {
-                std::snprintf(t, sizeof t, " %11.3f (%2zu)", median(it->second), it->second.size());
+                const double med = median(it->second);
+                ranked.emplace_back(med, it->first);
+                std::snprintf(t, sizeof t, " %11.3f (%2zu)", med, it->second.size());
             }
+            s += t;
+        }
+        std::sort(ranked.begin(), ranked.end());
+        if (ranked.size() >= 2) {
+            const auto [n, w] = paired(l2[m][ranked[0].second], l2[m][ranked[1].second]);
+            std::snprintf(t, sizeof t, "   %-12s %-12s %6.4f (%zu)%s", label(ranked[0].second).c_str(),
+                          label(ranked[1].second).c_str(), w.pValue, n,
+                          w.pValue < 0.05 ? " significant" : "");
             s += t;
         }
         s += "\n";
     }
+    // How often one method's median is below another's, for the comparisons the paper and issue 19 make.
+    const auto count = [&](DesignMethod a, DesignMethod b) {
+        int wins = 0, both = 0;
+        std::string which;
+        for (const std::string& m : missionOrder) {
+            const auto ia = l2[m].find(std::string(methodKey(a))), ib = l2[m].find(std::string(methodKey(b)));
+            if (ia == l2[m].end() || ib == l2[m].end()) {
+                continue;
+            }
+            ++both;
+            if (median(ia->second) < median(ib->second)) {
+                ++wins;
+                which += (which.empty() ? "" : " ") + m;
+            }
+        }
+        if (both > 0) {
+            std::snprintf(t, sizeof t, "%s below %s: %d of %d missions", std::string(methodLabel(a)).c_str(),
+                          std::string(methodLabel(b)).c_str(), wins, both);
+            s += std::string(t) + (which.empty() ? "" : " (" + which + ")") + "\n";
+        }
+    };
+    for (DesignMethod a : {DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::TwoSoSeq}) {
+        count(a, DesignMethod::Manual);
+    }
+    count(DesignMethod::TwoSoSeq, DesignMethod::TwoSo);
+    count(DesignMethod::TwoSoSeq, DesignMethod::Mo);
     return s;
 }
 

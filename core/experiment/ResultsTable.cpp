@@ -160,7 +160,7 @@ std::vector<std::string> ResultsTable::missions() const {
 
 std::vector<DesignMethod> ResultsTable::methods() const {
     std::vector<DesignMethod> out;
-    for (auto m : {DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::MoRank, DesignMethod::Manual}) {
+    for (DesignMethod m : allMethods()) {
         if (std::any_of(designs_.begin(), designs_.end(),
                         [m](const DesignRecord& d) { return d.method == m; })) {
             out.push_back(m);

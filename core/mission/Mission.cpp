@@ -50,6 +50,20 @@ Mission Mission::alone(std::size_t k) const {
     return m;
 }
 
+Mission Mission::leadInMission() const {
+    if (!leadIn) {
+        throw std::logic_error("mission " + name + " has no lead-in");
+    }
+    Mission m;
+    m.name = name + "/lead-in";
+    m.arenaKind = arenaKind;
+    m.floor = floor;
+    m.walls = leadIn->walls;
+    m.start = leadIn->start;
+    m.duration = leadIn->duration;
+    return m;
+}
+
 Mission Mission::paperTemplate() {
     Mission m;
     const sim::Arena paper = sim::Arena::paperHexagon();

@@ -5,6 +5,7 @@
 #include "sim/StartDistribution.h"
 #include "sim/arena/Arena.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,18 @@ struct SubMission {
     std::vector<Demonstration> demonstrations;
 };
 
+/// What comes before a mission when it is the second half of a switched controller (DTF-2SO-seq's second
+/// loop, docs/model.md, "Design methods"): the first controller runs its own stretch (the mission's floor
+/// with the lead-in's walls, start and length) and the mission begins from the poses it leaves; there each
+/// robot keeps running that controller until its switch fires (its camera sees a blue block), and the
+/// mission's controller after. So the mission's controller is judged as the switch will hand it the swarm.
+struct LeadIn {
+    std::string controller;                      ///< the FSM string of the machine that runs it
+    std::vector<sim::WallSchedule::Event> walls; ///< the wall colours during the lead-in
+    sim::StartDistribution start;                ///< where the lead-in starts
+    double duration = 0.0;                       ///< seconds
+};
+
 /// A mission as the user specified it: the arena (floor patches and wall colours), where the robots start,
 /// how long it lasts, and its sub-missions in order. Read and written by MissionFile.
 struct Mission {
@@ -38,6 +51,8 @@ struct Mission {
     double duration = 120.0;                     ///< seconds
     std::vector<SubMission> subMissions;
     std::string source; ///< free text: where the demonstrations come from
+    /// When set, each run starts where a run of the lead-in ends, and `start` is not used.
+    std::optional<LeadIn> leadIn;
 
     /// The simulated arena: the hexagon with this mission's floor and wall colours.
     sim::Arena arena() const;
@@ -49,6 +64,10 @@ struct Mission {
     /// before (or 0) to its own end, with the walls as they are over that stretch (times shifted to start at
     /// 0), a fresh start and only its own demonstrations.
     Mission alone(std::size_t k) const;
+
+    /// The lead-in as a mission of its own (this floor, the lead-in's walls, start and length, no
+    /// sub-missions). Throws std::logic_error when there is no lead-in.
+    Mission leadInMission() const;
 
     /// The paper's arena and schedule, with no sub-missions yet (a template for the shipped missions).
     static Mission paperTemplate();

@@ -134,6 +134,95 @@ Colour colourOf(const Field& f) {
     f.fail("must be a colour: off, green, blue, red, yellow, magenta or cyan, not \"" + s + "\"");
 }
 
+/// A wall schedule: a list of {from, colour, blocks}.
+std::vector<sim::WallSchedule::Event> wallsOf(const Field& walls) {
+    const int blocks =
+        static_cast<int>(sim::Arena::paperHexagonVertices().size()) * sim::Arena::kPaperBlocksPerWall;
+    std::vector<sim::WallSchedule::Event> out;
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        const Field e = walls[i];
+        const double from = e["from"].numberIn(0.0, 1e6, "[0, 1e6] seconds");
+        const Colour c = colourOf(e["colour"]);
+        const Field b = e["blocks"];
+        if (b.raw().is_string()) {
+            if (b.string() != "all") {
+                b.fail("must be \"all\" or a list of block indices 0.." + std::to_string(blocks - 1));
+            }
+            out.push_back({from, sim::WallSchedule::kAllBlocks, c});
+        } else {
+            for (std::size_t k = 0; k < b.size(); ++k) {
+                out.push_back({from, b[k].integerIn(0, blocks - 1), c});
+            }
+        }
+    }
+    return out;
+}
+
+json wallsJson(const std::vector<sim::WallSchedule::Event>& events) {
+    json walls = json::array();
+    for (const sim::WallSchedule::Event& e : events) {
+        json w = {{"from", e.time}, {"colour", std::string(sim::colourName(e.colour))}};
+        if (e.block == sim::WallSchedule::kAllBlocks) {
+            w["blocks"] = "all";
+        } else {
+            w["blocks"] = json::array({e.block});
+        }
+        walls.push_back(w);
+    }
+    return walls;
+}
+
+/// A start: uniform, uniform in a region, or fixed poses (checked against the arena and each other).
+sim::StartDistribution startOf(const Field& start, const sim::Arena& world) {
+    const std::string kind = start["kind"].string();
+    if (kind == "uniform") {
+        return sim::StartDistribution::uniform();
+    }
+    if (kind == "region") {
+        return sim::StartDistribution::uniformIn(patchOf(start["region"], false));
+    }
+    if (kind != "fixed") {
+        start["kind"].fail("must be \"uniform\", \"region\" or \"fixed\", not \"" + kind + "\"");
+    }
+    const Field poses = start["poses"];
+    if (poses.size() != Mission::kRobots) {
+        poses.fail("must hold " + std::to_string(Mission::kRobots) + " poses, not " +
+                   std::to_string(poses.size()));
+    }
+    std::vector<sim::Pose> list;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const Field p = poses[i];
+        if (p.size() != 3) {
+            p.fail("must be [x, y, heading]");
+        }
+        const sim::Pose pose{{p[0].number(), p[1].number()}, p[2].number()};
+        if (world.signedDistanceToOutline(pose.position) < sim::epuck::kBodyRadius) {
+            p.fail("the robot is not inside the arena");
+        }
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            if ((list[k].position - pose.position).length() < 2.0 * sim::epuck::kBodyRadius) {
+                p.fail("overlaps the robot of pose " + std::to_string(k));
+            }
+        }
+        list.push_back(pose);
+    }
+    return sim::StartDistribution::fixed(list);
+}
+
+json startJson(const sim::StartDistribution& start) {
+    if (start.isFixed()) {
+        json poses = json::array();
+        for (const sim::Pose& p : start.poses()) {
+            poses.push_back({p.position.x, p.position.y, p.heading});
+        }
+        return {{"kind", "fixed"}, {"poses", poses}};
+    }
+    if (start.region()) {
+        return {{"kind", "region"}, {"region", patchJson(*start.region(), false)}};
+    }
+    return {{"kind", "uniform"}};
+}
+
 } // namespace
 
 Mission MissionFile::fromJson(const json& j, const std::string& source) {
@@ -160,8 +249,6 @@ Mission MissionFile::read(const json& j, const std::string& source) {
     if (m.arenaKind != "paper-hexagon") {
         arena["kind"].fail("only \"paper-hexagon\" is known, not \"" + m.arenaKind + "\"");
     }
-    const int blocks =
-        static_cast<int>(sim::Arena::paperHexagonVertices().size()) * sim::Arena::kPaperBlocksPerWall;
     if (arena.has("floor")) {
         const Field floor = arena["floor"];
         for (std::size_t i = 0; i < floor.size(); ++i) {
@@ -169,62 +256,30 @@ Mission MissionFile::read(const json& j, const std::string& source) {
         }
     }
     if (arena.has("walls")) {
-        const Field walls = arena["walls"];
-        for (std::size_t i = 0; i < walls.size(); ++i) {
-            const Field e = walls[i];
-            const double from = e["from"].numberIn(0.0, 1e6, "[0, 1e6] seconds");
-            const Colour c = colourOf(e["colour"]);
-            const Field b = e["blocks"];
-            if (b.raw().is_string()) {
-                if (b.string() != "all") {
-                    b.fail("must be \"all\" or a list of block indices 0.." + std::to_string(blocks - 1));
-                }
-                m.walls.push_back({from, sim::WallSchedule::kAllBlocks, c});
-            } else {
-                for (std::size_t k = 0; k < b.size(); ++k) {
-                    m.walls.push_back({from, b[k].integerIn(0, blocks - 1), c});
-                }
-            }
-        }
+        m.walls = wallsOf(arena["walls"]);
     }
 
     // Duration, then start (fixed poses are checked against the arena).
     m.duration = root["duration"].numberIn(0.1, 1e5, "[0.1, 100000] seconds");
     const sim::Arena world = m.arena();
     if (root.has("start")) {
-        const Field start = root["start"];
-        const std::string kind = start["kind"].string();
-        if (kind == "uniform") {
-            m.start = sim::StartDistribution::uniform();
-        } else if (kind == "region") {
-            m.start = sim::StartDistribution::uniformIn(patchOf(start["region"], false));
-        } else if (kind == "fixed") {
-            const Field poses = start["poses"];
-            if (poses.size() != Mission::kRobots) {
-                poses.fail("must hold " + std::to_string(Mission::kRobots) + " poses, not " +
-                           std::to_string(poses.size()));
-            }
-            std::vector<sim::Pose> list;
-            for (std::size_t i = 0; i < poses.size(); ++i) {
-                const Field p = poses[i];
-                if (p.size() != 3) {
-                    p.fail("must be [x, y, heading]");
-                }
-                const sim::Pose pose{{p[0].number(), p[1].number()}, p[2].number()};
-                if (world.signedDistanceToOutline(pose.position) < sim::epuck::kBodyRadius) {
-                    p.fail("the robot is not inside the arena");
-                }
-                for (std::size_t k = 0; k < list.size(); ++k) {
-                    if ((list[k].position - pose.position).length() < 2.0 * sim::epuck::kBodyRadius) {
-                        p.fail("overlaps the robot of pose " + std::to_string(k));
-                    }
-                }
-                list.push_back(pose);
-            }
-            m.start = sim::StartDistribution::fixed(list);
-        } else {
-            start["kind"].fail("must be \"uniform\", \"region\" or \"fixed\", not \"" + kind + "\"");
+        m.start = startOf(root["start"], world);
+    }
+    // A lead-in (written by DTF-2SO-seq for its second loop): its controller is checked where it is run.
+    if (root.has("leadIn")) {
+        const Field f = root["leadIn"];
+        LeadIn in;
+        in.controller = f["controller"].string();
+        in.duration = f["duration"].numberIn(0.1, 1e5, "[0.1, 100000] seconds");
+        if (f.has("walls")) {
+            in.walls = wallsOf(f["walls"]);
         }
+        Mission leadInMission = m;
+        leadInMission.walls = in.walls;
+        if (f.has("start")) {
+            in.start = startOf(f["start"], leadInMission.arena());
+        }
+        m.leadIn = std::move(in);
     }
 
     // Sub-missions.
@@ -330,29 +385,16 @@ json MissionFile::toJson(const Mission& m) {
     for (const FloorPatch& p : m.floor) {
         floor.push_back(patchJson(p, true));
     }
-    json walls = json::array();
-    for (const sim::WallSchedule::Event& e : m.walls) {
-        json w = {{"from", e.time}, {"colour", std::string(sim::colourName(e.colour))}};
-        if (e.block == sim::WallSchedule::kAllBlocks) {
-            w["blocks"] = "all";
-        } else {
-            w["blocks"] = json::array({e.block});
-        }
-        walls.push_back(w);
-    }
+    const json walls = wallsJson(m.walls);
     j["arena"] = {{"kind", m.arenaKind}, {"floor", floor}, {"walls", walls}};
-    if (m.start.isFixed()) {
-        json poses = json::array();
-        for (const sim::Pose& p : m.start.poses()) {
-            poses.push_back({p.position.x, p.position.y, p.heading});
-        }
-        j["start"] = {{"kind", "fixed"}, {"poses", poses}};
-    } else if (m.start.region()) {
-        j["start"] = {{"kind", "region"}, {"region", patchJson(*m.start.region(), false)}};
-    } else {
-        j["start"] = {{"kind", "uniform"}};
-    }
+    j["start"] = startJson(m.start);
     j["duration"] = m.duration;
+    if (m.leadIn) {
+        j["leadIn"] = {{"controller", m.leadIn->controller},
+                       {"duration", m.leadIn->duration},
+                       {"walls", wallsJson(m.leadIn->walls)},
+                       {"start", startJson(m.leadIn->start)}};
+    }
     json subs = json::array();
     for (const SubMission& s : m.subMissions) {
         json demos = json::array();

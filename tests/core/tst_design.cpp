@@ -10,9 +10,12 @@
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/ManualBaseline.h"
 #include "core/design/RaceDesigner.h"
+#include "core/evaluation/Evaluation.h"
+#include "core/evaluation/LeadInStarts.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
 #include "core/tuning/ExperimentLog.h"
+#include "sim/Simulation.h"
 #include "tests/ShippedMissions.h"
 
 #include <QTemporaryDir>
@@ -67,10 +70,14 @@ private slots:
     void occupiedFolderIsNotOverwritten();
     void sameSeedSameDesignOnOneOrTwoThreads_data();
     void sameSeedSameDesignOnOneOrTwoThreads();
+    void stoppedInSecondIterationResumesToSameResult_data();
     void stoppedInSecondIterationResumesToSameResult();
     void manualBaselineIsTheShippedMachines();
     void rankPairsShareOneSimulation();
+    void leadInStartsWhereItsControllerLeavesTheSwarm();
+    void sequentialSecondLoopSeesTheFirstLoopsSwarm();
     void protocolSkipsWhatIsDoneAndWritesResults();
+    void medianTableNamesTheLowestAndItsSignificance();
 };
 
 void TestDesign::subMissionAlone() {
@@ -217,10 +224,101 @@ void TestDesign::rankPairsShareOneSimulation() {
     }
 }
 
+void TestDesign::leadInStartsWhereItsControllerLeavesTheSwarm() {
+    // A mission with a lead-in starts each run where a run of the lead-in's controller leaves the robots
+    // (simulated once per seed, from a seed of its own), and hands each robot to the designed machine when
+    // its camera sees blue.
+    const core::Mission de = shortDE();
+    const std::string first = "--nstates 1 --s0 0 --rwm0 50"; // exploration
+    const std::string second = "--nstates 1 --s0 1";          // stop
+    core::Mission m = de.alone(1);
+    const core::Mission before = de.alone(0);
+    m.leadIn = core::LeadIn{first, before.walls, before.start, before.duration};
+    // The mission file keeps it (it reaches MPI workers that way).
+    const core::Mission back = core::MissionFile::parse(core::MissionFile::toJson(m).dump(), "test");
+    QVERIFY(back.leadIn.has_value());
+    QCOMPARE(back.leadIn->controller, first);
+    QCOMPARE(back.leadIn->duration, before.duration);
+    QCOMPARE(back.leadIn->walls.size(), before.walls.size());
+    QCOMPARE(core::MissionFile::toJson(back).dump(), core::MissionFile::toJson(m).dump());
+
+    core::LeadInStarts starts(m);
+    const std::uint64_t seed = 12345;
+    const std::vector<sim::Pose> poses = starts.poses(seed);
+    QCOMPARE(starts.poses(seed), poses);
+    QCOMPARE(starts.simulated(), 1LL);
+    {
+        // The same as simulating the lead-in as a mission of its own.
+        const core::Mission in = m.leadInMission();
+        sim::SimulationSettings ss;
+        ss.robotCount = core::Mission::kRobots;
+        ss.steps = in.steps();
+        ss.seed = core::LeadInStarts::leadInSeed(seed);
+        ss.start = in.start;
+        core::ControllerDescription c;
+        c.first = core::parseFsmString(first);
+        sim::Simulation alone(in.arena(), ss, c.factory());
+        alone.run();
+        QCOMPARE(alone.poses(), poses);
+        // Six seconds of exploration move the swarm off its start: these are not the lead-in's start poses.
+        sim::Simulation still(in.arena(), ss, c.factory());
+        QVERIFY(still.poses() != poses);
+    }
+    // The run: the lead-in's machine, switched to the designed one; the same features through a pool.
+    core::ControllerDescription designed;
+    designed.first = core::parseFsmString(second);
+    const core::ControllerDescription runs = core::controllerIn(m, designed, &starts);
+    QVERIFY(runs.switched());
+    QCOMPARE(core::formatFsmString(runs.first), core::formatFsmString(core::parseFsmString(first)));
+    QCOMPARE(core::formatFsmString(*runs.second), core::formatFsmString(designed.first));
+    const sim::Arena arena = m.arena();
+    const core::RunFeatures direct = core::simulateFeatures(
+        m, arena, runs.factory(), seed, &starts); // start from the kept poses, switched controller
+    core::LocalSimulationPool pool(2);
+    const int id = pool.addMission(m);
+    const std::vector<core::RunFeatures> pooled = pool.run({{id, designed, seed}, {id, designed, seed + 1}});
+    QVERIFY(pooled[0] == direct);
+    QVERIFY(pooled[1] != direct);
+    // A designed controller that is itself switched cannot follow a lead-in.
+    core::ControllerDescription both = designed;
+    both.second = designed.first;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::controllerIn(m, both));
+}
+
+void TestDesign::sequentialSecondLoopSeesTheFirstLoopsSwarm() {
+    // DTF-2SO-seq is DTF-2SO with the second loop's experiments started where the first loop's best
+    // controller leaves the swarm: the first loops are the same to the bit, the second ones are not, and
+    // both join their bests with the switch.
+    QTemporaryDir tmp;
+    const core::Mission m = shortDE();
+    const std::string a = tmp.path().toStdString() + "/2so", b = tmp.path().toStdString() + "/seq";
+    const nlohmann::json ra = runIn(a, tiny(DesignMethod::TwoSo), m, 2);
+    const nlohmann::json rb = runIn(b, tiny(DesignMethod::TwoSoSeq), m, 2);
+    const auto la = DemonstrationDesign::readIterations(a), lb = DemonstrationDesign::readIterations(b);
+    QCOMPARE(la.size(), lb.size());
+    for (std::size_t i = 0; i < la.size(); ++i) {
+        if (la[i]["loop"] == 1) {
+            QVERIFY(la[i] == lb[i]);
+        } else if (la[i]["iteration"] == 0) {
+            // The same initial machine, judged from other starts.
+            QVERIFY(la[i]["controller"] == lb[i]["controller"]);
+            QVERIFY(la[i]["mu"] != lb[i]["mu"]);
+        }
+    }
+    QVERIFY(ra["best"][0] == rb["best"][0]);
+    QCOMPARE(rb["method"].get<std::string>(), std::string("2so-seq"));
+    QCOMPARE(rb["methodLabel"].get<std::string>(), std::string("DTF-2SO-seq"));
+    const core::ControllerDescription c = core::ControllerDescription::load(b + "/controller.json");
+    QVERIFY(c.switched());
+    QCOMPARE(core::formatFsmString(*c.second),
+             core::formatFsmString(core::parseFsmString(rb["best"][1]["controller"].get<std::string>())));
+}
+
 void TestDesign::sameSeedSameDesignOnOneOrTwoThreads_data() {
     QTest::addColumn<QString>("method");
     QTest::newRow("DTF-MO") << "mo";
     QTest::newRow("DTF-2SO") << "2so";
+    QTest::newRow("DTF-2SO-seq") << "2so-seq";
     QTest::newRow("DTF-MO-rank") << "mo-rank";
 }
 
@@ -242,7 +340,7 @@ void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
     // Every loop has its iterations 0..2, each learned iteration with one w per sub-mission it designs
     // for, w changing from iteration to iteration; the result is the iteration of smallest L2.
     const auto lines = DemonstrationDesign::readIterations(one);
-    const int loops = s.method == DesignMethod::TwoSo ? 2 : 1;
+    const int loops = designsPerSubMission(s.method) ? 2 : 1;
     QCOMPARE(static_cast<int>(lines.size()), loops * (s.budget.iterations + 1));
     QCOMPARE(static_cast<int>(r1["best"].size()), loops);
     for (int loop = 1; loop <= loops; ++loop) {
@@ -255,7 +353,22 @@ void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
         QCOMPARE(static_cast<int>(its.size()), s.budget.iterations + 1);
         QVERIFY(its[0]["weights"].empty());
         QCOMPARE(its[1]["weights"].size(), std::size_t(loops == 2 ? 1 : 2));
-        QVERIFY(its[1]["weights"] != its[2]["weights"]);
+        // Each iteration's w comes from all the mu so far: a new mu changes w unless it lies beyond the
+        // margin of the w before (not a support vector), and then the margin stays too.
+        if (its[1]["weights"] == its[2]["weights"]) {
+            QVERIFY(its[2]["margins"] == its[1]["margins"]);
+            for (std::size_t k = 0; k < its[1]["weights"].size(); ++k) {
+                const std::size_t sub = loops == 2 ? static_cast<std::size_t>(loop - 1) : k;
+                const std::vector<double> expert = demonstrationMean(m, m.subMissions[sub]);
+                const auto w = its[1]["weights"][k].get<std::vector<double>>();
+                const auto mu = its[1]["mu"][k].get<std::vector<double>>();
+                double slack = 0.0;
+                for (std::size_t i = 0; i < w.size(); ++i) {
+                    slack += w[i] * (expert[i] - mu[i]);
+                }
+                QVERIFY2(slack >= its[1]["margins"][k].get<double>() - 1e-9, method.toStdString().c_str());
+            }
+        }
         std::size_t best = 0;
         for (std::size_t i = 0; i < its.size(); ++i) {
             if (its[i]["l2"].get<double>() < its[best]["l2"].get<double>()) {
@@ -279,10 +392,20 @@ void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
     QVERIFY(r3["score"] != r1["score"]);
 }
 
+void TestDesign::stoppedInSecondIterationResumesToSameResult_data() {
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<int>("loop"); // the loop in whose second iteration the run is stopped
+    QTest::newRow("DTF-2SO, first loop") << "2so" << 1;
+    // The second loop's lead-in is the first loop's best controller: it must come back from the replay.
+    QTest::newRow("DTF-2SO-seq, second loop") << "2so-seq" << 2;
+}
+
 void TestDesign::stoppedInSecondIterationResumesToSameResult() {
+    QFETCH(QString, method);
+    QFETCH(int, loop);
     QTemporaryDir tmp;
     const core::Mission m = shortDE();
-    const DesignSettings s = tiny(DesignMethod::TwoSo);
+    const DesignSettings s = tiny(*methodFromKey(method.toStdString()));
     const std::string whole = tmp.path().toStdString() + "/whole", cut = tmp.path().toStdString() + "/cut";
     runIn(whole, s, m, 2);
 
@@ -291,17 +414,19 @@ void TestDesign::stoppedInSecondIterationResumesToSameResult() {
         DemonstrationDesign d = DemonstrationDesign::create(cut, s, m);
         d.setThreads(2);
         d.setStopToken(stop.get_token());
-        // Stop in the middle of the second iteration's race of the first loop.
+        // Stop in the middle of the second iteration's race of the loop.
         d.onProgress([&](const DesignProgress& p) {
-            if (p.loop == 1 && p.iteration == 2 && p.race.used >= 10) {
+            if (p.loop == loop && p.iteration == 2 && p.race.used >= 10) {
                 stop.request_stop();
             }
         });
         QVERIFY(d.run().is_null());
     }
     QVERIFY(!fs::exists(cut + "/result.json"));
-    QCOMPARE(DemonstrationDesign::readIterations(cut).size(), std::size_t{2}); // iterations 0 and 1
-    QVERIFY(fs::exists(cut + "/races/loop-1-iteration-2.jsonl.checkpoint"));
+    // Iterations 0 and 1 of the loop, after the loops before it whole.
+    const std::size_t lines = static_cast<std::size_t>((loop - 1) * (s.budget.iterations + 1) + 2);
+    QCOMPARE(DemonstrationDesign::readIterations(cut).size(), lines);
+    QVERIFY(fs::exists(cut + "/races/loop-" + std::to_string(loop) + "-iteration-2.jsonl.checkpoint"));
     {
         DemonstrationDesign d = DemonstrationDesign::open(cut);
         d.setThreads(1);
@@ -377,6 +502,43 @@ void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {
     // Other settings in the same folder are refused.
     p.budget.experimentsPerRace = 80;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::ExperimentProtocol(p, missions, out));
+}
+
+void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
+    // Six designs per method on two missions. On XY DTF-2SO-seq is below DTF-2SO in every pair: the exact
+    // two-sided p of 6 pairs all one way is 2 / 2^6. On YX its median is lower too, but the pairs differ
+    // by alternating signs: not significant.
+    nlohmann::json r;
+    r["designs"] = nlohmann::json::array();
+    const auto add = [&](const std::string& mission, const std::string& method, int design, double l2) {
+        r["designs"].push_back(
+            {{"mission", mission}, {"method", method}, {"design", design}, {"score", {{"l2", l2}}}});
+    };
+    for (int n = 1; n <= 6; ++n) {
+        add("XY", "2so", n, 1.0 + 0.1 * n);
+        add("XY", "2so-seq", n, 0.4 + 0.11 * n); // below by 0.6 - 0.01 n: no ties
+        add("XY", "manual", n, 2.0);
+        add("YX", "2so", n, 1.0);
+        add("YX", "2so-seq", n, 1.0 + (n % 2 ? 0.01 * n : -0.01 * n));
+        add("YX", "manual", n, 3.0);
+    }
+    const std::string table = core::ExperimentProtocol::medianTable(r);
+    const auto line = [&](const std::string& start) {
+        const std::size_t at = table.find("\n" + start);
+        return at == std::string::npos ? std::string()
+                                       : table.substr(at + 1, table.find('\n', at + 1) - at - 1);
+    };
+    const std::string xy = line("XY"), yx = line("YX");
+    QVERIFY2(xy.find("DTF-2SO-seq  DTF-2SO") != std::string::npos, table.c_str());
+    QVERIFY2(xy.find(" 0.031") != std::string::npos && xy.find("(6) significant") != std::string::npos,
+             table.c_str());
+    QVERIFY2(yx.find("DTF-2SO-seq  DTF-2SO") != std::string::npos &&
+                 yx.find("significant") == std::string::npos,
+             table.c_str());
+    QVERIFY2(table.find("DTF-2SO-seq below DTF-2SO: 2 of 2 missions (XY YX)") != std::string::npos,
+             table.c_str());
+    QVERIFY2(table.find("DTF-2SO below manual: 2 of 2 missions (XY YX)") != std::string::npos, table.c_str());
+    QVERIFY2(table.find("DTF-MO below") == std::string::npos, table.c_str()); // no DTF-MO designs
 }
 
 QTEST_GUILESS_MAIN(TestDesign)

@@ -28,6 +28,8 @@ QColor methodColour(DesignMethod m) {
         return QColor(44, 160, 44);
     case DesignMethod::Manual:
         return QColor(127, 127, 127);
+    case DesignMethod::TwoSoSeq:
+        return QColor(214, 39, 40);
     }
     return Qt::black;
 }
@@ -42,6 +44,8 @@ QCPScatterStyle::ScatterShape methodMarker(DesignMethod m) {
         return QCPScatterStyle::ssDiamond;
     case DesignMethod::Manual:
         return QCPScatterStyle::ssSquare;
+    case DesignMethod::TwoSoSeq:
+        return QCPScatterStyle::ssStar;
     }
     return QCPScatterStyle::ssDisc;
 }

@@ -30,8 +30,7 @@ QSpinBox* spin(int lo, int hi, int value, const QString& tip) {
 } // namespace
 
 DesignSettingsForm::DesignSettingsForm(QWidget* parent) : QWidget(parent), method_(new QComboBox) {
-    for (DesignMethod m :
-         {DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::MoRank, DesignMethod::Manual}) {
+    for (DesignMethod m : core::allMethods()) {
         method_->addItem(QString::fromUtf8(core::methodLabel(m).data()), static_cast<int>(m));
     }
     iterations_ = spin(1, 100, 15, tr("Apprenticeship-learning iterations, each one Iterated F-race"));
