@@ -24,6 +24,7 @@ struct ExperimentOptions {
     int threads = 0;
     std::string out;
     bool quiet = false;
+    bool report = false;
 };
 
 /// The bundled missions: missions/ in the working folder (a checkout), else the source tree's.
@@ -67,6 +68,13 @@ int experiment(const ExperimentOptions& o) {
     } catch (const std::invalid_argument& e) {
         std::cerr << "dtf experiment: " << e.what() << "\n";
         return 2;
+    }
+    if (o.report) { // what is finished so far; a run still working on the folder goes on undisturbed
+        const nlohmann::json results = ExperimentProtocol::collect(o.out);
+        std::cout << ExperimentProtocol::medianTable(results);
+        std::cout << "# " << results["designs"].size() << " of " << protocol->entries().size()
+                  << " designs done\n";
+        return 0;
     }
     protocol->setThreads(o.threads);
     if (Cluster* c = Cluster::current()) {
@@ -143,6 +151,8 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
                     "Simulations at a time (default: every core); under mpirun, per worker rank")
         ->check(CLI::Range(1, 4096));
     cmd->add_option("--out", o->out, "The experiment folder (created; rerun to continue)")->required();
+    cmd->add_flag("--report", o->report,
+                  "Print the median table of the designs finished so far and exit, running nothing");
     cmd->add_flag("--quiet", o->quiet, "No progress on standard error");
     return [o]() -> int { return experiment(*o); };
 }

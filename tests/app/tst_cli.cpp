@@ -117,6 +117,7 @@ private slots:
     void designKilledInSecondIterationResumes();
     void experimentSmokeOnOneMission();
 #ifdef DTF_MPIRUN
+    void mpiDesignIsIdenticalToLocal_data();
     void mpiDesignIsIdenticalToLocal();
     void mpiWorkerKilledStopsTheRunAndItResumes();
 #endif
@@ -905,6 +906,13 @@ void TestCli::experimentSmokeOnOneMission() {
     const Run b = runDtf(args);
     QVERIFY2(b.exitCode == 0 && !b.err.contains(QStringLiteral("# design")), qPrintable(describe(b)));
     QCOMPARE(readAll(out + QStringLiteral("/results.csv")), csv);
+    // --report prints the same table and runs nothing.
+    const Run report = runDtf(QStringList(args) << QStringLiteral("--report"));
+    QVERIFY2(report.exitCode == 0 && report.err.isEmpty(), qPrintable(describe(report)));
+    const QString table = a.out.left(a.out.lastIndexOf(QStringLiteral("# 3 of 3")));
+    QVERIFY2(!table.isEmpty() && report.out.startsWith(table) &&
+                 report.out.contains(QStringLiteral("# 3 of 3 designs done")),
+             qPrintable(report.out + "\n---\n" + a.out));
     const Run c =
         runDtf({QStringLiteral("experiment"), QStringLiteral("--protocol"), QStringLiteral("quick"),
                 QStringLiteral("--missions"), QStringLiteral("DE"), QStringLiteral("--missions-dir"),
@@ -973,13 +981,21 @@ qint64 rankPid(qint64 mpirun, int rank) {
 }
 } // namespace
 
+void TestCli::mpiDesignIsIdenticalToLocal_data() {
+    QTest::addColumn<QString>("method");
+    QTest::newRow("DTF-2SO") << QStringLiteral("2so");
+    // The second loop's mission has a lead-in: the workers get it with the mission file.
+    QTest::newRow("DTF-2SO-seq") << QStringLiteral("2so-seq");
+}
+
 void TestCli::mpiDesignIsIdenticalToLocal() {
+    QFETCH(QString, method);
     QTemporaryDir dir;
     const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
     writeShortDE(mission);
     const QString local = dir.filePath(QStringLiteral("local")),
                   cluster = dir.filePath(QStringLiteral("mpi"));
-    QStringList arguments = tinyDesign(mission, QStringLiteral("2so"), local);
+    QStringList arguments = tinyDesign(mission, method, local);
     const Run a = runDtf(arguments);
     QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
     arguments.last() = cluster;
