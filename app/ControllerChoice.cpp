@@ -40,9 +40,9 @@ sim::ControllerFactory ControllerChoice::factory(const core::Mission* mission,
     if (!baseline || mission == nullptr) {
         throw std::invalid_argument("no controller given: use --fsm, --controller or --baseline");
     }
-    // missions/AB.json -> missions/baseline/A.json and B.json, joined by the switch.
+    // missions/AB.json -> missions/baseline/A.json and B.json (else the bundled ones), joined by the switch.
     try {
-        return core::manualBaseline(*mission, core::defaultBaselineFolder(missionPath)).factory();
+        return core::manualBaseline(*mission, core::baselineFolderFor(*mission, missionPath)).factory();
     } catch (const core::ControllerFileError& e) {
         throw std::invalid_argument(std::string("--baseline: ") + e.what());
     }

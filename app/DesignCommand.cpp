@@ -115,6 +115,10 @@ int design(const DesignOptions& o) {
         progress.done();
         std::cerr << "dtf design: " << e.what() << "\n";
         return 2;
+    } catch (const RunFolderError& e) { // another process works on the folder
+        progress.done();
+        std::cerr << "dtf design: " << e.what() << "\n";
+        return 2;
     } catch (const std::runtime_error& e) {
         progress.done();
         std::cerr << "dtf design: " << e.what() << "; what is done is in " << folder

@@ -39,6 +39,8 @@ add_library(dtf_core STATIC
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Boost 1.74 REQUIRED) # header-only Boost.Math: the distributions of the race's tests
 target_link_libraries(dtf_core PUBLIC dtf_base dtf_sim)
+# The hand-made machines shipped with the program (ManualBaseline: missions saved elsewhere find them here).
+target_compile_definitions(dtf_core PRIVATE DTF_BUNDLED_BASELINE="${PROJECT_SOURCE_DIR}/missions/baseline")
 # libsvm has no CMake package in Debian: the library and its header, found directly.
 find_library(LIBSVM svm REQUIRED)
 find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)

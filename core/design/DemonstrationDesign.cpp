@@ -3,6 +3,7 @@
 #include "core/design/DemonstrationDesign.h"
 
 #include "base/AtomicFile.h"
+#include "base/FolderLock.h"
 #include "base/JsonFile.h"
 #include "core/Version.h"
 #include "core/control/FsmString.h"
@@ -16,6 +17,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace dtf::core {
 
@@ -61,6 +63,15 @@ std::string DemonstrationDesign::path(const std::string& name) const {
 DemonstrationDesign DemonstrationDesign::create(const std::string& folder, const DesignSettings& settings,
                                                 const Mission& mission) {
     settings.check(mission);
+    DesignSettings s = settings;
+    if (s.method == DesignMethod::Manual && s.baselineFolder.empty()) {
+        // Found now, so that a mission without machines is refused before anything is written.
+        try {
+            s.baselineFolder = baselineFolderFor(mission, s.missionPath);
+        } catch (const ControllerFileError& e) {
+            throw DesignSettingsError(std::string("--method manual: ") + e.what());
+        }
+    }
     std::error_code ec;
     if (fs::exists(fs::path(folder) / "settings.json")) {
         throw RunFolderError(folder + " holds another run (its settings.json): continue it with --resume " +
@@ -72,10 +83,6 @@ DemonstrationDesign DemonstrationDesign::create(const std::string& folder, const
     fs::create_directories(fs::path(folder) / "races", ec);
     if (ec) {
         throw RunFolderError(folder + ": cannot create the run folder (" + ec.message() + ")");
-    }
-    DesignSettings s = settings;
-    if (s.method == DesignMethod::Manual && s.baselineFolder.empty()) {
-        s.baselineFolder = defaultBaselineFolder(s.missionPath);
     }
     DemonstrationDesign d(folder, s, mission);
     try {
@@ -270,6 +277,45 @@ nlohmann::json DemonstrationDesign::run() {
     if (finished()) {
         return readResult(folder_);
     }
+    // One process at a time writes a run folder; the lock goes when this returns or the process dies.
+    std::optional<base::FolderLock> lock;
+    try {
+        lock.emplace(folder_);
+    } catch (const base::FolderLockError& e) {
+        throw RunFolderError(e.what());
+    }
+    if (finished()) { // by another process, just before the lock was ours
+        return readResult(folder_);
+    }
+    // A failure is kept beside the run with its reason (the GUI lists the run as failed, not as stopped); a
+    // later attempt starts by forgetting it.
+    std::error_code ec;
+    fs::remove(path("failure.json"), ec);
+    try {
+        return runLocked();
+    } catch (const std::exception& e) {
+        try {
+            base::AtomicFile::writeAll(path("failure.json"),
+                                       nlohmann::json{{"reason", e.what()}}.dump(2) + "\n");
+        } catch (const std::exception&) { // the folder itself may be what failed: the error says it already
+        }
+        throw;
+    }
+}
+
+std::string DemonstrationDesign::failure(const std::string& folder) {
+    const fs::path file = fs::path(folder) / "failure.json";
+    if (!fs::exists(file) || fs::exists(fs::path(folder) / "result.json")) {
+        return {};
+    }
+    try {
+        return base::loadJson(file.string()).value("reason", std::string("unknown reason"));
+    } catch (const base::JsonFileError& e) {
+        return e.what();
+    }
+}
+
+nlohmann::json DemonstrationDesign::runLocked() {
     start_ = seconds();
     std::unique_ptr<LocalSimulationPool> local;
     if (pool_ == nullptr) {

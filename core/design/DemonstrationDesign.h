@@ -46,6 +46,8 @@ struct DesignProgress {
 ///     races/             each race's experiment log and checkpoint (written after every race step)
 ///     controller.json    the final controller (dtf-controller)
 ///     result.json        the final result: the best iteration(s) and the score on fresh seeds
+///     failure.json       why the last attempt failed (gone once an attempt starts again)
+///     .lock              held by the process working on the run (base::FolderLock)
 ///
 /// A killed run resumes from its folder to the same result file as an uninterrupted one: finished races
 /// replay from their logs, the interrupted one continues from its checkpoint, and everything else is
@@ -77,11 +79,15 @@ public:
     nlohmann::json run();
 
     static nlohmann::json readResult(const std::string& folder);
+    /// Why the run in `folder` failed (failure.json, written when run() ends in an error), or empty when it
+    /// did not, or has finished since.
+    static std::string failure(const std::string& folder);
     static std::vector<nlohmann::json> readIterations(const std::string& folder);
 
 private:
     DemonstrationDesign(std::string folder, DesignSettings settings, Mission mission);
     std::string path(const std::string& name) const;
+    nlohmann::json runLocked();
     /// The mission loop `loop` designs on: the whole mission, or DTF-2SO's sub-mission alone.
     Mission loopMission(int loop) const;
     std::vector<LearningIteration> runLoop(int loop, int loops);

@@ -6,8 +6,36 @@
 
 namespace dtf::core {
 
-std::string defaultBaselineFolder(const std::string& missionPath) {
-    return (std::filesystem::path(missionPath).parent_path() / "baseline").string();
+std::string bundledBaselineFolder() {
+    return DTF_BUNDLED_BASELINE;
+}
+
+std::string baselineFolderFor(const Mission& mission, const std::string& missionPath) {
+    std::vector<std::string> places;
+    if (!missionPath.empty()) {
+        places.push_back((std::filesystem::path(missionPath).parent_path() / "baseline").string());
+    }
+    places.push_back(bundledBaselineFolder());
+    std::string missing;
+    for (const std::string& folder : places) {
+        missing.clear();
+        for (const SubMission& s : mission.subMissions) {
+            const std::filesystem::path file = std::filesystem::path(folder) / (s.label + ".json");
+            if (!std::filesystem::exists(file)) {
+                missing += (missing.empty() ? "" : ", ") + file.string();
+            }
+        }
+        if (missing.empty()) {
+            return folder;
+        }
+    }
+    std::string looked;
+    for (const std::string& p : places) {
+        looked += (looked.empty() ? "" : " nor in ") + p + "/";
+    }
+    throw ControllerFileError("mission " + mission.name +
+                              ": no manual baseline for its sub-missions, neither in " + looked +
+                              " (missing there: " + missing + "); give one with --baseline-folder");
 }
 
 ControllerDescription manualBaseline(const Mission& mission, const std::string& folder) {

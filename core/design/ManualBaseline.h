@@ -9,9 +9,14 @@
 
 namespace dtf::core {
 
-/// Where the hand-made machines of a mission file are: baseline/ beside it (missions/AB.json ->
-/// missions/baseline/).
-std::string defaultBaselineFolder(const std::string& missionPath);
+/// Where the hand-made machines of a mission are: baseline/ beside its file (missions/AB.json ->
+/// missions/baseline/) when that holds a machine for each of its sub-missions' labels, else the bundled
+/// baseline (the program's missions/baseline/) when that does, so a mission saved anywhere (a copy, an
+/// edited mission) still has the paper's machines for A to E. Throws ControllerFileError naming the
+/// places looked in when neither holds them all. missionPath may be empty (a mission not saved yet).
+std::string baselineFolderFor(const Mission& mission, const std::string& missionPath);
+/// The bundled baseline folder.
+std::string bundledBaselineFolder();
 
 /// The manual baseline of a mission: the machine folder/<label>.json of each sub-mission, the two of a
 /// composite mission joined by the switch. Throws ControllerFileError naming the file and problem.

@@ -3,7 +3,9 @@
 #include "core/experiment/ExperimentProtocol.h"
 
 #include "base/AtomicFile.h"
+#include "base/FolderLock.h"
 #include "base/ReadFile.h"
+#include "core/design/ManualBaseline.h"
 #include "core/mission/MissionFile.h"
 #include "core/tuning/Statistics.h"
 
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace dtf::core {
@@ -91,7 +94,14 @@ ExperimentProtocol::ExperimentProtocol(ProtocolPreset preset, std::string missio
                 .first->second;
         for (DesignMethod method : preset_.methods) {
             try {
-                settingsFor({m, method, 1, {}}).check(mission);
+                const DesignSettings s = settingsFor({m, method, 1, {}});
+                s.check(mission);
+                if (method == DesignMethod::Manual) {
+                    baselineFolderFor(mission, s.missionPath);
+                }
+            } catch (const ControllerFileError& e) {
+                throw std::invalid_argument("protocol " + preset_.name + ", manual on " + m + ": " +
+                                            e.what());
             } catch (const DesignSettingsError& e) {
                 throw std::invalid_argument("protocol " + preset_.name + ", " +
                                             std::string(methodKey(method)) + " on " + m + ": " + e.what());
@@ -112,11 +122,17 @@ DesignSettings ExperimentProtocol::settingsFor(const ExperimentEntry& e) const {
     s.method = e.method;
     s.budget = preset_.budget;
     s.seed = static_cast<std::uint64_t>(e.design);
-    s.baselineFolder = (fs::path(missions_) / "baseline").string();
     return s;
 }
 
 bool ExperimentProtocol::run() {
+    // One process at a time works through an experiment folder (each design also locks its own).
+    std::optional<base::FolderLock> lock;
+    try {
+        lock.emplace(out_);
+    } catch (const base::FolderLockError& e) {
+        throw RunFolderError(e.what());
+    }
     int index = 0;
     for (const ExperimentEntry& e : entries_) {
         ++index;

@@ -114,6 +114,7 @@ private slots:
     void designBadInput_data();
     void designBadInput();
     void designRefusesAFolderHoldingAnotherRun();
+    void designFolderInUseIsRefused();
     void designKilledInSecondIterationResumes();
     void experimentSmokeOnOneMission();
 #ifdef DTF_MPIRUN
@@ -473,6 +474,15 @@ void TestCli::evaluateBaseline() {
     QVERIFY(lines[1].startsWith(QStringLiteral("d2 (B) = ")));
     QCOMPARE(scoreLines(two.out), lines); // the same scores on any number of threads
     QVERIFY(two.out.contains(QStringLiteral("on 2 threads")));
+    // A copy of the mission saved elsewhere (no baseline/ beside it) scores the same bundled machines.
+    QTemporaryDir dir;
+    const QString copy = dir.filePath(QStringLiteral("AB-copy.json"));
+    QVERIFY(QFile::copy(mission("AB"), copy));
+    const Run elsewhere = runDtf({QStringLiteral("evaluate"), QStringLiteral("--mission"), copy,
+                                  QStringLiteral("--baseline"), QStringLiteral("--runs"), QStringLiteral("4"),
+                                  QStringLiteral("--threads"), QStringLiteral("1")});
+    QVERIFY2(elsewhere.exitCode == 0, qPrintable(describe(elsewhere)));
+    QCOMPARE(scoreLines(elsewhere.out), lines);
 }
 
 void TestCli::evaluateJson() {
@@ -802,6 +812,38 @@ void TestCli::designRefusesAFolderHoldingAnotherRun() {
     QVERIFY2(again.exitCode == 0 && again.out.startsWith(QStringLiteral("manual on DE")),
              qPrintable(describe(again)));
     QCOMPARE(readAll(out + QStringLiteral("/result.json")), result);
+}
+
+void TestCli::designFolderInUseIsRefused() {
+    // While one process designs into a folder, a second one (--resume) is refused at once, naming the
+    // holder; once the holder is killed its lock is gone and the run resumes.
+    QTemporaryDir dir;
+    const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
+    writeShortDE(mission);
+    const QString out = dir.filePath(QStringLiteral("run"));
+    QStringList arguments = tinyDesign(mission, QStringLiteral("mo"), out);
+    arguments[arguments.indexOf(QStringLiteral("--budget")) + 1] = QStringLiteral("3000");
+    QProcess p;
+    p.setProgram(QStringLiteral(DTF_EXECUTABLE));
+    p.setArguments(arguments);
+    p.start();
+    QVERIFY(p.waitForStarted());
+    const QString race = out + QStringLiteral("/races/loop-1-iteration-1.jsonl");
+    for (int i = 0; i < 3000 && readAll(race).count(QLatin1Char('\n')) < 1; ++i) {
+        QTest::qWait(10);
+    }
+    QVERIFY(p.state() == QProcess::Running);
+    const Run second = runDtf({QStringLiteral("design"), QStringLiteral("--resume"), out});
+    QCOMPARE(second.exitCode, 2);
+    QVERIFY2(second.err.contains(QStringLiteral("is in use by process %1 on host").arg(p.processId())),
+             qPrintable(describe(second)));
+    p.kill(); // SIGKILL: no chance to unlock
+    p.waitForFinished();
+    QVERIFY(!QFileInfo::exists(out + QStringLiteral("/result.json")));
+    const Run third =
+        runDtf({QStringLiteral("design"), QStringLiteral("--resume"), out, QStringLiteral("--quiet")});
+    QVERIFY2(third.exitCode == 0, qPrintable(describe(third)));
+    QVERIFY(QFileInfo::exists(out + QStringLiteral("/result.json")));
 }
 
 void TestCli::designKilledInSecondIterationResumes() {

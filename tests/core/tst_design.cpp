@@ -5,6 +5,7 @@
 // resumes to the same result file; the result is the iteration of smallest L2; the experiment protocol
 // skips what is done and writes its results. (tst_rewardlearning checks what the rewards learn.)
 #include "base/AtomicFile.h"
+#include "base/FolderLock.h"
 #include "base/ReadFile.h"
 #include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
@@ -26,6 +27,7 @@
 #include <fstream>
 #include <map>
 #include <stop_token>
+#include <unistd.h>
 
 using namespace dtf;
 using namespace dtf::core;
@@ -73,6 +75,8 @@ private slots:
     void stoppedInSecondIterationResumesToSameResult_data();
     void stoppedInSecondIterationResumesToSameResult();
     void manualBaselineIsTheShippedMachines();
+    void manualBaselineForAMissionSavedAnywhere();
+    void runFolderIsLockedWhileARunWorks();
     void rankPairsShareOneSimulation();
     void leadInStartsWhereItsControllerLeavesTheSwarm();
     void sequentialSecondLoopSeesTheFirstLoopsSwarm();
@@ -445,7 +449,7 @@ void TestDesign::manualBaselineIsTheShippedMachines() {
     const core::Mission m = shortDE();
     DesignSettings s = tiny(DesignMethod::Manual);
     const nlohmann::json r = runIn(tmp.path().toStdString() + "/manual", s, m, 2);
-    const core::ControllerDescription c = manualBaseline(m, defaultBaselineFolder(shipped("DE")));
+    const core::ControllerDescription c = manualBaseline(m, baselineFolderFor(m, shipped("DE")));
     QVERIFY(c.switched());
     QVERIFY(r["controller"] == c.json());
     QCOMPARE(r["iterations"].get<int>(), 0);
@@ -458,6 +462,84 @@ void TestDesign::manualBaselineIsTheShippedMachines() {
     } catch (const core::ControllerFileError& e) {
         QVERIFY2(std::string(e.what()).find("nowhere/D.json") != std::string::npos, e.what());
     }
+    // The run that failed keeps its reason (the GUI lists it as failed, not as stopped and resumable).
+    const std::string failed = tmp.path().toStdString() + "/manual2";
+    QVERIFY(DemonstrationDesign::failure(failed).find("nowhere/D.json") != std::string::npos);
+    QVERIFY(DemonstrationDesign::failure(tmp.path().toStdString() + "/manual").empty());
+}
+
+void TestDesign::manualBaselineForAMissionSavedAnywhere() {
+    // A mission saved outside missions/ (no baseline/ beside it) takes the bundled machines of its labels.
+    QTemporaryDir tmp;
+    const std::string copy = tmp.path().toStdString() + "/elsewhere/DE.json";
+    fs::create_directories(fs::path(copy).parent_path());
+    const core::Mission m = shortDE();
+    core::MissionFile::save(m, copy);
+    QCOMPARE(baselineFolderFor(m, copy), bundledBaselineFolder());
+    QCOMPARE(baselineFolderFor(m, shipped("DE")),
+             (fs::path(shipped("DE")).parent_path() / "baseline").string());
+    DesignSettings s = tiny(DesignMethod::Manual);
+    s.missionPath = copy;
+    const nlohmann::json r = runIn(tmp.path().toStdString() + "/run", s, m, 1);
+    QVERIFY(r["controller"] == manualBaseline(m, bundledBaselineFolder()).json());
+    // A baseline/ beside the mission comes first.
+    fs::create_directories(fs::path(copy).parent_path() / "baseline");
+    for (const char* label : {"D", "E"}) {
+        fs::copy_file(bundledBaselineFolder() + "/" + label + ".json",
+                      (fs::path(copy).parent_path() / "baseline" / (std::string(label) + ".json")).string());
+    }
+    QCOMPARE(baselineFolderFor(m, copy), (fs::path(copy).parent_path() / "baseline").string());
+    // A label nobody has a machine for: refused before anything is written, naming where it looked.
+    core::Mission odd = m;
+    odd.subMissions[1].label = "F";
+    const std::string none = tmp.path().toStdString() + "/none";
+    try {
+        DemonstrationDesign::create(none, s, odd);
+        QFAIL("accepted");
+    } catch (const DesignSettingsError& e) {
+        const std::string what = e.what();
+        QVERIFY2(what.find("baseline/F.json") != std::string::npos &&
+                     what.find(bundledBaselineFolder()) != std::string::npos,
+                 e.what());
+    }
+    QVERIFY(!fs::exists(none));
+}
+
+void TestDesign::runFolderIsLockedWhileARunWorks() {
+    // One process at a time: a run folder locked by someone else is refused at once, naming the holder,
+    // and nothing in it changes; once the holder is gone (its lock with it) the run goes on.
+    QTemporaryDir tmp;
+    const core::Mission m = shortDE();
+    const std::string folder = tmp.path().toStdString() + "/run";
+    DemonstrationDesign::create(folder, tiny(DesignMethod::Mo), m);
+    {
+        const base::FolderLock holder(folder);
+        QVERIFY(base::FolderLock::holder(folder).find("process " + std::to_string(::getpid())) == 0);
+        DemonstrationDesign d = DemonstrationDesign::open(folder);
+        try {
+            d.run();
+            QFAIL("accepted");
+        } catch (const RunFolderError& e) {
+            const std::string what = e.what();
+            QVERIFY2(what.find("is in use by process " + std::to_string(::getpid())) != std::string::npos,
+                     e.what());
+        }
+        QVERIFY(!fs::exists(folder + "/iterations.jsonl"));
+        QVERIFY(DemonstrationDesign::failure(folder).empty()); // refused is not failed
+    }
+    QVERIFY(base::FolderLock::holder(folder).empty());
+    DemonstrationDesign d = DemonstrationDesign::open(folder);
+    QVERIFY(!d.run().is_null());
+    // The experiment folder is locked the same way.
+    core::ProtocolPreset p;
+    p.name = "test";
+    p.missions = {"DE"};
+    p.designs = 1;
+    p.methods = {DesignMethod::Manual};
+    const std::string out = tmp.path().toStdString() + "/experiment";
+    core::ExperimentProtocol protocol(p, std::string(DTF_MISSIONS_DIR), out);
+    const base::FolderLock holder(out);
+    QVERIFY_THROWS_EXCEPTION(RunFolderError, protocol.run());
 }
 
 void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {

@@ -160,7 +160,7 @@ private slots:
         // A switched controller: both machines and the switch.
         const core::Mission de = core::MissionFile::load(missionPath().toStdString());
         const core::ControllerDescription manual =
-            core::manualBaseline(de, core::defaultBaselineFolder(missionPath().toStdString()));
+            core::manualBaseline(de, core::baselineFolderFor(de, missionPath().toStdString()));
         QVERIFY(manual.switched());
         view.setController(manual, QStringLiteral("manual"));
         QCOMPARE(view.automodeText().split('\n').size(), 2);

@@ -189,6 +189,38 @@ private slots:
         QVERIFY(!s.panel()->isBusy());
     }
 
+    void manualRunOfAMissionSavedElsewhereAndAFailedRun() {
+        // The studio's mission is saved in a temporary folder, with no baseline/ beside it: the manual
+        // baseline takes the bundled machines of its labels.
+        Studio s;
+        DesignSettings manual = smoke(1, 60, 1);
+        manual.method = DesignMethod::Manual;
+        s.panel()->setSettings(manual);
+        QSignalSpy finished(s.panel(), &ui::RunPanel::runFinished);
+        const QString folder = s.panel()->start();
+        QVERIFY2(!folder.isEmpty(), qPrintable(s.panel()->message()));
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+        QVERIFY2(finished[0][1].toBool(), qPrintable(s.panel()->progressText()));
+        QCOMPARE(s.panel()->runList()->state(folder), QStringLiteral("finished"));
+        // A run that failed is listed as failed, with its reason, and cannot be resumed.
+        const std::string failed = s.dir.filePath(QStringLiteral("runs/failed")).toStdString();
+        manual.missionPath = s.window->document()->filePath().toStdString();
+        manual.baselineFolder = s.dir.filePath(QStringLiteral("nowhere")).toStdString();
+        core::DemonstrationDesign d = core::DemonstrationDesign::create(failed, manual, shortDE());
+        QVERIFY_THROWS_EXCEPTION(core::ControllerFileError, d.run());
+        s.panel()->runList()->refresh();
+        const QString f = QString::fromStdString(failed);
+        QCOMPARE(s.panel()->runList()->state(f), QStringLiteral("failed"));
+        const QList<QTreeWidgetItem*> items =
+            s.panel()->runList()->findItems(QStringLiteral("failed"), Qt::MatchExactly, 0);
+        QCOMPARE(items.size(), 1);
+        QVERIFY2(items[0]->text(4).startsWith(QStringLiteral("failed: ")) &&
+                     items[0]->text(4).contains(QStringLiteral("nowhere/D.json")),
+                 qPrintable(items[0]->text(4)));
+        QVERIFY(!s.panel()->resume(f));
+        QVERIFY(s.panel()->message().contains(QStringLiteral("stopped run")));
+    }
+
     void figuresOfAnExperimentShowInTheWindow() {
         Studio s;
         ui::FigureBrowser* f = s.window->figureBrowser();

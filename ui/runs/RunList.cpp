@@ -61,7 +61,7 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
         const nlohmann::json settings = readRunFile(folder, "settings.json");
         const nlohmann::json mission = readRunFile(folder, "mission.json");
         const nlohmann::json result = readRunFile(folder, "result.json");
-        QString state, shown;
+        QString state, shown, reason;
         if (running.contains(folder)) {
             state = QStringLiteral("running");
             shown = tr("running");
@@ -71,6 +71,11 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
         } else if (result.is_object() && result.contains("score")) {
             state = QStringLiteral("finished");
             shown = tr("finished: L2 %1").arg(result["score"].value("l2", 0.0), 0, 'f', 3);
+        } else if (const std::string why = core::DemonstrationDesign::failure(folder.toStdString());
+                   !why.empty()) {
+            state = QStringLiteral("failed");
+            reason = QString::fromStdString(why);
+            shown = tr("failed: %1").arg(reason);
         } else {
             state = QStringLiteral("stopped");
             shown = tr("stopped (resumable)");
@@ -88,6 +93,9 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
         item->setData(0, kFolderRole, folder);
         item->setData(0, kStateRole, state);
         item->setToolTip(0, folder);
+        if (!reason.isEmpty()) {
+            item->setToolTip(4, reason);
+        }
         if (folder == keep) {
             setCurrentItem(item);
         }

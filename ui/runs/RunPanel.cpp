@@ -162,12 +162,9 @@ DesignSettings RunPanel::settings() const {
     DesignSettings s = form_->settings();
     if (document_ != nullptr) {
         s.missionPath = document_->filePath().toStdString();
-        // The manual baseline's machines are found beside the mission file.
-        s.baselineFolder =
-            document_->filePath().isEmpty()
-                ? std::string()
-                : (QFileInfo(document_->filePath()).absolutePath() + QStringLiteral("/baseline"))
-                      .toStdString();
+        // The manual baseline's machines: beside the mission file, else the bundled ones (found when the
+        // run is created, core::baselineFolderFor).
+        s.baselineFolder.clear();
     }
     return s;
 }
