@@ -45,6 +45,12 @@ add_dependencies(tst_cli dtf)
 if(TARGET dtf_mpi AND MPIEXEC_EXECUTABLE)
   # The MPI back end is built: run designs under mpirun as well.
   target_compile_definitions(tst_cli PRIVATE DTF_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  # A pool-level check that needs ranks of its own (tst_cli runs it under mpirun).
+  add_executable(mpi_pool_after_error app/mpi_pool_after_error.cpp)
+  target_link_libraries(mpi_pool_after_error PRIVATE dtf_mpi)
+  dtf_configure_target(mpi_pool_after_error)
+  target_compile_definitions(tst_cli PRIVATE DTF_MPI_POOL_HELPER="$<TARGET_FILE:mpi_pool_after_error>")
+  add_dependencies(tst_cli mpi_pool_after_error)
 endif()
 
 dtf_add_test(tst_colourpalette ui/tst_colourpalette.cpp dtf_ui)

@@ -166,6 +166,7 @@ MpiSimulationPool::~MpiSimulationPool() {
 }
 
 int MpiSimulationPool::addMission(const Mission& mission) {
+    refuseWhenBroken();
     const double t0 = now();
     const std::string text = MissionFile::toJson(mission).dump();
     for (int w = 1; w <= workers_; ++w) {
@@ -175,7 +176,27 @@ int MpiSimulationPool::addMission(const Mission& mission) {
     return missions_++;
 }
 
-std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>& jobs, std::stop_token) {
+std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>& jobs,
+                                                std::stop_token stop) {
+    refuseWhenBroken();
+    try {
+        return runBatch(jobs, stop);
+    } catch (const std::exception& e) {
+        // Chunks of this batch may still be out on the ranks, and their results would arrive in a later
+        // batch's place: after an error the pool takes no more work.
+        broken_ = e.what();
+        throw;
+    }
+}
+
+void MpiSimulationPool::refuseWhenBroken() const {
+    if (!broken_.empty()) {
+        throw std::runtime_error("the MPI pool takes no more work after an earlier error (" + broken_ + ")");
+    }
+}
+
+std::vector<RunFeatures> MpiSimulationPool::runBatch(const std::vector<SimulationJob>& jobs,
+                                                     std::stop_token) {
     std::vector<RunFeatures> out(jobs.size());
     // Chunks of a rank's thread count, two in flight per rank so that none waits for the next.
     const std::size_t chunk = static_cast<std::size_t>(std::max(1, threadsPerRank_));

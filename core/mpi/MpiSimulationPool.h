@@ -37,7 +37,8 @@ private:
 /// local one with the same seed. Each worker simulates on `threadsPerRank` threads (0: its cores).
 ///
 /// A rank that dies ends the whole MPI job (mpirun names it); the run folder's checkpoint then resumes
-/// with or without MPI.
+/// with or without MPI. After any error (a rank's, an interruption) the pool refuses further work: chunks
+/// of the failed batch may still be out, and their results must not be taken for a later batch's.
 class MpiSimulationPool final : public SimulationPool {
 public:
     MpiSimulationPool(const MpiSession& session, int threadsPerRank);
@@ -60,6 +61,10 @@ public:
     long long jobsRun() const { return jobs_; }
 
 private:
+    std::vector<RunFeatures> runBatch(const std::vector<SimulationJob>& jobs, std::stop_token stop);
+    void refuseWhenBroken() const;
+
+    std::string broken_; ///< the first error, once there was one
     int workers_;
     int threadsPerRank_;
     int missions_ = 0;

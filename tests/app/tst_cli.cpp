@@ -121,6 +121,7 @@ private slots:
     void mpiDesignIsIdenticalToLocal_data();
     void mpiDesignIsIdenticalToLocal();
     void mpiWorkerKilledStopsTheRunAndItResumes();
+    void mpiPoolRefusesWorkAfterAnError();
 #endif
 };
 
@@ -1077,6 +1078,30 @@ void TestCli::mpiWorkerKilledStopsTheRunAndItResumes() {
     const Run b = runDtf({QStringLiteral("design"), QStringLiteral("--resume"), cut});
     QVERIFY2(b.exitCode == 0, qPrintable(describe(b)));
     QCOMPARE(readAll(cut + QStringLiteral("/result.json")), readAll(whole + QStringLiteral("/result.json")));
+}
+void TestCli::mpiPoolRefusesWorkAfterAnError() {
+    // A worker rank fails on a batch; the pool then refuses the next batch instead of running it (chunks
+    // of the failed one could still be out, and their results land in the next one's place).
+    QTemporaryDir dir;
+    const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
+    writeShortDE(mission);
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT"), QStringLiteral("1"));
+    env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"), QStringLiteral("1"));
+    env.insert(QStringLiteral("ASAN_OPTIONS"), QStringLiteral("detect_leaks=0:abort_on_error=1"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(DTF_MPIRUN),
+            {QStringLiteral("-np"), QStringLiteral("2"), QStringLiteral("--oversubscribe"),
+             QStringLiteral(DTF_MPI_POOL_HELPER), mission});
+    QVERIFY(p.waitForFinished(60000));
+    const QString out = QString::fromUtf8(p.readAllStandardOutput());
+    QVERIFY2(p.exitCode() == 0, qPrintable(out + QString::fromUtf8(p.readAllStandardError())));
+    QVERIFY2(out.contains(QStringLiteral("first batch: MPI rank 1: simulation job for unknown mission")),
+             qPrintable(out));
+    QVERIFY2(
+        out.contains(QStringLiteral("second batch: the MPI pool takes no more work after an earlier error")),
+        qPrintable(out));
 }
 #endif
 
