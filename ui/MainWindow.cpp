@@ -59,6 +59,9 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
             [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
     tabs_->setDocumentMode(true);
     setCentralWidget(tabs_);
+    // Editing acts only where the demonstration is shown: off the editor's tab its actions, the undo
+    // history and the edit toolbar are out of reach.
+    connect(tabs_, &QTabWidget::currentChanged, this, [this](int) { updateEditing(); });
     runs_->setRunsRoot(settings::runsFolder.get().isEmpty()
                            ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
                                  QStringLiteral("/runs")
@@ -143,7 +146,7 @@ void MainWindow::createActions() {
     rebuildRecentMenu();
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
-    file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, [this] {
+    QAction* saveAsAction = file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, [this] {
         const QString p = QFileDialog::getSaveFileName(this, tr("Save mission as"),
                                                        document_ ? document_->filePath() : missionsFolder_,
                                                        tr("Mission files (*.json)"));
@@ -151,6 +154,13 @@ void MainWindow::createActions() {
             saveAs(p);
         }
     });
+    // Ctrl+Shift+S whatever the platform's theme binds (the offscreen and some desktop themes bind none).
+    QList<QKeySequence> saveAsKeys = QKeySequence::keyBindings(QKeySequence::SaveAs);
+    if (!saveAsKeys.contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S))) {
+        saveAsKeys << QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S);
+    }
+    saveAsAction->setShortcuts(saveAsKeys);
+    saveAsAction->setObjectName(QStringLiteral("saveAsAction"));
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -158,7 +168,14 @@ void MainWindow::createActions() {
     QAction* undo = undoGroup_->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = undoGroup_->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    undo->setObjectName(QStringLiteral("undoAction"));
+    redo->setObjectName(QStringLiteral("redoAction"));
+    // The platform's redo (Ctrl+Shift+Z here) and Ctrl+Y, which many users reach for.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y))) {
+        redoKeys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+    }
+    redo->setShortcuts(redoKeys);
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
@@ -219,6 +236,7 @@ void MainWindow::createActions() {
     });
 
     QToolBar* tools = addToolBar(tr("Edit"));
+    editTools_ = tools;
     tools->setObjectName(QStringLiteral("editToolBar"));
     tools->addAction(undo);
     tools->addAction(redo);
@@ -236,7 +254,6 @@ void MainWindow::setDocument(std::unique_ptr<MissionDocument> document) {
     document_ = std::move(document);
     if (document_) {
         undoGroup_->addStack(document_->undoStack());
-        undoGroup_->setActiveStack(document_->undoStack());
         connect(document_.get(), &MissionDocument::modifiedChanged, this, [this] { updateTitle(); });
         connect(document_.get(), &MissionDocument::filePathChanged, this, [this] { updateTitle(); });
         connect(document_.get(), &MissionDocument::contentChanged, this,
@@ -244,7 +261,17 @@ void MainWindow::setDocument(std::unique_ptr<MissionDocument> document) {
     }
     editor_->setDocument(document_.get());
     runs_->setDocument(document_.get());
+    updateEditing();
     updateTitle();
+}
+
+void MainWindow::updateEditing() {
+    const bool shown = tabs_->currentWidget() == editor_;
+    editor_->setEditingActive(shown);
+    undoGroup_->setActiveStack(shown && document_ ? document_->undoStack() : nullptr);
+    if (editTools_ != nullptr) {
+        editTools_->setVisible(shown);
+    }
 }
 
 bool MainWindow::openRunResult(const QString& folder, std::uint64_t seed) {

@@ -15,6 +15,8 @@ class QTabWidget;
 class QUndoGroup;
 class QUndoView;
 
+class QToolBar;
+
 namespace dtf::ui {
 
 class DemonstrationEditor;
@@ -76,6 +78,7 @@ private:
     /// Asks to save unsaved changes; false when the user cancels.
     bool maybeSave();
     void updateTitle();
+    void updateEditing();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void writeRecovery();
@@ -90,6 +93,7 @@ private:
     QTabWidget* tabs_ = nullptr;
     MissionBrowser* browser_ = nullptr;
     QUndoGroup* undoGroup_ = nullptr;
+    QToolBar* editTools_ = nullptr;
     QUndoView* history_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* wallsAfter_ = nullptr;

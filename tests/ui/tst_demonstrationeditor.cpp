@@ -28,6 +28,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolBar>
 
 #include <csignal>
 #include <memory>
@@ -170,6 +171,51 @@ private slots:
         QCOMPARE(s.robots()[0].x, before[0].x);
         QCOMPARE(s.robots()[0].y, before[0].y);
         QVERIFY(!s.window->isWindowModified());
+    }
+
+    void editingActsOnlyWhereTheDemonstrationIsShown() {
+        // Issue 20, item 5: on the Replay, Runs and Controller tabs the editing actions, the undo history
+        // and the edit toolbar are out of reach, so nothing changes a demonstration one cannot see.
+        Studio s;
+        const ui::DemonstrationEditor::Actions& a = s.editor()->actions();
+        auto* toolbar = s.window->findChild<QToolBar*>(QStringLiteral("editToolBar"));
+        auto* undo = s.window->findChild<QAction*>(QStringLiteral("undoAction"));
+        QVERIFY(toolbar != nullptr && undo != nullptr);
+        a.mirrorLeftRight->trigger(); // an edit, so that there is something to undo
+        const std::vector<sim::Vec2> mirrored = s.robots();
+        QVERIFY(a.mirrorLeftRight->isEnabled() && undo->isEnabled() && toolbar->isVisible());
+        for (int tab : {1, 2, 3, 4}) {
+            s.window->showTab(tab);
+            QVERIFY2(!a.mirrorLeftRight->isEnabled() && !a.scatterDisc->isEnabled() &&
+                         !a.remove->isEnabled() && !a.addRandom->isEnabled() && !a.selectAll->isEnabled(),
+                     qPrintable(QString::number(tab)));
+            QVERIFY(!undo->isEnabled());
+            QVERIFY(!toolbar->isVisible());
+            a.mirrorUpDown->trigger(); // a disabled action does nothing
+            QTest::keyClick(s.window.get(), Qt::Key_Z, Qt::ControlModifier);
+            QCOMPARE(s.robots(), mirrored);
+        }
+        s.window->showTab(0);
+        QVERIFY(a.mirrorLeftRight->isEnabled() && undo->isEnabled() && toolbar->isVisible());
+        undo->trigger();
+        QVERIFY(s.robots() != mirrored);
+    }
+
+    void shortcutsUsersReachFor() {
+        // Issue 20, item 8: Ctrl+Y redoes as well as the platform's redo; Save as has Ctrl+Shift+S.
+        Studio s;
+        auto* redo = s.window->findChild<QAction*>(QStringLiteral("redoAction"));
+        auto* saveAs = s.window->findChild<QAction*>(QStringLiteral("saveAsAction"));
+        QVERIFY(redo != nullptr && saveAs != nullptr);
+        QVERIFY(redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_Y)));
+        QVERIFY(saveAs->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
+        const std::vector<sim::Vec2> before = s.robots();
+        s.editor()->actions().mirrorLeftRight->trigger();
+        const std::vector<sim::Vec2> after = s.robots();
+        s.doc()->undoStack()->undo();
+        QCOMPARE(s.robots(), before);
+        QTest::keyClick(s.window.get(), Qt::Key_Y, Qt::ControlModifier);
+        QCOMPARE(s.robots(), after);
     }
 
     void dropOntoAnotherRobotIsRefused() {

@@ -233,8 +233,13 @@ void DemonstrationEditor::setCurrent(int sub, int demo) {
     emit currentChanged(sub_, demo_);
 }
 
+void DemonstrationEditor::setEditingActive(bool active) {
+    active_ = active;
+    updateActions();
+}
+
 void DemonstrationEditor::updateActions() {
-    const bool hasDoc = document_ != nullptr && document_->subMissionCount() > 0;
+    const bool hasDoc = active_ && document_ != nullptr && document_->subMissionCount() > 0;
     const bool hasDemo = hasDoc && demo_ >= 0;
     const int n = hasDoc ? document_->demonstrationCount(sub_) : 0;
     for (QAction* a : {actions_.addEmpty, actions_.addRandom, actions_.showGhosts}) {

@@ -59,6 +59,10 @@ public:
             *scatterDisc, *scatterPolygon, *showGhosts, *selectAll;
     };
     const Actions& actions() const { return actions_; }
+    /// Whether the editing actions may act: only while the editor is the tab shown (the main window says),
+    /// so that no shortcut or toolbar button changes a demonstration one cannot see.
+    void setEditingActive(bool active);
+    bool editingActive() const { return active_; }
 
 signals:
     void statusMessage(const QString& text, int timeoutMs = 0);
@@ -73,6 +77,7 @@ private:
 
     MissionDocument* document_ = nullptr;
     int sub_ = 0, demo_ = -1;
+    bool active_ = true;
     std::uint64_t seed_ = 0;
     ArenaScene* scene_;
     ArenaView* view_;
