@@ -20,9 +20,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QStandardPaths>
@@ -375,11 +377,15 @@ bool MainWindow::offerRecovery() {
         const QString what = p.originalPath.isEmpty()
                                  ? tr("an unsaved mission %1").arg(QString::fromStdString(p.mission.name))
                                  : p.originalPath;
+        // Stored in UTC; told in the user's own time.
+        const QDateTime at = QDateTime::fromString(p.savedAt, Qt::ISODate);
+        const QString when =
+            at.isValid() ? QLocale().toString(at.toLocalTime(), QLocale::ShortFormat) : p.savedAt;
         const auto answer = ask_(
             tr("Recover unsaved work?"),
             tr("DTF Studio did not close normally. Unsaved changes to %1 were kept at %2.\n\nRestore them? "
                "(No deletes the recovery file; the saved mission file is untouched either way.)")
-                .arg(what, p.savedAt),
+                .arg(what, when),
             QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel);
         if (answer == QMessageBox::Cancel) {
             return false;
@@ -396,6 +402,9 @@ bool MainWindow::offerRecovery() {
         writeRecovery();                  // ours now: a second crash keeps it
         if (p.path != recovery_.path()) { // a crashed run with the same process id wrote our own name
             QFile::remove(p.path);
+        }
+        if (!p.originalPath.isEmpty()) {
+            browser_->addOpenedFile(p.originalPath);
         }
         statusBar()->showMessage(tr("Restored unsaved changes to %1").arg(what), 6000);
         return true;

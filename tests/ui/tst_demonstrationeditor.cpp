@@ -32,6 +32,8 @@
 
 #include <csignal>
 #include <memory>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
@@ -546,17 +548,55 @@ private slots:
         QTemporaryDir dir;
         const QString file = dir.filePath(QStringLiteral("AB.json"));
         QVERIFY(QFile::copy(kMissions + QStringLiteral("/AB.json"), file));
-        QProcess child;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.insert(QStringLiteral("DTF_EDITOR_TEST_CHILD"), file);
-        child.setProcessEnvironment(env);
-        child.start(QCoreApplication::applicationFilePath(), {});
-        QVERIFY(child.waitForStarted());
-        QVERIFY2(child.waitForReadyRead(30000), qPrintable(child.readAllStandardError()));
-        QCOMPARE(child.readAllStandardOutput().trimmed(), QByteArray("recovery file written"));
-        ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
-        QVERIFY(child.waitForFinished(10000));
-        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+        // Started by hand, not by QProcess, so that after the kill it stays a zombie (not reaped) while this
+        // program looks for recovery files: as after a real crash, until its parent reaps it.
+        int out[2];
+        QVERIFY(::pipe(out) == 0);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+        posix_spawn_file_actions_addclose(&actions, out[0]);
+        const QByteArray program = QCoreApplication::applicationFilePath().toLocal8Bit();
+        const QByteArray childEnv = "DTF_EDITOR_TEST_CHILD=" + file.toLocal8Bit();
+        std::vector<QByteArray> envText{childEnv};
+        for (char** e = environ; *e != nullptr; ++e) {
+            envText.emplace_back(*e);
+        }
+        std::vector<char*> envp;
+        for (QByteArray& e : envText) {
+            envp.push_back(e.data());
+        }
+        envp.push_back(nullptr);
+        char* argv[] = {const_cast<char*>(program.constData()), nullptr};
+        pid_t pid = 0;
+        QCOMPARE(posix_spawn(&pid, program.constData(), &actions, nullptr, argv, envp.data()), 0);
+        posix_spawn_file_actions_destroy(&actions);
+        ::close(out[1]);
+        QByteArray said;
+        char buffer[256];
+        while (!said.contains('\n')) {
+            const ssize_t n = ::read(out[0], buffer, sizeof buffer);
+            QVERIFY2(n > 0, "the child ended before writing its recovery file");
+            said.append(buffer, static_cast<qsizetype>(n));
+        }
+        ::close(out[0]);
+        QCOMPARE(said.trimmed(), QByteArray("recovery file written"));
+        QCOMPARE(::kill(pid, SIGKILL), 0);
+        // Wait until it is a zombie: state Z in /proc/<pid>/stat, its exe link no longer readable.
+        const QString stat = QStringLiteral("/proc/%1/stat").arg(pid);
+        for (int i = 0; i < 500; ++i) {
+            QFile f(stat);
+            if (f.open(QIODevice::ReadOnly) && f.readAll().contains(") Z ")) {
+                break;
+            }
+            QTest::qWait(10);
+        }
+        {
+            QFile f(stat);
+            QVERIFY(f.open(QIODevice::ReadOnly) && f.readAll().contains(") Z "));
+        }
+        QVERIFY(QFile::symLinkTarget(QStringLiteral("/proc/%1/exe").arg(pid)).isEmpty());
+        QCOMPARE(::kill(pid, 0), 0); // a zombie still "exists" to kill()
 
         MainWindow window(kMissions);
         QStringList asked;
@@ -567,8 +607,18 @@ private slots:
             },
             [](const QString&, const QString&) {});
         QVERIFY(window.offerRecovery());
+        int status = 0;
+        QCOMPARE(::waitpid(pid, &status, 0), pid); // reaped only now
+        QVERIFY(WIFSIGNALED(status));
         QCOMPARE(asked.size(), 1);
         QVERIFY2(asked[0].contains(file), qPrintable(asked[0]));
+        // The time it was kept is the user's local time, not the file's UTC stamp; the restored file is
+        // listed with the opened ones.
+        QVERIFY2(!asked[0].contains(QLatin1Char('Z') + QStringLiteral(".\n")) &&
+                     !asked[0].contains(QStringLiteral("T0")) && !asked[0].contains(QStringLiteral("T1")) &&
+                     !asked[0].contains(QStringLiteral("T2")),
+                 qPrintable(asked[0]));
+        QVERIFY(window.browser()->paths(QStringLiteral("opened")).contains(file));
         QVERIFY(window.document() != nullptr);
         QCOMPARE(window.document()->filePath(), file);
         QVERIFY(window.document()->isModified());

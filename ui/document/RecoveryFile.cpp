@@ -13,20 +13,50 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <csignal>
+#include <cerrno>
+#include <fcntl.h>
 #include <stdexcept>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace dtf::ui {
 
 namespace {
-/// Whether this program runs now with that process id (its recovery file is then not offered). Process ids
-/// come round again: a live process of another program with the id does not count.
-bool running(qint64 pid) {
-    if (pid <= 0 || pid == QCoreApplication::applicationPid() || ::kill(static_cast<pid_t>(pid), 0) != 0) {
+QString lockPath(const QString& folder, qint64 pid) {
+    return folder + QStringLiteral("/session-%1.lock").arg(pid);
+}
+
+/// Each running program holds an flock on its session-<pid>.lock for as long as it lives. The system drops
+/// the lock when the process ends in any way, before it is reaped: a zombie, or a pid now used by another
+/// program, holds nothing. (The pid alone cannot tell: kill(pid, 0) succeeds on a zombie, whose /proc
+/// entry cannot be read.)
+void holdSessionLock(const QString& folder) {
+    static const int fd = [&folder] {
+        const QByteArray path = QFile::encodeName(lockPath(folder, QCoreApplication::applicationPid()));
+        const int f = ::open(path.constData(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (f >= 0 && ::flock(f, LOCK_EX | LOCK_NB) != 0) {
+            ::close(f);
+            return -1;
+        }
+        return f; // kept open until the process ends
+    }();
+    (void)fd;
+}
+
+/// Whether the program that wrote a recovery file still runs (its file is then not offered). This
+/// program's own file counts as left behind: a later start in the same process offers it.
+bool running(const QString& folder, qint64 pid) {
+    if (pid <= 0 || pid == QCoreApplication::applicationPid()) {
         return false;
     }
-    const QString exe = QFile::symLinkTarget(QStringLiteral("/proc/%1/exe").arg(pid));
-    return exe.isEmpty() || exe == QFile::symLinkTarget(QStringLiteral("/proc/self/exe"));
+    const QByteArray path = QFile::encodeName(lockPath(folder, pid));
+    const int f = ::open(path.constData(), O_RDWR | O_CLOEXEC);
+    if (f < 0) {
+        return false; // no lock: its program has gone (every program takes its lock before writing)
+    }
+    const bool held = ::flock(f, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+    ::close(f);
+    return held;
 }
 } // namespace
 
@@ -39,6 +69,7 @@ QString RecoveryFile::folder() {
 
 RecoveryFile::RecoveryFile()
     : path_(folder() + QStringLiteral("/session-%1.json").arg(QCoreApplication::applicationPid())) {
+    holdSessionLock(folder());
 }
 
 void RecoveryFile::write(const core::Mission& mission, const QString& originalPath) const {
@@ -81,7 +112,7 @@ std::vector<RecoveryFile::Pending> RecoveryFile::pending(QStringList* unreadable
             if (j.value("format", "") != "dtf-recovery") {
                 throw std::runtime_error("is not a dtf-recovery file");
             }
-            if (running(j.value("pid", qint64{0}))) {
+            if (running(dir.absolutePath(), j.value("pid", qint64{0}))) {
                 continue; // another DTF Studio has this document open
             }
             Pending p;
@@ -95,6 +126,14 @@ std::vector<RecoveryFile::Pending> RecoveryFile::pending(QStringList* unreadable
             if (unreadable != nullptr) {
                 *unreadable << f.absoluteFilePath() + QStringLiteral(": ") + QString::fromUtf8(e.what());
             }
+        }
+    }
+    // Lock files of programs gone whose recovery file is gone too (saved, discarded, restored) are litter.
+    for (const QFileInfo& f : dir.entryInfoList({QStringLiteral("session-*.lock")}, QDir::Files)) {
+        const qint64 pid = f.completeBaseName().mid(8).toLongLong();
+        if (pid != QCoreApplication::applicationPid() && !running(dir.absolutePath(), pid) &&
+            !QFile::exists(dir.absoluteFilePath(QStringLiteral("session-%1.json").arg(pid)))) {
+            QFile::remove(f.absoluteFilePath());
         }
     }
     return out;
