@@ -117,19 +117,21 @@ std::string JsonField::format(double v) {
     return s.str();
 }
 
+std::string jsonErrorText(const std::exception& e) {
+    std::string what = e.what();
+    if (what.rfind("[json.exception.", 0) == 0) {
+        if (const auto end = what.find("] "); end != std::string::npos) {
+            what = what.substr(end + 2);
+        }
+    }
+    return what;
+}
+
 nlohmann::json parseJson(const std::string& text, const std::string& source) {
     try {
         return nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
-        // "[json.exception.parse_error.101] parse error at line 2, column 7: syntax error ..." -> the part
-        // after the library's internal code.
-        std::string what = e.what();
-        if (what.rfind("[json.exception.", 0) == 0) {
-            if (const auto end = what.find("] "); end != std::string::npos) {
-                what = what.substr(end + 2);
-            }
-        }
-        throw JsonFileError(source + ": not valid JSON (" + what + ")");
+        throw JsonFileError(source + ": not valid JSON (" + jsonErrorText(e) + ")");
     }
 }
 

@@ -82,6 +82,10 @@ enum class VersionForm { Integer, Text };
 FormatVersion checkFormatVersion(const JsonField& root, std::string_view format, int supportedMajor,
                                  VersionForm form = VersionForm::Integer);
 
+/// What a JSON library exception says, without its internal code ("[json.exception.parse_error.101] parse
+/// error at line 2 ..." -> "parse error at line 2 ...").
+std::string jsonErrorText(const std::exception& e);
+
 /// Parses JSON text, with a one-line error naming `source`, the position and the problem (without the JSON
 /// library's internal error codes).
 nlohmann::json parseJson(const std::string& text, const std::string& source);

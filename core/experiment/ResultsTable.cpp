@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/experiment/ResultsTable.h"
 
+#include "base/JsonFile.h"
 #include "core/experiment/ExperimentProtocol.h"
 
 #include <algorithm>
@@ -117,7 +118,7 @@ ResultsTable ResultsTable::fromJson(const nlohmann::json& j, const std::string& 
             }
             t.designs_.push_back(std::move(r));
         } catch (const nlohmann::json::exception& e) {
-            throw fail(at, e.what());
+            throw fail(at, base::jsonErrorText(e));
         }
     }
     return t;
@@ -136,7 +137,7 @@ ResultsTable ResultsTable::load(const std::string& path) {
     try {
         j = nlohmann::json::parse(in);
     } catch (const nlohmann::json::parse_error& e) {
-        throw ResultsError(file.string() + ": not JSON: " + e.what());
+        throw ResultsError(file.string() + ": not valid JSON (" + base::jsonErrorText(e) + ")");
     }
     ResultsTable t = fromJson(j, file.string());
     t.folder_ = fs::absolute(file).parent_path().string();

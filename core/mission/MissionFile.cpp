@@ -231,7 +231,7 @@ Mission MissionFile::fromJson(const json& j, const std::string& source) {
     } catch (const base::JsonFileError& e) {
         throw MissionFileError(e.what());
     } catch (const json::exception& e) { // a type the checks did not foresee
-        throw MissionFileError(source + ": " + std::string(e.what()));
+        throw MissionFileError(source + ": " + base::jsonErrorText(e));
     }
 }
 

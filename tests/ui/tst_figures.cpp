@@ -184,6 +184,24 @@ private slots:
             QFAIL("accepted a design without a score");
         } catch (const core::ResultsError& e) {
             QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("/designs/3")), e.what());
+            // Issue 20, item 8: the JSON library's internal code stays out of what users read.
+            QVERIFY2(!QString::fromUtf8(e.what()).contains(QStringLiteral("[json.exception")), e.what());
+        }
+        // A syntax error: the file, the position and the problem, no library code.
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("results.json"));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"designs\": [\n  {\"mission\": }\n]}\n");
+        f.close();
+        try {
+            (void)ResultsTable::load(file.toStdString());
+            QFAIL("accepted a syntax error");
+        } catch (const core::ResultsError& e) {
+            const QString what = QString::fromUtf8(e.what());
+            QVERIFY2(what.contains(QStringLiteral("results.json: not valid JSON (parse error at line 2")) &&
+                         !what.contains(QStringLiteral("[json.exception")),
+                     e.what());
         }
     }
 

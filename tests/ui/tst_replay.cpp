@@ -13,6 +13,7 @@
 #include <QApplication>
 #include <QImage>
 #include <QProcess>
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -120,6 +121,17 @@ private slots:
         const QStringList files = view.exportFrames(dir.path(), 300, QSize(400, 360));
         QCOMPARE(files.size(), 5); // steps 0, 300, 600, 900, 1200
         QCOMPARE(QImage(files.last()).size(), QSize(400, 360));
+        // Issue 20, item 8: the button says Pause while playing and Play again once the replay has stopped
+        // by itself at its end.
+        auto* button = view.findChild<QPushButton*>(QStringLiteral("playButton"));
+        QVERIFY(button != nullptr);
+        view.setFrame(view.frameCount() - 20);
+        button->click();
+        QVERIFY(view.isPlaying());
+        QCOMPARE(button->text(), QStringLiteral("Pause"));
+        QTRY_VERIFY_WITH_TIMEOUT(!view.isPlaying(), 10000);
+        QCOMPARE(view.frame(), view.frameCount() - 1);
+        QCOMPARE(button->text(), QStringLiteral("Play"));
     }
 
     void aRecordingFileOpens() {

@@ -13,6 +13,7 @@
 #include "ui/plots/FigureBrowser.h"
 #include "ui/runs/RunList.h"
 #include "ui/runs/RunPanel.h"
+#include "ui/runs/RunSummary.h"
 
 #include <QApplication>
 #include <QDir>
@@ -128,6 +129,13 @@ private slots:
         QVERIFY2(s.panel()->resultText().contains(QStringLiteral("Score on 2 fresh seeds: L2")),
                  qPrintable(s.panel()->resultText()));
         QVERIFY(s.panel()->resultText().contains(QStringLiteral("--nstates")));
+        // Issue 20, item 8: the settings as a readable list, not the file's JSON.
+        QVERIFY2(s.panel()->resultText().contains(QStringLiteral("Method: DTF-MO\n")) &&
+                     s.panel()->resultText().contains(QStringLiteral("Seed: 3\n")) &&
+                     s.panel()->resultText().contains(
+                         QStringLiteral("Budget: 2 apprenticeship iterations of 60 experiments")) &&
+                     !s.panel()->resultText().contains(QStringLiteral("{\"")),
+                 qPrintable(s.panel()->resultText()));
         QCOMPARE(s.panel()->convergence()->iterationCount(), 3);
         // The same run reopened from its folder by a new list (as after a restart) reads the same.
         ui::RunList list;
@@ -179,6 +187,22 @@ private slots:
         // The same seed gave the same design.
         QCOMPARE(core::DemonstrationDesign::readResult(first.toStdString()),
                  core::DemonstrationDesign::readResult(second.toStdString()));
+    }
+
+    void summaryOfAnUnfinishedRunCountsInEnglish() {
+        // Issue 20, item 8: "1 iteration", not "1 iterations"; the manual baseline shows its machines.
+        nlohmann::json settings = core::DesignSettings{}.json();
+        QVERIFY(ui::runSummary(QStringLiteral("f"), settings, nullptr, 1)
+                    .contains(QStringLiteral("Not finished: 1 iteration so far.")));
+        QVERIFY(ui::runSummary(QStringLiteral("f"), settings, nullptr, 2)
+                    .contains(QStringLiteral("Not finished: 2 iterations so far.")));
+        settings["method"] = "manual";
+        settings["baselineFolder"] = "/somewhere/baseline";
+        const QString manual = ui::runSummary(QStringLiteral("f"), settings, nullptr, 0);
+        QVERIFY2(manual.contains(QStringLiteral("Method: manual\n")) &&
+                     manual.contains(QStringLiteral("Baseline machines: /somewhere/baseline")) &&
+                     !manual.contains(QStringLiteral("Budget")),
+                 qPrintable(manual));
     }
 
     void settingsThatDoNotFitAreRefused() {

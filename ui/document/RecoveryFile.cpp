@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/document/RecoveryFile.h"
 
+#include "base/JsonFile.h"
 #include "core/mission/MissionFile.h"
 
 #include <QCoreApplication>
@@ -108,7 +109,7 @@ std::vector<RecoveryFile::Pending> RecoveryFile::pending(QStringList* unreadable
             if (!file.open(QIODevice::ReadOnly)) {
                 throw std::runtime_error("cannot be read");
             }
-            const nlohmann::json j = nlohmann::json::parse(file.readAll().toStdString());
+            const nlohmann::json j = base::parseJson(file.readAll().toStdString(), "the file");
             if (j.value("format", "") != "dtf-recovery") {
                 throw std::runtime_error("is not a dtf-recovery file");
             }

@@ -66,6 +66,8 @@ ReplayView::ReplayView(QWidget* parent)
     auto* simulateButton = new QPushButton(tr("Simulate"));
     auto* openButton = new QPushButton(tr("Open recording…"));
     auto* playButton = new QPushButton(tr("Play"));
+    playButton->setObjectName(QStringLiteral("playButton"));
+    playButton_ = playButton;
     auto* back = new QPushButton(QStringLiteral("◀|"));
     auto* forward = new QPushButton(QStringLiteral("|▶"));
     back->setToolTip(tr("One step back"));
@@ -80,10 +82,7 @@ ReplayView::ReplayView(QWidget* parent)
             openRecording(p);
         }
     });
-    connect(playButton, &QPushButton::clicked, this, [this, playButton] {
-        isPlaying() ? pause() : play();
-        playButton->setText(isPlaying() ? tr("Pause") : tr("Play"));
-    });
+    connect(playButton, &QPushButton::clicked, this, [this] { isPlaying() ? pause() : play(); });
     connect(back, &QPushButton::clicked, this, [this] { setFrame(frame_ - 1); });
     connect(forward, &QPushButton::clicked, this, [this] { setFrame(frame_ + 1); });
     connect(exportButton, &QPushButton::clicked, this, [this] {
@@ -311,10 +310,12 @@ void ReplayView::play() {
         }
         timer_.start();
     }
+    playButton_->setText(isPlaying() ? tr("Pause") : tr("Play"));
 }
 
 void ReplayView::pause() {
     timer_.stop();
+    playButton_->setText(tr("Play")); // also when the replay stops by itself at its end
 }
 
 void ReplayView::setSpeed(double factor) {

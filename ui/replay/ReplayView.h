@@ -20,6 +20,8 @@ class QLabel;
 class QSlider;
 class QSpinBox;
 
+class QPushButton;
+
 namespace dtf::ui {
 
 class ArenaItem;
@@ -83,6 +85,7 @@ private:
     double speed_ = 1.0;
     bool trails_ = false;
     QTimer timer_;
+    QPushButton* playButton_ = nullptr;
 
     QGraphicsScene* scene_;
     QGraphicsView* view_;
