@@ -269,6 +269,9 @@ private slots:
     void convergencePlotFollowsIterations() {
         ui::ConvergencePlot plot;
         plot.reset(QStringLiteral("DTF-MO on DE"));
+        // Issue 20, item 8: empty, it shows a line saying so, and no ticks (no lone "0" axis).
+        QVERIFY(plot.showsPlaceholder());
+        QVERIFY(!plot.xAxis->tickLabels() && !plot.yAxis->tickLabels() && !plot.xAxis->ticks());
         core::IterationRecord it;
         it.loop = 1;
         it.iteration = 1;
@@ -276,6 +279,8 @@ private slots:
         it.margins = {1.0, 1.5};
         it.l2 = std::hypot(2.0, 3.0);
         plot.addIteration(it);
+        QVERIFY(!plot.showsPlaceholder());
+        QVERIFY(plot.xAxis->tickLabels() && plot.yAxis->tickLabels());
         plot.addIteration(it);
         QCOMPARE(plot.iterationCount(), 2);
         QCOMPARE(plot.graph(0)->data()->size(), 2);         // L2

@@ -11,6 +11,7 @@
 #include "ui/replay/ReplayView.h"
 
 #include <QApplication>
+#include <QGraphicsView>
 #include <QImage>
 #include <QProcess>
 #include <QPushButton>
@@ -132,6 +133,24 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!view.isPlaying(), 10000);
         QCOMPARE(view.frame(), view.frameCount() - 1);
         QCOMPARE(button->text(), QStringLiteral("Play"));
+    }
+
+    void aLongMessageDoesNotMoveTheLayout() {
+        // Issue 20, item 8: the message line has a fixed room; a long message does not shrink the arena.
+        ui::ReplayView view;
+        view.resize(900, 800);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        auto* arena = view.findChild<QGraphicsView*>();
+        QVERIFY(arena != nullptr);
+        QApplication::processEvents();
+        const QRect before = arena->geometry();
+        const QString far =
+            QStringLiteral("/no/such/folder/") + QString(300, QLatin1Char('x')) + QStringLiteral(".dtfrec");
+        QVERIFY(!view.openRecording(far));
+        QVERIFY(view.message().size() > 200);
+        QApplication::processEvents();
+        QCOMPARE(arena->geometry(), before);
     }
 
     void aRecordingFileOpens() {

@@ -207,10 +207,15 @@ private slots:
 
     void settingsThatDoNotFitAreRefused() {
         Studio s;
+        QApplication::processEvents();
+        const QRect list = s.panel()->runList()->geometry();
         s.panel()->setSettings(smoke(2, 10, 0)); // below one race
         QCOMPARE(s.panel()->start(), QString());
         QVERIFY2(s.panel()->message().contains(QStringLiteral("budget")), qPrintable(s.panel()->message()));
         QVERIFY(!s.panel()->isBusy());
+        // Issue 20, item 8: the message has a fixed room; the panel does not jump.
+        QApplication::processEvents();
+        QCOMPARE(s.panel()->runList()->geometry(), list);
     }
 
     void manualRunOfAMissionSavedElsewhereAndAFailedRun() {

@@ -72,6 +72,21 @@ void ConvergencePlot::setIterations(const std::vector<core::IterationRecord>& it
 }
 
 void ConvergencePlot::rescale() {
+    // Without iterations there is nothing to scale: no ticks (a lone "0" under an empty plot reads as a
+    // value), and a line that says why it is empty.
+    const bool empty = iterations_.empty();
+    for (QCPAxis* a : {xAxis, yAxis}) {
+        a->setTicks(!empty);
+        a->setTickLabels(!empty);
+    }
+    if (placeholder_ == nullptr) {
+        placeholder_ = new QCPItemText(this);
+        placeholder_->position->setType(QCPItemPosition::ptAxisRectRatio);
+        placeholder_->position->setCoords(0.5, 0.5);
+        placeholder_->setText(tr("No apprenticeship iteration yet"));
+        placeholder_->setColor(Qt::gray);
+    }
+    placeholder_->setVisible(empty);
     rescaleAxes();
     xAxis->setRange(-0.5, std::max(1.0, static_cast<double>(iterations_.size())) - 0.5);
     const QCPRange y = yAxis->range();

@@ -25,6 +25,10 @@ private:
     void rescale();
     std::vector<core::IterationRecord> iterations_;
     QCPGraph *l2_, *d1_, *d2_, *t1_, *t2_;
+    QCPItemText* placeholder_ = nullptr; ///< shown while there is no iteration
+public:
+    /// Whether the plot shows its "no iteration yet" line (and no ticks) instead of data.
+    bool showsPlaceholder() const { return placeholder_ != nullptr && placeholder_->visible(); }
 };
 
 } // namespace dtf::ui

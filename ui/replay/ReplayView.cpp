@@ -122,7 +122,11 @@ ReplayView::ReplayView(QWidget* parent)
     layout->addWidget(view_, 1);
     layout->addWidget(slider_);
     layout->addLayout(controls);
+    // A fixed room of two lines, so that a long message does not shrink the arena (the layout jumping).
     message_->setWordWrap(true);
+    message_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    message_->setFixedHeight(2 * message_->fontMetrics().lineSpacing() + 4);
+    message_->setObjectName(QStringLiteral("replayMessage"));
     layout->addWidget(message_);
     title_->setText(tr("Replay: choose a finished run in the Runs tab, or open a recording."));
     rebuildScene();
@@ -391,6 +395,7 @@ QString ReplayView::message() const {
 
 void ReplayView::showMessage(const QString& text) {
     message_->setText(text);
+    message_->setToolTip(text); // whole, should it not fit its two lines
     emit statusMessage(text, 5000);
 }
 

@@ -63,7 +63,11 @@ RunPanel::RunPanel(QWidget* parent)
     progressLabel_->setWordWrap(true);
     progressLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     progressLabel_->setFixedHeight(2 * progressLabel_->fontMetrics().lineSpacing() + 4);
+    // The same for messages, in three lines: a long error must not widen the settings column or push
+    // what is below it.
     message_->setWordWrap(true);
+    message_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    message_->setFixedHeight(3 * message_->fontMetrics().lineSpacing() + 4);
 
     auto* settingsBox = new QGroupBox(tr("Design"));
     auto* settingsLayout = new QVBoxLayout(settingsBox);
@@ -296,6 +300,7 @@ QString RunPanel::message() const {
 
 void RunPanel::showMessage(const QString& text, bool error) {
     message_->setText(text);
+    message_->setToolTip(text);
     message_->setStyleSheet(error ? QStringLiteral("color: #b00020") : QString());
     emit statusMessage(text, error ? 0 : 5000);
 }
