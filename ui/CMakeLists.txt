@@ -8,6 +8,7 @@ add_library(dtf_ui STATIC
   arena/RobotItem.cpp
   controller/ControllerView.cpp
   controller/StateDiagram.cpp
+  document/FileDialogs.cpp
   document/MissionDocument.cpp
   document/RecoveryFile.cpp
   editor/AddRemoveDemonstration.cpp

@@ -5,6 +5,7 @@
 #include "core/control/ControllerFile.h"
 #include "core/mission/MissionFile.h"
 #include "ui/controller/ControllerView.h"
+#include "ui/document/FileDialogs.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/document/StudioSettings.h"
 #include "ui/editor/ArenaScene.h"
@@ -130,17 +131,18 @@ void MainWindow::createActions() {
             newFromPair(dialog.firstPath(), dialog.secondPath());
         }
     });
-    file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open mission"), missionsFolder_,
-                                                       tr("Mission files (*.json);;All files (*)"));
+    QAction* openAction = file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+        const QString p = FileDialogs::openFile(this, tr("Open mission"), missionsFolder_,
+                                                tr("Mission files (*.json);;All files (*)"));
         if (!p.isEmpty()) {
             openFile(p);
         }
     });
+    openAction->setObjectName(QStringLiteral("openAction"));
     recentMenu_ = file->addMenu(tr("Open &recent"));
     file->addAction(tr("Open e&xperiment…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
         const QString d =
-            QFileDialog::getExistingDirectory(this, tr("Experiment folder (holds results.json)"));
+            FileDialogs::folder(this, tr("Experiment folder (holds results.json)"), missionsFolder_);
         if (!d.isEmpty() && figures_->openExperiment(d)) {
             showTab(4);
         }
@@ -149,9 +151,9 @@ void MainWindow::createActions() {
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { save(); });
     QAction* saveAsAction = file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Save mission as"),
-                                                       document_ ? document_->filePath() : missionsFolder_,
-                                                       tr("Mission files (*.json)"));
+        const QString p =
+            FileDialogs::saveFile(this, tr("Save mission as"), missionsFolder_, tr("Mission files (*.json)"),
+                                  document_ ? QFileInfo(document_->filePath()).fileName() : QString());
         if (!p.isEmpty()) {
             saveAs(p);
         }
@@ -323,8 +325,8 @@ bool MainWindow::save() {
         return false;
     }
     if (document_->filePath().isEmpty()) {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Save mission"), missionsFolder_,
-                                                       tr("Mission files (*.json)"));
+        const QString p =
+            FileDialogs::saveFile(this, tr("Save mission"), missionsFolder_, tr("Mission files (*.json)"));
         return !p.isEmpty() && saveAs(p);
     }
     return saveAs(document_->filePath());

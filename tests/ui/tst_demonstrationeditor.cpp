@@ -9,6 +9,7 @@
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
 #include "ui/arena/RobotItem.h"
+#include "ui/document/FileDialogs.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/document/StudioSettings.h"
 #include "ui/editor/ArenaScene.h"
@@ -21,6 +22,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileDialog>
 #include <QMimeData>
 #include <QMouseEvent>
 #include <QProcess>
@@ -28,6 +30,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QToolBar>
 
 #include <csignal>
@@ -218,6 +221,29 @@ private slots:
         QCOMPARE(s.robots(), before);
         QTest::keyClick(s.window.get(), Qt::Key_Y, Qt::ControlModifier);
         QCOMPARE(s.robots(), after);
+    }
+
+    void fileDialogsOpenInTheLastFolderUsed() {
+        // Issue 20, item 8: a file dialog opens where the user last chose a file, across dialogs and
+        // sessions; the first time, in the bundled missions.
+        Studio s;
+        auto* open = s.window->findChild<QAction*>(QStringLiteral("openAction"));
+        QVERIFY(open != nullptr);
+        const auto dialogFolder = [&] {
+            QString seen;
+            QTimer::singleShot(200, [&seen] {
+                if (auto* d = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                    seen = d->directory().absolutePath();
+                    d->reject();
+                }
+            });
+            open->trigger();
+            return seen;
+        };
+        QCOMPARE(dialogFolder(), QDir(kMissions).absolutePath());
+        ui::FileDialogs::remember(s.file, false); // as choosing the studio's own copy would
+        QCOMPARE(dialogFolder(), QDir(s.dir.path()).absolutePath());
+        QCOMPARE(ui::settings::lastFolder.get(), QDir(s.dir.path()).absolutePath());
     }
 
     void dropOntoAnotherRobotIsRefused() {

@@ -4,6 +4,7 @@
 
 #include "core/control/FsmString.h"
 #include "ui/controller/StateDiagram.h"
+#include "ui/document/FileDialogs.h"
 
 #include <QApplication>
 #include <QClipboard>
@@ -37,7 +38,7 @@ ControllerView::ControllerView(QWidget* parent)
     auto* save = new QPushButton(tr("Export for AutoMoDe…"));
     connect(save, &QPushButton::clicked, this, [this] {
         const QString p =
-            QFileDialog::getSaveFileName(this, tr("Export controller"), {}, tr("AutoMoDe string (*.txt)"));
+            FileDialogs::saveFile(this, tr("Export controller"), QString(), tr("AutoMoDe string (*.txt)"));
         if (!p.isEmpty()) {
             QString base = p;
             if (base.endsWith(QLatin1String(".txt"))) {

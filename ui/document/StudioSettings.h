@@ -26,6 +26,8 @@ inline const Setting<QByteArray> mainWindowGeometry{"mainWindow/geometry", {}};
 inline const Setting<QByteArray> mainWindowState{"mainWindow/state", {}};
 inline const Setting<QString> lastMission{"session/lastMission", {}};
 inline const Setting<QStringList> recentFiles{"files/recent", {}};
+/// The folder of the last file or folder chosen in a file dialog (FileDialogs opens there).
+inline const Setting<QString> lastFolder{"files/lastFolder", {}};
 /// Where the runs started here go (default: the application's data folder + /runs).
 inline const Setting<QString> runsFolder{"runs/folder", {}};
 inline const Setting<bool> showOtherSubMission{"editor/showOtherSubMission", false};

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/plots/FigureBrowser.h"
 
+#include "ui/document/FileDialogs.h"
 #include "ui/plots/Figure.h"
 #include "ui/plots/FigureExport.h"
 
@@ -22,8 +23,7 @@ FigureBrowser::FigureBrowser(QWidget* parent)
       width_(new QSpinBox), height_(new QSpinBox) {
     auto* open = new QPushButton(tr("Open experiment…"));
     connect(open, &QPushButton::clicked, this, [this] {
-        const QString d =
-            QFileDialog::getExistingDirectory(this, tr("Experiment folder (holds results.json)"));
+        const QString d = FileDialogs::folder(this, tr("Experiment folder (holds results.json)"), QString());
         if (!d.isEmpty()) {
             openExperiment(d);
         }
@@ -35,7 +35,7 @@ FigureBrowser::FigureBrowser(QWidget* parent)
     const int all = FigureExport::Png | FigureExport::Pdf | FigureExport::Svg | FigureExport::Csv;
     auto* exportOne = new QPushButton(tr("Export figure…"));
     auto* exportAllButton = new QPushButton(tr("Export all figures…"));
-    const auto ask = [this] { return QFileDialog::getExistingDirectory(this, tr("Export into folder")); };
+    const auto ask = [this] { return FileDialogs::folder(this, tr("Export into folder"), QString()); };
     connect(exportOne, &QPushButton::clicked, this, [this, ask, all] {
         if (const QString d = ask(); !d.isEmpty()) {
             exportCurrent(d, all);

@@ -5,6 +5,7 @@
 #include "core/evaluation/RecordedRun.h"
 #include "ui/arena/ArenaItem.h"
 #include "ui/arena/RobotItem.h"
+#include "ui/document/FileDialogs.h"
 #include "ui/replay/ReplayRobotItem.h"
 
 #include <QCheckBox>
@@ -76,8 +77,8 @@ ReplayView::ReplayView(QWidget* parent)
     connect(simulateButton, &QPushButton::clicked, this,
             [this] { simulate(static_cast<std::uint64_t>(seed_->value())); });
     connect(openButton, &QPushButton::clicked, this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open recording"), {},
-                                                       tr("Recordings (*.dtfrec *.rec);;All files (*)"));
+        const QString p = FileDialogs::openFile(this, tr("Open recording"), QString(),
+                                                tr("Recordings (*.dtfrec *.rec);;All files (*)"));
         if (!p.isEmpty()) {
             openRecording(p);
         }
@@ -86,7 +87,7 @@ ReplayView::ReplayView(QWidget* parent)
     connect(back, &QPushButton::clicked, this, [this] { setFrame(frame_ - 1); });
     connect(forward, &QPushButton::clicked, this, [this] { setFrame(frame_ + 1); });
     connect(exportButton, &QPushButton::clicked, this, [this] {
-        const QString d = QFileDialog::getExistingDirectory(this, tr("Export the frames into"));
+        const QString d = FileDialogs::folder(this, tr("Export the frames into"), QString());
         if (!d.isEmpty()) {
             exportFrames(d, 5);
         }

@@ -4,6 +4,7 @@
 
 #include "base/Duration.h"
 #include "core/design/DemonstrationDesign.h"
+#include "ui/document/FileDialogs.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/runs/DesignJob.h"
@@ -84,7 +85,7 @@ RunPanel::RunPanel(QWidget* parent)
     rootLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto* change = new QPushButton(tr("Folder…"));
     connect(change, &QPushButton::clicked, this, [this] {
-        const QString d = QFileDialog::getExistingDirectory(this, tr("Runs folder"), runsRoot());
+        const QString d = FileDialogs::folder(this, tr("Runs folder"), runsRoot());
         if (!d.isEmpty()) {
             setRunsRoot(d);
         }
