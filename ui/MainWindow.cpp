@@ -16,6 +16,7 @@
 #include "ui/editor/ShortcutsDialog.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/replay/ReplayView.h"
+#include "ui/runs/RunList.h"
 #include "ui/runs/RunPanel.h"
 
 #include <QAction>
@@ -65,6 +66,7 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
     // Editing acts only where the demonstration is shown: off the editor's tab its actions, the undo
     // history and the edit toolbar are out of reach.
     connect(tabs_, &QTabWidget::currentChanged, this, [this](int) { updateEditing(); });
+    runs_->runList()->setBundledMissions(missionsFolder_);
     runs_->setRunsRoot(settings::runsFolder.get().isEmpty()
                            ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
                                  QStringLiteral("/runs")
@@ -144,6 +146,11 @@ void MainWindow::createActions() {
         const QString d =
             FileDialogs::folder(this, tr("Experiment folder (holds results.json)"), missionsFolder_);
         if (!d.isEmpty() && figures_->openExperiment(d)) {
+            showTab(4);
+        }
+    });
+    file->addAction(tr("&Figures of the runs"), this, [this] {
+        if (figures_->openExperiment(runs_->runsRoot())) {
             showTab(4);
         }
     });

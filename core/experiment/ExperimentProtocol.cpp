@@ -164,13 +164,22 @@ bool ExperimentProtocol::run() {
 }
 
 nlohmann::json ExperimentProtocol::collect(const std::string& out) {
-    nlohmann::json designs = nlohmann::json::array();
     const fs::path runs = fs::path(out) / "runs";
     if (!fs::exists(runs)) {
-        return {{"designs", designs}};
+        return {{"designs", nlohmann::json::array()}};
     }
+    nlohmann::json all;
+    const std::optional<std::string> marker = base::readFile((fs::path(out) / "protocol.json").string());
+    all["protocol"] = marker ? nlohmann::json::parse(*marker, nullptr, false) : nlohmann::json();
+    all["designs"] = collectRuns(runs.string(), out)["designs"];
+    return all;
+}
+
+nlohmann::json ExperimentProtocol::collectRuns(const std::string& root, const std::string& base) {
+    nlohmann::json designs = nlohmann::json::array();
     std::vector<fs::path> folders;
-    for (const auto& f : fs::recursive_directory_iterator(runs)) {
+    for (const auto& f :
+         fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied)) {
         if (f.is_regular_file() && f.path().filename() == "result.json") {
             folders.push_back(f.path().parent_path());
         }
@@ -182,7 +191,7 @@ nlohmann::json ExperimentProtocol::collect(const std::string& out) {
         d["mission"] = r["mission"];
         d["method"] = r["method"];
         d["design"] = r["seed"];
-        d["folder"] = fs::relative(folder, out).string();
+        d["folder"] = fs::relative(folder, base).string();
         d["score"] = r["score"];
         d["best"] = r["best"];
         nlohmann::json its = nlohmann::json::array();
@@ -197,11 +206,7 @@ nlohmann::json ExperimentProtocol::collect(const std::string& out) {
         d["iterations"] = its;
         designs.push_back(d);
     }
-    nlohmann::json all;
-    const std::optional<std::string> marker = base::readFile((fs::path(out) / "protocol.json").string());
-    all["protocol"] = marker ? nlohmann::json::parse(*marker, nullptr, false) : nlohmann::json();
-    all["designs"] = designs;
-    return all;
+    return {{"designs", designs}};
 }
 
 std::string ExperimentProtocol::csv(const nlohmann::json& results) {

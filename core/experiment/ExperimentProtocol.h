@@ -64,6 +64,9 @@ public:
 
     /// The results of every finished design under `out` (JSON and CSV), written atomically.
     static nlohmann::json collect(const std::string& out);
+    /// The same for any folder tree of finished run folders (the desktop program's runs folder): each
+    /// design's number is its seed, its folder relative to `base`.
+    static nlohmann::json collectRuns(const std::string& root, const std::string& base);
     static void writeResults(const std::string& out);
     static std::string csv(const nlohmann::json& results);
     /// Median fresh-seed L2 per mission and method, as a text table.

@@ -128,6 +128,16 @@ ResultsTable ResultsTable::load(const std::string& path) {
     // A folder, or anything not named *.json, is taken as the experiment folder.
     const bool folder = fs::is_directory(path) || fs::path(path).extension() != ".json";
     const fs::path file = folder ? fs::path(path) / "results.json" : fs::path(path);
+    if (folder && !fs::exists(file) && fs::is_directory(path)) {
+        // No experiment: a folder of run folders (the desktop program's runs), if it holds finished ones.
+        const nlohmann::json runs = ExperimentProtocol::collectRuns(path, path);
+        if (!runs["designs"].empty()) {
+            ResultsTable t = fromJson(runs, path);
+            t.folder_ = fs::absolute(path).string();
+            return t;
+        }
+        throw ResultsError(path + ": holds neither an experiment's results.json nor a finished run");
+    }
     std::ifstream in(file);
     if (!in) {
         throw ResultsError(file.string() + ": cannot be read (an experiment folder holds results.json after "

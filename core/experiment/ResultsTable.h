@@ -67,7 +67,8 @@ class ResultsTable {
 public:
     /// `source` names the file in messages.
     static ResultsTable fromJson(const nlohmann::json& j, const std::string& source);
-    /// An experiment folder (its results.json) or the file itself.
+    /// An experiment folder (its results.json), the file itself, or a folder of finished run folders (the
+    /// desktop program's runs).
     static ResultsTable load(const std::string& path);
 
     const std::vector<DesignRecord>& designs() const { return designs_; }

@@ -19,6 +19,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -248,6 +249,53 @@ private slots:
                  qPrintable(items[0]->text(4)));
         QVERIFY(!s.panel()->resume(f));
         QVERIFY(s.panel()->message().contains(QStringLiteral("stopped run")));
+    }
+
+    void figuresOfTheStudiosOwnRunsAndEditedMissionsMarked() {
+        // Issue 20, item 6: the Figures tab reads the runs folder the Runs tab uses; Export is disabled
+        // while nothing is shown; runs of an edited mission are told from those of the bundled one.
+        Studio s;
+        ui::FigureBrowser* f = s.window->figureBrowser();
+        auto* exportOne = f->findChild<QPushButton*>(QStringLiteral("exportFigure"));
+        auto* exportAll = f->findChild<QPushButton*>(QStringLiteral("exportAllFigures"));
+        QVERIFY(exportOne != nullptr && exportAll != nullptr);
+        QVERIFY(!exportOne->isEnabled() && !exportAll->isEnabled());
+        DesignSettings manual = smoke(1, 60, 1);
+        manual.method = DesignMethod::Manual;
+        s.panel()->setSettings(manual);
+        QSignalSpy finished(s.panel(), &ui::RunPanel::runFinished);
+        const QString edited = s.panel()->start(); // the studio's mission: shortDE, not the bundled DE
+        QVERIFY(!edited.isEmpty());
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+        // A run of the bundled DE beside it, as `dtf design` would write it.
+        const QString bundled = s.dir.filePath(QStringLiteral("runs/bundled-DE"));
+        manual.missionPath = std::string(DTF_MISSIONS_DIR) + "/DE.json";
+        manual.baselineFolder.clear();
+        core::DemonstrationDesign d = core::DemonstrationDesign::create(
+            bundled.toStdString(), manual, core::MissionFile::load(manual.missionPath));
+        QVERIFY(!d.run().is_null());
+        s.panel()->runList()->refresh();
+        const auto missionShown = [&](const QString& folder) {
+            for (int i = 0; i < s.panel()->runList()->topLevelItemCount(); ++i) {
+                QTreeWidgetItem* item = s.panel()->runList()->topLevelItem(i);
+                if (item->data(0, Qt::UserRole + 1).toString() == folder) {
+                    return item->text(1);
+                }
+            }
+            return QStringLiteral("<not listed>");
+        };
+        QCOMPARE(missionShown(edited), QStringLiteral("DE (edited)"));
+        QCOMPARE(missionShown(bundled), QStringLiteral("DE"));
+        // The figures of those runs: both designs, and exports enabled.
+        QVERIFY2(f->openExperiment(s.panel()->runsRoot()), qPrintable(f->message()));
+        QVERIFY(f->figureCount() > 0);
+        QVERIFY2(f->message().contains(QStringLiteral("2 designs")), qPrintable(f->message()));
+        QVERIFY(exportOne->isEnabled() && exportAll->isEnabled());
+        // A folder with neither results nor runs says so.
+        QVERIFY(!f->openExperiment(s.dir.filePath(QStringLiteral("runs/bundled-DE/races"))));
+        QVERIFY2(
+            f->message().contains(QStringLiteral("neither an experiment's results.json nor a finished run")),
+            qPrintable(f->message()));
     }
 
     void figuresOfAnExperimentShowInTheWindow() {

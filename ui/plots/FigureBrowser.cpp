@@ -35,6 +35,12 @@ FigureBrowser::FigureBrowser(QWidget* parent)
     const int all = FigureExport::Png | FigureExport::Pdf | FigureExport::Svg | FigureExport::Csv;
     auto* exportOne = new QPushButton(tr("Export figure…"));
     auto* exportAllButton = new QPushButton(tr("Export all figures…"));
+    exportOne->setObjectName(QStringLiteral("exportFigure"));
+    exportAllButton->setObjectName(QStringLiteral("exportAllFigures"));
+    // Nothing to export until figures are shown.
+    exportOne->setEnabled(false);
+    exportAllButton->setEnabled(false);
+    exportButtons_ = {exportOne, exportAllButton};
     const auto ask = [this] { return FileDialogs::folder(this, tr("Export into folder"), QString()); };
     connect(exportOne, &QPushButton::clicked, this, [this, ask, all] {
         if (const QString d = ask(); !d.isEmpty()) {
@@ -84,6 +90,9 @@ bool FigureBrowser::openExperiment(const QString& folder) {
     for (auto& item : items_) {
         list_->addItem(item.name);
         stack_->addWidget(item.figure.get());
+    }
+    for (QPushButton* b : exportButtons_) {
+        b->setEnabled(!items_.empty());
     }
     message_->setText(tr("%1: %2 designs of %3 missions")
                           .arg(folder)

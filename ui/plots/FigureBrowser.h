@@ -11,6 +11,8 @@ class QListWidget;
 class QSpinBox;
 class QStackedWidget;
 
+class QPushButton;
+
 namespace dtf::ui {
 
 /// The figures of an experiment folder (dtf experiment --out, or the GUI's): a list on the left, the figure
@@ -41,6 +43,7 @@ private:
     QStackedWidget* stack_;
     QLabel* message_;
     QSpinBox *width_, *height_;
+    std::vector<QPushButton*> exportButtons_; ///< enabled while figures are shown
 };
 
 } // namespace dtf::ui

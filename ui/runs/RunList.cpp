@@ -3,6 +3,7 @@
 #include "ui/runs/RunList.h"
 
 #include "core/design/DemonstrationDesign.h"
+#include "core/mission/MissionFile.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -34,6 +35,36 @@ RunList::RunList(QWidget* parent) : QTreeWidget(parent) {
     sortByColumn(0, Qt::AscendingOrder);
     connect(this, &QTreeWidget::itemActivated, this,
             [this](QTreeWidgetItem* item) { emit runActivated(item->data(0, kFolderRole).toString()); });
+}
+
+void RunList::setBundledMissions(const QString& folder) {
+    bundled_ = folder;
+    bundledText_.clear();
+    refresh();
+}
+
+bool RunList::isBundled(const nlohmann::json& mission) {
+    if (bundled_.isEmpty() || !mission.is_object()) {
+        return true; // nothing to compare with: no mark
+    }
+    try {
+        const std::string name = mission.value("name", std::string());
+        auto it = bundledText_.find(name);
+        if (it == bundledText_.end()) {
+            const QString file = bundled_ + '/' + QString::fromStdString(name) + QStringLiteral(".json");
+            std::string text;
+            if (QFileInfo::exists(file)) {
+                text = core::MissionFile::toJson(core::MissionFile::load(file.toStdString())).dump();
+            }
+            it = bundledText_.emplace(name, text).first;
+        }
+        // Both as MissionFile writes them, so that layout and number formatting do not count.
+        return !it->second.empty() &&
+               core::MissionFile::toJson(core::MissionFile::fromJson(mission, "mission.json")).dump() ==
+                   it->second;
+    } catch (const std::exception&) {
+        return false;
+    }
 }
 
 void RunList::setRoot(const QString& folder) {
@@ -85,14 +116,22 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
             const auto m = core::methodFromKey(settings.value("method", ""));
             method = m ? QString::fromUtf8(core::methodLabel(*m).data()) : QString();
         }
+        QString missionName =
+            mission.is_object() ? QString::fromStdString(mission.value("name", "")) : QString();
+        const bool edited = mission.is_object() && !isBundled(mission);
+        if (edited) {
+            missionName += tr(" (edited)");
+        }
         auto* item = new QTreeWidgetItem(
-            this,
-            {QDir(root_).relativeFilePath(folder),
-             mission.is_object() ? QString::fromStdString(mission.value("name", "")) : QString(), method,
-             settings.is_object() ? QString::number(settings.value("seed", 0LL)) : QString(), shown});
+            this, {QDir(root_).relativeFilePath(folder), missionName, method,
+                   settings.is_object() ? QString::number(settings.value("seed", 0LL)) : QString(), shown});
         item->setData(0, kFolderRole, folder);
         item->setData(0, kStateRole, state);
         item->setToolTip(0, folder);
+        if (settings.is_object()) {
+            item->setToolTip(1, (edited ? tr("Not the bundled mission of this name: ") : QString()) +
+                                    QString::fromStdString(settings.value("mission", std::string())));
+        }
         if (!reason.isEmpty()) {
             item->setToolTip(4, reason);
         }

@@ -5,6 +5,9 @@
 #include <QTreeWidget>
 #include <nlohmann/json.hpp>
 
+#include <map>
+#include <string>
+
 namespace dtf::ui {
 
 /// A run folder's JSON file (settings.json, mission.json, result.json), or null when it is not there (yet)
@@ -21,12 +24,16 @@ public:
 
     void setRoot(const QString& folder);
     QString root() const { return root_; }
+    /// The bundled missions: a run of a mission that differs from the bundled one of its name (edited, or
+    /// another mission of the same name) is marked "(edited)", with its mission file in the tooltip.
+    void setBundledMissions(const QString& folder);
     /// Rescans the root; `running` and `queued` are folders of jobs of this program.
     void refresh(const QStringList& running = {}, const QStringList& queued = {});
 
     QString selectedFolder() const;
     void selectFolder(const QString& folder);
-    /// The folders listed, and the state shown for one ("finished", "stopped", "running", "queued").
+    /// The folders listed, and the state shown for one ("finished", "stopped", "failed", "running",
+    /// "queued").
     QStringList folders() const;
     QString state(const QString& folder) const;
 
@@ -34,7 +41,13 @@ signals:
     void runActivated(const QString& folder);
 
 private:
+    /// Whether a run's mission (its mission.json) is the bundled mission of its name.
+    bool isBundled(const nlohmann::json& mission);
+
     QString root_;
+    QString bundled_;
+    std::map<std::string, std::string>
+        bundledText_; ///< name -> the bundled mission, as MissionFile writes it
 };
 
 } // namespace dtf::ui
