@@ -9,7 +9,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev qt6-svg-dev libqcustomplot-dev libgl-dev
-  libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
+  libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libgraphviz-dev
   libboost-math-dev libsvm-dev
   libopenmpi-dev openmpi-bin
   libbenchmark-dev

@@ -60,6 +60,9 @@ dtf_add_test(tst_figures ui/tst_figures.cpp dtf_ui Qt6::Svg)
 dtf_add_test(tst_runpanel ui/tst_runpanel.cpp dtf_ui)
 target_compile_definitions(tst_runpanel PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 set_tests_properties(tst_runpanel PROPERTIES TIMEOUT 400)
+dtf_add_test(tst_statediagram ui/tst_statediagram.cpp dtf_ui)
+target_compile_definitions(tst_statediagram PRIVATE
+                           DTF_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/bench/workload/design-workload.json")
 dtf_add_test(tst_replay ui/tst_replay.cpp dtf_ui)
 target_compile_definitions(tst_replay PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                                               DTF_EXECUTABLE="$<TARGET_FILE:dtf>")

@@ -8,6 +8,7 @@ add_library(dtf_ui STATIC
   arena/RobotItem.cpp
   controller/ControllerView.cpp
   controller/StateDiagram.cpp
+  controller/StateDiagramLayout.cpp
   document/FileDialogs.cpp
   document/MissionDocument.cpp
   document/RecoveryFile.cpp
@@ -42,4 +43,8 @@ add_library(dtf_ui STATIC
 set_target_properties(dtf_ui PROPERTIES AUTOMOC ON)
 target_include_directories(dtf_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dtf_ui PUBLIC dtf_core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 Qt6::Svg Qt6::PrintSupport)
+# Graphviz (cgraph + gvc) lays the state diagrams out; its dot plug-in is loaded at run time.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
+target_link_libraries(dtf_ui PRIVATE PkgConfig::GRAPHVIZ)
 dtf_configure_target(dtf_ui)

@@ -8,6 +8,7 @@
 // scripts/screenshots.sh).
 #include "core/control/ControllerFile.h"
 #include "ui/MainWindow.h"
+#include "ui/controller/ControllerView.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
@@ -21,6 +22,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
@@ -50,10 +52,12 @@ int main(int argc, char** argv) {
     QStandardPaths::setTestModeEnabled(true); // none of the user's settings or recovery files
     QSettings().clear();                      // and the same first start every time
     if (argc != 2 && argc != 3) {
-        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT]\n");
+        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
+    const bool controllersOnly =
+        argc == 3 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--controllers");
     dtf::ui::MainWindow window(QStringLiteral(DTF_BUNDLED_MISSIONS));
     window.setPrompts(
         [](const QString&, const QString&, QMessageBox::StandardButtons) { return QMessageBox::Discard; },
@@ -65,9 +69,28 @@ int main(int argc, char** argv) {
         !window.openFile(QStringLiteral(DTF_BUNDLED_MISSIONS "/AB.json"))) {
         return 1;
     }
+    // The state diagrams of the controllers kept in FOLDER/controllers/ (a 4-state DTF-MO machine, ...).
+    bool ok = true;
+    for (const QFileInfo& f : QDir(out.filePath(QStringLiteral("controllers")))
+                                  .entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
+        try {
+            const auto c = dtf::core::ControllerDescription::load(f.absoluteFilePath().toStdString());
+            window.controllerView()->setController(c, f.completeBaseName());
+            window.showTab(3);
+            ok = shoot(window, out.filePath(QStringLiteral("controller-%1.png").arg(f.completeBaseName()))) &&
+                 ok;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s: %s\n", qPrintable(f.absoluteFilePath()), e.what());
+            ok = false;
+        }
+    }
+    if (controllersOnly) {
+        return ok ? 0 : 1;
+    }
+    window.showTab(0);
     dtf::ui::DemonstrationEditor* editor = window.editor();
     editor->view()->fitToWindow();
-    bool ok = shoot(window, out.filePath(QStringLiteral("editor-AB.png")));
+    ok = shoot(window, out.filePath(QStringLiteral("editor-AB.png"))) && ok;
 
     // Sub-mission B with the walls after 60 s, A's demonstrations faintly, five robots selected and dragged.
     editor->setCurrent(1, 2);

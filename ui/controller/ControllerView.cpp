@@ -71,11 +71,11 @@ void ControllerView::setController(const core::ControllerDescription& controller
         StateDiagram::draw(*scene_, controller.first, QPointF(0, 0), tr("One machine for the whole mission"));
     } else {
         const QRectF a = StateDiagram::draw(*scene_, controller.first, QPointF(0, 0), tr("Sub-mission 1"));
-        const QRectF b = StateDiagram::draw(
-            *scene_, *controller.second,
-            QPointF(a.right() + 240 + StateDiagram::extent(*controller.second), 0), tr("Sub-mission 2"));
-        // The hard-coded switch between them.
-        const QPointF from(a.right() + 20, 0), to(b.left() - 20, 0);
+        const QRectF b =
+            StateDiagram::draw(*scene_, *controller.second, QPointF(a.right() + 240, 0), tr("Sub-mission 2"));
+        // The hard-coded switch between them, half-way down the first drawing.
+        const double y = a.center().y();
+        const QPointF from(a.right() + 20, y), to(b.left() - 20, y);
         QPen pen(QColor(0, 70, 200), 3, Qt::DashLine);
         scene_->addLine(QLineF(from, to), pen);
         QPainterPath head;

@@ -3,6 +3,7 @@
 #include "ui/controller/StateDiagram.h"
 
 #include "ui/ColourPalette.h"
+#include "ui/controller/StateDiagramLayout.h"
 
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
@@ -10,7 +11,6 @@
 #include <QPainterPath>
 
 #include <cmath>
-#include <map>
 
 namespace dtf::ui {
 
@@ -37,14 +37,6 @@ QPainterPath arrowHead(QPointF tip, QPointF direction) {
     return p;
 }
 
-/// Where the segment from the centre of `box` towards `to` leaves the box.
-QPointF leaveBox(const QRectF& box, QPointF to) {
-    const QPointF c = box.center();
-    const QPointF d = to - c;
-    const double sx = d.x() != 0 ? (box.width() / 2) / std::abs(d.x()) : 1e9;
-    const double sy = d.y() != 0 ? (box.height() / 2) / std::abs(d.y()) : 1e9;
-    return c + d * std::min({sx, sy, 1.0});
-}
 } // namespace
 
 QString behaviourLabel(const sim::Behaviour& b) {
@@ -92,79 +84,52 @@ QString conditionLabel(const sim::Condition& c) {
 QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machine, QPointF origin,
                           const QString& title) {
     statesDrawn = arrowsDrawn = 0;
-    const int n = static_cast<int>(machine.states.size());
-    const double radius = n <= 1 ? 0.0 : 190.0;
-    const QSizeF box(150, 74);
-    std::vector<QRectF> boxes;
-    QRectF bounds(origin, QSizeF(1, 1));
+    const StateDiagramLayout layout = StateDiagramLayout::of(machine);
+    // Room on the left for the entry arrow, and above for the title.
+    constexpr double kEntry = 40.0;
     auto* heading = scene.addSimpleText(title, QFont(QString(), 11, QFont::Bold));
-    heading->setPos(origin + QPointF(-radius - box.width() / 2 - 40, -radius - box.height() / 2 - 60));
-    bounds |= heading->sceneBoundingRect();
-    for (int i = 0; i < n; ++i) {
-        // State 0 at the left, the others clockwise.
-        const double a = M_PI + 2.0 * M_PI * i / std::max(1, n);
-        const QPointF c = origin + QPointF(radius * std::cos(a), -radius * std::sin(a));
-        const QRectF r(c - QPointF(box.width() / 2, box.height() / 2), box);
-        boxes.push_back(r);
-        const sim::Behaviour& b = machine.states[static_cast<std::size_t>(i)].behaviour;
+    heading->setPos(origin);
+    const QPointF at =
+        origin + QPointF(kEntry, heading->boundingRect().height() + 16.0) - layout.bounds.topLeft();
+    QRectF bounds = heading->sceneBoundingRect();
+    const QColor ink(30, 30, 30);
+    for (std::size_t i = 0; i < layout.states.size(); ++i) {
+        const QRectF r = layout.states[i].box.translated(at);
+        const sim::Behaviour& b = machine.states[i].behaviour;
         auto* rect =
             scene.addRect(r, QPen(QColor(40, 40, 40), 2),
                           b.emitted == sim::Colour::Off ? QColor(250, 250, 245)
                                                         : ColourPalette::led(b.emitted).lighter(170));
         rect->setZValue(2);
-        auto* text = scene.addSimpleText(QStringLiteral("state %1\n").arg(i) + behaviourLabel(b));
+        auto* text = scene.addSimpleText(layout.states[i].text, StateDiagramLayout::stateFont());
         text->setZValue(3);
-        text->setPos(r.topLeft() + QPointF(8, 4));
+        text->setPos(r.topLeft() + QPointF(8, 8));
         bounds |= r;
         ++statesDrawn;
     }
-    if (!boxes.empty()) { // the entry arrow into state 0
-        const QPointF to(boxes[0].left(), boxes[0].center().y());
-        const QPointF from = to - QPointF(40, 0);
-        scene.addLine(QLineF(from, to), QPen(Qt::black, 2));
+    if (!layout.states.empty()) { // the entry arrow into state 0
+        const QRectF& first = layout.states[0].box;
+        const QPointF to = QPointF(first.left(), first.center().y()) + at;
+        const QPointF from = to - QPointF(kEntry - 4.0, 0);
+        scene.addLine(QLineF(from, to - QPointF(10, 0)), QPen(Qt::black, 2));
         scene.addPath(arrowHead(to, to - from), QPen(Qt::black), Qt::black);
         bounds |= QRectF(from, to).adjusted(0, -5, 0, 5);
     }
-    QFont small;
-    small.setPointSizeF(8);
-    std::map<std::pair<int, int>, int> parallel; // transitions drawn so far between the same two states
-    for (int i = 0; i < n; ++i) {
-        const auto& ts = machine.states[static_cast<std::size_t>(i)].transitions;
-        for (const sim::Transition& t : ts) {
-            const int k = parallel[{i, t.destination}]++;
-            const QRectF& from = boxes[static_cast<std::size_t>(i)];
-            const QRectF& to = boxes[static_cast<std::size_t>(t.destination)];
-            // Curved to the left of the direction of travel, so that i -> j and j -> i do not overlap.
-            const QPointF a = from.center(), b = to.center();
-            const QPointF d = b - a;
-            const QPointF normal(-d.y(), d.x());
-            const double len = std::hypot(d.x(), d.y());
-            // A second transition between the same states bends further out, so that its label stands apart.
-            const QPointF control = (a + b) / 2 + (len > 0 ? normal / len : QPointF()) * (45.0 + 55.0 * k);
-            const QPointF start = leaveBox(from, control), end = leaveBox(to, control);
-            QPainterPath path(start);
-            path.quadTo(control, end);
-            scene.addPath(path, QPen(QColor(30, 30, 30), 1.6));
-            scene.addPath(arrowHead(end, end - control), QPen(QColor(30, 30, 30)), QColor(30, 30, 30));
-            auto* label = scene.addSimpleText(conditionLabel(t.condition), small);
-            // Labels of transitions that run side by side sit at different points along them.
-            const QPointF mid = path.pointAtPercent(k == 0 ? 0.5 : (k % 2 == 1 ? 0.32 : 0.68));
-            label->setPos(mid -
-                          QPointF(label->boundingRect().width() / 2, label->boundingRect().height() / 2));
-            label->setBrush(QColor(20, 20, 120));
-            auto* back = scene.addRect(label->sceneBoundingRect().adjusted(-2, -1, 2, 1), Qt::NoPen,
-                                       QColor(255, 255, 255, 220));
-            back->setZValue(4);
-            label->setZValue(5);
-            bounds |= path.boundingRect() | label->sceneBoundingRect();
-            ++arrowsDrawn;
-        }
+    for (const StateDiagramLayout::Transition& t : layout.transitions) {
+        scene.addPath(t.path.translated(at), QPen(ink, 1.6));
+        scene.addPath(arrowHead(t.tip + at, t.tip - t.tipBase), QPen(ink), ink);
+        const QRectF room = t.label.translated(at);
+        auto* back = scene.addRect(room, Qt::NoPen, QColor(255, 255, 255, 230));
+        back->setZValue(4);
+        auto* label = scene.addSimpleText(t.text, StateDiagramLayout::labelFont());
+        label->setBrush(QColor(20, 20, 120));
+        label->setPos(room.center() -
+                      QPointF(label->boundingRect().width() / 2, label->boundingRect().height() / 2));
+        label->setZValue(5);
+        bounds |= t.path.translated(at).boundingRect() | room;
+        ++arrowsDrawn;
     }
     return bounds;
-}
-
-double StateDiagram::extent(const sim::StateMachine& machine) {
-    return (machine.states.size() <= 1 ? 0.0 : 190.0) + 75.0 + 40.0;
 }
 
 int StateDiagram::lastStates() {

@@ -13,16 +13,14 @@ namespace dtf::ui {
 QString behaviourLabel(const sim::Behaviour& b);
 QString conditionLabel(const sim::Condition& c);
 
-/// A PFSM drawn as a state diagram in a scene: the states on a circle (state 0, the initial one, marked by an
-/// entry arrow), each a box with its behaviour and parameters, and each transition an arrow labelled with
-/// its condition; the two directions between a pair of states curve apart. `origin` places the drawing.
+/// A PFSM drawn as a state diagram in a scene, as StateDiagramLayout (Graphviz's dot) lays it out: state 0,
+/// the initial one, on the left with an entry arrow, each state a box with its behaviour and parameters,
+/// each transition a spline labelled with its condition. `origin` is the top left of the drawing (its title).
 class StateDiagram {
 public:
     /// Adds the machine's items to scene at origin; returns their bounding rectangle.
     static QRectF draw(QGraphicsScene& scene, const sim::StateMachine& machine, QPointF origin,
                        const QString& title);
-    /// How far the drawing reaches left of its origin (the circle's radius and half a box).
-    static double extent(const sim::StateMachine& machine);
     /// The number of state boxes and transition arrows drawn by the last call (for tests).
     static int lastStates();
     static int lastArrows();

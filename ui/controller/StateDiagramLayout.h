@@ -1,0 +1,44 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sim/control/StateMachine.h"
+
+#include <QFont>
+#include <QPainterPath>
+#include <QRectF>
+#include <QString>
+
+#include <vector>
+
+namespace dtf::ui {
+
+/// Where a PFSM's state diagram puts things, as Graphviz's `dot` lays it out (hierarchical, left to right
+/// from state 0): a box per state sized to its text, and per transition a spline and a place for its label,
+/// which dot keeps clear of the boxes and of the other labels. StateDiagram draws it; tests check the
+/// geometry. Scene units (points), origin at the top left, y down.
+struct StateDiagramLayout {
+    struct State {
+        QRectF box;
+        QString text; ///< "state 0\nexploration\nτ = 50"
+    };
+    struct Transition {
+        int from = 0, to = 0;
+        QPainterPath path; ///< the spline, from the source box to the base of the arrow head
+        QPointF tip;       ///< where the arrow head ends, on the destination box
+        QPointF tipBase;   ///< where it begins (the direction of the head)
+        QRectF label;      ///< the room dot kept for the label, centred on it
+        QString text;      ///< "black-floor β=0.55"
+    };
+    std::vector<State> states;
+    std::vector<Transition> transitions;
+    QRectF bounds;
+
+    /// The fonts the diagram is drawn with, and so measured with.
+    static QFont stateFont();
+    static QFont labelFont();
+    /// Lays the machine out. Throws std::runtime_error when Graphviz cannot (its dot plug-in missing).
+    static StateDiagramLayout of(const sim::StateMachine& machine);
+};
+
+} // namespace dtf::ui
