@@ -14,3 +14,6 @@ experiment=build/screenshots-experiment
 ./build/release/app/dtf experiment --protocol smoke --missions AB,DE --designs 3 --out "$experiment" --quiet
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs "$experiment"
 ./build/release/app/dtf figures --results "$experiment" --out docs/figures --format png,svg,pdf --png-size 1200x800
+# The state diagrams of the controllers kept in docs/controllers/, and the run list and figures of issue 20.
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --controllers
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --runs

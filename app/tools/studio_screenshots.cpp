@@ -7,6 +7,8 @@
 // saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
 // scripts/screenshots.sh).
 #include "core/control/ControllerFile.h"
+#include "core/design/DemonstrationDesign.h"
+#include "core/mission/MissionFile.h"
 #include "ui/MainWindow.h"
 #include "ui/controller/ControllerView.h"
 #include "ui/document/MissionDocument.h"
@@ -52,12 +54,13 @@ int main(int argc, char** argv) {
     QStandardPaths::setTestModeEnabled(true); // none of the user's settings or recovery files
     QSettings().clear();                      // and the same first start every time
     if (argc != 2 && argc != 3) {
-        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers]\n");
+        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
     const bool controllersOnly =
         argc == 3 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--controllers");
+    const bool runsOnly = argc == 3 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--runs");
     dtf::ui::MainWindow window(QStringLiteral(DTF_BUNDLED_MISSIONS));
     window.setPrompts(
         [](const QString&, const QString&, QMessageBox::StandardButtons) { return QMessageBox::Discard; },
@@ -85,6 +88,55 @@ int main(int argc, char** argv) {
         }
     }
     if (controllersOnly) {
+        return ok ? 0 : 1;
+    }
+    if (runsOnly) {
+        // The run list with what issue 20 added: a manual run of a mission saved outside missions/ (the
+        // bundled machines, marked "(edited)" when it is not the bundled mission), a run of the bundled
+        // one, and a run that failed (listed with its reason, not as resumable); then their figures.
+        QTemporaryDir runs;
+        dtf::ui::RunPanel* panel = window.runPanel();
+        panel->setRunsRoot(runs.path() + QStringLiteral("/runs"));
+        const QString copy = runs.filePath(QStringLiteral("my-missions/DE-edited.json"));
+        QDir().mkpath(QFileInfo(copy).absolutePath());
+        dtf::core::Mission edited = dtf::core::MissionFile::load(DTF_BUNDLED_MISSIONS "/DE.json");
+        edited.subMissions[0].demonstrations.pop_back();
+        dtf::core::MissionFile::save(edited, copy.toStdString());
+        window.openFile(copy);
+        window.showTab(1);
+        dtf::core::DesignSettings s = panel->settings();
+        s.method = dtf::core::DesignMethod::Manual;
+        panel->setSettings(s);
+        QSignalSpy finished(panel, &dtf::ui::RunPanel::runFinished);
+        panel->start();
+        ok = QTest::qWaitFor([&] { return finished.count() > 0; }, 120000) && ok;
+        dtf::core::DesignSettings b = s;
+        b.missionPath = DTF_BUNDLED_MISSIONS "/DE.json";
+        b.baselineFolder.clear();
+        for (std::uint64_t seed : {1, 2}) {
+            b.seed = seed;
+            dtf::core::DemonstrationDesign::create(
+                (runs.path() + QStringLiteral("/runs/DE-bundled-%1").arg(seed)).toStdString(), b,
+                dtf::core::MissionFile::load(b.missionPath))
+                .run();
+        }
+        b.baselineFolder = (runs.path() + QStringLiteral("/moved-away")).toStdString();
+        try {
+            dtf::core::DemonstrationDesign::create(
+                (runs.path() + QStringLiteral("/runs/DE-failed")).toStdString(), b,
+                dtf::core::MissionFile::load(b.missionPath))
+                .run();
+        } catch (const std::exception&) { // the failure the list shows
+        }
+        panel->runList()->refresh();
+        for (int c = 0; c < panel->runList()->columnCount(); ++c) {
+            panel->runList()->resizeColumnToContents(c);
+        }
+        panel->runList()->selectFolder(runs.path() + QStringLiteral("/runs/DE-failed"));
+        ok = shoot(window, out.filePath(QStringLiteral("runs-failed-and-edited.png"))) && ok;
+        ok = window.figureBrowser()->openExperiment(panel->runsRoot()) && ok;
+        window.showTab(4);
+        ok = shoot(window, out.filePath(QStringLiteral("figures-of-runs.png"))) && ok;
         return ok ? 0 : 1;
     }
     window.showTab(0);
