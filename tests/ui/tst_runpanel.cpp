@@ -4,6 +4,7 @@
 // cancel stops within a second and leaves a run that resumes; the GUI thread never stalls while a design
 // runs; the figures of an experiment show in the window.
 
+#include "base/FolderLock.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/mission/MissionFile.h"
 #include "tests/ShippedMissions.h"
@@ -249,6 +250,15 @@ private slots:
                  qPrintable(items[0]->text(4)));
         QVERIFY(!s.panel()->resume(f));
         QVERIFY(s.panel()->message().contains(QStringLiteral("stopped run")));
+        // A run another process works on (its folder locked) is listed as in use, not resumable.
+        {
+            const base::FolderLock other(failed);
+            s.panel()->runList()->refresh();
+            QCOMPARE(s.panel()->runList()->state(f), QStringLiteral("busy"));
+            QVERIFY(!s.panel()->resume(f));
+        }
+        s.panel()->runList()->refresh();
+        QCOMPARE(s.panel()->runList()->state(f), QStringLiteral("failed"));
     }
 
     void figuresOfTheStudiosOwnRunsAndEditedMissionsMarked() {

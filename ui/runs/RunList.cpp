@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/runs/RunList.h"
 
+#include "base/FolderLock.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/mission/MissionFile.h"
 
@@ -102,6 +103,10 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
         } else if (result.is_object() && result.contains("score")) {
             state = QStringLiteral("finished");
             shown = tr("finished: L2 %1").arg(result["score"].value("l2", 0.0), 0, 'f', 3);
+        } else if (const std::string who = base::FolderLock::holder(folder.toStdString()); !who.empty()) {
+            // Another process (dtf design, another window) works on it: neither stopped nor failed.
+            state = QStringLiteral("busy");
+            shown = tr("in use by %1").arg(QString::fromStdString(who));
         } else if (const std::string why = core::DemonstrationDesign::failure(folder.toStdString());
                    !why.empty()) {
             state = QStringLiteral("failed");

@@ -33,7 +33,7 @@ public:
     QString selectedFolder() const;
     void selectFolder(const QString& folder);
     /// The folders listed, and the state shown for one ("finished", "stopped", "failed", "running",
-    /// "queued").
+    /// "queued", or "busy": another process holds the folder's lock).
     QStringList folders() const;
     QString state(const QString& folder) const;
 
