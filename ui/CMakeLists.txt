@@ -43,8 +43,11 @@ add_library(dtf_ui STATIC
 set_target_properties(dtf_ui PROPERTIES AUTOMOC ON)
 target_include_directories(dtf_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dtf_ui PUBLIC dtf_core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 Qt6::Svg Qt6::PrintSupport)
-# Graphviz (cgraph + gvc) lays the state diagrams out; its dot plug-in is loaded at run time.
+# Graphviz (cgraph + gvc) lays the state diagrams out, with its dot layout plug-in linked in
+# (StateDiagramLayout.cpp says why no plug-in is loaded at run time).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
-target_link_libraries(dtf_ui PRIVATE PkgConfig::GRAPHVIZ)
+pkg_get_variable(GRAPHVIZ_LIBDIR libgvc libdir)
+find_library(GRAPHVIZ_DOT_PLUGIN gvplugin_dot_layout PATHS "${GRAPHVIZ_LIBDIR}/graphviz" NO_DEFAULT_PATH REQUIRED)
+target_link_libraries(dtf_ui PRIVATE PkgConfig::GRAPHVIZ ${GRAPHVIZ_DOT_PLUGIN})
 dtf_configure_target(dtf_ui)

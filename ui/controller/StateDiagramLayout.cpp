@@ -11,9 +11,20 @@
 #include <memory>
 #include <stdexcept>
 
+// Graphviz's dot layout, linked in and handed to the context as its only plug-in: no plug-ins are loaded
+// from the system's configuration, so no text-layout plug-in (pango, fontconfig) either. The layout
+// measures no text (the labels' rooms are given as sizes), so it needs none, and is then the same on every
+// machine; Graphviz 2.43's pango plug-in also reads freed memory when a context is made again.
+extern "C" {
+extern gvplugin_library_t gvplugin_dot_layout_LTX_library;
+}
+
 namespace dtf::ui {
 
 namespace {
+const lt_symlist_t kPlugins[] = {{"gvplugin_dot_layout_LTX_library", &gvplugin_dot_layout_LTX_library},
+                                 {nullptr, nullptr}};
+
 constexpr double kPadding = 8.0;      // around a state's text inside its box, points
 constexpr double kLabelPadding = 3.0; // around a label's text in the room dot keeps for it
 
@@ -29,7 +40,7 @@ QSizeF textSize(const QFont& font, const QString& text) {
 
 /// Owns a Graphviz context, graph and layout for the length of a layout.
 struct Graph {
-    GVC_t* gvc = gvContext();
+    GVC_t* gvc = gvContextPlugins(kPlugins, 0);
     Agraph_t* g = agopen(c("machine"), Agdirected, nullptr);
     bool laidOut = false;
     ~Graph() {
