@@ -94,10 +94,10 @@ bool FigureBrowser::openExperiment(const QString& folder) {
     for (QPushButton* b : exportButtons_) {
         b->setEnabled(!items_.empty());
     }
-    message_->setText(tr("%1: %2 designs of %3 missions")
-                          .arg(folder)
-                          .arg(results_.designs().size())
-                          .arg(results_.missions().size()));
+    const std::size_t designs = results_.designs().size(), missions = results_.missions().size();
+    message_->setText(tr("%1: %2 of %3")
+                          .arg(folder, designs == 1 ? tr("1 design") : tr("%1 designs").arg(designs),
+                               missions == 1 ? tr("1 mission") : tr("%1 missions").arg(missions)));
     list_->setCurrentRow(0);
     return true;
 }

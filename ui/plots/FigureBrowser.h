@@ -23,7 +23,8 @@ class FigureBrowser : public QWidget {
 public:
     explicit FigureBrowser(QWidget* parent = nullptr);
 
-    /// Reads folder/results.json; false (with the reason shown) when it cannot.
+    /// Reads folder/results.json, or the finished runs under folder; false (with the reason shown) when it
+    /// cannot.
     bool openExperiment(const QString& folder);
     int figureCount() const { return static_cast<int>(items_.size()); }
     Figure* figure(int i) const;
