@@ -117,12 +117,12 @@ private slots:
     void designFolderInUseIsRefused();
     void designKilledInSecondIterationResumes();
     void experimentSmokeOnOneMission();
-#ifdef DTF_MPIRUN
+    // Declared whether or not MPI was found, so that a build without it reports them as skipped instead
+    // of passing with fewer tests (issue 21).
     void mpiDesignIsIdenticalToLocal_data();
     void mpiDesignIsIdenticalToLocal();
     void mpiWorkerKilledStopsTheRunAndItResumes();
     void mpiPoolRefusesWorkAfterAnError();
-#endif
 };
 
 void TestCli::simulatePrintsPoses() {
@@ -1102,6 +1102,20 @@ void TestCli::mpiPoolRefusesWorkAfterAnError() {
     QVERIFY2(
         out.contains(QStringLiteral("second batch: the MPI pool takes no more work after an earlier error")),
         qPrintable(out));
+}
+#else
+void TestCli::mpiDesignIsIdenticalToLocal_data() {
+    QTest::addColumn<QString>("method");
+    QTest::newRow("DTF-2SO") << QStringLiteral("2so");
+}
+void TestCli::mpiDesignIsIdenticalToLocal() {
+    QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
+}
+void TestCli::mpiWorkerKilledStopsTheRunAndItResumes() {
+    QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
+}
+void TestCli::mpiPoolRefusesWorkAfterAnError() {
+    QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
 }
 #endif
 

@@ -13,6 +13,8 @@
 
 #include <QTest>
 
+#include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <set>
 
@@ -65,10 +67,13 @@ void TestEvaluation::sameSeedSameScoreWhateverTheThreads() {
     }
     for (const core::Evaluation& e : results) {
         QCOMPARE(e.subMissions.size(), std::size_t{2});
-        QCOMPARE(e.l2, results[0].l2);
-        QCOMPARE(e.subMissions[0].distance, results[0].subMissions[0].distance);
-        QCOMPARE(e.subMissions[1].distance, results[0].subMissions[1].distance);
-        QCOMPARE(e.runs, results[0].runs);
+        // To the bit: QCOMPARE on doubles forgives the last digits, the claim does not.
+        QCOMPARE(std::bit_cast<std::uint64_t>(e.l2), std::bit_cast<std::uint64_t>(results[0].l2));
+        for (std::size_t k = 0; k < 2; ++k) {
+            QCOMPARE(std::bit_cast<std::uint64_t>(e.subMissions[k].distance),
+                     std::bit_cast<std::uint64_t>(results[0].subMissions[k].distance));
+        }
+        QVERIFY(e.runs == results[0].runs); // vector ==: each double with ==, exact
     }
     QCOMPARE(results[2].threads, 4);
     QVERIFY(results[0].l2 > 0.0);

@@ -6,6 +6,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace dtf::core;
@@ -18,6 +19,7 @@ private slots:
     void twoEarlierPolicies();
     void weightsPointTowardsTheExpert();
     void badInput();
+    void expertInsideTheHullOfThePolicies();
     void loopOnAToyProblem();
 };
 
@@ -61,6 +63,27 @@ void TestLearning::weightsPointTowardsTheExpert() {
                        : std::abs(r.weights[static_cast<std::size_t>(i)]) < 1e-6);
     }
     QVERIFY(r.margin > 0.0);
+}
+
+void TestLearning::expertInsideTheHullOfThePolicies() {
+    // Not separable: mu* = (0.1, 0.1) lies inside the hull of the four earlier mu. No w can put mu* above
+    // all of them, so the soft-margin SVM's w (still of unit length, finite) has a margin t <= 0: the
+    // apprenticeship loop's "t small enough" then holds, as it should when the policies already surround
+    // the expert.
+    const std::vector<std::vector<double>> policies{{1.0, 0.0}, {-1.0, 0.2}, {0.0, 1.0}, {0.1, -1.0}};
+    const MaxMarginResult r = maxMarginStep(std::vector<double>{0.1, 0.1}, policies);
+    QCOMPARE(r.weights.size(), std::size_t{2});
+    QVERIFY(std::isfinite(r.weights[0]) && std::isfinite(r.weights[1]));
+    QVERIFY(std::abs(std::hypot(r.weights[0], r.weights[1]) - 1.0) < 1e-9);
+    QVERIFY2(r.margin <= 1e-12, qPrintable(QString::number(r.margin)));
+    // The margin is what its definition says: the smallest w . (mu* - mu_i).
+    double smallest = 1e300;
+    for (const auto& mu : policies) {
+        smallest = std::min(smallest, r.weights[0] * (0.1 - mu[0]) + r.weights[1] * (0.1 - mu[1]));
+    }
+    QVERIFY(std::abs(r.margin - smallest) < 1e-12);
+    // Every point a support vector or inside the soft margin: all five take part.
+    QCOMPARE(r.supportVectors, 5);
 }
 
 void TestLearning::badInput() {

@@ -67,6 +67,7 @@ void TestRewardLearning::learnedRewardsPointAtTheTriangles() {
     s.budget = smoke.budget;
     QTemporaryDir tmp;
     runIn(tmp.path().toStdString() + "/run", s, core::MissionFile::load(s.missionPath), 0);
+    int checked = 0; // weight vectors looked at: the test must not pass on an empty file
     for (const nlohmann::json& it : DemonstrationDesign::readIterations(tmp.path().toStdString() + "/run")) {
         if (it["iteration"] == 0) {
             continue;
@@ -84,8 +85,11 @@ void TestRewardLearning::learnedRewardsPointAtTheTriangles() {
                   from + 19);
             QVERIFY(top >= from && top < from + 20);
             QVERIFY(share > 0.5);
+            ++checked;
         }
     }
+    // Every learned iteration has a w per sub-mission: DTF-MO one loop of two, DTF-2SO two loops of one.
+    QCOMPARE(checked, 2 * s.budget.iterations);
 }
 
 QTEST_GUILESS_MAIN(TestRewardLearning)

@@ -99,16 +99,29 @@ void TestStatistics::wilcoxonExact() {
 
 void TestStatistics::wilcoxonNormalApproximation() {
     // Ties among the differences: R uses the normal approximation with continuity and tie corrections.
-    // wilcox.test(c(1,2,3,4,5,6), c(0,0,1,1,2,8), paired = TRUE, exact = FALSE): differences 1 2 2 3 3 -2,
-    // V = 19, p-value = 0.1148 (R 4.2).
+    // Worked by hand, as R's wilcox.test.default computes it (R is not installed here): for
+    // wilcox.test(c(1,2,3,4,5,6), c(0,0,1,1,2,8), paired = TRUE, exact = FALSE) the differences are
+    // 1 2 2 3 3 -2, the ranks of |d| 1, 3, 3, 5.5, 5.5, 3, so V = 18; sigma^2 = 6*7*13/24 - ((3^3 - 3) +
+    // (2^3 - 2)) / 48 = 22.125; z = (18 - 10.5 - 0.5) / sigma = 1.48818; two-sided p = 0.1367.
     const WilcoxonResult w =
         wilcoxonPaired(std::vector<double>{1, 2, 3, 4, 5, 6}, std::vector<double>{0, 0, 1, 1, 2, 8});
     QVERIFY(!w.exact);
     QCOMPARE(w.statistic, 18.0);
-    // Ranks of |d| = 1 2 2 3 3 2: 1, 3, 3, 5.5, 5.5, 3 -> V = 1 + 3 + 3 + 5.5 + 5.5 = 18; sd with ties:
-    // sqrt(6*7*13/24 - ((27 - 3) + (8 - 2)) / 48) = sqrt(22.75 - 0.625); z = (18 - 10.5 - 0.5) / sd.
-    const double z = 7.0 / std::sqrt(22.75 - 30.0 / 48.0);
-    QVERIFY(std::abs(w.pValue - std::erfc(z / std::sqrt(2.0))) < 1e-12);
+    QVERIFY2(std::abs(w.pValue - 0.1367026) < 5e-7, qPrintable(QString::number(w.pValue, 'g', 10)));
+    // A case with R's own printed output (Sergio Garcia Prado's r-examples, statistical-inference/
+    // non-parametric/exercise-07.r): wilcox.test(x1, x2, paired = TRUE, alternative = "less", exact =
+    // FALSE) gives V = 21, p-value = 0.898 (0.897957911117213 printed by its pnorm line). Here two-sided:
+    // the same z with the continuity correction towards the mean, z = (21 - 14 - 0.5) / sqrt(34.875).
+    const std::vector<double> x1{26, 28, 34, 48, 21, 22, 34}, x2{28, 27, 42, 44, 17, 6, 16};
+    const WilcoxonResult r = wilcoxonPaired(x1, x2);
+    QVERIFY(!r.exact); // |d| = 4 twice
+    QCOMPARE(r.statistic, 21.0);
+    const double oneSidedLess = 0.897957911117213; // R: pnorm((21 + 0.5 - 14) / sqrt(34.875))
+    const double zLess = (21.0 + 0.5 - 14.0) / std::sqrt(34.875);
+    QVERIFY(std::abs(0.5 * std::erfc(-zLess / std::sqrt(2.0)) - oneSidedLess) < 1e-12); // the same formula
+    const double twoSided = std::erfc((21.0 - 14.0 - 0.5) / std::sqrt(34.875) / std::sqrt(2.0));
+    QVERIFY2(std::abs(r.pValue - twoSided) < 1e-12, qPrintable(QString::number(r.pValue, 'g', 12)));
+    QVERIFY2(std::abs(r.pValue - 0.2710413) < 1e-7, qPrintable(QString::number(r.pValue, 'g', 12)));
 }
 
 QTEST_GUILESS_MAIN(TestStatistics)

@@ -5,6 +5,7 @@
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
 #include "core/tuning/IteratedRace.h"
+#include "core/tuning/TargetRunner.h"
 #include "core/tuning/TuningSpace.h"
 
 #include <QTemporaryDir>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -77,6 +79,8 @@ private slots:
     void killedAndResumed();
     void cancelAndResume();
     void cancelDuringAStepDropsTheStep();
+    void targetRunnerFailuresAreNamed_data();
+    void targetRunnerFailuresAreNamed();
 };
 
 void TestTuning::parsesAParameterFile() {
@@ -386,6 +390,56 @@ void TestTuning::cancelDuringAStepDropsTheStep() {
     const TuningResult whole = straight.run(target);
     QCOMPARE(done.elites, whole.elites);
     QCOMPARE(done.experiments, whole.experiments);
+}
+
+void TestTuning::targetRunnerFailuresAreNamed_data() {
+    // A target runner as irace calls it; each way of failing gives an error that names the call and the
+    // problem, never a cost.
+    QTest::addColumn<QString>("script");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("a cost") << "echo 1.5"
+                            << "";
+    QTest::newRow("a cost and a time") << "echo 2.5 0.3"
+                                       << "";
+    QTest::newRow("non-zero exit") << "echo 1.0; exit 3"
+                                   << "exited with status 3";
+    QTest::newRow("not a number") << "echo fast"
+                                  << "not a number";
+    QTest::newRow("nothing printed") << "true"
+                                     << "printed no cost";
+    QTest::newRow("three numbers") << "echo 1 2 3"
+                                   << "more than two numbers";
+    QTest::newRow("killed") << "kill -9 $$"
+                            << "killed by signal 9";
+}
+
+void TestTuning::targetRunnerFailuresAreNamed() {
+    QFETCH(QString, script);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    const std::string runner = dir.filePath(QStringLiteral("runner.sh")).toStdString();
+    {
+        std::ofstream f(runner);
+        f << "#!/bin/sh\n" << script.toStdString() << "\n";
+    }
+    ::chmod(runner.c_str(), 0755);
+    const TuningSpace s = TuningSpace::parse(kSynthetic, "synthetic.txt");
+    const TargetRunner run(runner, dir.path().toStdString(), {"instance-1"}, s, 4);
+    const Configuration c{Value::of(1.25), Value::of(7.0), Value::of(std::string("a")), Value::na(),
+                          Value::of(std::string("mid"))};
+    if (expected.isEmpty()) {
+        const double cost = run(c, 1, 0, 7);
+        QCOMPARE(cost, script.contains(QStringLiteral("2.5")) ? 2.5 : 1.5);
+        return;
+    }
+    try {
+        (void)run(c, 1, 0, 7);
+        QFAIL("a failing target runner gave a cost");
+    } catch (const TargetRunnerError& e) {
+        const QString what = QString::fromUtf8(e.what());
+        QVERIFY2(what.contains(expected, Qt::CaseInsensitive), e.what());
+        QVERIFY2(what.contains(QStringLiteral("runner.sh")), e.what()); // the call is named
+    }
 }
 
 QTEST_GUILESS_MAIN(TestTuning)

@@ -112,6 +112,8 @@ private slots:
     void explorationTurnStepsWithinRange();
     void explorationTurnsAwayFromWallInSimulation();
     void stopStops();
+    void vectorBehavioursFollowTheirFormulas_data();
+    void vectorBehavioursFollowTheirFormulas();
     void attractionApproachesGroup();
     void repulsionLeavesGroup();
     void colourFollowingHeadsForGreen();
@@ -286,6 +288,63 @@ double distanceToGroupAfter(Behaviour b) {
     return sum / 10.0;
 }
 } // namespace
+
+void TestModules::vectorBehavioursFollowTheirFormulas_data() {
+    // Fixed RM3 inputs and the wheel speeds worked by hand from the reference's formulas (docs/model.md,
+    // "Behaviours"): attraction a - 6 prox with a = alpha sum(u / (1 + r_cm)); repulsion -alpha^2 sum(...)
+    // - 5 prox (the reference multiplies by alpha twice); a vector shorter than 0.1 means straight ahead;
+    // then the wheels: angle theta in [0, 2 pi), the inner wheel cos(theta), scaled to 12 cm/s. One
+    // neighbour 10 cm away in direction (0.6, 0.8) (weight 1/11) and, where set, an obstacle on the left
+    // (the 90-degree sensor reading 0.5).
+    QTest::addColumn<int>("type");
+    QTest::addColumn<double>("alpha");
+    QTest::addColumn<bool>("obstacle");
+    QTest::addColumn<double>("left");
+    QTest::addColumn<double>("right");
+    // a = 5/11 (0.6, 0.8): theta = 53.13 degrees, on the left: left wheel cos(53.13) = 0.6 of full speed.
+    QTest::newRow("attraction") << int(BehaviourType::Attraction) << 5.0 << false << 0.072 << 0.12;
+    // |a| = 0.9/11 = 0.082 < 0.1: straight ahead.
+    QTest::newRow("attraction too weak: straight")
+        << int(BehaviourType::Attraction) << 0.9 << false << 0.12 << 0.12;
+    // a - 6 (0, 0.5) = (0.27273, -2.63636): theta = 275.906 degrees, right wheel cos = 0.102899.
+    QTest::newRow("attraction and an obstacle on the left")
+        << int(BehaviourType::Attraction) << 5.0 << true << 0.12 << 0.0123479;
+    // -1.08^2/11 (0.6, 0.8): |.| = 0.10604, so it turns (with alpha once, 0.0982: straight); theta = 233.13
+    // degrees, right wheel cos = -0.6.
+    QTest::newRow("repulsion's double alpha")
+        << int(BehaviourType::Repulsion) << 1.08 << false << 0.12 << -0.072;
+    // -4/11 (0.6, 0.8) - 5 (0, 0.5) = (-0.21818, -2.79091): theta = 265.530 degrees, right wheel cos =
+    // -0.077938.
+    QTest::newRow("repulsion and an obstacle on the left")
+        << int(BehaviourType::Repulsion) << 2.0 << true << 0.12 << -0.0093526;
+}
+
+void TestModules::vectorBehavioursFollowTheirFormulas() {
+    QFETCH(int, type);
+    QFETCH(double, alpha);
+    QFETCH(bool, obstacle);
+    QFETCH(double, left);
+    QFETCH(double, right);
+    Inputs in;
+    in.packets.push_back({1, 10.0, Vec2{0.6, 0.8}});
+    if (obstacle) {
+        DTF_VERIFY_NEAR(ProximitySensor::angles()[2], kPi / 2.0, 1e-15);
+        in.proximity[2] = 0.5;
+    }
+    ReferenceModel3 rm3;
+    feed(rm3, 0, in);
+    DTF_VERIFY_NEAR(rm3.proximityVector().y, obstacle ? 0.5 : 0.0, 1e-12);
+    DTF_VERIFY_NEAR(rm3.neighbourAttraction().x, 0.6 / 11.0, 1e-12);
+    DTF_VERIFY_NEAR(rm3.neighbourAttraction().y, 0.8 / 11.0, 1e-12);
+    Behaviour b = behaviour(static_cast<BehaviourType>(type));
+    b.attraction = b.repulsion = alpha;
+    BehaviourRunner runner(b);
+    dtf::base::RandomGenerator rng(1);
+    Actuation out;
+    runner.step(rm3, rng, out);
+    DTF_VERIFY_NEAR(out.leftWheel, left, 1e-6);
+    DTF_VERIFY_NEAR(out.rightWheel, right, 1e-6);
+}
 
 void TestModules::attractionApproachesGroup() {
     Behaviour b = behaviour(BehaviourType::Attraction);

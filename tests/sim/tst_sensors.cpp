@@ -139,6 +139,8 @@ private slots:
     // Ground.
     void groundReadingsWithoutNoise_data();
     void groundReadingsWithoutNoise();
+    void groundSensorsSitAtTheirOffsets_data();
+    void groundSensorsSitAtTheirOffsets();
     void groundReadingsWithNoise_data();
     void groundReadingsWithNoise();
     void groundValueAfterFiveSteps();
@@ -268,6 +270,42 @@ void TestSensors::groundReadingsWithoutNoise() {
     for (double v : r) {
         QCOMPARE(v, expected);
     }
+}
+
+void TestSensors::groundSensorsSitAtTheirOffsets_data() {
+    // The white disc (radius 0.65 m, centred) against the grey above it; the sensors 3 cm ahead of the
+    // centre, 9 mm apart (right, middle, left). Worked by hand: where the body is matters less than where
+    // each sensor is.
+    QTest::addColumn<Vec2>("position");
+    QTest::addColumn<double>("heading");
+    QTest::addColumn<double>("right");
+    QTest::addColumn<double>("middle");
+    QTest::addColumn<double>("left");
+    // Centre 2.5 cm outside the disc, facing it: the sensors at y = 0.645, inside (0.64506 < 0.65).
+    QTest::newRow("just off the edge, facing it") << Vec2{0.0, 0.675} << -kPi / 2 << 1.0 << 1.0 << 1.0;
+    // The same place facing away: the sensors at y = 0.705, outside.
+    QTest::newRow("just off the edge, facing away") << Vec2{0.0, 0.675} << kPi / 2 << 0.5 << 0.5 << 0.5;
+    // Centre outside (0.655), facing along the edge (+x): sensors at (0.03, 0.646 / 0.655 / 0.664), at
+    // 0.6467, 0.6557 and 0.6647 m from the centre: only the right one is over the disc.
+    QTest::newRow("along the edge") << Vec2{0.0, 0.655} << 0.0 << 1.0 << 0.5 << 0.5;
+    // Centre inside (0.64), facing away: sensors at y = 0.67: all grey although the body is on white.
+    QTest::newRow("on the disc, facing out") << Vec2{0.0, 0.64} << kPi / 2 << 0.5 << 0.5 << 0.5;
+}
+
+void TestSensors::groundSensorsSitAtTheirOffsets() {
+    QFETCH(Vec2, position);
+    QFETCH(double, heading);
+    QFETCH(double, right);
+    QFETCH(double, middle);
+    QFETCH(double, left);
+    const Arena arena = Arena::paperHexagon();
+    const GroundSensor sensor(0.0);
+    dtf::base::RandomGenerator rng(3);
+    GroundSensor::Readings r{};
+    sensor.read(body(position, heading), arena, rng, r);
+    QCOMPARE(r[0], right);
+    QCOMPARE(r[1], middle);
+    QCOMPARE(r[2], left);
 }
 
 void TestSensors::groundReadingsWithNoise_data() {

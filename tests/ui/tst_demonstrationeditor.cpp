@@ -32,6 +32,7 @@
 #include <QTest>
 #include <QTimer>
 #include <QToolBar>
+#include <QWindow>
 
 #include <csignal>
 #include <memory>
@@ -169,13 +170,17 @@ private slots:
         }
         QCOMPARE(s.doc()->undoStack()->count(), steps + 1); // 12 mouse moves, one undo step
         QVERIFY(s.window->isWindowModified());
-        QVERIFY(s.window->windowTitle().contains(QStringLiteral("[*]")) || s.window->isWindowModified());
+        // The title the window system shows marks the change (Qt puts "*" where the title has "[*]").
+        QVERIFY2(s.window->windowHandle()->title().startsWith(QStringLiteral("AB.json*")),
+                 qPrintable(s.window->windowHandle()->title()));
         // The item follows the document.
         QVERIFY((ui::fromScene(s.editor()->scene()->robotItem(0)->pos()) - to).length() < 0.004);
         s.doc()->undoStack()->undo();
         QCOMPARE(s.robots()[0].x, before[0].x);
         QCOMPARE(s.robots()[0].y, before[0].y);
         QVERIFY(!s.window->isWindowModified());
+        QVERIFY2(!s.window->windowHandle()->title().contains(QLatin1Char('*')),
+                 qPrintable(s.window->windowHandle()->title()));
     }
 
     void editingActsOnlyWhereTheDemonstrationIsShown() {

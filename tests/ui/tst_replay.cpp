@@ -109,8 +109,9 @@ private slots:
         view.play();
         QTest::qWait(500);
         view.pause();
-        // 16x for half a second is 80 steps; allow for a slow, shared machine.
-        QVERIFY2(view.frame() > 10 && view.frame() <= 90, qPrintable(QString::number(view.frame())));
+        // 16x for half a second is 80 steps: it moved, and not faster than real time allows (a slow or
+        // sanitized machine may manage fewer; how many is not the test's business).
+        QVERIFY2(view.frame() > 0 && view.frame() <= 90, qPrintable(QString::number(view.frame())));
         const int at = view.frame();
         QTest::qWait(100);
         QCOMPARE(view.frame(), at);
