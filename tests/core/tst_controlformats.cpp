@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -290,8 +291,11 @@ void TestControlFormats::parameterSpaceShape() {
     c[static_cast<std::size_t>(tf.indexOf("NumStates"))] = core::Value::of(3.0);
     QCOMPARE(tf.upperBound(n, c), 1.0);
     // Destination indices sampled over many machines stay below NumStates - 1 and reach it.
+    // (Which destinations are active depends on the draws: count them, so that the bound is seen checked
+    // on every machine size, not assumed from a seed that happens to draw some.)
     dtf::base::RandomGenerator rng(3);
     double largest = 0;
+    std::map<int, int> checkedPerSize; // NumStates -> destinations checked
     for (int i = 0; i < 2000; ++i) {
         const core::Configuration s = core::sampleUniform(tf, rng, 2);
         const double states = s[0].number;
@@ -300,10 +304,17 @@ void TestControlFormats::parameterSpaceShape() {
                 tf.parameters()[k].name.find('x') != std::string::npos && !s[k].isNa()) {
                 QVERIFY(s[k].number <= states - 2);
                 largest = std::max(largest, s[k].number);
+                ++checkedPerSize[static_cast<int>(states)];
             }
         }
     }
     QCOMPARE(largest, 2.0);
+    // Machines of 2, 3 and 4 states have transitions (1 state has none), each checked many times.
+    QCOMPARE(static_cast<int>(checkedPerSize.size()), 3);
+    for (const auto& [size, checked] : checkedPerSize) {
+        QVERIFY2(size >= 2 && checked > 100,
+                 qPrintable(QStringLiteral("%1 states: %2").arg(size).arg(checked)));
+    }
     // A parameter that is inactive but has a value is named.
     core::Configuration bad = core::ParameterSpace::tuttiFrutti().fromMachine(parseFsmString(kChocolate));
     const auto att3 = static_cast<std::size_t>(tf.indexOf("ATT3"));

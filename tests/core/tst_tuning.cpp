@@ -139,7 +139,9 @@ void TestTuning::fsmGrammarFromItsOwnFile() {
             }
             return static_cast<double>(dtf::core::parseFsmString(s.commandLine(c, 2)).states.size());
         });
-        QVERIFY(r.configurations.size() > 100);
+        // irace's first race: N_1 = floor(B_1 / (firstTest + eachTest * min(5, 1))) = floor(5000 / 6) = 833
+        // configurations, all sampled (no elites yet) and each passed the checks above.
+        QCOMPARE(r.configurations.size(), std::size_t{833});
     }
 }
 
