@@ -31,3 +31,8 @@ target_link_libraries(dtf_bench_workload PRIVATE dtf_core)
 target_compile_definitions(dtf_bench_workload
                            PRIVATE DTF_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/bench/workload/design-workload.json")
 dtf_configure_target(dtf_bench_workload)
+
+add_executable(dtf_bench_gui gui/gui_latency_benchmark.cpp)
+target_link_libraries(dtf_bench_gui PRIVATE dtf_ui Qt6::Test)
+target_compile_definitions(dtf_bench_gui PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+dtf_configure_target(dtf_bench_gui)
