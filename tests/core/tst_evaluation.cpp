@@ -14,6 +14,7 @@
 #include <QTest>
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <set>
@@ -40,6 +41,7 @@ private slots:
     void sameSeedSameScoreWhateverTheThreads();
     void otherSeedOtherScore();
     void scoreIsDistanceOfMeans();
+    void l2AgainstHandValues();
     void baselineBeatsRandomWalk();
     void baselineFilesAreChocolate();
 };
@@ -111,6 +113,47 @@ void TestEvaluation::scoreIsDistanceOfMeans() {
     QVERIFY(std::abs(e.l2 - std::hypot(e.subMissions[0].distance, e.subMissions[1].distance)) < 1e-12);
     // One run by hand gives the same features as the evaluation's first run.
     QCOMPARE(core::simulateFeatures(m, m.arena(), c, e.seeds[0]), e.runs[0]);
+}
+
+void TestEvaluation::l2AgainstHandValues() {
+    // A mission whose numbers can be worked by hand: the white disc as the only patch, the 20 robots
+    // standing still (stop) on a 4 x 5 grid of 0.2 m inside it. Sub-mission A's demonstration is that grid,
+    // B's the same grid at 0.1 m. Every robot is inside the disc (its patch feature 1) and has its nearest
+    // peer at the grid step D, feature 10^(-2 D / sqrt 3): 0.587570377 at 0.2 m, 0.766531393 at 0.1 m. So
+    // d1 = 0, d2 = sqrt(20) (0.766531393 - 0.587570377) = 0.800337996, and L2 = d2.
+    const auto grid = [](double step) {
+        std::vector<sim::Vec2> out;
+        for (int i = 0; i < 4; ++i) {
+            for (int j = 0; j < 5; ++j) {
+                out.push_back({(i - 1.5) * step, (j - 2.0) * step});
+            }
+        }
+        return out;
+    };
+    core::Mission m = core::Mission::paperTemplate();
+    std::erase_if(m.floor, [](const sim::FloorPatch& p) { return p.name() != "white disc"; });
+    QCOMPARE(m.floor.size(), std::size_t{1});
+    m.name = "hand";
+    m.duration = 2.0;
+    std::vector<sim::Pose> start;
+    for (const sim::Vec2& p : grid(0.2)) {
+        start.push_back({p, 0.0});
+    }
+    m.start = sim::StartDistribution::fixed(start);
+    m.subMissions = {{"A", "the grid", 1.0, {{grid(0.2), ""}}},
+                     {"B", "a tighter grid", 2.0, {{grid(0.1), ""}}}};
+    const sim::ControllerFactory stop =
+        sim::StateMachineController::factory(core::parseFsmString("--nstates 1 --s0 1"));
+    core::EvaluationSettings s;
+    s.runs = 2;
+    const core::Evaluation e = core::evaluate(m, stop, s);
+    const double near = std::pow(10.0, -2.0 * 0.1 / std::sqrt(3.0)),
+                 far = std::pow(10.0, -2.0 * 0.2 / std::sqrt(3.0));
+    QVERIFY(std::abs(far - 0.587570377) < 1e-9 && std::abs(near - 0.766531393) < 1e-9);
+    QCOMPARE(e.subMissions[0].distance, 0.0);
+    QVERIFY2(std::abs(e.subMissions[1].distance - 0.800337996) < 1e-9,
+             qPrintable(QString::number(e.subMissions[1].distance, 'g', 12)));
+    QVERIFY2(std::abs(e.l2 - 0.800337996) < 1e-9, qPrintable(QString::number(e.l2, 'g', 12)));
 }
 
 void TestEvaluation::baselineBeatsRandomWalk() {
