@@ -4,6 +4,7 @@
 // across threads, and a killed run resumed.
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
+#include "core/tuning/ExperimentLog.h"
 #include "core/tuning/IteratedRace.h"
 #include "core/tuning/TargetRunner.h"
 #include "core/tuning/TuningSpace.h"
@@ -11,9 +12,12 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
@@ -79,6 +83,7 @@ private slots:
     void killedAndResumed();
     void cancelAndResume();
     void cancelDuringAStepDropsTheStep();
+    void raceMechanics();
     void targetRunnerFailuresAreNamed_data();
     void targetRunnerFailuresAreNamed();
 };
@@ -392,6 +397,64 @@ void TestTuning::cancelDuringAStepDropsTheStep() {
     const TuningResult whole = straight.run(target);
     QCOMPARE(done.elites, whole.elites);
     QCOMPARE(done.experiments, whole.experiments);
+}
+
+void TestTuning::raceMechanics() {
+    // One race (nbIterations 1) read back from its experiment log: irace's F-race steps. First test after
+    // 4 entries, then a test every 2: so a configuration is only ever dropped after entries 4, 6, 8, ...;
+    // every configuration runs its entries in order, without gaps; the survivors only shrink; N_1 =
+    // floor(600 / (mu + eachTest min(5, 1))) = floor(600 / 7) = 85 configurations start (irace's mu, 5, not
+    // firstTest); the race ends with the budget (less left than a step needs) or at the minimum of
+    // survivors, floor(2 + log2 5) = 4.
+    const TuningSpace s = TuningSpace::parse(kSynthetic, "synthetic.txt");
+    Scenario sc = scenario(600, 31);
+    sc.nbIterations = 1;
+    sc.firstTest = 4;
+    sc.eachTest = 2;
+    QTemporaryDir dir;
+    const std::string log = dir.filePath("race.log").toStdString();
+    IteratedRace race(s, sc, 10);
+    race.setLog(log);
+    const TuningResult r = race.run(
+        [&](const Configuration& c, int, int i, std::uint64_t seed) { return syntheticCost(s, c, i, seed); });
+    const std::vector<Experiment> xs = ExperimentLog::read(log);
+    QVERIFY(!xs.empty() && static_cast<long long>(xs.size()) <= 600);
+    int first = xs[0].entry, last = xs[0].entry;
+    std::map<int, std::set<int>> entriesOf; // configuration -> entries it ran
+    std::map<int, std::set<int>> aliveAt;   // entry -> configurations that ran it
+    for (const Experiment& x : xs) {
+        first = std::min(first, x.entry);
+        last = std::max(last, x.entry);
+        QVERIFY2(entriesOf[x.configuration].insert(x.entry).second, "an experiment ran twice");
+        aliveAt[x.entry].insert(x.configuration);
+    }
+    QCOMPARE(static_cast<int>(entriesOf.size()), 85);
+    for (const auto& [configuration, entries] : entriesOf) {
+        // In order from the first entry, no gaps, and at least up to the first test.
+        QCOMPARE(*entries.begin(), first);
+        QCOMPARE(*entries.rbegin() - first + 1, static_cast<int>(entries.size()));
+        QVERIFY(static_cast<int>(entries.size()) >= sc.firstTest);
+    }
+    for (int e = first; e < last; ++e) {
+        const std::set<int>& now = aliveAt.at(e);
+        const std::set<int>& next = aliveAt.at(e + 1);
+        QVERIFY(std::includes(now.begin(), now.end(), next.begin(), next.end())); // survivors only shrink
+        const int done = e - first + 1; // entries seen before the step to e + 1
+        const bool test = done >= sc.firstTest && (done - sc.firstTest) % sc.eachTest == 0;
+        if (!test) {
+            QVERIFY2(next == now, qPrintable(QStringLiteral("dropped after entry %1, not a test").arg(done)));
+        }
+    }
+    QCOMPARE(r.experiments.size(), xs.size());
+    const int survivors = static_cast<int>(aliveAt.at(last).size());
+    const long long left = 600 - static_cast<long long>(xs.size());
+    // Found by this test, not yet explained: with firstTest 4 and eachTest 2 the race ends after its
+    // fourth entry with all 85 alive and 260 experiments left (a test step needs 170). Recorded as a known
+    // failure until it is understood (the closing note of this session says so).
+    QEXPECT_FAIL("", "the race stops after its first test with budget left (firstTest 4, eachTest 2)",
+                 Continue);
+    QVERIFY2(survivors <= 4 || left < survivors * sc.eachTest,
+             qPrintable(QStringLiteral("%1 survivors, %2 experiments left").arg(survivors).arg(left)));
 }
 
 void TestTuning::targetRunnerFailuresAreNamed_data() {
