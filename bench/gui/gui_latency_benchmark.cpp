@@ -10,6 +10,7 @@
 //     stopped is measured, several times. Target: at most 1 s.
 #include "core/design/DesignSettings.h"
 #include "core/mission/MissionFile.h"
+#include "tests/ShippedMissions.h"
 #include "ui/MainWindow.h"
 #include "ui/runs/RunPanel.h"
 
@@ -28,19 +29,6 @@
 #include <vector>
 
 namespace {
-
-dtf::core::Mission shortDE() {
-    dtf::core::Mission m = dtf::core::MissionFile::load(DTF_MISSIONS_DIR "/DE.json");
-    m.duration = 12.0;
-    m.subMissions[0].end = 6.0;
-    m.subMissions[1].end = 12.0;
-    for (auto& e : m.walls) {
-        if (e.time > 0.0) {
-            e.time = 6.0;
-        }
-    }
-    return m;
-}
 
 double quantile(std::vector<double> v, double q) {
     if (v.empty()) {
@@ -69,7 +57,7 @@ int main(int argc, char** argv) {
     const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
     QTemporaryDir dir;
     const QString file = dir.filePath(QStringLiteral("DE.json"));
-    dtf::core::MissionFile::save(shortDE(), file.toStdString());
+    dtf::core::MissionFile::save(dtf::test::shortDE(), file.toStdString());
     dtf::ui::MainWindow window(QStringLiteral(DTF_MISSIONS_DIR));
     window.setPrompts(
         [](const QString&, const QString&, QMessageBox::StandardButtons) { return QMessageBox::Yes; },

@@ -13,6 +13,7 @@
 #include "core/design/RaceDesigner.h"
 #include "core/evaluation/Evaluation.h"
 #include "core/evaluation/LeadInStarts.h"
+#include "core/evaluation/RecordedRun.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
 #include "core/tuning/ExperimentLog.h"
@@ -283,6 +284,13 @@ void TestDesign::leadInStartsWhereItsControllerLeavesTheSwarm() {
     const std::vector<core::RunFeatures> pooled = pool.run({{id, designed, seed}, {id, designed, seed + 1}});
     QVERIFY(pooled[0] == direct);
     QVERIFY(pooled[1] != direct);
+    // A recorded run (the replay's) starts there too.
+    const sim::Recording rec = core::recordRun(m, designed, seed);
+    QVERIFY(!rec.frames.empty());
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        QCOMPARE(rec.frames[0].robots[i].x, static_cast<float>(poses[i].position.x));
+        QCOMPARE(rec.frames[0].robots[i].y, static_cast<float>(poses[i].position.y));
+    }
     // A designed controller that is itself switched cannot follow a lead-in.
     core::ControllerDescription both = designed;
     both.second = designed.first;

@@ -245,6 +245,18 @@ void TestSensors::neighbourGridMatchesAllPairs() {
 
 // --- Ground ------------------------------------------------------------------------------------------
 
+namespace {
+/// The three ground readings, without noise, of a robot at `position` facing `heading` in the paper's arena.
+GroundSensor::Readings groundWithoutNoise(Vec2 position, double heading) {
+    const Arena arena = Arena::paperHexagon();
+    const GroundSensor sensor(0.0);
+    dtf::base::RandomGenerator rng(3);
+    GroundSensor::Readings r{};
+    sensor.read(body(position, heading), arena, rng, r);
+    return r;
+}
+} // namespace
+
 void TestSensors::groundReadingsWithoutNoise_data() {
     QTest::addColumn<Vec2>("position");
     QTest::addColumn<double>("heading");
@@ -262,11 +274,7 @@ void TestSensors::groundReadingsWithoutNoise() {
     QFETCH(Vec2, position);
     QFETCH(double, heading);
     QFETCH(double, expected);
-    const Arena arena = Arena::paperHexagon();
-    const GroundSensor sensor(0.0);
-    dtf::base::RandomGenerator rng(3);
-    GroundSensor::Readings r{};
-    sensor.read(body(position, heading), arena, rng, r);
+    const GroundSensor::Readings r = groundWithoutNoise(position, heading);
     for (double v : r) {
         QCOMPARE(v, expected);
     }
@@ -298,11 +306,7 @@ void TestSensors::groundSensorsSitAtTheirOffsets() {
     QFETCH(double, right);
     QFETCH(double, middle);
     QFETCH(double, left);
-    const Arena arena = Arena::paperHexagon();
-    const GroundSensor sensor(0.0);
-    dtf::base::RandomGenerator rng(3);
-    GroundSensor::Readings r{};
-    sensor.read(body(position, heading), arena, rng, r);
+    const GroundSensor::Readings r = groundWithoutNoise(position, heading);
     QCOMPARE(r[0], right);
     QCOMPARE(r[1], middle);
     QCOMPARE(r[2], left);
