@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-add_executable(dtf_bench_simulation simulation_benchmark.cpp)
+add_executable(dtf_bench_simulation simulation/simulation_benchmark.cpp)
 target_link_libraries(dtf_bench_simulation PRIVATE dtf_sim)
 dtf_configure_target(dtf_bench_simulation)
 
-add_executable(dtf_bench_tuning tuning_benchmark.cpp)
+add_executable(dtf_bench_tuning tuning/tuning_benchmark.cpp)
 target_link_libraries(dtf_bench_tuning PRIVATE dtf_core)
 target_compile_definitions(dtf_bench_tuning PRIVATE DTF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dtf_configure_target(dtf_bench_tuning)
@@ -15,7 +15,7 @@ if(TARGET dtf_mpi)
   dtf_configure_target(dtf_bench_mpi)
 endif()
 
-add_executable(dtf_bench_editor editor_benchmark.cpp)
+add_executable(dtf_bench_editor editor/editor_benchmark.cpp)
 target_link_libraries(dtf_bench_editor PRIVATE dtf_ui Qt6::Test)
 target_compile_definitions(dtf_bench_editor PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf_bench_editor)

@@ -8,9 +8,11 @@
 # With --workload the runs are the experiments of real designs (bench/workload/design-workload.json)
 # instead of the random-walk test controller (DTF_WORKLOAD=FILE for another workload).
 #
-#   scripts/ab-simulator.sh [--workload] [REVISION] [SIMULATIONS]
+#   scripts/ab-simulator.sh [--workload] [REVISION] [SIMULATIONS] [> bench/results/simulation-ab-NAME.txt]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source bench/header.sh
+command="bash scripts/ab-simulator.sh $*"
 workload=""
 if [ "${1:-}" = "--workload" ]; then
   workload="${DTF_WORKLOAD:-bench/workload/design-workload.json}"
@@ -50,6 +52,7 @@ for object in "$work"/A/*.o; do
     --localize-symbol=_ZN7b2Timer5ResetEv --localize-symbol=_ZNK7b2Timer15GetMillisecondsEv "$object"
 done
 g++ "${flags[@]}" bench/ab/Compare.cpp "$work"/A/*.o "$work"/B/*.o -lbox2d -o "$work/ab-compare"
+bench_header "$command"
 echo "A = $revision ($(git rev-parse --short "$revision")), B = working tree"
 if [ -n "$workload" ]; then
   "$work/ab-compare" --workload "$workload"

@@ -8,14 +8,14 @@
 #   bash bench/design/quality.sh [MISSIONS]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/header.sh
 missions="${1:-AB,CD,DE}"
 bash scripts/setup.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf >/dev/null
 out=build/bench-quick
 start=$(date +%s)
-{
-echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores, $(date -u +%F)"
-echo "# command: bash bench/design/quality.sh $missions"
+quality() {
+bench_header "bash bench/design/quality.sh $missions"
 build/release/app/dtf experiment --protocol quick --missions "$missions" --out "$out" --quiet
 echo "# wall time of this run: $(( $(date +%s) - start )) s on $(nproc) cores"
 python3 - "$out/results.json" <<'PY'
@@ -29,4 +29,5 @@ for method in ("mo", "2so"):
     print(f"{method}: lower median L2 than manual on {len(wins)} of {len(l2)} missions ({', '.join(sorted(wins))})"
           f" -> {'met' if len(wins) >= 2 else 'NOT met'} (target: at least 2)")
 PY
-} | tee bench/results/design-quick.txt
+}
+bench_run bench/results/design-quick.txt quality

@@ -9,13 +9,13 @@
 #   bash bench/design/timing.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/header.sh
 bash scripts/setup.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf >/dev/null
 work=build/bench-design-timing
 rm -rf "$work" && mkdir -p "$work"
-{
-echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores, $(date -u +%F)"
-echo "# command: bash bench/design/timing.sh"
+timing() {
+bench_header "bash bench/design/timing.sh"
 python3 - "$work" <<'PY'
 import json, os, resource, subprocess, sys, time
 work = sys.argv[1]
@@ -61,4 +61,5 @@ print(f"target: paper-budget DTF-MO <= 2.5 h wall: {verdict(mo_wall * paper <= 2
       f"({mo_wall * paper / 3600:.1f} h)")
 print(f"target: quick protocol <= 1.2 h wall: {verdict(quick_protocol <= 1.2 * 3600)} ({quick_protocol / 3600:.1f} h)")
 PY
-} | tee bench/results/design-timing.txt
+}
+bench_run bench/results/design-timing.txt timing

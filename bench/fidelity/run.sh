@@ -7,13 +7,11 @@
 # bench/results/fidelity.txt; extra arguments go to dtf_bench_fidelity (e.g. --physics 10,10,0).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/header.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target dtf_bench_fidelity >/dev/null
-out=bench/results/fidelity.txt
-{
-  echo "# machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores, $(date -u +%F)"
-  echo "# command: bash bench/fidelity/run.sh $*"
+fidelity() {
+  bench_header "bash bench/fidelity/run.sh $*"
   build/release/bench/dtf_bench_fidelity --seeds-per-start 30 "$@" | sed "s|$PWD/||"
-} > "$out.tmp" || true
-mv "$out.tmp" "$out"
-cat "$out"
+}
+bench_run bench/results/fidelity.txt fidelity "$@"

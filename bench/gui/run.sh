@@ -6,11 +6,10 @@
 # Run it on a quiet machine: it measures wall time on the GUI thread.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/header.sh
 cmake --build --preset release --target dtf_bench_gui >/dev/null
-out=bench/results/gui.txt
-{
-    echo "# machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(date -u +%F)"
-    echo "# command: bash bench/gui/run.sh   (QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen})"
+gui() {
+    bench_header "bash bench/gui/run.sh" "(QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen})"
     QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} ./build/release/bench/dtf_bench_gui
-} | tee "$out.tmp"
-mv "$out.tmp" "$out"
+}
+bench_run bench/results/gui.txt gui

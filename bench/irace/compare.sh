@@ -9,6 +9,8 @@
 #   bash bench/irace/compare.sh [SEEDS] [BUDGET]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+root=$PWD
+source bench/header.sh
 seeds="${1:-10}"
 budget="${2:-2000}"
 bash scripts/setup.sh
@@ -20,83 +22,78 @@ dtf="$PWD/build/release/app/dtf"
 work="$PWD/build/irace-compare"
 rm -rf "$work" && mkdir -p "$work"
 cp bench/irace/parameters.txt bench/irace/instances.txt bench/irace/target-runner bench/irace/scenario.txt "$work/"
-cd "$work"
 
-# R's own start-up and loading of irace, to subtract from its CPU time.
-rbase=$(Rscript -e 'suppressMessages(library(irace)); p <- proc.time(); cat(p[["user.self"]] + p[["sys.self"]])')
+compare() {
+  cd "$work"
+  bench_header "bash bench/irace/compare.sh $seeds $budget" \
+    "(irace $(Rscript -e 'cat(as.character(packageVersion("irace")))'), $(Rscript --version 2>&1 | head -1))"
 
-heldout() { # mean cost of a command line on 100 fresh (instance, seed) pairs
-  local sum=0 k c
-  for k in $(seq 1 100); do
-    c=$(./target-runner 0 0 $((900000 + k)) "inst$(( (k % 10) + 1 ))" $1)
-    sum=$(awk -v a="$sum" -v b="$c" 'BEGIN { printf "%.6f", a + b }')
-  done
-  awk -v s="$sum" 'BEGIN { printf "%.4f", s / 100 }'
-}
+  # R's own start-up and loading of irace, to subtract from its CPU time.
+  rbase=$(Rscript -e 'suppressMessages(library(irace)); p <- proc.time(); cat(p[["user.self"]] + p[["sys.self"]])')
 
-printf "# irace 3.5 against dtf tune: %s seeds, budget %s, bench/irace/ scenario (d = 6), one target run at a time\n" "$seeds" "$budget"
-printf "# held-out: mean cost of the final best on 100 fresh (instance, seed) pairs (lower is better)\n"
-printf "# overhead: the tuner's own CPU time per experiment, target runs excluded\n\n"
-printf "%5s %14s %14s %14s %14s %11s %11s\n" seed "irace held-out" "dtf held-out" "irace us/exp" "dtf us/exp" "irace exps" "dtf exps"
-rows=()
-for s in $(seq 1 "$seeds"); do
-  mkdir -p "irace-$s" "dtf-$s"
-  # irace, driven from R so that its own CPU time can be read apart from its children's.
-  out=$(Rscript -e "suppressMessages(library(irace))
-    s <- readScenario('scenario.txt'); s\$seed <- $s; s\$maxExperiments <- $budget
-    s\$execDir <- normalizePath('irace-$s'); s\$logFile <- file.path(s\$execDir, 'irace.Rdata')
-    s\$parameterFile <- normalizePath('parameters.txt'); s\$targetRunner <- normalizePath('target-runner')
-    s\$trainInstancesFile <- normalizePath('instances.txt')
-    s <- checkScenario(s); p <- readParameters(s\$parameterFile)
-    invisible(capture.output(elites <- irace(scenario = s, parameters = p)))
-    load(s\$logFile)
-    best <- removeConfigurationsMetaData(elites[1, , drop = FALSE])
-    cat('BEST', buildCommandLine(unlist(best), p\$switches[names(best)]), '\n')
-    cat('EXPS', nrow(iraceResults\$experimentLog), '\n')
-    t <- proc.time(); cat('CPU', t[['user.self']] + t[['sys.self']], '\n')")
-  ibest=$(echo "$out" | sed -n 's/^BEST //p')
-  iexps=$(echo "$out" | sed -n 's/^EXPS //p' | tr -d ' ')
-  icpu=$(echo "$out" | sed -n 's/^CPU //p' | tr -d ' ')
-  iper=$(awk -v c="$icpu" -v b="$rbase" -v n="$iexps" 'BEGIN { printf "%.1f", 1e6 * (c - b) / n }')
-  # dtf tune on the very same files.
-  json=$("$dtf" tune --scenario scenario.txt --seed "$s" --log "dtf-$s/log" --quiet --json)
-  dbest=$(echo "$json" | awk -F'"' '/"commandLine"/ { print $4; exit }')
-  dexps=$(echo "$json" | awk -F'[:,]' '/"experiments"/ { gsub(/ /, "", $2); print $2; exit }')
-  dcpu=$(echo "$json" | awk -F'[:,]' '/"cpuSecondsSelf"/ { gsub(/ /, "", $2); print $2; exit }')
-  dper=$(awk -v c="$dcpu" -v n="$dexps" 'BEGIN { printf "%.1f", 1e6 * c / n }')
-  ih=$(heldout "$ibest"); dh=$(heldout "$dbest")
-  printf "%5s %14s %14s %14s %14s %11s %11s\n" "$s" "$ih" "$dh" "$iper" "$dper" "$iexps" "$dexps"
-  rows+=("$ih $dh $iper $dper")
-done
-# The tuners' own work apart from starting processes: irace with an in-process R target of the same
-# formula (docs/iterated-frace.md, "The peer scenario"), and dtf_bench_tuning (the same for dtf, no process either).
-rpure=$(Rscript -e "suppressMessages(library(irace))
-  target <- function(experiment, scenario) {
-    x <- experiment\$configuration; k <- as.numeric(sub('inst', '', experiment\$instance))
-    num <- function(v) { v <- suppressWarnings(as.numeric(v)); if (is.na(v)) 0 else v }
-    set.seed(experiment\$seed)
-    c <- (num(x[['att']]) - 3.2)^2 + 2 * (num(x[['alpha']]) - 0.3 - 0.02 * k)^2 + 0.5 * abs(num(x[['nstates']]) - 3)
-    c <- c + switch(as.character(x[['mode']]), low = 0.4, high = 0.2, 0)
-    a <- as.character(x[['algo']])
-    c <- c + if (a == 'exploration') 0.1 + ((num(x[['rwm']]) - 42) / 50)^2 else if (a == 'attraction') 0.6 else 0.9
-    list(cost = c + 0.05 * k + 0.15 * rnorm(1))
+  heldout() { # mean cost of a command line on 100 fresh (instance, seed) pairs
+    local sum=0 k c
+    for k in $(seq 1 100); do
+      c=$(./target-runner 0 0 $((900000 + k)) "inst$(( (k % 10) + 1 ))" $1)
+      sum=$(awk -v a="$sum" -v b="$c" 'BEGIN { printf "%.6f", a + b }')
+    done
+    awk -v s="$sum" 'BEGIN { printf "%.4f", s / 100 }'
   }
-  s <- readScenario('scenario.txt'); s\$targetRunner <- target; s\$maxExperiments <- $budget; s\$seed <- 1
-  s\$parameterFile <- normalizePath('parameters.txt'); s\$trainInstancesFile <- normalizePath('instances.txt')
-  s\$execDir <- normalizePath('.'); s\$logFile <- ''
-  s <- checkScenario(s); p <- readParameters(s\$parameterFile)
-  t0 <- proc.time(); invisible(capture.output(irace(scenario = s, parameters = p))); t <- proc.time() - t0
-  cat(1e6 * (t[['user.self']] + t[['sys.self']]) / $budget)")
-dpure=$(cd "$OLDPWD" && ./build/release/bench/dtf_bench_tuning --runs 3 --budget "$budget" | awk '/tuner CPU per experiment/ { print $10 }')
 
-printf '%s\n' "${rows[@]}" | awk -v rpure="$rpure" -v dpure="$dpure" '
-  { ih[NR] = $1; dh[NR] = $2; ip[NR] = $3; dp[NR] = $4 }
-  function median(a, n,   i, j, t, b) { for (i = 1; i <= n; i++) b[i] = a[i];
-    for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (b[j] < b[i]) { t = b[i]; b[i] = b[j]; b[j] = t }
-    return n % 2 ? b[(n + 1) / 2] : (b[n / 2] + b[n / 2 + 1]) / 2 }
-  END { n = NR
-    printf "\nmedian held-out cost  : irace %.4f   dtf %.4f   (target: dtf no worse)\n", median(ih, n), median(dh, n)
-    printf "median time outside the target, target runner a process: irace %.1f us   dtf %.1f us per experiment (%.1f %%): mostly starting the process\n",
-           median(ip, n), median(dp, n), 100 * median(dp, n) / median(ip, n)
-    printf "the tuner'"'"'s own work, target in-process (dtf with its log): irace %.1f us   dtf %.2f us per experiment (%.2f %%, target < 1 %%)\n",
-           rpure, dpure, 100 * dpure / rpure }'
+  printf "# irace 3.5 against dtf tune: %s seeds, budget %s, bench/irace/ scenario (d = 6), one target run at a time\n" "$seeds" "$budget"
+  printf "# held-out: mean cost of the final best on 100 fresh (instance, seed) pairs (lower is better)\n"
+  printf "# overhead: the tuner's own CPU time per experiment, target runs excluded\n\n"
+  printf "%5s %14s %14s %14s %14s %11s %11s\n" seed "irace held-out" "dtf held-out" "irace us/exp" "dtf us/exp" "irace exps" "dtf exps"
+  rows=()
+  for s in $(seq 1 "$seeds"); do
+    mkdir -p "irace-$s" "dtf-$s"
+    # irace, driven from R so that its own CPU time can be read apart from its children's.
+    out=$(Rscript -e "suppressMessages(library(irace))
+      s <- readScenario('scenario.txt'); s\$seed <- $s; s\$maxExperiments <- $budget
+      s\$execDir <- normalizePath('irace-$s'); s\$logFile <- file.path(s\$execDir, 'irace.Rdata')
+      s\$parameterFile <- normalizePath('parameters.txt'); s\$targetRunner <- normalizePath('target-runner')
+      s\$trainInstancesFile <- normalizePath('instances.txt')
+      s <- checkScenario(s); p <- readParameters(s\$parameterFile)
+      invisible(capture.output(elites <- irace(scenario = s, parameters = p)))
+      load(s\$logFile)
+      best <- removeConfigurationsMetaData(elites[1, , drop = FALSE])
+      cat('BEST', buildCommandLine(unlist(best), p\$switches[names(best)]), '\n')
+      cat('EXPS', nrow(iraceResults\$experimentLog), '\n')
+      t <- proc.time(); cat('CPU', t[['user.self']] + t[['sys.self']], '\n')")
+    ibest=$(echo "$out" | sed -n 's/^BEST //p')
+    iexps=$(echo "$out" | sed -n 's/^EXPS //p' | tr -d ' ')
+    icpu=$(echo "$out" | sed -n 's/^CPU //p' | tr -d ' ')
+    iper=$(awk -v c="$icpu" -v b="$rbase" -v n="$iexps" 'BEGIN { printf "%.1f", 1e6 * (c - b) / n }')
+    # dtf tune on the very same files.
+    json=$("$dtf" tune --scenario scenario.txt --seed "$s" --log "dtf-$s/log" --quiet --json)
+    dbest=$(echo "$json" | awk -F'"' '/"commandLine"/ { print $4; exit }')
+    dexps=$(echo "$json" | awk -F'[:,]' '/"experiments"/ { gsub(/ /, "", $2); print $2; exit }')
+    dcpu=$(echo "$json" | awk -F'[:,]' '/"cpuSecondsSelf"/ { gsub(/ /, "", $2); print $2; exit }')
+    dper=$(awk -v c="$dcpu" -v n="$dexps" 'BEGIN { printf "%.1f", 1e6 * c / n }')
+    ih=$(heldout "$ibest"); dh=$(heldout "$dbest")
+    printf "%5s %14s %14s %14s %14s %11s %11s\n" "$s" "$ih" "$dh" "$iper" "$dper" "$iexps" "$dexps"
+    rows+=("$ih $dh $iper $dper")
+  done
+  # The tuners' own work apart from starting processes, both with the same in-process target of the peer
+  # formula and its own time subtracted, per experiment run: irace through bench/irace/own-time.R, dtf
+  # through dtf_bench_tuning (with its experiment log, as dtf tune runs).
+  rpure=$(cd "$root" && Rscript bench/irace/own-time.R bench/irace/parameters.txt bench/irace/instances.txt "$budget" 3 |
+    sed -n 's/^MEDIAN //p')
+  dpure=$(cd "$root" && ./build/release/bench/dtf_bench_tuning --runs 3 --budget "$budget" |
+    awk '/tuner CPU per experiment/ { print $10 }')
+
+  printf '%s\n' "${rows[@]}" | awk -v rpure="$rpure" -v dpure="$dpure" '
+    { ih[NR] = $1; dh[NR] = $2; ip[NR] = $3; dp[NR] = $4 }
+    function median(a, n,   i, j, t, b) { for (i = 1; i <= n; i++) b[i] = a[i];
+      for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (b[j] < b[i]) { t = b[i]; b[i] = b[j]; b[j] = t }
+      return n % 2 ? b[(n + 1) / 2] : (b[n / 2] + b[n / 2 + 1]) / 2 }
+    END { n = NR
+      printf "\nmedian held-out cost  : irace %.4f   dtf %.4f\n", median(ih, n), median(dh, n)
+      printf "target: dtf'"'"'s median held-out cost no worse than irace'"'"'s: %s\n", median(dh, n) <= median(ih, n) ? "met" : "NOT met"
+      printf "median time outside the target, target runner a process: irace %.1f us   dtf %.1f us per experiment (%.1f %%): mostly starting the process\n",
+             median(ip, n), median(dp, n), 100 * median(dp, n) / median(ip, n)
+      printf "the tuner'"'"'s own work, the same target in-process, its time subtracted (dtf with its log): irace %.1f us   dtf %.2f us per experiment run\n",
+             rpure, dpure
+      printf "target: dtf'"'"'s own work under 1 %% of irace'"'"'s: %s (%.2f %%)\n", 100 * dpure / rpure < 1 ? "met" : "NOT met", 100 * dpure / rpure }'
+}
+bench_run "$root/bench/results/irace-compare.txt" compare

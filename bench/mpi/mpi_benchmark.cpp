@@ -96,13 +96,17 @@ int main(int argc, char** argv) {
           (workers == 1 ? "" : "s") + " x 1 thread)")
              .c_str(),
          there);
-    std::printf("MPI / local wall time per simulation: %.4f  (%+.2f %%; target: under +2 %%)\n",
-                there.wall / here.wall, 100.0 * (there.wall / here.wall - 1.0));
+    const double slower = 100.0 * (there.wall / here.wall - 1.0);
+    std::printf("MPI / local wall time per simulation: %.4f  (%+.2f %%)\n", there.wall / here.wall, slower);
+    std::printf("target: MPI wall time per simulation under +2 %% of local threads': %s (%+.2f %%)\n",
+                slower < 2.0 ? "met" : "NOT met", slower);
     const double simulation = here.wall * workers / count;
+    const double work = 100.0 * (overhead + workerOverhead) / simulation;
     std::printf(
         "MPI work per experiment            : rank 0 %.1f us + worker %.1f us (messages, serialisation) "
-        "= %.3f %% of a simulation's %.1f ms (target: under 2 %%)\n",
-        1e6 * overhead, 1e6 * workerOverhead, 100.0 * (overhead + workerOverhead) / simulation,
-        1e3 * simulation);
+        "= %.3f %% of a simulation's %.1f ms\n",
+        1e6 * overhead, 1e6 * workerOverhead, work, 1e3 * simulation);
+    std::printf("target: MPI work per experiment under 2 %% of a simulation: %s (%.3f %%)\n",
+                work < 2.0 ? "met" : "NOT met", work);
     return 0;
 }

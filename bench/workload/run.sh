@@ -5,11 +5,10 @@
 #   bash bench/workload/run.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source bench/header.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf_bench_workload >/dev/null
-out=bench/results/design-workload.txt
-{
-  echo "# machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(date -u +%F)"
-  echo "# command: bash bench/workload/run.sh"
+workload() {
+  bench_header "bash bench/workload/run.sh"
   build/release/bench/dtf_bench_workload | sed "s|$PWD/||"
-} | tee "$out.tmp"
-mv "$out.tmp" "$out"
+}
+bench_run bench/results/design-workload.txt workload

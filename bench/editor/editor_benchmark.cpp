@@ -7,7 +7,7 @@
 // far it may go). Each mouse-move event is timed from its dispatch through the undo command, the document,
 // the scene, the feature chart and a synchronous repaint of the arena view, in wall and thread CPU time.
 // Target: under 8 ms per mouse-move event.
-#include "ThreadCpuTime.h"
+#include "bench/ThreadCpuTime.h"
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
 #include "ui/document/MissionDocument.h"
@@ -134,6 +134,6 @@ int main(int argc, char** argv) {
                 window.document()->undoStack()->count() - stepsBefore);
     const double worst = std::max(quantile(group.wall, 0.5), quantile(single.wall, 0.5));
     std::printf("target: median under 8 ms per mouse-move event: %s (%.2f ms)\n",
-                worst < 8.0 ? "met" : "NOT MET", worst);
+                worst < 8.0 ? "met" : "NOT met", worst);
     return 0;
 }

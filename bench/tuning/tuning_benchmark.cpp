@@ -1,11 +1,12 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The tuner's own cost per experiment (issue 5): Iterated F-race on the peer space of docs/iterated-frace.md
-// with an in-process target that costs nothing, so all the time is sampling, racing, tests and
-// bookkeeping; with and without the experiment log. irace's own figure for the same measurement is
-// about 0.5 ms per experiment (docs/iterated-frace.md, "The peer scenario": in-process R target).
+// The tuner's own cost per experiment run (issue 5): Iterated F-race on the peer space of
+// docs/iterated-frace.md with an in-process target of the peer formula, whose own time is measured and
+// subtracted, so what remains is sampling, racing, tests and bookkeeping; with and without the experiment
+// log. bench/tuning/run.sh measures irace the same way on this machine (bench/irace/own-time.R) and
+// passes its figure as --irace-us, for the verdict against the target: under 1 % of irace's own work.
 //
-//   dtf_bench_tuning [--runs N] [--budget B] [--parameters FILE]
+//   dtf_bench_tuning [--runs N] [--budget B] [--parameters FILE] [--irace-us US]
 #include "core/tuning/IteratedRace.h"
 
 #include <algorithm>
@@ -33,8 +34,7 @@ double median(std::vector<double> v) {
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-/// The peer target's formula (docs/iterated-frace.md, "The peer scenario") with noise from the seed: a cost
-/// that takes no time.
+/// The peer target's formula (docs/iterated-frace.md, "The peer scenario") with noise from the seed.
 double peerCost(const TuningSpace& s, const Configuration& c, int instance, std::uint64_t seed) {
     const auto num = [&](const char* n) {
         const Value& v = c[static_cast<std::size_t>(s.indexOf(n))];
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     int runs = 5;
     long long budget = 2000;
     std::string parameters = std::string(DTF_SOURCE_DIR) + "/bench/irace/parameters.txt";
+    double iraceMicroseconds = 0; // irace's own time per experiment on this machine; 0 when not measured
     for (int i = 1; i + 1 < argc; ++i) {
         if (std::strcmp(argv[i], "--runs") == 0) {
             runs = std::max(1, std::atoi(argv[i + 1]));
@@ -63,13 +64,17 @@ int main(int argc, char** argv) {
             budget = std::atoll(argv[i + 1]);
         } else if (std::strcmp(argv[i], "--parameters") == 0) {
             parameters = argv[i + 1];
+        } else if (std::strcmp(argv[i], "--irace-us") == 0) {
+            iraceMicroseconds = std::atof(argv[i + 1]);
         }
     }
     const TuningSpace space = TuningSpace::load(parameters);
     std::printf(
-        "# DTF tuner benchmark: Iterated F-race on %s (d = %d), budget %lld, in-process target of no cost,\n",
+        "# DTF tuner benchmark: Iterated F-race on %s (d = %d), budget %lld, in-process peer target,\n",
         std::filesystem::path(parameters).filename().c_str(), space.freeCount(), budget);
-    std::printf("# one thread, %d runs (seeds 1..%d), medians; process CPU time\n\n", runs, runs);
+    std::printf("# its own time subtracted; one thread, %d runs (seeds 1..%d), medians; process CPU time per "
+                "experiment run\n\n",
+                runs, runs);
     const std::string log = (std::filesystem::temp_directory_path() / "dtf_bench_tuning.log").string();
     std::vector<double> bare, logged, experiments, iterations;
     for (int r = 1; r <= runs; ++r) {
@@ -84,11 +89,18 @@ int main(int argc, char** argv) {
             if (withLog) {
                 race.setLog(log);
             }
+            // The target's own time, read around each call on the steady clock (a read costs tens of ns,
+            // where the process CPU clock is a system call); the target runs on this thread, so its wall time
+            // is its CPU time. The clock reads themselves stay on the tuner's side.
+            double inTarget = 0;
             const double c0 = cpuSeconds();
             const TuningResult result = race.run([&](const Configuration& c, int, int i, std::uint64_t seed) {
-                return peerCost(space, c, i, seed);
+                const auto t0 = std::chrono::steady_clock::now();
+                const double cost = peerCost(space, c, i, seed);
+                inTarget += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                return cost;
             });
-            const double perExperiment = (cpuSeconds() - c0) / static_cast<double>(result.used);
+            const double perExperiment = (cpuSeconds() - c0 - inTarget) / static_cast<double>(result.used);
             (withLog ? logged : bare).push_back(perExperiment);
             if (!withLog) {
                 experiments.push_back(static_cast<double>(result.used));
@@ -103,8 +115,16 @@ int main(int argc, char** argv) {
     std::printf(
         "tuner CPU per experiment: %8.2f us without a log, %8.2f us with the experiment log and checkpoint\n",
         1e6 * median(bare), 1e6 * median(logged));
-    std::printf(
-        "against irace 3.5       : %8.3f %% and %.3f %% of its 500 us per experiment (target < 1 %%)\n",
-        100.0 * median(bare) / 500e-6, 100.0 * median(logged) / 500e-6);
+    if (iraceMicroseconds > 0) {
+        const double share = 100.0 * median(logged) / (1e-6 * iraceMicroseconds);
+        std::printf(
+            "irace 3.5, same target  : %8.1f us per experiment on this machine (bench/irace/own-time.R)\n",
+            iraceMicroseconds);
+        std::printf("target: dtf with its log under 1 %% of irace's own time per experiment: %s (%.2f %%)\n",
+                    share < 1.0 ? "met" : "NOT met", share);
+    } else {
+        std::printf("target: dtf with its log under 1 %% of irace's own time per experiment: not measured "
+                    "(no --irace-us; bash bench/tuning/run.sh measures irace on this machine)\n");
+    }
     return 0;
 }

@@ -5,7 +5,7 @@
 // robot-step for 1 to 100 robots. Prints CPU time beside wall time; ratios are measured within one run.
 //
 //   dtf_bench_simulation [--runs N]
-#include "ThreadCpuTime.h"
+#include "bench/ThreadCpuTime.h"
 #include "sim/Simulation.h"
 #include "sim/control/RandomWalkController.h"
 #include "sim/control/StateMachineController.h"
@@ -256,6 +256,13 @@ AgainstBare againstBare(const Arena& arena, const ControllerFactory& controllers
     return {median(fw), median(fc), median(bw), median(bc)};
 }
 
+/// One line per target, "target: <what>: met (<value>)" or "NOT met", as every benchmark prints them.
+void verdict(const char* what, bool met, const char* format, double value) {
+    char v[32];
+    std::snprintf(v, sizeof v, format, value);
+    std::printf("target: %s: %s (%s)\n", what, met ? "met" : "NOT met", v);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -280,16 +287,20 @@ int main(int argc, char** argv) {
         "full simulation         : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s (cpu: %6.1f)\n",
         1e3 * fw, 1e3 * fc, 1.0 / fw, 1.0 / fc);
     std::printf("bare Box2D, same bodies : %8.2f ms wall %8.2f ms cpu per run\n", 1e3 * bw, 1e3 * bc);
-    std::printf("ratio full / bare       : %8.2f wall %8.2f cpu   (target <= 1.50; >= 50 simulations/s)\n\n",
-                fw / bw, fc / bc);
+    std::printf("ratio full / bare       : %8.2f wall %8.2f cpu\n", fw / bw, fc / bc);
+    verdict("full / bare CPU <= 1.50", fc / bc <= 1.50, "%.2f", fc / bc);
+    verdict("full simulation >= 50 simulations/s of CPU", 1.0 / fc >= 50.0, "%.1f", 1.0 / fc);
+    std::printf("\n");
 
     // 1a. The same with a 4-state TuttiFrutti machine that uses every sensor, against its own bare physics.
     {
         const AgainstBare m = againstBare(arena, StateMachineController::factory(everySensorMachine()), runs);
         std::printf("4-state TuttiFrutti PFSM  : %8.2f ms wall %8.2f ms cpu per run  -> %6.1f simulations/s "
-                    "(cpu: %6.1f), %.2f x its bare Box2D (target >= 50 simulations/s)\n\n",
+                    "(cpu: %6.1f), %.2f x its bare Box2D\n",
                     1e3 * m.fullWall, 1e3 * m.fullCpu, 1.0 / m.fullWall, 1.0 / m.fullCpu,
                     m.fullCpu / m.bareCpu);
+        verdict("4-state PFSM >= 50 simulations/s of CPU", 1.0 / m.fullCpu >= 50.0, "%.1f", 1.0 / m.fullCpu);
+        std::printf("\n");
     }
 
     // 1b. The same runs when the controller says it never reads the camera (the simulation then skips it).
@@ -344,11 +355,12 @@ int main(int argc, char** argv) {
     std::printf("\nscaling at the paper's density (hexagon side scaled by sqrt(robots / 20)):\n");
     const ScalingRow dense100 = scalingTable([](int n) { return scaledHexagon(std::sqrt(n / 20.0)); }, runs);
     std::printf("\ncost(100) / cost(20) of runs side by side (20, 100, 20), medians:\n");
-    std::printf("cost(100) / cost(20), constant density: %5.2f  (target <= 6; camera unread: %.2f)\n",
-                dense100.cost, dense100.costCameraUnread);
+    std::printf("cost(100) / cost(20), constant density: %5.2f  (camera unread: %.2f)\n", dense100.cost,
+                dense100.costCameraUnread);
     std::printf(
         "cost(100) / cost(20), paper arena     : %5.2f  (camera unread: %.2f): each robot has 5 x as many "
         "robots in sensor range\n",
         paper100.cost, paper100.costCameraUnread);
+    verdict("cost(100) / cost(20) at constant density <= 6", dense100.cost <= 6.0, "%.2f", dense100.cost);
     return 0;
 }
