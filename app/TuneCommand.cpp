@@ -2,17 +2,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/TuneCommand.h"
 
+#include "core/tuning/EliteTesting.h"
+#include "core/tuning/ForbiddenConfigurations.h"
+#include "core/tuning/InitialConfigurations.h"
 #include "core/tuning/IteratedRace.h"
 #include "core/tuning/ScenarioFile.h"
 #include "core/tuning/TargetRunner.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <numeric>
+#include <sstream>
 #include <sys/resource.h>
 
 namespace dtf::app {
@@ -26,22 +37,183 @@ struct TuneOptions {
     long long seed = -1;
     bool json = false;
     bool quiet = false;
+    bool ignoreUnsupported = false;
 };
+
+/// irace's notes: "# 2026-12-17 08:00:00 UTC: text".
+std::string note(const std::string& text) {
+    const std::time_t t = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&t, &utc);
+    std::ostringstream out;
+    out << "# " << std::put_time(&utc, "%Y-%m-%d %H:%M:%S") << " UTC: " << text;
+    return out.str();
+}
+
+/// Numbers as R prints a column of them: 7 significant digits, trailing zeros dropped, and one number of
+/// decimals for the whole column (the most any of its numbers needs).
+std::vector<std::string> rColumn(const std::vector<double>& xs) {
+    int decimals = 0;
+    for (double x : xs) {
+        if (!std::isfinite(x) || x == 0.0) {
+            continue;
+        }
+        char full[64], shorter[64];
+        std::snprintf(full, sizeof full, "%.6e", x);
+        const double seven = std::strtod(full, nullptr);
+        int sig = 7;
+        for (int k = 1; k < 7; ++k) {
+            std::snprintf(shorter, sizeof shorter, "%.*e", k - 1, x);
+            if (std::strtod(shorter, nullptr) == seven) {
+                sig = k;
+                break;
+            }
+        }
+        const int exponent = static_cast<int>(std::floor(std::log10(std::abs(seven))));
+        decimals = std::max(decimals, sig - 1 - exponent);
+    }
+    std::vector<std::string> out;
+    for (double x : xs) {
+        if (std::isnan(x)) {
+            out.emplace_back("NA");
+        } else if (std::isinf(x)) {
+            out.emplace_back(x > 0 ? "Inf" : "-Inf");
+        } else {
+            char b[64];
+            std::snprintf(b, sizeof b, "%.*f", decimals, x);
+            out.emplace_back(b);
+        }
+    }
+    return out;
+}
+
+/// A table as R prints a data frame or a matrix: row names left-aligned, columns right-aligned under their
+/// names.
+void printTable(std::ostream& out, const std::vector<std::string>& rows,
+                const std::vector<std::string>& names, const std::vector<std::vector<std::string>>& columns) {
+    std::size_t rowWidth = 0;
+    for (const std::string& r : rows) {
+        rowWidth = std::max(rowWidth, r.size());
+    }
+    std::vector<std::size_t> widths;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        std::size_t w = names[k].size();
+        for (const std::string& v : columns[k]) {
+            w = std::max(w, v.size());
+        }
+        widths.push_back(w);
+    }
+    out << std::string(rowWidth, ' ');
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        out << " " << std::setw(static_cast<int>(widths[k])) << names[k];
+    }
+    out << "\n";
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        out << std::left << std::setw(static_cast<int>(rowWidth)) << rows[r] << std::right;
+        for (std::size_t k = 0; k < names.size(); ++k) {
+            out << " " << std::setw(static_cast<int>(widths[k])) << columns[k][r];
+        }
+        out << "\n";
+    }
+}
+
+/// A table of configurations as irace prints one: the id, then the parameters in irace's order (a stable
+/// sort by depth: those without conditions first, each conditional one after what it depends on), NA for
+/// the inactive ones.
+void printConfigurations(std::ostream& out, const core::TuningSpace& space, const core::TuningResult& result,
+                         const std::vector<int>& ids, int digits) {
+    const auto& ps = space.parameters();
+    std::vector<int> depth(ps.size(), 0);
+    for (int i : space.order()) { // every parameter comes after those it depends on
+        const core::TuningParameter& p = ps[static_cast<std::size_t>(i)];
+        std::vector<std::string> names = p.lower.names();
+        names.insert(names.end(), p.upper.names().begin(), p.upper.names().end());
+        if (p.condition) {
+            names.insert(names.end(), p.condition->names().begin(), p.condition->names().end());
+        }
+        for (const std::string& n : names) {
+            auto& d = depth[static_cast<std::size_t>(i)];
+            d = std::max(d, depth[static_cast<std::size_t>(space.indexOf(n))] + 1);
+        }
+    }
+    std::vector<std::size_t> order(ps.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+    std::vector<std::string> rows, names;
+    std::vector<std::vector<std::string>> columns;
+    for (int id : ids) {
+        rows.push_back(std::to_string(id));
+    }
+    for (std::size_t i : order) {
+        names.push_back(ps[i].name);
+        std::vector<std::string> column;
+        if (ps[i].isNumeric()) {
+            std::vector<double> xs;
+            for (int id : ids) {
+                const core::Value& v = result.configurations[static_cast<std::size_t>(id - 1)][i];
+                xs.push_back(v.isNa() ? std::nan("") : v.number);
+            }
+            column = rColumn(xs);
+        } else {
+            for (int id : ids) {
+                const core::Value& v = result.configurations[static_cast<std::size_t>(id - 1)][i];
+                column.push_back(v.isNa() ? "<NA>" : core::TuningSpace::format(v, ps[i].type, digits));
+            }
+        }
+        columns.push_back(std::move(column));
+    }
+    printTable(out, rows, names, columns);
+}
 
 int tune(const TuneOptions& o) {
     using namespace core;
     ScenarioFile file;
     TuningSpace space;
+    ForbiddenConfigurations forbidden;
+    std::vector<Configuration> initial;
     try {
         file = ScenarioFile::load(o.scenario);
+        // Every option set to something dtf does not do, one line each, before anything runs.
+        for (const ScenarioFile::Unsupported& u : file.unsupported) {
+            std::cerr << "dtf tune: " << (o.ignoreUnsupported ? "warning: " : "") << file.describe(u)
+                      << (o.ignoreUnsupported ? "; ignored (--ignore-unsupported)" : "") << "\n";
+        }
+        if (!file.unsupported.empty() && !o.ignoreUnsupported) {
+            std::cerr << "dtf tune: " << o.scenario
+                      << ": not run; remove these options, or add --ignore-unsupported to run without them\n";
+            return 2;
+        }
         space = TuningSpace::load(file.parameterFile);
+        if (!file.forbiddenFile.empty()) {
+            forbidden = ForbiddenConfigurations::load(file.forbiddenFile, space);
+        }
+        if (!file.configurationsFile.empty()) {
+            // As irace: the forbidden ones are dropped with a warning (naming the row and the rule here).
+            for (InitialConfiguration& c : loadInitialConfigurations(file.configurationsFile, space)) {
+                if (const auto* rule = forbidden.forbidding(c.configuration)) {
+                    std::cerr << "dtf tune: warning: " << file.configurationsFile << ":" << c.line
+                              << ": the initial configuration is forbidden by " << forbidden.source() << ":"
+                              << rule->line << " (" << rule->expression.text() << "); dropped\n";
+                } else {
+                    initial.push_back(std::move(c.configuration));
+                }
+            }
+        }
     } catch (const ScenarioFileError& e) {
         std::cerr << "dtf tune: " << e.what() << "\n";
         return 2;
     } catch (const ParameterFileError& e) {
         std::cerr << "dtf tune: " << e.what() << "\n";
         return 2;
+    } catch (const ForbiddenFileError& e) {
+        std::cerr << "dtf tune: " << e.what() << "\n";
+        return 2;
+    } catch (const ConfigurationsFileError& e) {
+        std::cerr << "dtf tune: " << e.what() << "\n";
+        return 2;
     }
+    const bool quiet = o.quiet || file.quiet;
     if (o.parallel > 0) {
         file.scenario.parallel = o.parallel;
     }
@@ -57,8 +229,10 @@ int tune(const TuneOptions& o) {
     }
     IteratedRace race(space, file.scenario, static_cast<int>(file.instances.size()));
     race.setLog(log);
+    race.setForbidden(forbidden);
+    race.setInitialConfigurations(initial);
     int lastIteration = 0;
-    if (!o.quiet) {
+    if (!quiet) {
         race.onProgress([&](const TuningProgress& p) {
             if (p.iteration != lastIteration) {
                 lastIteration = p.iteration;
@@ -69,7 +243,13 @@ int tune(const TuneOptions& o) {
             }
         });
     }
-    const TargetRunner runner(file.targetRunner, file.execDir, file.instances, space, file.scenario.digits);
+    std::mutex noteMutex;
+    const auto retryNote = [&](const std::string& text) {
+        const std::lock_guard lock(noteMutex);
+        std::cerr << note(text) << "\n";
+    };
+    TargetRunner runner(file.targetRunner, file.execDir, file.instances, space, file.scenario.digits);
+    runner.setRetries(file.targetRunnerRetries, retryNote);
     TuningResult result;
     const auto start = std::chrono::steady_clock::now();
     try {
@@ -83,6 +263,25 @@ int tune(const TuneOptions& o) {
         return 1;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The testing phase (irace's testInstancesDir / testInstancesFile): outside the budget, after the tuning.
+    const std::vector<int> tested = file.testInstances.empty()
+                                        ? std::vector<int>{}
+                                        : elitesToTest(result, file.testNbElites, file.testIterationElites);
+    EliteTest test;
+    if (!tested.empty()) {
+        TargetRunner testRunner(file.targetRunner, file.execDir, file.testInstances, space,
+                                file.scenario.digits);
+        testRunner.setRetries(file.targetRunnerRetries, retryNote);
+        testRunner.setInstanceIdSuffix("t");
+        try {
+            test = testElites(tested, result, static_cast<int>(file.testInstances.size()), file.scenario.seed,
+                              file.scenario.parallel, std::cref(testRunner));
+        } catch (const TargetRunnerError& e) {
+            std::cerr << "dtf tune: testing: " << e.what() << " (the tuning itself is complete in " << log
+                      << ")\n";
+            return 1;
+        }
+    }
     if (o.json) {
         nlohmann::json j;
         j["experiments"] = result.used;
@@ -107,6 +306,14 @@ int tune(const TuneOptions& o) {
                                    {"values", values},
                                    {"commandLine", space.commandLine(c, file.scenario.digits)}});
         }
+        if (!tested.empty()) {
+            nlohmann::json t;
+            t["configurations"] = test.configurations;
+            t["instances"] = test.instanceIds;
+            t["seeds"] = test.seeds;
+            t["costs"] = test.costs; // [instance][configuration]
+            j["testing"] = t;
+        }
         std::cout << j.dump(1) << "\n";
         return 0;
     }
@@ -116,19 +323,7 @@ int tune(const TuneOptions& o) {
     std::cout << "# Best configurations (first number is the configuration ID; listed from best to worst "
                  "according to "
                  "the sum of ranks):\n";
-    std::cout << "    ";
-    for (const TuningParameter& p : space.parameters()) {
-        std::cout << " " << p.name;
-    }
-    std::cout << "\n";
-    for (int id : result.elites) {
-        const Configuration& c = result.configurations[static_cast<std::size_t>(id - 1)];
-        std::cout << id;
-        for (std::size_t i = 0; i < c.size(); ++i) {
-            std::cout << " " << TuningSpace::format(c[i], space.parameters()[i].type, file.scenario.digits);
-        }
-        std::cout << "\n";
-    }
+    printConfigurations(std::cout, space, result, result.elites, file.scenario.digits);
     std::cout << "# Best configurations as commandlines (first number is the configuration ID; same order as "
                  "above):\n";
     for (int id : result.elites) {
@@ -136,6 +331,33 @@ int tune(const TuneOptions& o) {
                   << space.commandLine(result.configurations[static_cast<std::size_t>(id - 1)],
                                        file.scenario.digits)
                   << "\n";
+    }
+    if (!file.testInstances.empty()) { // as irace prints its testing phase
+        std::cout << "\n\n# Testing of elite configurations: " << file.testNbElites
+                  << " \n# Testing iteration configurations: "
+                  << (file.testIterationElites ? "TRUE" : "FALSE") << " \n";
+    }
+    if (!tested.empty()) {
+        std::string list;
+        for (int id : tested) {
+            list += (list.empty() ? "" : " ") + std::to_string(id);
+        }
+        std::cout << note("Testing configurations (in no particular order): " + list) << "\n";
+        printConfigurations(std::cout, space, result, tested, file.scenario.digits);
+        std::cout << note("Testing results (column number is configuration ID in no particular order):")
+                  << "\n";
+        std::vector<std::string> names;
+        std::vector<std::vector<std::string>> columns;
+        for (std::size_t c = 0; c < tested.size(); ++c) {
+            names.push_back(std::to_string(tested[c]));
+            std::vector<double> xs;
+            for (const std::vector<double>& row : test.costs) {
+                xs.push_back(row[c]);
+            }
+            columns.push_back(rColumn(xs));
+        }
+        printTable(std::cout, test.instanceIds, names, columns);
+        std::cout << note("Finished testing") << "\n";
     }
     return 0;
 }
@@ -155,6 +377,9 @@ std::function<int()> addTuneCommand(CLI::App& dtf) {
     cmd->add_option("--seed", o->seed, "Seed (default: the scenario's)")->check(CLI::NonNegativeNumber);
     cmd->add_flag("--json", o->json, "Print the final elites as JSON");
     cmd->add_flag("--quiet", o->quiet, "No progress lines on standard error");
+    cmd->add_flag("--ignore-unsupported", o->ignoreUnsupported,
+                  "Run even when the scenario sets irace options dtf does not support (each is named in a "
+                  "warning); without it such a scenario is refused");
     return [o]() -> int { return tune(*o); };
 }
 

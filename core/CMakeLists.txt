@@ -26,8 +26,11 @@ add_library(dtf_core STATIC
   mission/Mission.cpp
   mission/MissionFile.cpp
   mission/RobotPlacement.cpp
+  tuning/EliteTesting.cpp
   tuning/ExperimentLog.cpp
   tuning/Expression.cpp
+  tuning/ForbiddenConfigurations.cpp
+  tuning/InitialConfigurations.cpp
   tuning/IteratedRace.cpp
   tuning/RaceBudget.cpp
   tuning/SamplingModel.cpp

@@ -11,6 +11,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <type_traits>
 
 namespace dtf::core {
 
@@ -85,6 +86,28 @@ void IteratedRace::updateModels(int j, int newCount) {
     models_ = std::move(next);
 }
 
+template <typename Draw>
+auto IteratedRace::allowed(const Draw& draw) {
+    // irace draws again without a limit; a limit turns a forbidden file that forbids (nearly) everything
+    // into an error instead of a hang.
+    constexpr int kAttempts = 100000;
+    for (int attempt = 0; attempt < kAttempts; ++attempt) {
+        auto drawn = draw();
+        const Configuration& c = [&]() -> const Configuration& {
+            if constexpr (std::is_same_v<decltype(drawn), Configuration>) {
+                return drawn;
+            } else {
+                return drawn.first;
+            }
+        }();
+        if (!forbidden_.forbids(c)) {
+            return drawn;
+        }
+    }
+    throw std::invalid_argument(forbidden_.source() + ": " + std::to_string(kAttempts) +
+                                " configurations drawn in a row were all forbidden");
+}
+
 std::pair<std::vector<Configuration>, std::vector<int>> IteratedRace::sampleNew(int count) {
     // Parents chosen by rank: weights nElite, nElite - 1, ..., 1.
     std::vector<Configuration> out;
@@ -92,17 +115,22 @@ std::pair<std::vector<Configuration>, std::vector<int>> IteratedRace::sampleNew(
     const int nElite = static_cast<int>(elites_.size());
     const double total = nElite * (nElite + 1) / 2.0;
     for (int k = 0; k < count; ++k) {
-        double u = rng_.uniform() * total, acc = 0.0;
-        int parent = elites_.back();
-        for (int r = 0; r < nElite; ++r) {
-            acc += nElite - r;
-            if (u < acc) {
-                parent = elites_[static_cast<std::size_t>(r)];
-                break;
+        auto [c, parent] = allowed([&] {
+            double u = rng_.uniform() * total, acc = 0.0;
+            int p = elites_.back();
+            for (int r = 0; r < nElite; ++r) {
+                acc += nElite - r;
+                if (u < acc) {
+                    p = elites_[static_cast<std::size_t>(r)];
+                    break;
+                }
             }
-        }
-        out.push_back(models_.at(parent).sampleAround(
-            space_, configurations_[static_cast<std::size_t>(parent - 1)], rng_, scenario_.digits));
+            return std::pair{models_.at(p).sampleAround(space_,
+                                                        configurations_[static_cast<std::size_t>(p - 1)],
+                                                        rng_, scenario_.digits),
+                             p};
+        });
+        out.push_back(std::move(c));
         parents.push_back(parent);
     }
     return {out, parents};
@@ -402,7 +430,23 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
             known_[{x.configuration, x.entry}] = x.cost;
         }
     }
+    for (std::size_t k = 0; k < initial_.size(); ++k) {
+        const std::string problem = space_.problem(initial_[k]);
+        if (!problem.empty()) {
+            throw std::invalid_argument("initial configuration " + std::to_string(k + 1) + ": " + problem);
+        }
+        if (const auto* rule = forbidden_.forbidding(initial_[k])) {
+            throw std::invalid_argument("initial configuration " + std::to_string(k + 1) +
+                                        " is forbidden by " + forbidden_.source() + ":" +
+                                        std::to_string(rule->line));
+        }
+    }
     extendEntries((budget + minimumSurvivors - 1) / minimumSurvivors);
+    // The initial configurations take the first ids, as in irace, whether or not the first race has room
+    // for all of them.
+    for (const Configuration& c : initial_) {
+        addConfiguration(c, 0);
+    }
     int iterations = iterationsWanted_;
     int completed = 0;
     for (int j = 1;; ++j) {
@@ -417,9 +461,21 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
             iterations = j;
         }
         iterationsWanted_ = iterations;
-        const long long bj = remaining / (iterations - j + 1);
+        // irace's nbExperimentsPerIteration, kept within what is left so that the budget is never exceeded.
+        const long long bj = scenario_.nbExperimentsPerIteration > 0
+                                 ? std::min(remaining, scenario_.nbExperimentsPerIteration)
+                                 : remaining / (iterations - j + 1);
         const int nElite = static_cast<int>(elites_.size());
-        const int nj = budget_.configurationsFor(j, bj, nextEntry_, nElite);
+        int nj = budget_.configurationsFor(j, bj, nextEntry_, nElite);
+        if (scenario_.nbConfigurations > 0) { // as irace: fewer if asked, never more than the budget allows
+            if (scenario_.nbConfigurations <= nj) {
+                nj = scenario_.nbConfigurations;
+            } else if (bj < remaining) {
+                continue; // not enough for this iteration; the next has more
+            } else {
+                break;
+            }
+        }
         const long long mu = budget_.muPrime();
         if (nj <= minimumSurvivors || (j >= 2 && nj <= nElite)) {
             break;
@@ -437,13 +493,21 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
         std::vector<int> raceIds = elites_;
         const int newCount = nj - nElite;
         if (j == 1) {
-            for (int k = 0; k < newCount; ++k) {
-                raceIds.push_back(addConfiguration(sampleUniform(space_, rng_, scenario_.digits), 0));
+            const int fromFile = std::min(nj, static_cast<int>(initial_.size()));
+            for (int id = 1; id <= fromFile; ++id) {
+                raceIds.push_back(id);
+            }
+            for (int k = fromFile; k < newCount; ++k) {
+                raceIds.push_back(addConfiguration(
+                    allowed([&] { return sampleUniform(space_, rng_, scenario_.digits); }), 0));
             }
         } else {
             updateModels(j, newCount);
             auto [fresh, parents] = sampleNew(newCount);
             if (scenario_.softRestart) {
+                const double threshold = scenario_.softRestartThreshold > 0.0
+                                             ? scenario_.softRestartThreshold
+                                             : std::pow(10.0, -scenario_.digits);
                 // Soft restart: if any two of the race set are alike, widen the models involved and sample
                 // once more.
                 std::vector<const Configuration*> all;
@@ -459,7 +523,7 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
                 std::vector<int> involved;
                 for (std::size_t a = 0; a < all.size(); ++a) {
                     for (std::size_t b = a + 1; b < all.size(); ++b) {
-                        if (similarConfigurations(space_, *all[a], *all[b], scenario_.digits)) {
+                        if (similarConfigurations(space_, *all[a], *all[b], threshold)) {
                             involved.push_back(owner[a]);
                             involved.push_back(owner[b]);
                         }
@@ -500,6 +564,7 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
             }
         }
         elites_ = elites;
+        iterationElites_.push_back(elites);
         completed = j;
     }
     commitStep(completed, 0); // the final checkpoint, whatever the time since the last
@@ -507,6 +572,7 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
     out.elites = elites_;
     out.configurations = configurations_;
     out.experiments = experiments_;
+    out.iterationElites = iterationElites_;
     out.used = used_;
     out.iterations = completed;
     out.cancelled = cancelled_;

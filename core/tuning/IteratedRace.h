@@ -4,6 +4,7 @@
 
 #include "base/RandomGenerator.h"
 #include "core/tuning/ExperimentLog.h"
+#include "core/tuning/ForbiddenConfigurations.h"
 #include "core/tuning/RaceBudget.h"
 #include "core/tuning/SamplingModel.h"
 #include "core/tuning/Scenario.h"
@@ -35,9 +36,10 @@ struct TuningProgress {
 };
 
 struct TuningResult {
-    std::vector<int> elites;                   ///< ids of the final elites, best first
-    std::vector<Configuration> configurations; ///< every configuration, id - 1
-    std::vector<Experiment> experiments;       ///< in the order they were run
+    std::vector<int> elites;                       ///< ids of the final elites, best first
+    std::vector<Configuration> configurations;     ///< every configuration, id - 1
+    std::vector<Experiment> experiments;           ///< in the order they were run
+    std::vector<std::vector<int>> iterationElites; ///< per completed iteration, its elites, best first
     long long used = 0;
     int iterations = 0;
     bool cancelled = false;
@@ -81,6 +83,13 @@ public:
     void setStopToken(std::stop_token token) { stop_ = std::move(token); }
     /// The experiment log (JSON lines); `path + ".checkpoint"` is the checkpoint.
     void setLog(std::string path) { logPath_ = std::move(path); }
+    /// Configurations that are never sampled nor evaluated (irace's forbiddenFile); a forbidden draw is drawn
+    /// again.
+    void setForbidden(ForbiddenConfigurations forbidden) { forbidden_ = std::move(forbidden); }
+    /// irace's initial configurations (its configurationsFile): ids 1, 2, ... in this order, raced first in
+    /// the first iteration, which samples only the rest of its configurations. Each must be valid and not
+    /// forbidden (std::invalid_argument otherwise: drop forbidden ones before, naming them).
+    void setInitialConfigurations(std::vector<Configuration> initial) { initial_ = std::move(initial); }
 
     /// Runs the target on Scenario::parallel threads.
     TuningResult run(const TargetFunction& target);
@@ -100,6 +109,9 @@ private:
     /// The new configurations of an iteration after the first, and their parents.
     std::pair<std::vector<Configuration>, std::vector<int>> sampleNew(int count);
     int addConfiguration(Configuration c, int parent);
+    /// `draw()` again while its configuration is forbidden (irace resamples them).
+    template <typename Draw>
+    auto allowed(const Draw& draw);
     /// One race over `race` (ids); returns the alive ones ranked, best first.
     std::vector<int> race(std::vector<int> race, long long budget, int iteration,
                           const BatchTargetFunction& target);
@@ -124,6 +136,9 @@ private:
     std::vector<std::vector<double>> results_; ///< per configuration, per entry; NaN: not run
     std::map<int, SamplingModel> models_;      ///< per elite id
     std::vector<int> elites_;
+    std::vector<std::vector<int>> iterationElites_;
+    ForbiddenConfigurations forbidden_;
+    std::vector<Configuration> initial_;
     long long used_ = 0;
     std::vector<Experiment> experiments_;
 

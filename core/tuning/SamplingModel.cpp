@@ -201,9 +201,8 @@ Configuration SamplingModel::sampleAround(const TuningSpace& space, const Config
 }
 
 bool similarConfigurations(const TuningSpace& space, const Configuration& a, const Configuration& b,
-                           int digits) {
+                           double threshold) {
     const auto& ps = space.parameters();
-    const double threshold = std::pow(10.0, -digits);
     for (std::size_t i = 0; i < ps.size(); ++i) {
         if (a[i].isNa() != b[i].isNa()) {
             return false;

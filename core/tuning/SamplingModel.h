@@ -43,9 +43,9 @@ struct SamplingModel {
 Configuration sampleUniform(const TuningSpace& space, base::RandomGenerator& rng, int digits);
 
 /// Whether two configurations are alike in irace's soft-restart sense: the same categorical values and
-/// numbers within 10^-digits of their range.
+/// numbers within `threshold` of their range (irace's softRestartThreshold, 10^-digits by default).
 bool similarConfigurations(const TuningSpace& space, const Configuration& a, const Configuration& b,
-                           int digits);
+                           double threshold);
 
 /// R's round(x, digits) (half to even at the last digit, as R's IEC 60559 rounding).
 double roundTo(double x, int digits);

@@ -19,6 +19,9 @@ struct Scenario {
     int minNbSurvival = 0; ///< 0: floor(2 + log2 d)
     int nbIterations = 0;  ///< 0: floor(2 + log2 d), a minimum
     int mu = 5;
+    int nbConfigurations = 0;                ///< configurations per race (0: from the budget)
+    long long nbExperimentsPerIteration = 0; ///< budget per iteration (0: from the budget)
+    double softRestartThreshold = 0.0;       ///< 0: 10^-digits
     double confidence = 0.95;
     bool softRestart = true;
     bool deterministic = false;  ///< each instance at most once

@@ -5,15 +5,205 @@
 #include "core/tuning/TextLines.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace dtf::core {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// How dtf treats an irace option.
+enum class Treatment {
+    Honoured,      ///< read and used
+    NoEffect,      ///< without an option that dtf refuses, irace does not use it either: accepted as it is
+    OnlyAtDefault, ///< refused unless set to irace's default
+};
+
+struct OptionRule {
+    const char* name;
+    const char* iraceDefault; ///< as irace 3.5's defaultScenario() gives it ("" for none)
+    Treatment treatment;
+    const char* why; ///< for OnlyAtDefault: why dtf does not do it, and what to do instead
+};
+
+// Every option of irace 3.5 (names(defaultScenario()) of the Debian package r-cran-irace 3.5), in its order.
+constexpr OptionRule kOptions[] = {
+    {"scenarioFile", "./scenario.txt", Treatment::NoEffect, ""},
+    {"execDir", "./", Treatment::Honoured, ""},
+    {"parameterFile", "./parameters.txt", Treatment::Honoured, ""},
+    {"forbiddenExps", "", Treatment::OnlyAtDefault,
+     "it is an R object set from R code; a scenario file gives forbiddenFile"},
+    {"forbiddenFile", "", Treatment::Honoured, ""},
+    {"initConfigurations", "", Treatment::OnlyAtDefault,
+     "it is an R object set from R code; a scenario file gives configurationsFile"},
+    {"configurationsFile", "", Treatment::Honoured, ""},
+    {"logFile", "./irace.Rdata", Treatment::OnlyAtDefault,
+     "dtf writes its own log (JSON lines, dtf tune --log), not irace's R data file"},
+    {"recoveryFile", "", Treatment::OnlyAtDefault, "dtf resumes a run from its own log (dtf tune --resume)"},
+    {"instances", "", Treatment::OnlyAtDefault,
+     "it is an R object set from R code; a scenario file gives trainInstancesDir or trainInstancesFile"},
+    {"trainInstancesDir", "./Instances", Treatment::Honoured, ""},
+    {"trainInstancesFile", "", Treatment::Honoured, ""},
+    {"sampleInstances", "1", Treatment::Honoured, ""},
+    {"testInstancesDir", "", Treatment::Honoured, ""},
+    {"testInstancesFile", "", Treatment::Honoured, ""},
+    {"testInstances", "", Treatment::OnlyAtDefault,
+     "it is an R object set from R code; a scenario file gives testInstancesDir or testInstancesFile"},
+    {"testNbElites", "1", Treatment::Honoured, ""},
+    {"testIterationElites", "0", Treatment::Honoured, ""},
+    {"testType", "", Treatment::Honoured, ""},
+    {"firstTest", "5", Treatment::Honoured, ""},
+    {"eachTest", "1", Treatment::Honoured, ""},
+    {"targetRunner", "./target-runner", Treatment::Honoured, ""},
+    {"targetRunnerLauncher", "", Treatment::OnlyAtDefault,
+     "dtf starts the target runner itself; call the launcher from the target runner"},
+    {"targetRunnerLauncherArgs", "{targetRunner} {targetRunnerArgs}", Treatment::OnlyAtDefault,
+     "dtf starts the target runner itself; call the launcher from the target runner"},
+    {"targetRunnerRetries", "0", Treatment::Honoured, ""},
+    {"targetRunnerData", "", Treatment::OnlyAtDefault, "it is an R object passed to an R target runner"},
+    {"targetRunnerParallel", "", Treatment::OnlyAtDefault,
+     "it is an R function; dtf runs `parallel` target runners at a time itself"},
+    {"targetEvaluator", "", Treatment::OnlyAtDefault,
+     "dtf takes each cost from the target runner's own output; have the target runner print the cost"},
+    {"deterministic", "0", Treatment::Honoured, ""},
+    {"maxExperiments", "0", Treatment::Honoured, ""},
+    {"maxTime", "0", Treatment::OnlyAtDefault, "dtf has no time budget; give the budget as maxExperiments"},
+    {"budgetEstimation", "0.02", Treatment::NoEffect, ""},  // only with maxTime
+    {"minMeasurableTime", "0.01", Treatment::NoEffect, ""}, // only with maxTime
+    {"parallel", "0", Treatment::Honoured, ""},
+    {"loadBalancing", "1", Treatment::OnlyAtDefault,
+     "dtf always hands the next experiment to the first free thread"},
+    {"mpi", "0", Treatment::OnlyAtDefault,
+     "dtf tune runs target runners on this machine (parallel); dtf design and dtf experiment run under "
+     "mpirun"},
+    {"batchmode", "0", Treatment::OnlyAtDefault,
+     "dtf tune runs target runners on this machine (parallel), not through a batch queue"},
+    {"digits", "4", Treatment::Honoured, ""},
+    {"quiet", "0", Treatment::Honoured, ""},
+    {"debugLevel", "0", Treatment::OnlyAtDefault,
+     "dtf prints its progress on standard error (--quiet silences it) and every experiment in its log"},
+    {"seed", "NA", Treatment::Honoured, ""},
+    {"softRestart", "1", Treatment::Honoured, ""},
+    {"softRestartThreshold", "", Treatment::Honoured, ""},
+    {"elitist", "1", Treatment::Honoured, ""},
+    {"elitistNewInstances", "1", Treatment::Honoured, ""},
+    {"elitistLimit", "2", Treatment::Honoured, ""},
+    {"repairConfiguration", "", Treatment::OnlyAtDefault, "it is an R function; use forbiddenFile"},
+    {"capping", "0", Treatment::OnlyAtDefault, "dtf has no adaptive capping: it races on costs alone"},
+    {"cappingType", "median", Treatment::NoEffect, ""},  // only with capping
+    {"boundType", "candidate", Treatment::NoEffect, ""}, // only with capping
+    {"boundMax", "0", Treatment::OnlyAtDefault, "dtf passes no bound to the target runner"},
+    {"boundDigits", "0", Treatment::NoEffect, ""},    // only with capping
+    {"boundPar", "1", Treatment::NoEffect, ""},       // only with capping
+    {"boundAsTimeout", "1", Treatment::NoEffect, ""}, // only with capping
+    {"postselection", "0", Treatment::OnlyAtDefault, "dtf has no post-selection race"},
+    {"aclib", "0", Treatment::OnlyAtDefault, "dtf reads a plain cost, not ACLib's output format"},
+    {"nbIterations", "0", Treatment::Honoured, ""},
+    {"nbExperimentsPerIteration", "0", Treatment::Honoured, ""},
+    {"minNbSurvival", "0", Treatment::Honoured, ""},
+    {"nbConfigurations", "0", Treatment::Honoured, ""},
+    {"mu", "5", Treatment::Honoured, ""},
+    {"confidence", "0.95", Treatment::Honoured, ""},
+};
+
+const OptionRule* ruleFor(const std::string& name) {
+    for (const OptionRule& r : kOptions) {
+        if (name == r.name) {
+            return &r;
+        }
+    }
+    return nullptr;
+}
+
+/// Edit distance, to suggest the option a misspelt name meant.
+std::size_t distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                              std::tolower(static_cast<unsigned char>(b[j - 1]));
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+/// A value as an R assignment writes it.
+struct RValue {
+    enum class Kind { Text, Number, Logical, Na, Null };
+    Kind kind = Kind::Na;
+    std::string text;    ///< Text
+    double number = 0.0; ///< Number; Logical as 0 / 1
+};
+
+std::optional<RValue> parseValue(const std::string& v) {
+    if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front()) {
+        return RValue{RValue::Kind::Text, v.substr(1, v.size() - 2), 0.0};
+    }
+    if (v == "TRUE" || v == "T") {
+        return RValue{RValue::Kind::Logical, "", 1.0};
+    }
+    if (v == "FALSE" || v == "F") {
+        return RValue{RValue::Kind::Logical, "", 0.0};
+    }
+    if (v == "NA") {
+        return RValue{RValue::Kind::Na, "", 0.0};
+    }
+    if (v == "NULL") {
+        return RValue{RValue::Kind::Null, "", 0.0};
+    }
+    std::istringstream is(v);
+    double d = 0.0;
+    if ((is >> d) && is.eof()) {
+        return RValue{RValue::Kind::Number, "", d};
+    }
+    return std::nullopt;
+}
+
+/// Whether `v` is irace's default `d` (its defaults are texts: "1" for TRUE, "" or "NA" for none).
+bool isDefault(const RValue& v, const std::string& d) {
+    const bool none = d.empty() || d == "NA";
+    switch (v.kind) {
+    case RValue::Kind::Na:
+    case RValue::Kind::Null:
+        return none;
+    case RValue::Kind::Text:
+        return v.text == d || (none && v.text.empty());
+    case RValue::Kind::Number:
+    case RValue::Kind::Logical: {
+        const std::optional<RValue> n = parseValue(d);
+        return n && n->kind == RValue::Kind::Number && n->number == v.number;
+    }
+    }
+    return false;
+}
+
+struct Option {
+    std::string text; ///< the value as written
+    RValue value;
+    int line = 0;
+};
+
+} // namespace
+
+std::string ScenarioFile::describe(const Unsupported& u) const {
+    return path + ":" + std::to_string(u.line) + ": " + u.option + " = " + u.value +
+           ": dtf does not support it (" + u.why + ")";
+}
 
 ScenarioFile ScenarioFile::load(const std::string& path) {
     std::ifstream in(path);
@@ -24,7 +214,9 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
     const auto resolve = [&](const std::string& p) {
         return p.empty() || fs::path(p).is_absolute() ? p : (folder / p).lexically_normal().string();
     };
-    std::map<std::string, std::pair<std::string, int>> options; // name -> (value text, line)
+    std::map<std::string, Option> options;
+    ScenarioFile s;
+    s.path = path;
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {
@@ -33,71 +225,116 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
         if (text.empty()) {
             continue;
         }
+        const std::string at = path + ":" + std::to_string(number) + ": ";
         const auto eq = text.find('=');
         if (eq == std::string::npos) {
-            throw ScenarioFileError(path + ":" + std::to_string(number) +
-                                    ": expected `name = value`, not \"" + text + "\"");
+            throw ScenarioFileError(at + "expected `name = value`, not \"" + text + "\"");
         }
-        options[trim(text.substr(0, eq))] = {trim(text.substr(eq + 1)), number};
+        const std::string name = trim(text.substr(0, eq));
+        const std::string written = trim(text.substr(eq + 1));
+        const OptionRule* rule = ruleFor(name);
+        if (rule == nullptr) {
+            std::string closest;
+            std::size_t best = 3;
+            for (const OptionRule& r : kOptions) {
+                if (const std::size_t d = distance(name, r.name); d < best) {
+                    best = d;
+                    closest = r.name;
+                }
+            }
+            throw ScenarioFileError(at + "unknown option \"" + name + "\": irace 3.5 has no such option" +
+                                    (closest.empty() ? "" : " (did you mean " + closest + "?)"));
+        }
+        const std::optional<RValue> value = parseValue(written);
+        if (!value) {
+            throw ScenarioFileError(at + name + " = " + written +
+                                    ": a value is a quoted text, a number, TRUE, FALSE, NA or NULL");
+        }
+        options[name] = {written, *value, number};
+        if (rule->treatment == Treatment::OnlyAtDefault && !isDefault(*value, rule->iraceDefault)) {
+            s.unsupported.push_back({name, written, number, rule->why});
+        }
     }
-    ScenarioFile s;
     const auto where = [&](const std::string& name) {
-        return path + ":" + std::to_string(options.at(name).second) + ": " + name;
+        return path + ":" + std::to_string(options.at(name).line) + ": " + name;
+    };
+    const auto has = [&](const std::string& name) {
+        const auto it = options.find(name);
+        return it != options.end() && it->second.value.kind != RValue::Kind::Na &&
+               it->second.value.kind != RValue::Kind::Null &&
+               !(it->second.value.kind == RValue::Kind::Text && it->second.value.text.empty());
     };
     const auto string = [&](const std::string& name) {
-        std::string v = options.at(name).first;
-        if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front()) {
-            return v.substr(1, v.size() - 2);
+        const Option& o = options.at(name);
+        if (o.value.kind != RValue::Kind::Text) {
+            throw ScenarioFileError(where(name) + " must be a quoted text, not " + o.text);
         }
-        throw ScenarioFileError(where(name) + " must be a quoted text, not " + v);
+        return o.value.text;
     };
     const auto numberOf = [&](const std::string& name) {
-        const std::string v = options.at(name).first;
-        if (v == "TRUE" || v == "T") {
-            return 1.0;
+        const Option& o = options.at(name);
+        if (o.value.kind == RValue::Kind::Number || o.value.kind == RValue::Kind::Logical) {
+            return o.value.number;
         }
-        if (v == "FALSE" || v == "F") {
-            return 0.0;
+        if (o.value.kind == RValue::Kind::Text) { // irace reads "5" as 5
+            if (const std::optional<RValue> n = parseValue(o.value.text);
+                n && n->kind == RValue::Kind::Number) {
+                return n->number;
+            }
         }
-        std::istringstream is(v);
-        double d = 0.0;
-        if (!(is >> d) || !is.eof()) {
-            throw ScenarioFileError(where(name) + " must be a number, not " + v);
-        }
-        return d;
+        throw ScenarioFileError(where(name) + " must be a number, not " + o.text);
     };
     const auto integer = [&](const std::string& name, long long lo) {
         const double d = numberOf(name);
         if (d != std::floor(d) || d < static_cast<double>(lo)) {
-            throw ScenarioFileError(where(name) + " must be an integer of at least " + std::to_string(lo));
+            throw ScenarioFileError(where(name) + " must be an integer of at least " + std::to_string(lo) +
+                                    ", not " + options.at(name).text);
         }
         return static_cast<long long>(d);
     };
-    for (const auto& [name, value] : options) {
+    const auto boolean = [&](const std::string& name) {
+        const double d = numberOf(name);
+        if (d != 0.0 && d != 1.0) {
+            throw ScenarioFileError(where(name) + " must be TRUE or FALSE (1 or 0), not " +
+                                    options.at(name).text);
+        }
+        return d != 0.0;
+    };
+    for (const auto& [name, o] : options) {
+        if (!has(name)) {
+            continue; // NA, NULL or "": irace's default
+        }
         if (name == "parameterFile") {
             s.parameterFile = resolve(string(name));
         } else if (name == "targetRunner") {
             s.targetRunner = resolve(string(name));
         } else if (name == "execDir") {
             s.execDir = resolve(string(name));
+        } else if (name == "forbiddenFile") {
+            s.forbiddenFile = resolve(string(name));
+        } else if (name == "configurationsFile") {
+            s.configurationsFile = resolve(string(name));
         } else if (name == "maxExperiments") {
             s.scenario.maxExperiments = integer(name, 1);
         } else if (name == "digits") {
             s.scenario.digits = static_cast<int>(integer(name, 1));
+            if (s.scenario.digits > 15) {
+                throw ScenarioFileError(where(name) + " must be at most 15, as in irace");
+            }
         } else if (name == "seed") {
             s.scenario.seed = static_cast<std::uint64_t>(integer(name, 0));
         } else if (name == "parallel") {
             s.scenario.parallel = static_cast<int>(std::max(1LL, integer(name, 0)));
         } else if (name == "deterministic") {
-            s.scenario.deterministic = numberOf(name) != 0.0;
+            s.scenario.deterministic = boolean(name);
         } else if (name == "sampleInstances") {
-            s.scenario.sampleInstances = numberOf(name) != 0.0;
+            s.scenario.sampleInstances = boolean(name);
         } else if (name == "firstTest") {
             s.scenario.firstTest = static_cast<int>(integer(name, 1));
         } else if (name == "eachTest") {
             s.scenario.eachTest = static_cast<int>(integer(name, 1));
         } else if (name == "elitist") {
-            s.scenario.elitist = numberOf(name) != 0.0;
+            s.scenario.elitist = boolean(name);
         } else if (name == "elitistNewInstances") {
             s.scenario.elitistNewInstances = static_cast<int>(integer(name, 0));
         } else if (name == "elitistLimit") {
@@ -106,14 +343,35 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
             s.scenario.minNbSurvival = static_cast<int>(integer(name, 0));
         } else if (name == "nbIterations") {
             s.scenario.nbIterations = static_cast<int>(integer(name, 0));
+        } else if (name == "nbExperimentsPerIteration") {
+            s.scenario.nbExperimentsPerIteration = integer(name, 0);
+        } else if (name == "nbConfigurations") {
+            s.scenario.nbConfigurations = static_cast<int>(integer(name, 0));
         } else if (name == "mu") {
             s.scenario.mu = static_cast<int>(integer(name, 1));
         } else if (name == "confidence") {
             s.scenario.confidence = numberOf(name);
+            if (!(s.scenario.confidence > 0.0 && s.scenario.confidence < 1.0)) {
+                throw ScenarioFileError(where(name) + " must be between 0 and 1, not " + o.text);
+            }
         } else if (name == "softRestart") {
-            s.scenario.softRestart = numberOf(name) != 0.0;
-        } else if (name != "trainInstancesDir" && name != "trainInstancesFile") {
-            s.ignored.push_back(name);
+            s.scenario.softRestart = boolean(name);
+        } else if (name == "softRestartThreshold") {
+            s.scenario.softRestartThreshold = numberOf(name);
+        } else if (name == "testNbElites") {
+            s.testNbElites = static_cast<int>(integer(name, 0));
+        } else if (name == "testIterationElites") {
+            s.testIterationElites = boolean(name);
+        } else if (name == "targetRunnerRetries") {
+            s.targetRunnerRetries = static_cast<int>(integer(name, 0));
+        } else if (name == "quiet") {
+            s.quiet = boolean(name);
+        } else if (name == "testType") {
+            const std::string t = string(name);
+            if (t != "F-test" && t != "friedman") { // irace's names of the Friedman test
+                s.unsupported.push_back({name, o.text, o.line,
+                                         "dtf races with the Friedman test (F-test) only, not the t-tests"});
+            }
         }
     }
     const auto require = [&](bool ok, const std::string& what) {
@@ -127,34 +385,47 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
     if (s.execDir.empty()) {
         s.execDir = folder.string();
     }
-    // Instances: the files of trainInstancesDir, or the lines of trainInstancesFile (prefixed by the folder).
-    const std::string dir = options.count("trainInstancesDir") ? string("trainInstancesDir") : "";
-    if (options.count("trainInstancesFile")) {
-        const std::string file = resolve(string("trainInstancesFile"));
-        std::ifstream list(file);
-        if (!list) {
-            throw ScenarioFileError(where("trainInstancesFile") + ": " + file + " cannot be read");
-        }
-        while (std::getline(list, line)) {
-            const std::string t = trim(withoutComment(line));
-            if (!t.empty()) {
-                s.instances.push_back(dir.empty() ? t : (fs::path(resolve(dir)) / t).string());
+    // Instances as irace reads them: the lines of the file (without comments, prefixed by the folder when
+    // one is given), or else every file under the folder, in sorted order.
+    const auto readInstances = [&](const std::string& dirOption, const std::string& fileOption) {
+        std::vector<std::string> out;
+        const std::string dir = has(dirOption) ? resolve(string(dirOption)) : "";
+        if (has(fileOption)) {
+            const std::string file = resolve(string(fileOption));
+            std::ifstream list(file);
+            if (!list) {
+                throw ScenarioFileError(where(fileOption) + ": " + file + " cannot be read");
             }
-        }
-    } else if (!dir.empty()) {
-        const std::string d = resolve(dir);
-        std::error_code ec;
-        for (const auto& e : fs::directory_iterator(d, ec)) {
-            if (e.is_regular_file()) {
-                s.instances.push_back(e.path().string());
+            while (std::getline(list, line)) {
+                const std::string t = trim(withoutComment(line));
+                if (!t.empty()) {
+                    out.push_back(dir.empty() ? t : (fs::path(dir) / t).string());
+                }
             }
+            if (out.empty()) {
+                throw ScenarioFileError(where(fileOption) + ": " + file + " lists no instances");
+            }
+        } else if (!dir.empty()) {
+            std::error_code ec;
+            for (auto it = fs::recursive_directory_iterator(dir, ec);
+                 !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+                if (it->is_regular_file()) {
+                    out.push_back(it->path().string());
+                }
+            }
+            if (ec) {
+                throw ScenarioFileError(where(dirOption) + ": " + dir + " cannot be read");
+            }
+            if (out.empty()) {
+                throw ScenarioFileError(where(dirOption) + ": " + dir + " holds no instances");
+            }
+            std::sort(out.begin(), out.end());
         }
-        if (ec) {
-            throw ScenarioFileError(where("trainInstancesDir") + ": " + d + " cannot be read");
-        }
-        std::sort(s.instances.begin(), s.instances.end());
-    }
+        return out;
+    };
+    s.instances = readInstances("trainInstancesDir", "trainInstancesFile");
     require(!s.instances.empty(), "no instances (trainInstancesDir or trainInstancesFile)");
+    s.testInstances = readInstances("testInstancesDir", "testInstancesFile");
     return s;
 }
 

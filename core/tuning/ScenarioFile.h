@@ -15,21 +15,39 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// An irace scenario file (R assignments, `name = value`, `#` comments) with the options that matter:
-/// parameterFile, targetRunner, execDir, trainInstancesDir / trainInstancesFile, maxExperiments,
-/// digits, seed, parallel, deterministic, sampleInstances, firstTest, eachTest, elitist,
-/// elitistNewInstances, elitistLimit, minNbSurvival, nbIterations, mu, confidence, softRestart.
-/// Other options are accepted and ignored (listed in `ignored`). Relative paths are taken from the
-/// scenario file's folder.
+/// An irace 3.5 scenario file (R assignments, `name = value`, `#` comments). Every option irace 3.5 knows
+/// is either honoured or, when set to anything but irace's default, listed in `unsupported` with the
+/// reason (docs/iterated-frace.md, "Scenario options", has the table); an option irace does not know, or
+/// a value of the wrong kind, is an error that names the file, the line and the option. Relative paths are
+/// taken from the scenario file's folder.
 struct ScenarioFile {
+    /// An option set to something dtf does not do.
+    struct Unsupported {
+        std::string option;
+        std::string value; ///< as written
+        int line = 0;
+        std::string why;
+    };
+
     Scenario scenario;
+    std::string path; ///< the scenario file
     std::string parameterFile;
     std::string targetRunner;
     std::string execDir;
-    std::vector<std::string> instances; ///< as passed to the target runner
-    std::vector<std::string> ignored;   ///< options read but not used
+    std::vector<std::string> instances;     ///< as passed to the target runner
+    std::string forbiddenFile;              ///< empty: none
+    std::string configurationsFile;         ///< empty: none
+    std::vector<std::string> testInstances; ///< empty: no testing phase
+    int testNbElites = 1;
+    bool testIterationElites = false;
+    int targetRunnerRetries = 0;
+    bool quiet = false;
+    std::vector<Unsupported> unsupported;
 
     static ScenarioFile load(const std::string& path);
+
+    /// One line for an unsupported option: "scenario.txt:7: maxTime = 3600: dtf does not support it (...)".
+    std::string describe(const Unsupported& u) const;
 };
 
 } // namespace dtf::core

@@ -23,7 +23,7 @@ TargetRunner::TargetRunner(std::string runner, std::string execDir, std::vector<
 
 std::vector<std::string> TargetRunner::arguments(const Configuration& c, int id, int instance,
                                                  std::uint64_t seed) const {
-    std::vector<std::string> args{runner_, std::to_string(id), std::to_string(instance + 1),
+    std::vector<std::string> args{runner_, std::to_string(id), std::to_string(instance + 1) + suffix_,
                                   std::to_string(seed), instances_.at(static_cast<std::size_t>(instance))};
     // irace glues each switch to its value and hands the line to a shell, which splits it at spaces.
     std::istringstream words(space_.commandLine(c, digits_));
@@ -34,6 +34,25 @@ std::vector<std::string> TargetRunner::arguments(const Configuration& c, int id,
 }
 
 double TargetRunner::operator()(const Configuration& c, int id, int instance, std::uint64_t seed) const {
+    for (int left = retries_;; --left) {
+        try {
+            return once(c, id, instance, seed);
+        } catch (const TargetRunnerError& e) {
+            if (left <= 0) {
+                if (retries_ > 0) {
+                    throw TargetRunnerError(std::string(e.what()) + " (after " + std::to_string(retries_) +
+                                            (retries_ == 1 ? " retry)" : " retries)"));
+                }
+                throw;
+            }
+            if (note_) {
+                note_("Retrying (" + std::to_string(left) + " left): " + e.what());
+            }
+        }
+    }
+}
+
+double TargetRunner::once(const Configuration& c, int id, int instance, std::uint64_t seed) const {
     const std::vector<std::string> args = arguments(c, id, instance, seed);
     std::string call;
     for (const std::string& a : args) {

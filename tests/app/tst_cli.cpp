@@ -111,6 +111,9 @@ private slots:
     void tuneKilledAndResumed();
     void tuneBadInput_data();
     void tuneBadInput();
+    void tuneForbiddenInitialAndTesting();
+    void tuneRefusesUnsupportedOptions();
+    void tuneDropsForbiddenInitialConfigurations();
     void designBadInput_data();
     void designBadInput();
     void designRefusesAFolderHoldingAnotherRun();
@@ -689,6 +692,132 @@ void TestCli::tuneBadInput() {
     QCOMPARE(r.exitCode, 2);
     QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
     QVERIFY2(r.err.contains(named), qPrintable(r.err));
+}
+
+void TestCli::tuneForbiddenInitialAndTesting() {
+    // Issue 22's scenario: a forbidden file, two initial configurations (one the optimum), test instances.
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("full.log"));
+    const Run r = runDtf({QStringLiteral("tune"), QStringLiteral("--scenario"), tuneData("scenario-full.txt"),
+                          QStringLiteral("--log"), log, QStringLiteral("--quiet")});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    // No forbidden configuration, (algo == "b") & (n > 12), in the experiment log; the initial ones first.
+    const QStringList lines = readAll(log).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QVERIFY(lines.size() > 300);
+    int b = 0; // configurations of algo b (the log gives a configuration's switches where it first runs)
+    for (const QString& line : lines) {
+        const QJsonObject x = QJsonDocument::fromJson(line.toUtf8()).object();
+        if (!x.contains(QStringLiteral("switches"))) {
+            continue;
+        }
+        const QString switches = x.value(QStringLiteral("switches")).toString();
+        const QStringList w = switches.split(QLatin1Char(' '));
+        const int n = w.at(w.indexOf(QStringLiteral("--n")) + 1).toInt();
+        const bool isB = w.contains(QStringLiteral("b"));
+        b += isB;
+        QVERIFY2(!(isB && n > 12), qPrintable(line));
+    }
+    QVERIFY2(b > 20, qPrintable(QString::number(b))); // the rule had configurations to act on
+    const QJsonObject first = QJsonDocument::fromJson(lines[0].toUtf8()).object();
+    const QJsonObject second = QJsonDocument::fromJson(lines[1].toUtf8()).object();
+    QCOMPARE(first.value(QStringLiteral("configuration")).toInt(), 1);
+    QCOMPARE(first.value(QStringLiteral("switches")).toString(),
+             QStringLiteral("--x 1.3 --n 7 --algo b --y 0.2"));
+    QCOMPARE(second.value(QStringLiteral("configuration")).toInt(), 2);
+    QCOMPARE(second.value(QStringLiteral("switches")).toString(), QStringLiteral("--x -4 --n 18 --algo a"));
+    // The testing phase, printed as irace prints it.
+    QVERIFY2(r.out.contains(QStringLiteral("\n\n# Testing of elite configurations: 2 \n# Testing iteration "
+                                           "configurations: FALSE \n")),
+             qPrintable(r.out));
+    QVERIFY(r.out.contains(QStringLiteral(" UTC: Testing configurations (in no particular order): ")));
+    QVERIFY(r.out.contains(QStringLiteral(
+        " UTC: Testing results (column number is configuration ID in no particular order):\n")));
+    QVERIFY(r.out.contains(QStringLiteral("\n1t ")) && r.out.contains(QStringLiteral("\n3t ")));
+    QVERIFY(r.out.contains(QStringLiteral(" UTC: Finished testing\n")));
+    // The same in JSON: one cost per test instance and tested elite.
+    const Run j = runDtf({QStringLiteral("tune"), QStringLiteral("--scenario"), tuneData("scenario-full.txt"),
+                          QStringLiteral("--log"), dir.filePath(QStringLiteral("j.log")),
+                          QStringLiteral("--quiet"), QStringLiteral("--json")});
+    QVERIFY2(j.exitCode == 0, qPrintable(describe(j)));
+    const QJsonObject testing =
+        QJsonDocument::fromJson(j.out.toUtf8()).object().value(QStringLiteral("testing")).toObject();
+    QCOMPARE(testing.value(QStringLiteral("instances")).toArray().size(), 3);
+    const int tested = static_cast<int>(testing.value(QStringLiteral("configurations")).toArray().size());
+    QVERIFY(tested >= 1 && tested <= 2);
+    for (const QJsonValue& row : testing.value(QStringLiteral("costs")).toArray()) {
+        QCOMPARE(row.toArray().size(), tested);
+    }
+}
+
+void TestCli::tuneRefusesUnsupportedOptions() {
+    QTemporaryDir dir;
+    for (const char* name : {"parameters.txt", "instances.txt", "target-runner"}) {
+        QVERIFY(QFile::copy(tuneData(name), dir.filePath(QString::fromLatin1(name))));
+    }
+    const QString scenario = dir.filePath(QStringLiteral("scenario.txt"));
+    QFile f(scenario);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("parameterFile = \"./parameters.txt\"\ntargetRunner = \"./target-runner\"\n"
+            "trainInstancesFile = \"./instances.txt\"\nmaxExperiments = 400\nmaxTime = 3600\n"
+            "capping = TRUE\nlogFile = \"./irace.Rdata\"\n");
+    f.close();
+    const QStringList args{
+        QStringLiteral("tune"),    QStringLiteral("--scenario"), scenario,
+        QStringLiteral("--quiet"), QStringLiteral("--log"),      dir.filePath(QStringLiteral("run.log"))};
+    const Run refused = runDtf(args);
+    QCOMPARE(refused.exitCode, 2);
+    const QStringList said = refused.err.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(said.size(), 3); // one line per option set to what dtf does not do, then what to do
+    QVERIFY2(said[0].contains(QStringLiteral("scenario.txt:5: maxTime = 3600: dtf does not support it (")),
+             qPrintable(said[0]));
+    QVERIFY2(said[1].contains(QStringLiteral("scenario.txt:6: capping = TRUE: dtf does not support it (")),
+             qPrintable(said[1]));
+    QVERIFY(said[2].contains(QStringLiteral("--ignore-unsupported")));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("run.log")))); // nothing ran
+    const Run warned = runDtf(args + QStringList{QStringLiteral("--ignore-unsupported")});
+    QVERIFY2(warned.exitCode == 0, qPrintable(describe(warned)));
+    QVERIFY(warned.err.contains(QStringLiteral("warning: ")) &&
+            warned.err.contains(QStringLiteral("maxTime")));
+    // An option irace does not know is an error, --ignore-unsupported or not.
+    QVERIFY(f.open(QIODevice::Append));
+    f.write("maxExperiment = 300\n");
+    f.close();
+    const Run unknown = runDtf(args + QStringList{QStringLiteral("--ignore-unsupported")});
+    QCOMPARE(unknown.exitCode, 2);
+    QVERIFY2(unknown.err.contains(QStringLiteral("scenario.txt:8: unknown option \"maxExperiment\"")),
+             qPrintable(unknown.err));
+}
+
+void TestCli::tuneDropsForbiddenInitialConfigurations() {
+    QTemporaryDir dir;
+    for (const char* name : {"parameters.txt", "instances.txt", "target-runner", "configurations.txt"}) {
+        QVERIFY(QFile::copy(tuneData(name), dir.filePath(QString::fromLatin1(name))));
+    }
+    QFile forbidden(dir.filePath(QStringLiteral("forbidden.txt")));
+    QVERIFY(forbidden.open(QIODevice::WriteOnly));
+    forbidden.write("# the far one\nx < -3\n");
+    forbidden.close();
+    QFile f(dir.filePath(QStringLiteral("scenario.txt")));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("parameterFile = \"./parameters.txt\"\ntargetRunner = \"./target-runner\"\n"
+            "trainInstancesFile = \"./instances.txt\"\nmaxExperiments = 400\nforbiddenFile = "
+            "\"./forbidden.txt\"\n"
+            "configurationsFile = \"./configurations.txt\"\n");
+    f.close();
+    const QString log = dir.filePath(QStringLiteral("run.log"));
+    const Run r = runDtf({QStringLiteral("tune"), QStringLiteral("--scenario"), f.fileName(),
+                          QStringLiteral("--quiet"), QStringLiteral("--log"), log});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(QStringLiteral("warning: ") + dir.filePath(QStringLiteral("configurations.txt")) +
+                            QStringLiteral(":4: the initial configuration is forbidden by ") +
+                            dir.filePath(QStringLiteral("forbidden.txt")) +
+                            QStringLiteral(":2 (x < -3); dropped")),
+             qPrintable(r.err));
+    const QJsonObject first =
+        QJsonDocument::fromJson(readAll(log).split(QLatin1Char('\n')).first().toUtf8()).object();
+    QCOMPARE(first.value(QStringLiteral("switches")).toString(),
+             QStringLiteral("--x 1.3 --n 7 --algo b --y 0.2"));
+    QVERIFY(!readAll(log).contains(QStringLiteral("--x -4 ")));
 }
 
 namespace {
