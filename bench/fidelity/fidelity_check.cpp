@@ -336,8 +336,9 @@ int run(const Options& o) {
         std::printf("%s\n", l.c_str());
     }
     const bool met = count == 18 && within2 >= 16 && beyond3 == 0;
-    std::printf("\nwithin 2 standard errors: %d of %d; beyond 3: %d  ->  %s\n", within2, count, beyond3,
-                met ? "met" : "NOT met");
+    std::printf("\ntarget: at least 16 of the 18 comparisons within 2 standard errors and none beyond 3: %s "
+                "(%d of %d within 2, %d beyond 3)\n",
+                met ? "met" : "NOT met", within2, count, beyond3);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
     std::printf("# %.1f s wall, %.1f s cpu (%d threads)\n", wall, cpu, o.threads);

@@ -40,8 +40,9 @@ work <- tempfile("irace-own-time-")
 dir.create(work)
 perExperiment <- numeric(0)
 for (seed in seq_len(runs)) {
-  s <- readScenario(filename = "", scenario = list())
+  s <- defaultScenario()
   s$parameterFile <- parameterFile
+  s$trainInstancesDir <- ""  # else irace prefixes its default folder, ./Instances
   s$trainInstancesFile <- instancesFile
   s$targetRunner <- target
   s$maxExperiments <- budget
