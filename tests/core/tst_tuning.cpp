@@ -405,18 +405,24 @@ void TestTuning::raceMechanics() {
     // every configuration runs its entries in order, without gaps; the survivors only shrink; N_1 =
     // floor(600 / (mu + eachTest min(5, 1))) = floor(600 / 7) = 85 configurations start (irace's mu, 5, not
     // firstTest); the race ends with the budget (less left than a step needs) or at the minimum of
-    // survivors, floor(2 + log2 5) = 4.
+    // survivors, floor(2 + log2 5) = 4. The target is mostly noise of each configuration's own (a small
+    // trend under it), so that the tests drop configurations a few at a time over many steps, not all but
+    // one at the first.
     const TuningSpace s = TuningSpace::parse(kSynthetic, "synthetic.txt");
+    const auto noisy = [&](const Configuration& c, int id, int i, std::uint64_t seed) {
+        dtf::base::RandomGenerator own(seed * 1000003ULL + static_cast<std::uint64_t>(id));
+        return 0.2 * syntheticCost(s, c, i, seed) + own.normal();
+    };
     Scenario sc = scenario(600, 31);
     sc.nbIterations = 1;
     sc.firstTest = 4;
     sc.eachTest = 2;
+    sc.elitistLimit = 0; // no stop after tests without elimination: the race runs on to the budget
     QTemporaryDir dir;
     const std::string log = dir.filePath("race.log").toStdString();
     IteratedRace race(s, sc, 10);
     race.setLog(log);
-    const TuningResult r = race.run(
-        [&](const Configuration& c, int, int i, std::uint64_t seed) { return syntheticCost(s, c, i, seed); });
+    const TuningResult r = race.run(noisy);
     const std::vector<Experiment> xs = ExperimentLog::read(log);
     QVERIFY(!xs.empty() && static_cast<long long>(xs.size()) <= 600);
     int first = xs[0].entry, last = xs[0].entry;
@@ -435,6 +441,7 @@ void TestTuning::raceMechanics() {
         QCOMPARE(*entries.rbegin() - first + 1, static_cast<int>(entries.size()));
         QVERIFY(static_cast<int>(entries.size()) >= sc.firstTest);
     }
+    int testsThatDropped = 0;
     for (int e = first; e < last; ++e) {
         const std::set<int>& now = aliveAt.at(e);
         const std::set<int>& next = aliveAt.at(e + 1);
@@ -444,11 +451,22 @@ void TestTuning::raceMechanics() {
         if (!test) {
             QVERIFY2(next == now, qPrintable(QStringLiteral("dropped after entry %1, not a test").arg(done)));
         }
+        testsThatDropped += test && next != now;
+        // The stop rule at every step, not only at the end: a step past the first test runs only while
+        // more than the minimum of survivors (4) are alive.
+        if (done + 1 > sc.firstTest) {
+            QVERIFY2(next.size() > 4,
+                     qPrintable(
+                         QStringLiteral("entry %1 run by %2 configurations").arg(done + 1).arg(next.size())));
+        }
     }
+    // The schedule was exercised: several tests dropped configurations, over more steps than one test's.
+    QVERIFY2(testsThatDropped >= 3, qPrintable(QString::number(testsThatDropped)));
+    QVERIFY2(last - first + 1 >= sc.firstTest + 3 * sc.eachTest,
+             qPrintable(QString::number(last - first + 1)));
     QCOMPARE(r.experiments.size(), xs.size());
     // The stop rule: the race ended with at most the minimum of survivors, or with less budget left than
-    // the next step needs. (Here the first test leaves one survivor: the synthetic target has a clear
-    // optimum.) The survivors are the run's elites (one race, one iteration).
+    // the next step needs. The survivors are the run's elites (one race, one iteration).
     const int survivors = static_cast<int>(r.elites.size());
     const long long left = 600 - static_cast<long long>(xs.size());
     QVERIFY(survivors >= 1);
