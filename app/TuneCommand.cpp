@@ -245,6 +245,9 @@ int tune(const TuneOptions& o) {
     }
     std::mutex noteMutex;
     const auto retryNote = [&](const std::string& text) {
+        if (file.quiet) {
+            return; // irace's quiet silences its notes too
+        }
         const std::lock_guard lock(noteMutex);
         std::cerr << note(text) << "\n";
     };
@@ -267,6 +270,14 @@ int tune(const TuneOptions& o) {
     const std::vector<int> tested = file.testInstances.empty()
                                         ? std::vector<int>{}
                                         : elitesToTest(result, file.testNbElites, file.testIterationElites);
+    if (result.elites.empty() && !result.cancelled) {
+        std::cerr << "dtf tune: " << o.scenario
+                  << ": no race could run: the budget per iteration is too small "
+                  << "for nbConfigurations = " << file.scenario.nbConfigurations
+                  << " (irace stops the same way: \"not enough budget to enforce the value of "
+                     "nbConfigurations\")\n";
+        return 2;
+    }
     EliteTest test;
     if (!tested.empty()) {
         TargetRunner testRunner(file.targetRunner, file.execDir, file.testInstances, space,
@@ -317,6 +328,9 @@ int tune(const TuneOptions& o) {
         std::cout << j.dump(1) << "\n";
         return 0;
     }
+    if (file.quiet) {
+        return 0; // the scenario's quiet: as irace, nothing printed (the log and --json hold the results)
+    }
     // As irace prints its final elites.
     std::cout << "# " << result.used << " experiments in " << result.iterations << " iterations, " << seconds
               << " s\n";
@@ -332,10 +346,12 @@ int tune(const TuneOptions& o) {
                                        file.scenario.digits)
                   << "\n";
     }
-    if (!file.testInstances.empty()) { // as irace prints its testing phase
-        std::cout << "\n\n# Testing of elite configurations: " << file.testNbElites
-                  << " \n# Testing iteration configurations: "
-                  << (file.testIterationElites ? "TRUE" : "FALSE") << " \n";
+    // As irace prints its testing phase (whether or not there are test instances).
+    std::cout << "\n\n# Testing of elite configurations: " << file.testNbElites
+              << " \n# Testing iteration configurations: " << (file.testIterationElites ? "TRUE" : "FALSE")
+              << " \n";
+    if (file.testNbElites > 0 && file.testInstances.empty()) {
+        std::cout << note("No test instances, skip testing") << "\n";
     }
     if (!tested.empty()) {
         std::string list;

@@ -70,6 +70,10 @@ std::vector<Experiment> ExperimentLog::resume() {
             if (!line.empty()) {
                 kept += line + "\n";
                 ++n;
+                if (line.find("\"switches\"") != std::string::npos) {
+                    const nlohmann::json j = nlohmann::json::parse(line);
+                    loggedSwitches_[j.at("configuration").get<int>()] = j.at("switches").get<std::string>();
+                }
             }
         }
     }

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ public:
     /// Opens an existing log to continue it: its complete records are kept (a cut last line dropped) and
     /// returned, and only later experiments are written.
     std::vector<Experiment> resume();
+    /// After resume(): the command line the log gives for each configuration id (from its first
+    /// experiment), to check that the resumed run draws the same configurations.
+    const std::map<int, std::string>& loggedSwitches() const { return loggedSwitches_; }
     /// Writes what `experiments` holds beyond what is logged, and the checkpoint of race step `step` of
     /// `iteration`; step 0 is the end of the run, with `elites`.
     void commit(int iteration, int step, const std::vector<Experiment>& experiments,
@@ -53,6 +57,7 @@ private:
     Scenario scenario_;
     std::size_t logged_ = 0;
     int switchesLogged_ = 0; ///< configurations whose switches the log holds
+    std::map<int, std::string> loggedSwitches_;
     double lastSync_ = 0.0;
     std::FILE* log_ = nullptr; ///< the experiment log, open while running
     int checkpoint_ = -1;      ///< the checkpoint, open while running

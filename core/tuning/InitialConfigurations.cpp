@@ -117,7 +117,7 @@ parseInitialConfigurations(const std::string& text, const std::string& source, c
             }
             const Field& f = fs[static_cast<std::size_t>(k)];
             const std::string column = where + ": column " + std::to_string(k + 1) + " (" + p.name + ")";
-            const bool na = f.text == "NA" && !f.quoted;
+            const bool na = f.text == "NA"; // read.table reads a quoted "NA" as NA too
             if (!active) {
                 if (!na) {
                     throw ConfigurationsFileError(

@@ -88,9 +88,9 @@ void IteratedRace::updateModels(int j, int newCount) {
 
 template <typename Draw>
 auto IteratedRace::allowed(const Draw& draw) {
-    // irace draws again without a limit; a limit turns a forbidden file that forbids (nearly) everything
-    // into an error instead of a hang.
-    constexpr int kAttempts = 100000;
+    // As irace: at most 100 draws for one configuration, then an error (a forbidden file that forbids
+    // nearly everything would otherwise hang the run).
+    constexpr int kAttempts = 100;
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
         auto drawn = draw();
         const Configuration& c = [&]() -> const Configuration& {
@@ -137,6 +137,22 @@ std::pair<std::vector<Configuration>, std::vector<int>> IteratedRace::sampleNew(
 }
 
 int IteratedRace::addConfiguration(Configuration c, int parent) {
+    const int id = static_cast<int>(configurations_.size()) + 1;
+    if (log_) {
+        // A resumed run must draw what the log's run drew: a changed seed, space, forbidden or
+        // configurations file would give the log's costs to other configurations.
+        const auto& logged = log_->loggedSwitches();
+        if (const auto it = logged.find(id); it != logged.end()) {
+            const std::string now = space_.commandLine(c, scenario_.digits);
+            if (now != it->second) {
+                throw std::invalid_argument(logPath_ + " was written by another run: its configuration " +
+                                            std::to_string(id) + " is `" + it->second + "`, this run's is `" +
+                                            now +
+                                            "` (was the seed, the parameter file, the forbidden file "
+                                            "or the configurations file changed?)");
+            }
+        }
+    }
     configurations_.push_back(std::move(c));
     parents_.push_back(parent);
     results_.emplace_back(entries_.size(), kNaN);
@@ -254,7 +270,8 @@ std::vector<int> IteratedRace::race(std::vector<int> ids, long long budget, int 
     std::vector<int> order;
     const int seen = nextEntry_;
     extendEntries(nextEntry_ + budget / std::max(1, budget_.minimumSurvivors()) + 64);
-    if (iteration > 1 && scenario_.elitist) {
+    if (!iterationElites_.empty() &&
+        scenario_.elitist) { // a race after the first (iteration 1 may be skipped)
         for (int k = 0; k < scenario_.elitistNewInstances && seen + k < static_cast<int>(entries_.size());
              ++k) {
             order.push_back(seen + k);
@@ -470,17 +487,19 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
         if (scenario_.nbConfigurations > 0) { // as irace: fewer if asked, never more than the budget allows
             if (scenario_.nbConfigurations <= nj) {
                 nj = scenario_.nbConfigurations;
-            } else if (bj < remaining) {
+            } else if (bj < remaining && scenario_.nbExperimentsPerIteration == 0) {
                 continue; // not enough for this iteration; the next has more
             } else {
-                break;
+                break; // no later iteration will have more (irace would skip on forever here)
             }
         }
         const long long mu = budget_.muPrime();
-        if (nj <= minimumSurvivors || (j >= 2 && nj <= nElite)) {
+        // The first race is the first one run: with nbConfigurations, iteration 1 may have been skipped.
+        const bool firstRace = iterationElites_.empty();
+        if (nj <= minimumSurvivors || (!firstRace && nj <= nElite)) {
             break;
         }
-        if (scenario_.elitist && j >= 2 &&
+        if (scenario_.elitist && !firstRace &&
             static_cast<long long>(nj - nElite) * mu +
                     static_cast<long long>(nElite) * std::min<long long>(scenario_.elitistNewInstances, mu) >
                 bj) {
@@ -492,7 +511,7 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
         // New configurations: uniform in iteration 1; later from the elites' models, parents chosen by rank.
         std::vector<int> raceIds = elites_;
         const int newCount = nj - nElite;
-        if (j == 1) {
+        if (firstRace) {
             const int fromFile = std::min(nj, static_cast<int>(initial_.size()));
             for (int id = 1; id <= fromFile; ++id) {
                 raceIds.push_back(id);
@@ -505,7 +524,7 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
             updateModels(j, newCount);
             auto [fresh, parents] = sampleNew(newCount);
             if (scenario_.softRestart) {
-                const double threshold = scenario_.softRestartThreshold > 0.0
+                const double threshold = scenario_.softRestartThreshold >= 0.0
                                              ? scenario_.softRestartThreshold
                                              : std::pow(10.0, -scenario_.digits);
                 // Soft restart: if any two of the race set are alike, widen the models involved and sample
@@ -558,7 +577,7 @@ TuningResult IteratedRace::run(const BatchTargetFunction& target) {
                 elites.push_back(id);
             }
         }
-        if (j == 1) {
+        if (firstRace) {
             for (int e : elites) {
                 models_[e] = SamplingModel::initial(space_);
             }

@@ -21,7 +21,7 @@ struct Scenario {
     int mu = 5;
     int nbConfigurations = 0;                ///< configurations per race (0: from the budget)
     long long nbExperimentsPerIteration = 0; ///< budget per iteration (0: from the budget)
-    double softRestartThreshold = 0.0;       ///< 0: 10^-digits
+    double softRestartThreshold = -1.0;      ///< below 0: 10^-digits, irace's default
     double confidence = 0.95;
     bool softRestart = true;
     bool deterministic = false;  ///< each instance at most once

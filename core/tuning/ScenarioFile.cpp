@@ -64,8 +64,8 @@ constexpr OptionRule kOptions[] = {
     {"targetRunner", "./target-runner", Treatment::Honoured, ""},
     {"targetRunnerLauncher", "", Treatment::OnlyAtDefault,
      "dtf starts the target runner itself; call the launcher from the target runner"},
-    {"targetRunnerLauncherArgs", "{targetRunner} {targetRunnerArgs}", Treatment::OnlyAtDefault,
-     "dtf starts the target runner itself; call the launcher from the target runner"},
+    {"targetRunnerLauncherArgs", "{targetRunner} {targetRunnerArgs}", Treatment::NoEffect,
+     ""}, // only with targetRunnerLauncher
     {"targetRunnerRetries", "0", Treatment::Honoured, ""},
     {"targetRunnerData", "", Treatment::OnlyAtDefault, "it is an R object passed to an R target runner"},
     {"targetRunnerParallel", "", Treatment::OnlyAtDefault,
@@ -200,6 +200,14 @@ struct Option {
 
 } // namespace
 
+std::vector<std::string> ScenarioFile::iraceOptions() {
+    std::vector<std::string> names;
+    for (const OptionRule& r : kOptions) {
+        names.emplace_back(r.name);
+    }
+    return names;
+}
+
 std::string ScenarioFile::describe(const Unsupported& u) const {
     return path + ":" + std::to_string(u.line) + ": " + u.option + " = " + u.value +
            ": dtf does not support it (" + u.why + ")";
@@ -233,6 +241,9 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
         const std::string name = trim(text.substr(0, eq));
         const std::string written = trim(text.substr(eq + 1));
         const OptionRule* rule = ruleFor(name);
+        if (rule == nullptr && name.starts_with(".")) {
+            continue; // irace's user variables (names that start with a dot): for R code, not for irace
+        }
         if (rule == nullptr) {
             std::string closest;
             std::size_t best = 3;
@@ -358,6 +369,9 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
             s.scenario.softRestart = boolean(name);
         } else if (name == "softRestartThreshold") {
             s.scenario.softRestartThreshold = numberOf(name);
+            if (!(s.scenario.softRestartThreshold >= 0.0 && s.scenario.softRestartThreshold <= 1.0)) {
+                throw ScenarioFileError(where(name) + " must be between 0 and 1, not " + o.text);
+            }
         } else if (name == "testNbElites") {
             s.testNbElites = static_cast<int>(integer(name, 0));
         } else if (name == "testIterationElites") {
@@ -367,10 +381,16 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
         } else if (name == "quiet") {
             s.quiet = boolean(name);
         } else if (name == "testType") {
-            const std::string t = string(name);
-            if (t != "F-test" && t != "friedman") { // irace's names of the Friedman test
+            std::string t = string(name);
+            std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+            if (t == "t-test" || t == "t-test-bonferroni" || t == "t-test-holm") {
                 s.unsupported.push_back({name, o.text, o.line,
                                          "dtf races with the Friedman test (F-test) only, not the t-tests"});
+            } else if (t != "f-test" && t != "friedman") { // irace's names of the Friedman test
+                throw ScenarioFileError(where(name) +
+                                        " must be F-test (or friedman), t-test, t-test-bonferroni "
+                                        "or t-test-holm, not " +
+                                        o.text);
             }
         }
     }
@@ -386,10 +406,17 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
         s.execDir = folder.string();
     }
     // Instances as irace reads them: the lines of the file (without comments, prefixed by the folder when
-    // one is given), or else every file under the folder, in sorted order.
-    const auto readInstances = [&](const std::string& dirOption, const std::string& fileOption) {
+    // there is one), or else every file under the folder that is not hidden, in sorted order. The training
+    // folder is irace's default, ./Instances, when the scenario does not set it (to "" for none).
+    const auto readInstances = [&](const std::string& dirOption, const std::string& fileOption,
+                                   const std::string& defaultDir) {
         std::vector<std::string> out;
-        const std::string dir = has(dirOption) ? resolve(string(dirOption)) : "";
+        const std::string dir = has(dirOption)             ? resolve(string(dirOption))
+                                : options.count(dirOption) ? std::string()
+                                                           : resolve(defaultDir);
+        const std::string dirWhere = options.count(dirOption)
+                                         ? where(dirOption)
+                                         : path + ": " + dirOption + " (irace's default, " + defaultDir + ")";
         if (has(fileOption)) {
             const std::string file = resolve(string(fileOption));
             std::ifstream list(file);
@@ -409,23 +436,29 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
             std::error_code ec;
             for (auto it = fs::recursive_directory_iterator(dir, ec);
                  !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+                if (it->path().filename().string().starts_with(".")) { // hidden, as R's list.files
+                    if (it->is_directory()) {
+                        it.disable_recursion_pending();
+                    }
+                    continue;
+                }
                 if (it->is_regular_file()) {
                     out.push_back(it->path().string());
                 }
             }
             if (ec) {
-                throw ScenarioFileError(where(dirOption) + ": " + dir + " cannot be read");
+                throw ScenarioFileError(dirWhere + ": " + dir + " cannot be read");
             }
             if (out.empty()) {
-                throw ScenarioFileError(where(dirOption) + ": " + dir + " holds no instances");
+                throw ScenarioFileError(dirWhere + ": " + dir + " holds no instances");
             }
             std::sort(out.begin(), out.end());
         }
         return out;
     };
-    s.instances = readInstances("trainInstancesDir", "trainInstancesFile");
+    s.instances = readInstances("trainInstancesDir", "trainInstancesFile", "./Instances");
     require(!s.instances.empty(), "no instances (trainInstancesDir or trainInstancesFile)");
-    s.testInstances = readInstances("testInstancesDir", "testInstancesFile");
+    s.testInstances = readInstances("testInstancesDir", "testInstancesFile", "");
     return s;
 }
 

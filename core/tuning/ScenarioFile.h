@@ -45,6 +45,8 @@ struct ScenarioFile {
     std::vector<Unsupported> unsupported;
 
     static ScenarioFile load(const std::string& path);
+    /// The names of irace 3.5's options, in irace's order (what load() knows).
+    static std::vector<std::string> iraceOptions();
 
     /// One line for an unsupported option: "scenario.txt:7: maxTime = 3600: dtf does not support it (...)".
     std::string describe(const Unsupported& u) const;

@@ -86,12 +86,13 @@ struct Honoured {
 // One per option of irace 3.5 that dtf honours, set to something other than irace's default.
 const std::vector<std::pair<const char*, Honoured>>& honouredOptions() {
     static const std::vector<std::pair<const char*, Honoured>> all{
-        {"scenarioFile", {"scenarioFile = \"./other.txt\"", [](const ScenarioFile&) { return true; }}},
+        {"scenarioFile",
+         {"scenarioFile = \"./other.txt\"", [](const ScenarioFile& f) { return f.unsupported.empty(); }}},
         {"execDir",
          {"execDir = \"./run\"", [](const ScenarioFile& f) { return f.execDir.ends_with("/run"); }}},
         {"parameterFile",
-         {"parameterFile = \"./parameters.txt\"",
-          [](const ScenarioFile& f) { return f.parameterFile.ends_with("/parameters.txt"); }}},
+         {"parameterFile = \"./other-parameters.txt\"",
+          [](const ScenarioFile& f) { return f.parameterFile.ends_with("/other-parameters.txt"); }}},
         {"forbiddenFile",
          {"forbiddenFile = \"./forbidden.txt\"",
           [](const ScenarioFile& f) { return f.forbiddenFile.ends_with("/forbidden.txt"); }}},
@@ -104,8 +105,11 @@ const std::vector<std::pair<const char*, Honoured>>& honouredOptions() {
               return f.instances.size() == 2 && f.instances[0].ends_with("/inst/i1");
           }}},
         {"trainInstancesFile",
-         {"trainInstancesFile = \"./instances.txt\"",
-          [](const ScenarioFile& f) { return f.instances.size() == 2; }}},
+         {"trainInstancesFile = \"./three.txt\"",
+          [](const ScenarioFile& f) {
+              // irace's default folder, ./Instances, before each line
+              return f.instances.size() == 3 && f.instances[2].ends_with("/Instances/i3");
+          }}},
         {"sampleInstances",
          {"sampleInstances = FALSE", [](const ScenarioFile& f) { return !f.scenario.sampleInstances; }}},
         {"testInstancesDir",
@@ -117,12 +121,16 @@ const std::vector<std::pair<const char*, Honoured>>& honouredOptions() {
         {"testNbElites", {"testNbElites = 3", [](const ScenarioFile& f) { return f.testNbElites == 3; }}},
         {"testIterationElites",
          {"testIterationElites = 1", [](const ScenarioFile& f) { return f.testIterationElites; }}},
-        {"testType", {"testType = \"F-test\"", [](const ScenarioFile& f) { return f.unsupported.empty(); }}},
+        {"testType",
+         {"testType = \"friedman\"", [](const ScenarioFile& f) { return f.unsupported.empty(); }}},
         {"firstTest", {"firstTest = 6", [](const ScenarioFile& f) { return f.scenario.firstTest == 6; }}},
         {"eachTest", {"eachTest = 2", [](const ScenarioFile& f) { return f.scenario.eachTest == 2; }}},
         {"targetRunner",
-         {"targetRunner = \"./target-runner\"",
-          [](const ScenarioFile& f) { return f.targetRunner.ends_with("/target-runner"); }}},
+         {"targetRunner = \"./other-runner\"",
+          [](const ScenarioFile& f) { return f.targetRunner.ends_with("/other-runner"); }}},
+        {"targetRunnerLauncherArgs",
+         {"targetRunnerLauncherArgs = \"-u {targetRunner} {targetRunnerArgs}\"",
+          [](const ScenarioFile& f) { return f.unsupported.empty(); }}}, // only with targetRunnerLauncher
         {"targetRunnerRetries",
          {"targetRunnerRetries = 2", [](const ScenarioFile& f) { return f.targetRunnerRetries == 2; }}},
         {"deterministic",
@@ -182,7 +190,7 @@ const std::vector<std::pair<const char*, const char*>>& refusedOptions() {
         {"testInstances", "testInstances = \"i1\""},
         {"testType", "testType = \"t-test\""},
         {"targetRunnerLauncher", "targetRunnerLauncher = \"/usr/bin/python3\""},
-        {"targetRunnerLauncherArgs", "targetRunnerLauncherArgs = \"-u {targetRunner} {targetRunnerArgs}\""},
+
         {"targetRunnerData", "targetRunnerData = \"x\""},
         {"targetRunnerParallel", "targetRunnerParallel = \"f\""},
         {"targetEvaluator", "targetEvaluator = \"./target-evaluator\""},
@@ -225,6 +233,7 @@ private slots:
     void nbConfigurationsAndExperimentsPerIteration();
     void testingPhase();
     void targetRunnerRetries();
+    void resumeRefusesAnotherRunsLog();
 };
 
 void TestTuneScenario::everyIraceOptionIsHandled() {
@@ -292,6 +301,7 @@ void TestTuneScenario::everyIraceOptionIsHandled() {
                                          "mu",
                                          "confidence"};
     QCOMPARE(irace.size(), std::size_t{62});
+    QCOMPARE(ScenarioFile::iraceOptions(), irace); // what the reader knows is irace's list, in its order
     std::set<std::string> covered;
     for (const auto& [name, h] : honouredOptions()) {
         covered.insert(name);
@@ -319,6 +329,7 @@ void TestTuneScenario::honouredOption() {
     QVERIFY(QDir().mkpath(f.path("inst")));
     write(f.path("inst/i1"), "1");
     write(f.path("inst/i2"), "2");
+    write(f.path("three.txt"), "i1\ni2\ni3\n");
     const ScenarioFile s = ScenarioFile::load(f.scenario(h.line));
     QVERIFY2(s.unsupported.empty(), s.unsupported.empty() ? "" : s.describe(s.unsupported[0]).c_str());
     QVERIFY2(h.took(s), h.line);
@@ -574,20 +585,37 @@ void TestTuneScenario::initialConfigurationsRaceFirst() {
     QVERIFY(std::find(r.iterationElites.front().begin(), r.iterationElites.front().end(), 1) !=
             r.iterationElites.front().end());
     QVERIFY(std::find(r.elites.begin(), r.elites.end(), 1) != r.elites.end());
-    // The first race has as many configurations as without them (irace's N_1): the file's and the sampled.
-    IteratedRace plain(s, scenario(1200, 2), 8);
-    const TuningResult p = plain.run(
-        [&](const Configuration& c, int, int i, std::uint64_t seed) { return cost(s, c, i, seed); });
-    const auto firstRace = [](const TuningResult& t) {
+    // The first race has as many configurations as without them, irace's N_1 = floor(B_1 / (mu + 1)) =
+    // floor(300 / 6) = 50 (B_1 = 1200 / 4 iterations): the file's two and 48 sampled. N_1 is the number
+    // alive at the first race's first step; ids 1 to 50 are that race's.
+    Scenario one = scenario(1200, 2);
+    one.nbIterations = 4; // B_1 as above
+    const auto firstRaceOnly = [&](std::vector<Configuration> from) {
+        Scenario sc = one;
+        IteratedRace first(s, sc, 8);
+        first.setInitialConfigurations(std::move(from));
+        int raced = 0;
         std::set<int> ids;
+        first.onProgress([&](const TuningProgress& p) {
+            if (p.iteration == 1) {
+                raced = std::max(raced, p.alive);
+            }
+        });
+        const TuningResult t = first.run(
+            [&](const Configuration& c, int, int i, std::uint64_t seed) { return cost(s, c, i, seed); });
         for (const Experiment& x : t.experiments) {
-            if (x.entry == 0) {
+            if (x.configuration <= 50) {
                 ids.insert(x.configuration);
             }
         }
-        return ids.size();
+        return std::pair{raced, ids.size()};
     };
-    QCOMPARE(firstRace(r), firstRace(p));
+    const auto [withFile, idsWithFile] = firstRaceOnly(initial);
+    const auto [without, idsWithout] = firstRaceOnly({});
+    QCOMPARE(withFile, 50);
+    QCOMPARE(without, 50);
+    QCOMPARE(idsWithFile, std::size_t{50});
+    QCOMPARE(idsWithout, std::size_t{50});
     // A forbidden or invalid initial configuration is refused.
     IteratedRace forbidden(s, scenario(1200, 2), 8);
     forbidden.setForbidden(ForbiddenConfigurations::parse("x > 1\n", "forbidden.txt", s));
@@ -633,6 +661,36 @@ void TestTuneScenario::nbConfigurationsAndExperimentsPerIteration() {
     const TuningResult rb = b.run(target);
     QCOMPARE(rb.iterations, 3);
     QVERIFY2(rb.used <= 3 * 250, qPrintable(QString::number(rb.used)));
+
+    // nbConfigurations above what iteration 1's budget allows: irace skips iterations until one has the
+    // budget (here B_j = remaining / (4 - j + 1) grows to 1000 at j = 4: 60 configurations of 6 entries
+    // need 360), and that race is the first race, with no elites before it.
+    Scenario late = scenario(1000, 4);
+    late.nbConfigurations = 60;
+    IteratedRace c(s, late, 8);
+    const std::vector<InitialConfiguration> file =
+        parseInitialConfigurations("x n algo y level\n1.3 7 b 0.2 mid\n", "configurations.txt", s);
+    c.setInitialConfigurations({file[0].configuration});
+    const TuningResult rc = c.run(target);
+    QVERIFY(!rc.elites.empty());
+    QCOMPARE(rc.experiments.front().configuration, 1); // the initial one, in the first race run
+    std::set<int> firstRace; // ids 1 to 60: the initial one and 59 sampled, all raced
+    for (const Experiment& x : rc.experiments) {
+        if (x.configuration <= 60) {
+            firstRace.insert(x.configuration);
+        }
+    }
+    QCOMPARE(firstRace.size(), std::size_t{60});
+    QVERIFY(rc.iterations >= 4); // the iteration index of the last race: 1 to 3 were skipped
+    // With a fixed budget per iteration too small for them, no later iteration has more: the run ends at
+    // once, without a race (and without spinning through iterations).
+    Scenario never = scenario(2000, 4);
+    never.nbConfigurations = 60;
+    never.nbExperimentsPerIteration = 100;
+    IteratedRace d(s, never, 8);
+    const TuningResult rd = d.run(target);
+    QVERIFY(rd.elites.empty());
+    QCOMPARE(rd.used, 0LL);
 }
 
 void TestTuneScenario::testingPhase() {
@@ -668,6 +726,10 @@ void TestTuneScenario::testingPhase() {
     const EliteTest four = testElites(two, r, 5, 3, 4, target);
     QCOMPARE(one.instanceIds, (std::vector<std::string>{"1t", "2t", "3t", "4t", "5t"}));
     QCOMPARE(one.seeds, four.seeds);
+    for (std::size_t i = 0; i < one.seeds.size(); ++i) { // irace's seeds: 1 .. 2^31 - 1, one per instance
+        QVERIFY(one.seeds[i] >= 1 && one.seeds[i] <= 2147483647ULL);
+        QVERIFY(std::count(one.seeds.begin(), one.seeds.end(), one.seeds[i]) == 1);
+    }
     QCOMPARE(one.costs, four.costs);
     QCOMPARE(one.costs.size(), std::size_t{5});
     for (std::size_t i = 0; i < 5; ++i) {
@@ -720,6 +782,37 @@ void TestTuneScenario::targetRunnerRetries() {
     TargetRunner test(runner, dir.path().toStdString(), {"i1", "i2"}, s, 4);
     test.setInstanceIdSuffix("t");
     QCOMPARE(test.arguments(c, 5, 1, 9)[2], std::string("2t"));
+}
+
+void TestTuneScenario::resumeRefusesAnotherRunsLog() {
+    // A log resumed with another forbidden file (or configurations file, or seed) would give its costs to
+    // other configurations: the resumed run stops at the first configuration that differs.
+    const TuningSpace s = space();
+    const auto target = [&](const Configuration& c, int, int i, std::uint64_t seed) {
+        return cost(s, c, i, seed);
+    };
+    QTemporaryDir dir;
+    const std::string log = dir.filePath(QStringLiteral("run.log")).toStdString();
+    {
+        IteratedRace first(s, scenario(600, 8), 8);
+        first.setLog(log);
+        first.run(target);
+    }
+    IteratedRace same(s, scenario(600, 8), 8);
+    same.setLog(log);
+    const TuningResult again = same.run(target); // the same run: replayed from its log
+    QVERIFY(!again.elites.empty());
+    IteratedRace other(s, scenario(600, 8), 8);
+    other.setLog(log);
+    other.setForbidden(ForbiddenConfigurations::parse("algo == \"a\"\n", "forbidden.txt", s));
+    try {
+        other.run(target);
+        QFAIL("resumed another run's log");
+    } catch (const std::invalid_argument& e) {
+        QVERIFY2(QString::fromUtf8(e.what()).contains(
+                     QStringLiteral("was written by another run: its configuration ")),
+                 e.what());
+    }
 }
 
 QTEST_GUILESS_MAIN(TestTuneScenario)
