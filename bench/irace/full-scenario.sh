@@ -4,8 +4,10 @@
 #
 # irace 3.5 and dtf tune on scenario-full.txt (the peer scenario with a forbidden file, two initial
 # configurations and test instances), each over SEEDS seeds: whether any forbidden configuration ran,
-# whether the initial configurations ran first, the final best's mean test cost, and the testing phase as
-# each prints it (the last seed's). Installs Debian's r-cran-irace when missing.
+# whether the initial configurations ran first, the final best's held-out cost (mean on the same 100 fresh
+# (instance, seed) pairs for both tuners: each tuner's own test phase draws its own test seeds, whose
+# shared noise would swamp the comparison), and the testing phase as each prints it (the last seed's).
+# Installs Debian's r-cran-irace when missing.
 # -> bench/results/irace-full-scenario.txt
 #
 #   bash bench/irace/full-scenario.sh [SEEDS]
@@ -22,7 +24,16 @@ work=$root/build/irace-full-scenario
 rm -rf "$work" && mkdir -p "$work"
 cp bench/irace/{parameters.txt,instances.txt,target-runner,forbidden.txt,configurations.txt,test-instances.txt,scenario-full.txt} "$work/"
 
-# Per run: "forbidden <n>", "first <id> <id>", "test <mean cost of the first tested configuration>".
+heldout() { # mean cost of a command line on 100 fresh (instance, seed) pairs, the same for both tuners
+  local sum=0 k c
+  for k in $(seq 1 100); do
+    c=$(cd "$work" && ./target-runner 0 0 $((900000 + k)) "inst$(( (k % 10) + 1 ))" $1)
+    sum=$(awk -v a="$sum" -v b="$c" 'BEGIN { printf "%.6f", a + b }')
+  done
+  awk -v s="$sum" 'BEGIN { printf "%.4f", s / 100 }'
+}
+
+# Per run: "forbidden <n>", "first <id> <id>", "best <command line>".
 irace_run() { # seed
   (cd "$work" && mkdir -p "irace-$1" && Rscript -e "suppressMessages(library(irace))
     s <- readScenario('scenario-full.txt'); s\$seed <- $1; s\$execDir <- normalizePath('irace-$1')
@@ -37,7 +48,9 @@ irace_run() { # seed
     ran <- confs[confs\$.ID. %in% unique(log[, 'configuration']), ]
     cat('forbidden', sum(ran\$algo == 'exploration' & !is.na(ran\$rwm) & ran\$rwm > 60), '\n')
     cat('first', log[1, 'configuration'], log[2, 'configuration'], '\n')
-    cat('test', mean(iraceResults\$testing\$experiments[, 1]), '\n')")
+    elites <- iraceResults\$allElites[[length(iraceResults\$allElites)]]
+    best <- removeConfigurationsMetaData(confs[confs\$.ID. == elites[1], , drop = FALSE])
+    cat('best', buildCommandLine(unlist(best), iraceResults\$parameters\$switches[names(best)]), '\n')")
 }
 dtf_run() { # seed
   local json
@@ -55,8 +68,7 @@ for r in rows:
         bad += 1
 print("forbidden", bad)
 print("first", rows[0]["configuration"], rows[1]["configuration"])
-t = json.loads(sys.argv[2])["testing"]
-print("test", sum(c[0] for c in t["costs"]) / len(t["costs"]))
+print("best", json.loads(sys.argv[2])["elites"][0]["commandLine"])
 PY
 }
 
@@ -65,17 +77,17 @@ full() {
     "(irace $(Rscript -e 'cat(as.character(packageVersion("irace")))'), $(Rscript --version 2>&1 | head -1))"
   echo "# scenario-full.txt: forbiddenFile (exploration with rwm > 60), configurationsFile (2 rows, the first the"
   echo "# optimum), testInstancesFile (3 instances), testNbElites 2; budget 2000"
-  printf "%5s %12s %12s %12s %12s %14s %14s\n" seed "irace forb." "dtf forb." "irace first" "dtf first" \
-    "irace test" "dtf test"
+  printf "%5s %12s %12s %12s %12s %16s %16s\n" seed "irace forb." "dtf forb." "irace first" "dtf first" \
+    "irace held-out" "dtf held-out"
   local ok=1
   for s in $(seq 1 "$seeds"); do
     local i d
     i=$(irace_run "$s"); d=$(dtf_run "$s")
     local fi fd
     fi=$(echo "$i" | awk '/^forbidden/ { print $2 }'); fd=$(echo "$d" | awk '/^forbidden/ { print $2 }')
-    printf "%5s %12s %12s %12s %12s %14.4f %14.4f\n" "$s" "$fi" "$fd" \
+    printf "%5s %12s %12s %12s %12s %16s %16s\n" "$s" "$fi" "$fd" \
       "$(echo "$i" | awk '/^first/ { print $2 "," $3 }')" "$(echo "$d" | awk '/^first/ { print $2 "," $3 }')" \
-      "$(echo "$i" | awk '/^test/ { print $2 }')" "$(echo "$d" | awk '/^test/ { print $2 }')"
+      "$(heldout "$(echo "$i" | sed -n 's/^best //p')")" "$(heldout "$(echo "$d" | sed -n 's/^best //p')")"
     [ "$fd" = 0 ] && echo "$d" | grep -q '^first 1 2' || ok=0
   done
   echo
