@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/tuning/ForbiddenConfigurations.h"
 
+#include "base/ReadFile.h"
 #include "core/tuning/TextLines.h"
 
-#include <fstream>
 #include <sstream>
 
 namespace dtf::core {
@@ -46,13 +46,11 @@ ForbiddenConfigurations ForbiddenConfigurations::parse(const std::string& text, 
 }
 
 ForbiddenConfigurations ForbiddenConfigurations::load(const std::string& path, const TuningSpace& space) {
-    std::ifstream in(path);
-    if (!in) {
+    const std::optional<std::string> text = base::readFile(path);
+    if (!text) {
         throw ForbiddenFileError(path + ": cannot be read");
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), path, space);
+    return parse(*text, path, space);
 }
 
 const ForbiddenConfigurations::Rule* ForbiddenConfigurations::forbidding(const Configuration& c) const {

@@ -2,10 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/tuning/InitialConfigurations.h"
 
+#include "base/ReadFile.h"
 #include "core/tuning/TextLines.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -14,14 +15,9 @@ namespace dtf::core {
 namespace {
 using Type = TuningParameter::Type;
 
-struct Field {
-    std::string text;
-    bool quoted = false;
-};
-
 /// The blank-separated fields of a row, as R's read.table splits them ("a b" in quotes is one field).
-std::vector<Field> fields(const std::string& line, const std::string& where) {
-    std::vector<Field> out;
+std::vector<std::string> fields(const std::string& line, const std::string& where) {
+    std::vector<std::string> out;
     std::size_t i = 0;
     while (i < line.size()) {
         if (line[i] == ' ' || line[i] == '\t' || line[i] == '\r') {
@@ -33,12 +29,12 @@ std::vector<Field> fields(const std::string& line, const std::string& where) {
             if (end == std::string::npos) {
                 throw ConfigurationsFileError(where + ": a quote is not closed");
             }
-            out.push_back({line.substr(i + 1, end - i - 1), true});
+            out.push_back(line.substr(i + 1, end - i - 1));
             i = end + 1;
             continue;
         }
         const std::size_t end = line.find_first_of(" \t\r", i);
-        out.push_back({line.substr(i, end == std::string::npos ? std::string::npos : end - i), false});
+        out.push_back(line.substr(i, end == std::string::npos ? std::string::npos : end - i));
         i = end == std::string::npos ? line.size() : end;
     }
     return out;
@@ -76,11 +72,11 @@ parseInitialConfigurations(const std::string& text, const std::string& source, c
             continue;
         }
         const std::string where = source + ":" + std::to_string(number);
-        const std::vector<Field> fs = fields(row, where);
+        const std::vector<std::string> fs = fields(row, where);
         if (header.empty()) {
             headerLine = number;
             for (std::size_t k = 0; k < fs.size(); ++k) {
-                const std::string& name = fs[k].text;
+                const std::string& name = fs[k];
                 const int i = space.indexOf(name);
                 const std::string column = where + ": column " + std::to_string(k + 1);
                 if (i < 0) {
@@ -115,13 +111,13 @@ parseInitialConfigurations(const std::string& text, const std::string& source, c
                 c[static_cast<std::size_t>(i)] = active ? fixedValue(p) : Value::na();
                 continue;
             }
-            const Field& f = fs[static_cast<std::size_t>(k)];
+            const std::string& f = fs[static_cast<std::size_t>(k)];
             const std::string column = where + ": column " + std::to_string(k + 1) + " (" + p.name + ")";
-            const bool na = f.text == "NA"; // read.table reads a quoted "NA" as NA too
+            const bool na = f == "NA"; // read.table reads a quoted "NA" as NA too
             if (!active) {
                 if (!na) {
                     throw ConfigurationsFileError(
-                        column + ": \"" + f.text + "\" for a parameter whose condition (" +
+                        column + ": \"" + f + "\" for a parameter whose condition (" +
                         (p.condition ? p.condition->text() : "") + ") is false in this row: it must be NA");
                 }
                 continue;
@@ -131,34 +127,29 @@ parseInitialConfigurations(const std::string& text, const std::string& source, c
                                               (p.condition ? " (" + p.condition->text() + " is true)" : ""));
             }
             if (!p.isNumeric()) {
-                bool known = false;
-                for (const std::string& v : p.values) {
-                    known = known || v == f.text;
-                }
-                if (!known) {
+                if (std::find(p.values.begin(), p.values.end(), f) == p.values.end()) {
                     std::string domain;
                     for (const std::string& v : p.values) {
                         domain += (domain.empty() ? "" : ", ") + v;
                     }
-                    throw ConfigurationsFileError(column + ": \"" + f.text + "\" is not one of " + domain);
+                    throw ConfigurationsFileError(column + ": \"" + f + "\" is not one of " + domain);
                 }
-                c[static_cast<std::size_t>(i)] = Value::of(f.text);
+                c[static_cast<std::size_t>(i)] = Value::of(f);
                 continue;
             }
-            const std::optional<double> v = numberIn(f.text);
+            const std::optional<double> v = numberIn(f);
             if (!v) {
-                throw ConfigurationsFileError(column + ": \"" + f.text + "\" is not a number");
+                throw ConfigurationsFileError(column + ": \"" + f + "\" is not a number");
             }
             if (p.type == Type::Integer && *v != std::floor(*v)) {
-                throw ConfigurationsFileError(column + ": " + f.text + " is not an integer");
+                throw ConfigurationsFileError(column + ": " + f + " is not an integer");
             }
             const double value = *v;
             const double lo = space.lowerBound(i, c), hi = space.upperBound(i, c);
             if (!(value >= lo && value <= hi)) {
                 std::ostringstream range;
                 range << "[" << lo << ", " << hi << "]";
-                throw ConfigurationsFileError(column + ": " + f.text + " is outside its domain " +
-                                              range.str());
+                throw ConfigurationsFileError(column + ": " + f + " is outside its domain " + range.str());
             }
             c[static_cast<std::size_t>(i)] = Value::of(value);
         }
@@ -178,13 +169,11 @@ parseInitialConfigurations(const std::string& text, const std::string& source, c
 
 std::vector<InitialConfiguration> loadInitialConfigurations(const std::string& path,
                                                             const TuningSpace& space) {
-    std::ifstream in(path);
-    if (!in) {
+    const std::optional<std::string> text = base::readFile(path);
+    if (!text) {
         throw ConfigurationsFileError(path + ": cannot be read");
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseInitialConfigurations(text.str(), path, space);
+    return parseInitialConfigurations(*text, path, space);
 }
 
 } // namespace dtf::core

@@ -11,7 +11,6 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <type_traits>
 
 namespace dtf::core {
 
@@ -87,21 +86,14 @@ void IteratedRace::updateModels(int j, int newCount) {
 }
 
 template <typename Draw>
-auto IteratedRace::allowed(const Draw& draw) {
+Configuration IteratedRace::allowed(const Draw& draw) {
     // As irace: at most 100 draws for one configuration, then an error (a forbidden file that forbids
     // nearly everything would otherwise hang the run).
     constexpr int kAttempts = 100;
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
-        auto drawn = draw();
-        const Configuration& c = [&]() -> const Configuration& {
-            if constexpr (std::is_same_v<decltype(drawn), Configuration>) {
-                return drawn;
-            } else {
-                return drawn.first;
-            }
-        }();
+        Configuration c = draw();
         if (!forbidden_.forbids(c)) {
-            return drawn;
+            return c;
         }
     }
     throw std::invalid_argument(forbidden_.source() + ": " + std::to_string(kAttempts) +
@@ -115,22 +107,20 @@ std::pair<std::vector<Configuration>, std::vector<int>> IteratedRace::sampleNew(
     const int nElite = static_cast<int>(elites_.size());
     const double total = nElite * (nElite + 1) / 2.0;
     for (int k = 0; k < count; ++k) {
-        auto [c, parent] = allowed([&] {
+        int parent = 0; // of the draw that was allowed: each draw chooses its parent anew
+        out.push_back(allowed([&] {
             double u = rng_.uniform() * total, acc = 0.0;
-            int p = elites_.back();
+            parent = elites_.back();
             for (int r = 0; r < nElite; ++r) {
                 acc += nElite - r;
                 if (u < acc) {
-                    p = elites_[static_cast<std::size_t>(r)];
+                    parent = elites_[static_cast<std::size_t>(r)];
                     break;
                 }
             }
-            return std::pair{models_.at(p).sampleAround(space_,
-                                                        configurations_[static_cast<std::size_t>(p - 1)],
-                                                        rng_, scenario_.digits),
-                             p};
-        });
-        out.push_back(std::move(c));
+            return models_.at(parent).sampleAround(
+                space_, configurations_[static_cast<std::size_t>(parent - 1)], rng_, scenario_.digits);
+        }));
         parents.push_back(parent);
     }
     return {out, parents};

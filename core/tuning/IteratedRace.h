@@ -111,7 +111,7 @@ private:
     int addConfiguration(Configuration c, int parent);
     /// `draw()` again while its configuration is forbidden (irace resamples them).
     template <typename Draw>
-    auto allowed(const Draw& draw);
+    Configuration allowed(const Draw& draw);
     /// One race over `race` (ids); returns the alive ones ranked, best first.
     std::vector<int> race(std::vector<int> race, long long budget, int iteration,
                           const BatchTargetFunction& target);
