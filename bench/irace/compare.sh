@@ -11,13 +11,12 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$PWD
 source bench/header.sh
+source bench/irace/irace.sh
 seeds="${1:-10}"
 budget="${2:-2000}"
 bash scripts/setup.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf dtf_bench_tuning >/dev/null
-if ! Rscript -e 'library(irace)' >/dev/null 2>&1; then
-  apt-get install -y -q r-cran-irace >/dev/null
-fi
+irace_ensure
 dtf="$PWD/build/release/app/dtf"
 work="$PWD/build/irace-compare"
 rm -rf "$work" && mkdir -p "$work"
@@ -25,20 +24,12 @@ cp bench/irace/parameters.txt bench/irace/instances.txt bench/irace/target-runne
 
 compare() {
   cd "$work"
-  bench_header "bash bench/irace/compare.sh $seeds $budget" \
-    "(irace $(Rscript -e 'cat(as.character(packageVersion("irace")))'), $(Rscript --version 2>&1 | head -1))"
+  bench_header "bash bench/irace/compare.sh $seeds $budget" "$(irace_versions)"
 
   # R's own start-up and loading of irace, to subtract from its CPU time.
   rbase=$(Rscript -e 'suppressMessages(library(irace)); p <- proc.time(); cat(p[["user.self"]] + p[["sys.self"]])')
 
-  heldout() { # mean cost of a command line on 100 fresh (instance, seed) pairs
-    local sum=0 k c
-    for k in $(seq 1 100); do
-      c=$(./target-runner 0 0 $((900000 + k)) "inst$(( (k % 10) + 1 ))" $1)
-      sum=$(awk -v a="$sum" -v b="$c" 'BEGIN { printf "%.6f", a + b }')
-    done
-    awk -v s="$sum" 'BEGIN { printf "%.4f", s / 100 }'
-  }
+  
 
   printf "# irace 3.5 against dtf tune: %s seeds, budget %s, bench/irace/ scenario (d = 6), one target run at a time\n" "$seeds" "$budget"
   printf "# held-out: mean cost of the final best on 100 fresh (instance, seed) pairs (lower is better)\n"
@@ -70,7 +61,7 @@ compare() {
     dexps=$(echo "$json" | awk -F'[:,]' '/"experiments"/ { gsub(/ /, "", $2); print $2; exit }')
     dcpu=$(echo "$json" | awk -F'[:,]' '/"cpuSecondsSelf"/ { gsub(/ /, "", $2); print $2; exit }')
     dper=$(awk -v c="$dcpu" -v n="$dexps" 'BEGIN { printf "%.1f", 1e6 * c / n }')
-    ih=$(heldout "$ibest"); dh=$(heldout "$dbest")
+    ih=$(irace_heldout "$work" "$ibest"); dh=$(irace_heldout "$work" "$dbest")
     printf "%5s %14s %14s %14s %14s %11s %11s\n" "$s" "$ih" "$dh" "$iper" "$dper" "$iexps" "$dexps"
     rows+=("$ih $dh $iper $dper")
   done

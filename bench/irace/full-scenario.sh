@@ -15,23 +15,15 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$PWD
 source bench/header.sh
+source bench/irace/irace.sh
 seeds=${1:-5}
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf >/dev/null
-if ! Rscript -e 'library(irace)' >/dev/null 2>&1; then
-  apt-get install -y -q r-cran-irace >/dev/null
-fi
+irace_ensure
 work=$root/build/irace-full-scenario
 rm -rf "$work" && mkdir -p "$work"
 cp bench/irace/{parameters.txt,instances.txt,target-runner,forbidden.txt,configurations.txt,test-instances.txt,scenario-full.txt} "$work/"
 
-heldout() { # mean cost of a command line on 100 fresh (instance, seed) pairs, the same for both tuners
-  local sum=0 k c
-  for k in $(seq 1 100); do
-    c=$(cd "$work" && ./target-runner 0 0 $((900000 + k)) "inst$(( (k % 10) + 1 ))" $1)
-    sum=$(awk -v a="$sum" -v b="$c" 'BEGIN { printf "%.6f", a + b }')
-  done
-  awk -v s="$sum" 'BEGIN { printf "%.4f", s / 100 }'
-}
+
 
 # Per run: "forbidden <n>", "first <id> <id>", "best <command line>".
 irace_run() { # seed
@@ -73,8 +65,7 @@ PY
 }
 
 full() {
-  bench_header "bash bench/irace/full-scenario.sh $seeds" \
-    "(irace $(Rscript -e 'cat(as.character(packageVersion("irace")))'), $(Rscript --version 2>&1 | head -1))"
+  bench_header "bash bench/irace/full-scenario.sh $seeds" "$(irace_versions)"
   echo "# scenario-full.txt: forbiddenFile (exploration with rwm > 60), configurationsFile (2 rows, the first the"
   echo "# optimum), testInstancesFile (3 instances), testNbElites 2; budget 2000"
   printf "%5s %12s %12s %12s %12s %16s %16s\n" seed "irace forb." "dtf forb." "irace first" "dtf first" \
@@ -87,7 +78,8 @@ full() {
     fi=$(echo "$i" | awk '/^forbidden/ { print $2 }'); fd=$(echo "$d" | awk '/^forbidden/ { print $2 }')
     printf "%5s %12s %12s %12s %12s %16s %16s\n" "$s" "$fi" "$fd" \
       "$(echo "$i" | awk '/^first/ { print $2 "," $3 }')" "$(echo "$d" | awk '/^first/ { print $2 "," $3 }')" \
-      "$(heldout "$(echo "$i" | sed -n 's/^best //p')")" "$(heldout "$(echo "$d" | sed -n 's/^best //p')")"
+      "$(irace_heldout "$work" "$(echo "$i" | sed -n 's/^best //p')")" \
+      "$(irace_heldout "$work" "$(echo "$d" | sed -n 's/^best //p')")"
     [ "$fd" = 0 ] && echo "$d" | grep -q '^first 1 2' || ok=0
   done
   echo

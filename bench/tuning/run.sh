@@ -10,15 +10,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 source bench/header.sh
+source bench/irace/irace.sh
 runs=${1:-5}
 budget=${2:-2000}
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf_bench_tuning >/dev/null
-if ! Rscript -e 'library(irace)' >/dev/null 2>&1; then
-    apt-get install -y -q r-cran-irace >/dev/null
-fi
+irace_ensure
 tuning() {
-    bench_header "bash bench/tuning/run.sh $runs $budget" \
-        "(irace $(Rscript -e 'cat(as.character(packageVersion("irace")))'), $(Rscript --version 2>&1 | head -1))"
+    bench_header "bash bench/tuning/run.sh $runs $budget" "$(irace_versions)"
     echo "## irace, in-process R target (bench/irace/own-time.R)"
     local irace
     irace=$(Rscript bench/irace/own-time.R bench/irace/parameters.txt bench/irace/instances.txt "$budget" "$runs")
