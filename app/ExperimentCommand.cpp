@@ -71,7 +71,8 @@ int experiment(const ExperimentOptions& o) {
     }
     if (o.report) { // what is finished so far; a run still working on the folder goes on undisturbed
         const nlohmann::json results = ExperimentProtocol::collect(o.out);
-        std::cout << ExperimentProtocol::medianTable(results);
+        std::cout << ExperimentProtocol::medianTable(results) << "\n"
+                  << ExperimentProtocol::costTable(results, o.out);
         std::cout << "# " << results["designs"].size() << " of " << protocol->entries().size()
                   << " designs done\n";
         return 0;
@@ -117,7 +118,8 @@ int experiment(const ExperimentOptions& o) {
     }
     line.reset();
     const nlohmann::json results = ExperimentProtocol::collect(o.out);
-    std::cout << ExperimentProtocol::medianTable(results);
+    std::cout << ExperimentProtocol::medianTable(results) << "\n"
+              << ExperimentProtocol::costTable(results, o.out);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "# " << results["designs"].size() << " of " << protocol->entries().size()
               << " designs done (" << base::formatDuration(seconds) << " this run); results in " << o.out

@@ -9,6 +9,7 @@ add_library(dtf_core STATIC
   control/FsmString.cpp
   control/ParameterSpace.cpp
   design/DemonstrationDesign.cpp
+  design/DesignCost.cpp
   design/DesignBudget.cpp
   design/DesignMethod.cpp
   design/DesignSettings.cpp

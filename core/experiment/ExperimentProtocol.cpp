@@ -5,6 +5,7 @@
 #include "base/AtomicFile.h"
 #include "base/FolderLock.h"
 #include "base/ReadFile.h"
+#include "core/design/DesignCost.h"
 #include "core/design/ManualBaseline.h"
 #include "core/mission/MissionFile.h"
 #include "core/tuning/Statistics.h"
@@ -387,6 +388,56 @@ std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
     count(DesignMethod::TwoSoSeq, DesignMethod::TwoSo);
     count(DesignMethod::TwoSoSeq, DesignMethod::Mo);
     return s;
+}
+
+std::string ExperimentProtocol::costTable(const nlohmann::json& results, const std::string& out) {
+    std::map<std::string, std::vector<DesignCost>> byMethod;
+    for (const nlohmann::json& d : results["designs"]) {
+        byMethod[d["method"].get<std::string>()].push_back(
+            DesignCost::of((fs::path(out) / d["folder"].get<std::string>()).string()));
+    }
+    const auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    };
+    std::string s = "cost per design, median over the designs (simulated: seconds of the swarm's time, 20 "
+                    "robots; a design run from start to end)\n";
+    char t[200];
+    std::snprintf(t, sizeof t, "%-12s %7s %11s %11s %11s %11s %10s %8s %9s\n", "method", "designs",
+                  "experiments", "simulations", "simulated", "races", "estimates", "score", "lead-ins");
+    s += t;
+    double all = 0.0;
+    for (DesignMethod m : allMethods()) {
+        const auto it = byMethod.find(std::string(methodKey(m)));
+        if (it == byMethod.end()) {
+            continue;
+        }
+        const std::vector<DesignCost>& costs = it->second;
+        const auto med = [&](auto part) {
+            std::vector<double> v;
+            for (const DesignCost& c : costs) {
+                v.push_back(part(c));
+            }
+            return median(v);
+        };
+        for (const DesignCost& c : costs) {
+            all += c.simulatedSeconds();
+        }
+        std::snprintf(t, sizeof t, "%-12s %7zu %11.0f %11.0f %11.0f %11.0f %10.0f %8.0f %9.0f\n",
+                      std::string(methodLabel(m)).c_str(), costs.size(),
+                      med([](const DesignCost& c) { return static_cast<double>(c.experiments); }),
+                      med([](const DesignCost& c) { return static_cast<double>(c.simulations); }),
+                      med([](const DesignCost& c) { return c.simulatedSeconds(); }),
+                      med([](const DesignCost& c) { return c.raceSeconds; }),
+                      med([](const DesignCost& c) { return c.estimateSeconds; }),
+                      med([](const DesignCost& c) { return c.scoreSeconds; }),
+                      med([](const DesignCost& c) { return c.leadInSeconds; }));
+        s += t;
+    }
+    std::snprintf(t, sizeof t, "all designs: %.0f simulated seconds (%.1f days of swarm time)\n", all,
+                  all / 86400.0);
+    return s + t;
 }
 
 } // namespace dtf::core

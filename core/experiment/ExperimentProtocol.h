@@ -71,6 +71,9 @@ public:
     static std::string csv(const nlohmann::json& results);
     /// Median fresh-seed L2 per mission and method, as a text table.
     static std::string medianTable(const nlohmann::json& results);
+    /// What the designs of each method spent (DesignCost, read from their folders under `out`): the median
+    /// per design of the experiments and of the simulated seconds, part by part, and the sums.
+    static std::string costTable(const nlohmann::json& results, const std::string& out);
 
 private:
     DesignSettings settingsFor(const ExperimentEntry& e) const;

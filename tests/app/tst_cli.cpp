@@ -1078,7 +1078,8 @@ void TestCli::experimentSmokeOnOneMission() {
     const Run b = runDtf(args);
     QVERIFY2(b.exitCode == 0 && !b.err.contains(QStringLiteral("# design")), qPrintable(describe(b)));
     QCOMPARE(readAll(out + QStringLiteral("/results.csv")), csv);
-    // --report prints the same table and runs nothing.
+    // --report prints the same tables and runs nothing; the cost table names every method's designs.
+    QVERIFY2(a.out.contains(QRegularExpression(QStringLiteral("\\nDTF-MO +1 +\\d+ "))), qPrintable(a.out));
     const Run report = runDtf(QStringList(args) << QStringLiteral("--report"));
     QVERIFY2(report.exitCode == 0 && report.err.isEmpty(), qPrintable(describe(report)));
     const QString table = a.out.left(a.out.lastIndexOf(QStringLiteral("# 3 of 3")));

@@ -9,6 +9,7 @@
 #include "base/ReadFile.h"
 #include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
+#include "core/design/DesignCost.h"
 #include "core/design/ManualBaseline.h"
 #include "core/design/RaceDesigner.h"
 #include "core/evaluation/Evaluation.h"
@@ -27,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <stop_token>
 #include <unistd.h>
 
@@ -61,6 +63,38 @@ nlohmann::json runIn(const std::string& folder, const DesignSettings& s, const c
     return d.run();
 }
 
+/// Counts what is asked of the simulator: the simulations and their seconds, a lead-in mission's jobs
+/// with one lead-in per seed asked for (as LeadInStarts keeps them).
+class CountingPool final : public SimulationPool {
+public:
+    int addMission(const Mission& m) override {
+        missions_.push_back(m);
+        seeds_.emplace_back();
+        return inner_.addMission(m);
+    }
+    std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs, std::stop_token stop) override {
+        for (const SimulationJob& j : jobs) {
+            const Mission& m = missions_[static_cast<std::size_t>(j.mission)];
+            ++simulations;
+            seconds += m.duration;
+            if (m.leadIn && seeds_[static_cast<std::size_t>(j.mission)].insert(j.seed).second) {
+                ++simulations;
+                seconds += m.leadIn->duration;
+            }
+        }
+        return inner_.run(jobs, stop);
+    }
+    std::string describe() const override { return inner_.describe(); }
+
+    long long simulations = 0;
+    double seconds = 0.0;
+
+private:
+    LocalSimulationPool inner_{2};
+    std::vector<Mission> missions_;
+    std::vector<std::set<std::uint64_t>> seeds_;
+};
+
 } // namespace
 
 class TestDesign : public QObject {
@@ -83,6 +117,8 @@ private slots:
     void sequentialSecondLoopSeesTheFirstLoopsSwarm();
     void protocolSkipsWhatIsDoneAndWritesResults();
     void medianTableNamesTheLowestAndItsSignificance();
+    void costIsWhatTheDesignSimulated_data();
+    void costIsWhatTheDesignSimulated();
 };
 
 void TestDesign::subMissionAlone() {
@@ -170,20 +206,6 @@ void TestDesign::occupiedFolderIsNotOverwritten() {
     QCOMPARE(text(stranger + "/notes.txt"), std::string("mine\n"));
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::open(stranger));
 }
-
-/// Counts the simulations a race asks for.
-class CountingPool final : public core::SimulationPool {
-public:
-    int addMission(const core::Mission& mission) override { return inner.addMission(mission); }
-    std::vector<core::RunFeatures> run(const std::vector<core::SimulationJob>& jobs,
-                                       std::stop_token stop) override {
-        simulations += static_cast<long long>(jobs.size());
-        return inner.run(jobs, stop);
-    }
-    std::string describe() const override { return inner.describe(); }
-    core::LocalSimulationPool inner{2};
-    long long simulations = 0;
-};
 
 void TestDesign::rankPairsShareOneSimulation() {
     // The rank-based race's instances 2i and 2i+1 are the two sub-missions of one simulation: it runs once
@@ -629,6 +651,38 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
              table.c_str());
     QVERIFY2(table.find("DTF-2SO below manual: 2 of 2 missions (XY YX)") != std::string::npos, table.c_str());
     QVERIFY2(table.find("DTF-MO below") == std::string::npos, table.c_str()); // no DTF-MO designs
+}
+
+void TestDesign::costIsWhatTheDesignSimulated_data() {
+    QTest::addColumn<QString>("method");
+    for (const char* m : {"mo", "2so", "2so-seq", "mo-rank", "manual"}) {
+        QTest::newRow(m) << m;
+    }
+}
+
+void TestDesign::costIsWhatTheDesignSimulated() {
+    // DesignCost reads back from the folder what the design asked the simulator for, counted here as it
+    // ran: the same simulations and simulated seconds, and the result's experiments.
+    QFETCH(QString, method);
+    QTemporaryDir tmp;
+    const std::string folder = tmp.path().toStdString() + "/run";
+    const core::Mission m = shortDE();
+    DesignSettings s = tiny(*methodFromKey(method.toStdString()));
+    s.budget.experimentsPerRace = std::max(s.budget.experimentsPerRace, s.minimumBudget());
+    CountingPool pool;
+    DemonstrationDesign d = DemonstrationDesign::create(folder, s, m);
+    d.setPool(&pool);
+    const nlohmann::json r = d.run();
+    const DesignCost c = DesignCost::of(folder);
+    QCOMPARE(c.experiments, r["experiments"].get<long long>());
+    QCOMPARE(c.simulations, pool.simulations);
+    QCOMPARE(c.simulatedSeconds(), pool.seconds);
+    QCOMPARE(c.scoreSeconds, s.budget.scoreRuns * m.duration);
+    QCOMPARE(c.leadInSeconds > 0.0, method == "2so-seq");
+    if (method == "mo-rank") { // a simulation for each pair of twin instances
+        QVERIFY(static_cast<double>(c.experiments) * m.duration == 2.0 * c.raceSeconds);
+    }
+    QVERIFY_THROWS_EXCEPTION(RunFolderError, DesignCost::of(tmp.path().toStdString()));
 }
 
 QTEST_GUILESS_MAIN(TestDesign)

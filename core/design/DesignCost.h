@@ -1,0 +1,30 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+
+namespace dtf::core {
+
+/// What a finished design spent, read back from its run folder, so that methods are compared at a known
+/// cost: the experiments its races ran, and the robot time it simulated, part by part.
+///
+/// Counted as a run from start to end needs them (a resumed run replays its logs and does not simulate
+/// those experiments again). A lead-in (DTF-2SO-seq's second loop) is simulated once per seed the loop
+/// asks for, races and estimates together; a rank race simulates each pair of twin instances once.
+struct DesignCost {
+    long long experiments = 0;    ///< race experiments: the budget the design spent
+    long long simulations = 0;    ///< simulations of every kind below
+    double raceSeconds = 0.0;     ///< simulated for the races
+    double estimateSeconds = 0.0; ///< for apprenticeship learning's estimates of each iteration's machine
+    double scoreSeconds = 0.0;    ///< for the final score on fresh seeds
+    double leadInSeconds = 0.0;   ///< for lead-ins (where the first machine leaves the swarm)
+
+    double simulatedSeconds() const { return raceSeconds + estimateSeconds + scoreSeconds + leadInSeconds; }
+
+    /// Throws RunFolderError when `folder` holds no finished design, and the readers' errors when one of
+    /// its files is broken.
+    static DesignCost of(const std::string& folder);
+};
+
+} // namespace dtf::core
