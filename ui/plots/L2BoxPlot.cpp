@@ -68,8 +68,14 @@ L2BoxPlot::L2BoxPlot(const core::ResultsTable& results, QWidget* parent) : Figur
     yAxis->setLabel(tr("L2"));
     yAxis->setRange(0.0, top > 0.0 ? top * 1.08 : 1.0);
     xAxis->grid()->setVisible(false);
+    // The legend in one row between the title and the axes: inside them it hid the boxes of the last
+    // missions, whichever corner it took.
     legend->setVisible(true);
-    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    legend->setBorderPen(Qt::NoPen);
+    plotLayout()->insertRow(1);
+    plotLayout()->addElement(1, 0, legend);
+    plotLayout()->setRowStretchFactor(1, 0.001);
 }
 
 QString L2BoxPlot::csv() const {
