@@ -17,3 +17,8 @@ QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/d
 # The state diagrams of the controllers kept in docs/controllers/, and the run list and figures of issue 20.
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --controllers
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --runs
+# The replays of EA and BA in issue 19's twelve-mission experiment (scripts/twelve-missions.sh), when it is here.
+twelve=${TWELVE:-build/twelve-missions}
+if [[ -d "$twelve/runs" ]]; then
+    QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --replays "$twelve"
+fi

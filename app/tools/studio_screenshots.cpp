@@ -5,9 +5,10 @@
 // opens the real window on the bundled mission AB, puts it in the states a user would (editing, a smoke
 // design mid-run, its replay at 60 s, its state diagram, the figures of the smoke experiment EXPERIMENT), and
 // saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
-// scripts/screenshots.sh).
+// scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in issue 19's experiment.
 #include "core/control/ControllerFile.h"
 #include "core/design/DemonstrationDesign.h"
+#include "core/design/DesignMethod.h"
 #include "core/mission/MissionFile.h"
 #include "ui/MainWindow.h"
 #include "ui/controller/ControllerView.h"
@@ -25,6 +26,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QPainter>
 #include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
@@ -34,6 +36,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace {
@@ -45,6 +48,83 @@ bool shoot(QWidget& w, const QString& path) {
     std::fprintf(stderr, ok ? "wrote %s\n" : "cannot write %s\n", qPrintable(path));
     return ok;
 }
+
+/// The replays of issue 19's missions EA and BA: for each method the design of median L2 in EXPERIMENT,
+/// replayed on seed 1 in the replay view, at 60 s (the walls turn blue) and at 120 s; one image per
+/// mission, the methods side by side, each panel the screen's pixels of the replay view.
+bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experiment) {
+    bool ok = true;
+    const QStringList methods{QStringLiteral("mo"), QStringLiteral("2so"), QStringLiteral("2so-seq"),
+                              QStringLiteral("manual")};
+    for (const QString& mission : {QStringLiteral("EA"), QStringLiteral("BA")}) {
+        std::vector<std::vector<QPixmap>> panels(2); // at 60 s, at 120 s
+        QStringList labels;
+        for (const QString& method : methods) {
+            // The median design: the middle one (the lower middle of an even count) by fresh-seed L2.
+            std::vector<std::pair<double, QString>> designs;
+            const QDir dir(experiment + QStringLiteral("/runs/%1/%2").arg(mission, method));
+            for (const QString& d : dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+                try {
+                    const auto r = dtf::core::DemonstrationDesign::readResult(dir.filePath(d).toStdString());
+                    designs.emplace_back(r["score"]["l2"].get<double>(), dir.filePath(d));
+                } catch (const std::exception&) { // not finished
+                }
+            }
+            if (designs.empty() || !window.openRunResult(designs.front().second, 1)) {
+                std::fprintf(stderr, "no finished design of %s on %s\n", qPrintable(method),
+                             qPrintable(mission));
+                ok = false;
+                continue;
+            }
+            std::sort(designs.begin(), designs.end());
+            const auto& [l2, folder] = designs[(designs.size() - 1) / 2];
+            window.openRunResult(folder, 1);
+            window.showTab(2);
+            dtf::ui::ReplayView* replay = window.replayView();
+            replay->setTrails(true);
+            labels << QStringLiteral("%1, %2 (median of %3): L2 %4, replay seed 1")
+                          .arg(QString::fromUtf8(
+                                   dtf::core::methodLabel(*dtf::core::methodFromKey(method.toStdString()))
+                                       .data()),
+                               QFileInfo(folder).fileName())
+                          .arg(designs.size())
+                          .arg(l2, 0, 'f', 2);
+            for (int k = 0; k < 2; ++k) {
+                replay->setFrame(replay->frameAtStep(k == 0 ? 600 : 1200));
+                QTest::qWait(600);
+                const QPoint at = replay->mapToGlobal(QPoint(0, 0));
+                panels[static_cast<std::size_t>(k)].push_back(
+                    replay->screen()->grabWindow(0, at.x(), at.y(), replay->width(), replay->height()));
+            }
+        }
+        if (panels[0].empty()) {
+            continue;
+        }
+        // 4 columns x 2 rows, each panel scaled to 560 px wide, a line of text above each.
+        constexpr int kWidth = 560, kText = 22;
+        const int h = panels[0][0].scaledToWidth(kWidth, Qt::SmoothTransformation).height();
+        QPixmap sheet(kWidth * static_cast<int>(panels[0].size()), 2 * (h + kText));
+        sheet.fill(Qt::white);
+        QPainter p(&sheet);
+        for (int k = 0; k < 2; ++k) {
+            for (std::size_t m = 0; m < panels[static_cast<std::size_t>(k)].size(); ++m) {
+                const int x = static_cast<int>(m) * kWidth, y = k * (h + kText);
+                p.drawText(
+                    QRect(x + 6, y, kWidth - 12, kText), Qt::AlignVCenter,
+                    QStringLiteral("%1 s: %2").arg(k == 0 ? 60 : 120).arg(labels[static_cast<int>(m)]));
+                p.drawPixmap(
+                    x, y + kText,
+                    panels[static_cast<std::size_t>(k)][m].scaledToWidth(kWidth, Qt::SmoothTransformation));
+            }
+        }
+        p.end();
+        const QString path = out.filePath(QStringLiteral("replay-%1.png").arg(mission));
+        const bool saved = sheet.save(path, "PNG");
+        std::fprintf(stderr, saved ? "wrote %s\n" : "cannot write %s\n", qPrintable(path));
+        ok = saved && ok;
+    }
+    return ok;
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -53,8 +133,10 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("DTF Studio screenshots"));
     QStandardPaths::setTestModeEnabled(true); // none of the user's settings or recovery files
     QSettings().clear();                      // and the same first start every time
-    if (argc != 2 && argc != 3) {
-        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs]\n");
+    const bool replaysOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--replays");
+    if (argc != 2 && argc != 3 && !replaysOnly) {
+        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs | "
+                             "--replays EXPERIMENT]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
@@ -71,6 +153,9 @@ int main(int argc, char** argv) {
     if (!QTest::qWaitForWindowExposed(&window) ||
         !window.openFile(QStringLiteral(DTF_BUNDLED_MISSIONS "/AB.json"))) {
         return 1;
+    }
+    if (replaysOnly) {
+        return replays(window, out, QString::fromLocal8Bit(argv[3])) ? 0 : 1;
     }
     // The state diagrams of the controllers kept in FOLDER/controllers/ (a 4-state DTF-MO machine, ...).
     bool ok = true;
