@@ -22,6 +22,7 @@ struct DesignOptions {
     long long seed = 1;
     int threads = 0;
     std::string baselineFolder;
+    bool warmStart = false;
     std::string out;
     std::string resume;
     bool quiet = false;
@@ -57,9 +58,9 @@ int design(const DesignOptions& o) {
     std::unique_ptr<DemonstrationDesign> run;
     try {
         if (!o.resume.empty()) {
-            if (!o.out.empty() || !o.mission.empty() || !o.method.empty()) {
+            if (!o.out.empty() || !o.mission.empty() || !o.method.empty() || o.warmStart) {
                 std::cerr << "dtf design: --resume DIR takes its settings from DIR/settings.json: give no "
-                             "--mission, --method or --out with it\n";
+                             "--mission, --method, --warm-start or --out with it\n";
                 return 2;
             }
             run = std::make_unique<DemonstrationDesign>(DemonstrationDesign::open(o.resume));
@@ -83,6 +84,7 @@ int design(const DesignOptions& o) {
             s.budget = o.budget;
             s.seed = static_cast<std::uint64_t>(o.seed);
             s.baselineFolder = o.baselineFolder;
+            s.warmStart = o.warmStart;
             run = std::make_unique<DemonstrationDesign>(DemonstrationDesign::create(o.out, s, mission));
         }
     } catch (const core::MissionFileError& e) {
@@ -166,6 +168,8 @@ std::function<int()> addDesignCommand(CLI::App& dtf) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--baseline-folder", o->baselineFolder,
                     "manual: the hand-made machines (default: baseline/ beside the mission file)");
+    cmd->add_flag("--warm-start", o->warmStart,
+                  "Each race after a loop's first starts from the elites of the race before it");
     cmd->add_option("--out", o->out, "The run folder to create (must not exist or be empty)");
     cmd->add_option("--resume", o->resume, "Continue the run in this folder (after a kill or a stop)");
     cmd->add_flag("--quiet", o->quiet, "No progress line on standard error");

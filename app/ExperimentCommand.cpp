@@ -23,6 +23,7 @@ struct ExperimentOptions {
     std::string missionsDir;
     int threads = 0;
     std::string out;
+    bool warmStart = false;
     bool quiet = false;
     bool report = false;
 };
@@ -46,6 +47,7 @@ int experiment(const ExperimentOptions& o) {
     if (!o.missions.empty()) {
         preset->missions = o.missions;
     }
+    preset->warmStart = o.warmStart;
     if (o.designs > 0) {
         preset->designs = o.designs;
     }
@@ -153,6 +155,8 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
                     "Simulations at a time (default: every core); under mpirun, per worker rank")
         ->check(CLI::Range(1, 4096));
     cmd->add_option("--out", o->out, "The experiment folder (created; rerun to continue)")->required();
+    cmd->add_flag("--warm-start", o->warmStart,
+                  "Every racing method's designs warm-started (dtf design --warm-start)");
     cmd->add_flag("--report", o->report,
                   "Print the median table of the designs finished so far and exit, running nothing");
     cmd->add_flag("--quiet", o->quiet, "No progress on standard error");

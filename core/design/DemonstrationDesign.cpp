@@ -183,6 +183,7 @@ std::vector<LearningIteration> DemonstrationDesign::runLoop(int loop, int loops)
         return mu;
     };
     const long long total = static_cast<long long>(loops) * settings_.budget.experimentsPerLoop();
+    std::vector<Configuration> elites; // the last race's, for a warm start
     const auto design = [&](const std::vector<std::vector<double>>& weights, int iteration) {
         Scenario scenario = settings_.raceScenario();
         scenario.seed = runSeed(settings_.seed, kRaceStream + 100 * loop + iteration);
@@ -190,6 +191,9 @@ std::vector<LearningIteration> DemonstrationDesign::runLoop(int loop, int loops)
         race.setLog(path("races/loop-" + std::to_string(loop) + "-iteration-" + std::to_string(iteration) +
                          ".jsonl"));
         race.setStopToken(stop_);
+        if (settings_.warmStart) {
+            race.setInitialConfigurations(elites);
+        }
         long long lastUsed = 0;
         double lastTime = seconds();
         race.onProgress([&](const TuningProgress& p) {
@@ -222,6 +226,7 @@ std::vector<LearningIteration> DemonstrationDesign::runLoop(int loop, int loops)
             throw Stopped{};
         }
         used_ += out.used;
+        elites = out.elites;
         return out.fsm;
     };
     // The initial random machine: drawn as the races draw their first configurations.

@@ -14,6 +14,9 @@ nlohmann::json DesignSettings::json() const {
                         {"seed", seed},
                         {"baselineFolder", baselineFolder}};
     budget.writeTo(j);
+    if (warmStart) { // written only when on, so that the settings of every other design read as before
+        j["warmStart"] = true;
+    }
     return j;
 }
 
@@ -32,6 +35,9 @@ DesignSettings DesignSettings::fromJson(const nlohmann::json& j, const std::stri
         s.budget = DesignBudget::readFrom(root);
         s.seed = root["seed"].unsignedInteger();
         s.baselineFolder = root.optionalString("baselineFolder");
+        if (const auto w = root.optional("warmStart")) {
+            s.warmStart = w->boolean();
+        }
         return s;
     } catch (const base::JsonFileError& e) {
         throw DesignSettingsError(e.what());
@@ -70,6 +76,9 @@ void DesignSettings::check(const Mission& mission) const {
     }
     if (budget.estimationRuns < 1 || budget.scoreRuns < 1) {
         throw DesignSettingsError("--estimation-runs and --score-runs must be at least 1");
+    }
+    if (warmStart && method == DesignMethod::Manual) {
+        throw DesignSettingsError("--warm-start needs a method that races; the manual baseline does not");
     }
     if (budget.raceIterations < 0) {
         throw DesignSettingsError("--race-iterations must not be negative");

@@ -32,6 +32,9 @@ struct DesignSettings {
     std::uint64_t seed = 1;
     std::string baselineFolder; ///< manual: the folder of the hand-made machines (default: baseline/ beside
                                 ///< the mission)
+    /// Each apprenticeship iteration's race starts from the elites of the iteration before it (the first
+    /// race of each loop from nothing): docs/model.md, "Warm start".
+    bool warmStart = false;
 
     nlohmann::json json() const;
     /// `source` names the file in messages. Reads this version and older ones (base/JsonFile.h).

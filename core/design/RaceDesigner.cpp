@@ -89,6 +89,7 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
         race.onProgress(progress_);
     }
     race.setStopToken(stop_);
+    race.setInitialConfigurations(initial_);
     const ParameterSpace& machines = ParameterSpace::tuttiFrutti();
     const TuningResult r = race.run(BatchTargetFunction([&](const std::vector<ExperimentRequest>& requests) {
         // Each configuration straight into the machine it stands for: no text between the race and the
@@ -150,6 +151,9 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
     out.cancelled = r.cancelled;
     if (!r.cancelled) {
         out.fsm = formatFsmString(machines.toMachine(r.best()));
+        for (int id : r.elites) {
+            out.elites.push_back(r.configurations[static_cast<std::size_t>(id - 1)]);
+        }
     }
     return out;
 }

@@ -42,11 +42,15 @@ public:
     void setLog(std::string path) { log_ = std::move(path); }
     void onProgress(std::function<void(const TuningProgress&)> f) { progress_ = std::move(f); }
     void setStopToken(std::stop_token t) { stop_ = std::move(t); }
+    /// Configurations the race's first iteration races before any it draws (irace's initial
+    /// configurations): a warm start from an earlier race's elites.
+    void setInitialConfigurations(std::vector<Configuration> c) { initial_ = std::move(c); }
 
     struct Outcome {
-        std::string fsm;           ///< the best of the last iteration's elites, as an AutoMoDe FSM string
-        long long used = 0;        ///< experiments of the race
-        long long simulations = 0; ///< simulations run for them here (a rank-based pair shares one)
+        std::string fsm; ///< the best of the last iteration's elites, as an AutoMoDe FSM string
+        std::vector<Configuration> elites; ///< the final elites, best first
+        long long used = 0;                ///< experiments of the race
+        long long simulations = 0;         ///< simulations run for them here (a rank-based pair shares one)
         bool cancelled = false;
     };
     /// weights[k]: w of sub-mission k (each the length of a feature vector).
@@ -67,6 +71,7 @@ private:
     std::string log_;
     std::function<void(const TuningProgress&)> progress_;
     std::stop_token stop_;
+    std::vector<Configuration> initial_;
     long long simulations_ = 0;
     /// Rank-based races: the features of the last step's simulations, by configuration and seed, for the
     /// instances of their other sub-missions.

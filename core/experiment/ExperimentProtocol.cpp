@@ -49,6 +49,9 @@ nlohmann::json ProtocolPreset::json() const {
     }
     nlohmann::json j = {{"protocol", name}, {"methods", methodKeys}};
     budget.writeTo(j);
+    if (warmStart) { // only when on: an experiment folder of before reads as the same settings
+        j["warmStart"] = true;
+    }
     return j;
 }
 
@@ -123,6 +126,7 @@ DesignSettings ExperimentProtocol::settingsFor(const ExperimentEntry& e) const {
     s.method = e.method;
     s.budget = preset_.budget;
     s.seed = static_cast<std::uint64_t>(e.design);
+    s.warmStart = preset_.warmStart && e.method != DesignMethod::Manual;
     return s;
 }
 

@@ -22,6 +22,7 @@ struct ProtocolPreset {
     int designs = 10;
     DesignBudget budget;
     std::vector<DesignMethod> methods{DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::Manual};
+    bool warmStart = false; ///< every racing method's designs warm-started (DesignSettings::warmStart)
 
     /// paper: the paper's protocol (12 missions x 10 designs of DesignBudget::paper()); quick: 3 designs of
     /// DesignBudget::quick(), the same shape in a few hours on a 2-core machine; smoke: 1 design of

@@ -119,6 +119,7 @@ private slots:
     void designRefusesAFolderHoldingAnotherRun();
     void designFolderInUseIsRefused();
     void designKilledInSecondIterationResumes();
+    void warmStartIsWrittenAndKept();
     void experimentSmokeOnOneMission();
     // Declared whether or not MPI was found, so that a build without it reports them as skipped instead
     // of passing with fewer tests (issue 21).
@@ -1010,6 +1011,51 @@ void TestCli::designKilledInSecondIterationResumes() {
              readAll(whole + QStringLiteral("/iterations.jsonl")));
     QCOMPARE(readAll(cut + QStringLiteral("/controller.json")),
              readAll(whole + QStringLiteral("/controller.json")));
+}
+
+void TestCli::warmStartIsWrittenAndKept() {
+    // --warm-start goes into the run's settings (and a resumed run keeps the file's, so it is refused
+    // there); the manual baseline races nothing to start warm; an experiment passes it to its racing designs.
+    QTemporaryDir dir;
+    const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
+    writeShortDE(mission);
+    const QString out = dir.filePath(QStringLiteral("run"));
+    const Run a = runDtf(tinyDesign(mission, QStringLiteral("mo"), out) << QStringLiteral("--warm-start"));
+    QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
+    const auto object = [](const QString& file) {
+        return QJsonDocument::fromJson(readAll(file).toUtf8()).object();
+    };
+    QVERIFY(object(out + QStringLiteral("/settings.json")).value(QStringLiteral("warmStart")).toBool());
+    const Run b =
+        runDtf({QStringLiteral("design"), QStringLiteral("--resume"), out, QStringLiteral("--warm-start")});
+    QCOMPARE(b.exitCode, 2);
+    QVERIFY2(b.err.contains(QStringLiteral("--warm-start")), qPrintable(describe(b)));
+    const Run c = runDtf(tinyDesign(mission, QStringLiteral("manual"), dir.filePath(QStringLiteral("manual")))
+                         << QStringLiteral("--warm-start"));
+    QCOMPARE(c.exitCode, 2);
+    QVERIFY2(c.err.contains(QStringLiteral("--warm-start needs a method that races")),
+             qPrintable(describe(c)));
+    QDir().mkpath(dir.filePath(QStringLiteral("missions/baseline")));
+    writeShortDE(dir.filePath(QStringLiteral("missions/DE.json")));
+    for (const char* label : {"D", "E"}) {
+        QFile::copy(QStringLiteral(DTF_MISSIONS_DIR "/baseline/%1.json").arg(QLatin1String(label)),
+                    dir.filePath(QStringLiteral("missions/baseline/%1.json").arg(QLatin1String(label))));
+    }
+    const QString experiment = dir.filePath(QStringLiteral("experiment"));
+    const Run d = runDtf({QStringLiteral("experiment"), QStringLiteral("--protocol"), QStringLiteral("smoke"),
+                          QStringLiteral("--missions"), QStringLiteral("DE"), QStringLiteral("--methods"),
+                          QStringLiteral("mo,manual"), QStringLiteral("--missions-dir"),
+                          dir.filePath(QStringLiteral("missions")), QStringLiteral("--out"), experiment,
+                          QStringLiteral("--warm-start"), QStringLiteral("--quiet")});
+    QVERIFY2(d.exitCode == 0, qPrintable(describe(d)));
+    const auto settings = [&](const char* method) {
+        return object(experiment +
+                      QStringLiteral("/runs/DE/%1/design-1/settings.json").arg(QLatin1String(method)));
+    };
+    QVERIFY(settings("mo").value(QStringLiteral("warmStart")).toBool());
+    QVERIFY(!settings("manual").contains(QStringLiteral("warmStart")));
+    QVERIFY(
+        object(experiment + QStringLiteral("/protocol.json")).value(QStringLiteral("warmStart")).toBool());
 }
 
 void TestCli::experimentSmokeOnOneMission() {

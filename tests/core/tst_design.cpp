@@ -6,6 +6,7 @@
 // skips what is done and writes its results. (tst_rewardlearning checks what the rewards learn.)
 #include "base/AtomicFile.h"
 #include "base/FolderLock.h"
+#include "base/JsonFile.h"
 #include "base/ReadFile.h"
 #include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
@@ -24,6 +25,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <bit>
 #include <filesystem>
 #include <fstream>
@@ -54,6 +56,27 @@ DesignSettings tiny(DesignMethod method) {
     s.budget = {2, 60, 1, 2, 2}; // iterations, experiments per race, race iterations, estimation, score runs
     s.seed = 7;
     return s;
+}
+
+/// tiny() of a method key, "+warm" after it for a warm start ("2so-seq+warm").
+DesignSettings tiny(const QString& key) {
+    const bool warm = key.endsWith(QStringLiteral("+warm"));
+    DesignSettings s = tiny(*methodFromKey(key.left(warm ? key.size() - 5 : key.size()).toStdString()));
+    s.warmStart = warm;
+    return s;
+}
+
+/// The switches a race log gives for configuration `id` (with its first experiment).
+std::string loggedSwitches(const std::string& log, int id) {
+    std::ifstream in(log);
+    std::string line;
+    while (std::getline(in, line)) {
+        const nlohmann::json j = nlohmann::json::parse(line);
+        if (j["configuration"] == id && j.contains("switches")) {
+            return j["switches"];
+        }
+    }
+    return {};
 }
 
 nlohmann::json runIn(const std::string& folder, const DesignSettings& s, const core::Mission& m,
@@ -119,6 +142,7 @@ private slots:
     void medianTableNamesTheLowestAndItsSignificance();
     void costIsWhatTheDesignSimulated_data();
     void costIsWhatTheDesignSimulated();
+    void warmStartRacesTheElitesOfTheRaceBefore();
 };
 
 void TestDesign::subMissionAlone() {
@@ -354,13 +378,14 @@ void TestDesign::sameSeedSameDesignOnOneOrTwoThreads_data() {
     QTest::newRow("DTF-2SO") << "2so";
     QTest::newRow("DTF-2SO-seq") << "2so-seq";
     QTest::newRow("DTF-MO-rank") << "mo-rank";
+    QTest::newRow("DTF-2SO-seq, warm start") << "2so-seq+warm";
 }
 
 void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
     QFETCH(QString, method);
     QTemporaryDir tmp;
     const core::Mission m = shortDE();
-    DesignSettings s = tiny(*methodFromKey(method.toStdString()));
+    DesignSettings s = tiny(method);
     if (s.method == DesignMethod::MoRank) {
         s.budget.experimentsPerRace = 200; // its race tests first after 10 entries
     }
@@ -432,6 +457,8 @@ void TestDesign::stoppedInSecondIterationResumesToSameResult_data() {
     QTest::newRow("DTF-2SO, first loop") << "2so" << 1;
     // The second loop's lead-in is the first loop's best controller: it must come back from the replay.
     QTest::newRow("DTF-2SO-seq, second loop") << "2so-seq" << 2;
+    // A warm start's initial configurations are the elites of the race before: they too must come back.
+    QTest::newRow("DTF-MO, warm start") << "mo+warm" << 1;
 }
 
 void TestDesign::stoppedInSecondIterationResumesToSameResult() {
@@ -439,7 +466,7 @@ void TestDesign::stoppedInSecondIterationResumesToSameResult() {
     QFETCH(int, loop);
     QTemporaryDir tmp;
     const core::Mission m = shortDE();
-    const DesignSettings s = tiny(*methodFromKey(method.toStdString()));
+    const DesignSettings s = tiny(method);
     const std::string whole = tmp.path().toStdString() + "/whole", cut = tmp.path().toStdString() + "/cut";
     runIn(whole, s, m, 2);
 
@@ -683,6 +710,47 @@ void TestDesign::costIsWhatTheDesignSimulated() {
         QVERIFY(static_cast<double>(c.experiments) * m.duration == 2.0 * c.raceSeconds);
     }
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DesignCost::of(tmp.path().toStdString()));
+}
+
+void TestDesign::warmStartRacesTheElitesOfTheRaceBefore() {
+    // A warm-started race begins with the final elites of the race before it, as configurations 1, 2, ...
+    // (the best first), at the same budget; a loop's first race has none and is the cold one to the bit.
+    QTemporaryDir tmp;
+    const core::Mission m = shortDE();
+    const std::string cold = tmp.path().toStdString() + "/cold", warm = tmp.path().toStdString() + "/warm";
+    DesignSettings s = tiny(DesignMethod::TwoSo);
+    s.budget.iterations = 3;
+    const nlohmann::json rc = runIn(cold, s, m, 2);
+    s.warmStart = true;
+    const nlohmann::json rw = runIn(warm, s, m, 2);
+    QVERIFY(DesignSettings::fromJson(base::loadJson(warm + "/settings.json"), "settings.json").warmStart);
+    QVERIFY(!DesignSettings::fromJson(base::loadJson(cold + "/settings.json"), "settings.json").warmStart);
+    QVERIFY(!nlohmann::json::parse(text(cold + "/settings.json")).contains("warmStart"));
+    const auto lines = DemonstrationDesign::readIterations(warm);
+    const auto fsm = [](const std::string& switches) {
+        return core::formatFsmString(core::parseFsmString(switches));
+    };
+    for (int loop = 1; loop <= 2; ++loop) {
+        const std::string races = "/races/loop-" + std::to_string(loop) + "-iteration-";
+        QCOMPARE(text(warm + races + "1.jsonl"), text(cold + races + "1.jsonl"));
+        for (int it = 2; it <= s.budget.iterations; ++it) {
+            const std::string log = warm + races + std::to_string(it) + ".jsonl";
+            QVERIFY(text(log) != text(cold + races + std::to_string(it) + ".jsonl"));
+            // Configuration 1 is the best of the race before: the machine that iteration learned.
+            const auto before = std::find_if(lines.begin(), lines.end(), [&](const nlohmann::json& l) {
+                return l["loop"] == loop && l["iteration"] == it - 1;
+            });
+            QVERIFY(before != lines.end());
+            QCOMPARE(fsm(loggedSwitches(log, 1)), fsm((*before)["controller"].get<std::string>()));
+            QVERIFY(static_cast<long long>(ExperimentLog::read(log).size()) <= s.budget.experimentsPerRace);
+        }
+    }
+    QVERIFY(rw["experiments"].get<long long>() <= 2 * s.budget.experimentsPerLoop());
+    QVERIFY(rc["experiments"].get<long long>() <= 2 * s.budget.experimentsPerLoop());
+    // The manual baseline races nothing to start warm.
+    DesignSettings manual = tiny(DesignMethod::Manual);
+    manual.warmStart = true;
+    QVERIFY_THROWS_EXCEPTION(DesignSettingsError, manual.check(m));
 }
 
 QTEST_GUILESS_MAIN(TestDesign)

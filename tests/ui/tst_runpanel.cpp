@@ -15,11 +15,13 @@
 #include "ui/plots/FigureBrowser.h"
 #include "ui/plots/L2BoxPlot.h"
 #include "ui/plots/NotchedBoxPlot.h"
+#include "ui/runs/DesignSettingsForm.h"
 #include "ui/runs/RunList.h"
 #include "ui/runs/RunPanel.h"
 #include "ui/runs/RunSummary.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QProgressBar>
@@ -210,6 +212,33 @@ private slots:
                      manual.contains(QStringLiteral("Baseline machines: /somewhere/baseline")) &&
                      !manual.contains(QStringLiteral("Budget")),
                  qPrintable(manual));
+    }
+
+    void warmStartIsASettingOfTheRacingMethods() {
+        // The form shows and returns the warm start; the manual baseline races nothing, so the box is off
+        // for it. The run summary says it.
+        ui::DesignSettingsForm form;
+        auto* box = form.findChild<QCheckBox*>();
+        QVERIFY(box != nullptr);
+        DesignSettings s;
+        s.method = DesignMethod::TwoSoSeq;
+        s.warmStart = true;
+        form.setSettings(s);
+        QVERIFY(box->isEnabled() && box->isChecked());
+        QVERIFY(form.settings().warmStart);
+        s.method = DesignMethod::Manual;
+        form.setSettings(s);
+        QVERIFY(!box->isEnabled());
+        QVERIFY(!form.settings().warmStart);
+        s.method = DesignMethod::Mo;
+        s.warmStart = false;
+        form.setSettings(s);
+        QVERIFY(box->isEnabled() && !form.settings().warmStart);
+        s.warmStart = true;
+        QVERIFY(ui::runSummary(QStringLiteral("f"), s.json(), nullptr, 0)
+                    .contains(QStringLiteral("warm-started")));
+        s.warmStart = false;
+        QVERIFY(!ui::runSummary(QStringLiteral("f"), s.json(), nullptr, 0).contains(QStringLiteral("warm")));
     }
 
     void settingsThatDoNotFitAreRefused() {

@@ -4,6 +4,7 @@
 
 #include "core/design/DesignBudget.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -42,10 +43,20 @@ DesignSettingsForm::DesignSettingsForm(QWidget* parent) : QWidget(parent), metho
                     tr("Simulations in parallel"));
     estimationRuns_ = spin(1, 1000, 10, tr("Simulations per estimate of the feature means"));
     scoreRuns_ = spin(1, 1000, 10, tr("Fresh-seed simulations that score the final controller"));
+    warmStart_ = new QCheckBox(tr("Warm start"));
+    warmStart_->setToolTip(tr("Each race after a loop's first starts from the elites of the race before it"));
+    // The manual baseline races nothing.
+    const auto racing = [this] {
+        warmStart_->setEnabled(static_cast<DesignMethod>(method_->currentData().toInt()) !=
+                               DesignMethod::Manual);
+    };
+    connect(method_, &QComboBox::currentIndexChanged, this, racing);
+    racing();
 
     auto* form = new QFormLayout(this);
     form->setContentsMargins(0, 0, 0, 0);
     form->addRow(tr("Method:"), method_);
+    form->addRow(QString(), warmStart_);
     form->addRow(tr("Iterations:"), iterations_);
     form->addRow(tr("Budget per race:"), budget_);
     form->addRow(tr("Race iterations:"), raceIterations_);
@@ -72,6 +83,7 @@ DesignSettings DesignSettingsForm::settings() const {
     s.seed = static_cast<std::uint64_t>(seed_->value());
     s.budget.estimationRuns = estimationRuns_->value();
     s.budget.scoreRuns = scoreRuns_->value();
+    s.warmStart = warmStart_->isEnabled() && warmStart_->isChecked();
     return s;
 }
 
@@ -83,6 +95,7 @@ void DesignSettingsForm::setSettings(const DesignSettings& s) {
     seed_->setValue(static_cast<int>(s.seed));
     estimationRuns_->setValue(s.budget.estimationRuns);
     scoreRuns_->setValue(s.budget.scoreRuns);
+    warmStart_->setChecked(s.warmStart);
 }
 
 int DesignSettingsForm::threads() const {

@@ -6,6 +6,7 @@
 
 #include <QWidget>
 
+class QCheckBox;
 class QComboBox;
 class QSpinBox;
 
@@ -28,6 +29,7 @@ public:
 
 private:
     QComboBox* method_;
+    QCheckBox* warmStart_;
     QSpinBox *iterations_, *budget_, *raceIterations_, *seed_, *threads_, *estimationRuns_, *scoreRuns_;
 };
 

@@ -37,7 +37,8 @@ QString runSummary(const QString& folder, const nlohmann::json& settings, const 
             text += (its == 1 ? tr("Budget: 1 apprenticeship iteration of %2 experiments")
                               : tr("Budget: %1 apprenticeship iterations of %2 experiments").arg(its))
                         .arg(locale.toString(settings.value("budget", 0LL))) +
-                    (raceIts > 0 ? tr(" (races of %1 iterations)").arg(raceIts) : QString()) + "\n";
+                    (raceIts > 0 ? tr(" (races of %1 iterations)").arg(raceIts) : QString()) +
+                    (settings.value("warmStart", false) ? tr(", warm-started") : QString()) + "\n";
         } else {
             text += tr("Baseline machines: %1\n")
                         .arg(QString::fromStdString(settings.value("baselineFolder", std::string())));
