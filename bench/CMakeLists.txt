@@ -36,3 +36,7 @@ add_executable(dtf_bench_gui gui/gui_latency_benchmark.cpp)
 target_link_libraries(dtf_bench_gui PRIVATE dtf_ui Qt6::Test)
 target_compile_definitions(dtf_bench_gui PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf_bench_gui)
+
+add_executable(dtf_bench_paired design/paired_designs.cpp)
+target_link_libraries(dtf_bench_paired PRIVATE dtf_core)
+dtf_configure_target(dtf_bench_paired)
