@@ -15,6 +15,7 @@
 #include "core/tuning/SamplingModel.h"
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -29,6 +30,11 @@ constexpr int kInitialStream = 1000;  // + loop: the random PFSM of iteration 0
 constexpr int kRaceStream = 2000;     // + 100 loop + iteration: the race's seed
 constexpr int kEstimateStream = 3000; // + loop: the simulations that estimate mu(pi)
 constexpr int kScoreStream = 4000;    // the fresh simulations that score the result
+
+/// CPU seconds of this process, all its threads (the simulations of a local pool run here).
+double cpuSeconds() {
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
 double seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -267,12 +273,14 @@ nlohmann::json DemonstrationDesign::finish(const ControllerDescription& controll
     r["score"] = score;
     controller.save(path("controller.json"));
     // How long it took goes beside the result, not in it: a resumed run's result is the same file.
-    base::AtomicFile::writeAll(path("timing.json"), nlohmann::json{{"seconds", seconds() - start_},
-                                                                   {"experimentsRunHere", runHere_},
-                                                                   {"threads", threads_},
-                                                                   {"resumed", persistedAtOpen_ > 0}}
-                                                            .dump(2) +
-                                                        "\n");
+    base::AtomicFile::writeAll(path("timing.json"),
+                               nlohmann::json{{"seconds", seconds() - start_},
+                                              {"cpuSecondsHere", cpuSeconds() - startCpu_},
+                                              {"experimentsRunHere", runHere_},
+                                              {"threads", threads_},
+                                              {"resumed", persistedAtOpen_ > 0}}
+                                       .dump(2) +
+                                   "\n");
     // Written last: its presence marks a finished run.
     base::AtomicFile::writeAll(path("result.json"), r.dump(2) + "\n");
     return r;
@@ -322,6 +330,7 @@ std::string DemonstrationDesign::failure(const std::string& folder) {
 
 nlohmann::json DemonstrationDesign::runLocked() {
     start_ = seconds();
+    startCpu_ = cpuSeconds();
     std::unique_ptr<LocalSimulationPool> local;
     if (pool_ == nullptr) {
         local = std::make_unique<LocalSimulationPool>(threads_);

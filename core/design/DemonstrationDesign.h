@@ -110,6 +110,7 @@ private:
     std::size_t persistedAtOpen_ = 0;
     long long used_ = 0;
     double start_ = 0.0;
+    double startCpu_ = 0.0;        ///< this process's CPU seconds (all threads) when the run began
     long long runHere_ = 0;        ///< experiments run by this process (not replayed), for the time estimate
     std::string leadInController_; ///< DTF-2SO-seq: the best controller of the loop before
 };

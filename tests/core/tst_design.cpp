@@ -706,6 +706,9 @@ void TestDesign::costIsWhatTheDesignSimulated() {
     QCOMPARE(c.simulatedSeconds(), pool.seconds);
     QCOMPARE(c.scoreSeconds, s.budget.scoreRuns * m.duration);
     QCOMPARE(c.leadInSeconds > 0.0, method == "2so-seq");
+    // Beside the cost, what it took here: wall and CPU seconds of this process.
+    const nlohmann::json timing = base::loadJson(folder + "/timing.json");
+    QVERIFY(timing["seconds"].get<double>() > 0.0 && timing["cpuSecondsHere"].get<double>() > 0.0);
     if (method == "mo-rank") { // a simulation for each pair of twin instances
         QVERIFY(static_cast<double>(c.experiments) * m.duration == 2.0 * c.raceSeconds);
     }
