@@ -36,7 +36,8 @@ struct Design {
 std::map<std::string, std::map<long long, Design>> designsOf(const std::string& method,
                                                              const std::string& out) {
     std::map<std::string, std::map<long long, Design>> all;
-    for (const nlohmann::json& d : ExperimentProtocol::collect(out)["designs"]) {
+    const nlohmann::json results = ExperimentProtocol::collect(out); // kept: the loop runs over a part of it
+    for (const nlohmann::json& d : results["designs"]) {
         if (d["method"] == method) {
             all[d["mission"]][d["design"].get<long long>()] = {
                 d["score"]["l2"].get<double>(),
