@@ -5,12 +5,14 @@
 # The twelve missions at the quick protocol with six designs of DTF-MO, DTF-2SO, DTF-2SO-seq and the
 # manual baseline (issue 19; bench/results/twelve-missions/ holds its results). Six, not five: with five
 # pairs the exact two-sided Wilcoxon signed-rank p cannot go below 2/32 = 0.0625, so no difference could be
-# significant at 0.05; with six it can (2/64). About ten hours on 2 cores, design after design; stop it
-# any time and run this again: finished designs are skipped and the one begun resumes from its checkpoint.
+# significant at 0.05; with six it can (2/64). About 11 hours on 2 unshared cores (some 3 minutes per racing
+# design, 216 of them), design after design; stop it any time and run this again: finished designs are
+# skipped and the one begun resumes from its checkpoint.
 #
 #   bash scripts/twelve-missions.sh [OUT]        (OUT: default build/twelve-missions)
 #   bash scripts/twelve-missions.sh --collect OUT
-#                                                 copy the results and the median table into bench/results/
+#                                                 copy the results, the median and the cost tables into
+#                                                 bench/results/
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dtf=${DTF:-build/release/app/dtf}
