@@ -70,15 +70,14 @@ bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experi
                 } catch (const std::exception&) { // not finished
                 }
             }
-            if (designs.empty() || !window.openRunResult(designs.front().second, 1)) {
+            std::sort(designs.begin(), designs.end());
+            if (designs.empty() || !window.openRunResult(designs[(designs.size() - 1) / 2].second, 1)) {
                 std::fprintf(stderr, "no finished design of %s on %s\n", qPrintable(method),
                              qPrintable(mission));
                 ok = false;
                 continue;
             }
-            std::sort(designs.begin(), designs.end());
             const auto& [l2, folder] = designs[(designs.size() - 1) / 2];
-            window.openRunResult(folder, 1);
             window.showTab(2);
             dtf::ui::ReplayView* replay = window.replayView();
             replay->setTrails(true);
