@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # base: what every layer uses and that has nothing to do with simulation: atomic files, reading files and
-# versioned JSON, the random generator, parallel loops, durations, folder locks. No Qt.
+# versioned JSON, the random generator, parallel loops, durations, folder locks, medians. No Qt.
 add_library(dtf_base STATIC
   AtomicFile.cpp
   Duration.cpp

@@ -6,6 +6,7 @@
 // Wilcoxon signed-rank test, then the test over all pairs, and what the designs of each side cost
 // (DesignCost). For a change that keeps the seeds, e.g. a warm start against the cold designs of the
 // same protocol (bench/design/warm-start.sh).
+#include "base/Median.h"
 #include "core/design/DesignCost.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/tuning/Statistics.h"
@@ -20,13 +21,9 @@
 using namespace dtf::core;
 namespace fs = std::filesystem;
 
-namespace {
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using dtf::base::median;
 
+namespace {
 struct Design {
     double l2 = 0.0;
     DesignCost cost;

@@ -29,8 +29,6 @@ compare() {
   # R's own start-up and loading of irace, to subtract from its CPU time.
   rbase=$(Rscript -e 'suppressMessages(library(irace)); p <- proc.time(); cat(p[["user.self"]] + p[["sys.self"]])')
 
-  
-
   printf "# irace 3.5 against dtf tune: %s seeds, budget %s, bench/irace/ scenario (d = 6), one target run at a time\n" "$seeds" "$budget"
   printf "# held-out: mean cost of the final best on 100 fresh (instance, seed) pairs (lower is better)\n"
   printf "# overhead: the tuner's own CPU time per experiment, target runs excluded\n\n"

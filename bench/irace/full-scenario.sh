@@ -23,8 +23,6 @@ work=$root/build/irace-full-scenario
 rm -rf "$work" && mkdir -p "$work"
 cp bench/irace/{parameters.txt,instances.txt,target-runner,forbidden.txt,configurations.txt,test-instances.txt,scenario-full.txt} "$work/"
 
-
-
 # Per run: "forbidden <n>", "first <id> <id>", "best <command line>".
 irace_run() { # seed
   (cd "$work" && mkdir -p "irace-$1" && Rscript -e "suppressMessages(library(irace))

@@ -5,6 +5,7 @@
 // robot-step for 1 to 100 robots. Prints CPU time beside wall time; ratios are measured within one run.
 //
 //   dtf_bench_simulation [--runs N]
+#include "base/Median.h"
 #include "bench/ThreadCpuTime.h"
 #include "sim/Simulation.h"
 #include "sim/control/RandomWalkController.h"
@@ -20,6 +21,7 @@
 #include <vector>
 
 using namespace dtf::sim;
+using dtf::base::median;
 
 namespace {
 
@@ -37,12 +39,6 @@ Timing timed(F&& f) {
     f();
     return {std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count(),
             threadCpuSeconds() - c0};
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 SimulationSettings settingsFor(int robots, std::uint64_t seed) {

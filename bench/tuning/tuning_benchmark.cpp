@@ -7,6 +7,7 @@
 // passes its figure as --irace-us, for the verdict against the target: under 1 % of irace's own work.
 //
 //   dtf_bench_tuning [--runs N] [--budget B] [--parameters FILE] [--irace-us US]
+#include "base/Median.h"
 #include "core/tuning/IteratedRace.h"
 
 #include <algorithm>
@@ -21,17 +22,13 @@
 #include <vector>
 
 using namespace dtf::core;
+using dtf::base::median;
 
 namespace {
 double cpuSeconds() {
     timespec ts{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 /// The peer target's formula (docs/iterated-frace.md, "The peer scenario") with noise from the seed.

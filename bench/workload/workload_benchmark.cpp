@@ -11,6 +11,7 @@
 //   dtf_bench_workload --extract OUT.json [--per-design N] DESIGN_FOLDER...
 //       samples N experiments (default 75) evenly over each design's races, in race order
 #include "base/AtomicFile.h"
+#include "base/Median.h"
 #include "bench/ThreadCpuTime.h"
 #include "bench/workload/DesignWorkload.h"
 #include "bench/workload/WorkloadRun.h"
@@ -31,14 +32,9 @@
 
 using namespace dtf;
 namespace fs = std::filesystem;
+using base::median;
 
 namespace {
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
-}
 
 double mean(const std::vector<double>& v) {
     return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());

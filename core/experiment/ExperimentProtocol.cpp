@@ -4,6 +4,7 @@
 
 #include "base/AtomicFile.h"
 #include "base/FolderLock.h"
+#include "base/Median.h"
 #include "base/ReadFile.h"
 #include "core/design/DesignCost.h"
 #include "core/design/ManualBaseline.h"
@@ -305,9 +306,7 @@ std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
         for (const auto& [design, x] : byDesign) {
             v.push_back(x);
         }
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+        return base::median(std::move(v));
     };
     // The paired Wilcoxon signed-rank test over the design numbers both methods have.
     const auto paired = [](const std::map<long long, double>& a, const std::map<long long, double>& b) {
@@ -400,11 +399,6 @@ std::string ExperimentProtocol::costTable(const nlohmann::json& results, const s
         byMethod[d["method"].get<std::string>()].push_back(
             DesignCost::of((fs::path(out) / d["folder"].get<std::string>()).string()));
     }
-    const auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    };
     std::string s = "cost per design, median over the designs (simulated: seconds of the swarm's time, 20 "
                     "robots; a design run from start to end)\n";
     char t[200];
@@ -423,7 +417,7 @@ std::string ExperimentProtocol::costTable(const nlohmann::json& results, const s
             for (const DesignCost& c : costs) {
                 v.push_back(part(c));
             }
-            return median(v);
+            return base::median(std::move(v));
         };
         for (const DesignCost& c : costs) {
             all += c.simulatedSeconds();
