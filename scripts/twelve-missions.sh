@@ -7,15 +7,23 @@
 # pairs the exact two-sided Wilcoxon signed-rank p cannot go below 2/32 = 0.0625, so no difference could be
 # significant at 0.05; with six it can (2/64). About 11 hours on 2 unshared cores (some 3 minutes per racing
 # design, 216 of them), design after design; stop it any time and run this again: finished designs are
-# skipped and the one begun resumes from its checkpoint.
+# skipped and the one begun resumes from its checkpoint. The run takes more sittings than a machine lives:
+# --checkpoint keeps its finished designs in bench/results/twelve-missions/runs/ (scripts/experiment-archive.sh,
+# to be committed), and a run on a new machine starts from them.
 #
 #   bash scripts/twelve-missions.sh [OUT]        (OUT: default build/twelve-missions)
+#   bash scripts/twelve-missions.sh --checkpoint OUT
+#                                                 keep OUT's finished designs in bench/results/twelve-missions/
 #   bash scripts/twelve-missions.sh --collect OUT
 #                                                 copy the results, the median and the cost tables into
-#                                                 bench/results/
+#                                                 bench/results/twelve-missions/
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dtf=${DTF:-build/release/app/dtf}
+archive=bench/results/twelve-missions
+if [[ "${1:-}" == "--checkpoint" ]]; then
+    exec bash scripts/experiment-archive.sh save "$2" "$archive"
+fi
 if [[ "${1:-}" == "--collect" ]]; then
     out=$2
     dest=bench/results/twelve-missions
@@ -26,5 +34,8 @@ if [[ "${1:-}" == "--collect" ]]; then
     exit 0
 fi
 out=${1:-build/twelve-missions}
+if [[ -f "$archive/protocol.json" ]]; then
+    bash scripts/experiment-archive.sh restore "$archive" "$out"
+fi
 exec nice -n 10 "$dtf" experiment --protocol quick --designs 6 --methods mo,2so,2so-seq,manual \
     --missions-dir missions --out "$out"

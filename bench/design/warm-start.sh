@@ -5,15 +5,24 @@
 # Does a warm start help? Six warm-started DTF-2SO-seq designs of the quick protocol on each of MISSIONS,
 # against the cold designs of the same seeds in the twelve-mission experiment COLD
 # (scripts/twelve-missions.sh), paired by mission and seed (dtf_bench_paired). About 25 minutes a mission
-# on 2 cores; rerunning continues a killed run. Writes bench/results/warm-start.txt.
+# on 2 cores; rerunning continues a killed run, from the designs kept in bench/results/warm-start/ on a new
+# machine (--checkpoint keeps them there). Writes bench/results/warm-start.txt.
 #
 #   bash bench/design/warm-start.sh [COLD] [MISSIONS]     (default build/twelve-missions, EA,BA,CD,AB)
+#   bash bench/design/warm-start.sh --checkpoint          keep the finished warm designs
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 source bench/header.sh
 cold=${1:-build/twelve-missions}
 missions=${2:-EA,BA,CD,AB}
 out=${WARM:-build/warm-start}
+archive=bench/results/warm-start
+if [[ "${1:-}" == "--checkpoint" ]]; then
+    exec bash scripts/experiment-archive.sh save "$out" "$archive"
+fi
+if [[ -f "$archive/protocol.json" ]]; then
+    bash scripts/experiment-archive.sh restore "$archive" "$out"
+fi
 bash scripts/setup.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf dtf_bench_paired >/dev/null
 nice -n 10 build/release/app/dtf experiment --protocol quick --designs 6 --methods 2so-seq --missions "$missions" \

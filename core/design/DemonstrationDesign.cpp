@@ -8,6 +8,7 @@
 #include "core/Version.h"
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
+#include "core/design/DesignCost.h"
 #include "core/design/ManualBaseline.h"
 #include "core/design/RaceDesigner.h"
 #include "core/evaluation/Evaluation.h"
@@ -281,6 +282,8 @@ nlohmann::json DemonstrationDesign::finish(const ControllerDescription& controll
                                               {"resumed", persistedAtOpen_ > 0}}
                                        .dump(2) +
                                    "\n");
+    // What the design spent, kept beside the result so it outlives the race logs it is counted from.
+    base::AtomicFile::writeAll(path("cost.json"), DesignCost::count(folder_).json().dump(2) + "\n");
     // Written last: its presence marks a finished run.
     base::AtomicFile::writeAll(path("result.json"), r.dump(2) + "\n");
     return r;

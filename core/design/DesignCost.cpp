@@ -21,6 +21,40 @@ DesignCost DesignCost::of(const std::string& folder) {
     if (!fs::exists(dir / "result.json")) {
         throw RunFolderError(folder + " holds no finished design (no result.json)");
     }
+    const fs::path recorded = dir / "cost.json";
+    if (fs::exists(recorded)) {
+        return fromJson(base::loadJson(recorded.string()), recorded.string());
+    }
+    return count(folder);
+}
+
+nlohmann::json DesignCost::json() const {
+    return {{"format", "dtf-design-cost"},  {"version", 1},
+            {"experiments", experiments},   {"simulations", simulations},
+            {"raceSeconds", raceSeconds},   {"estimateSeconds", estimateSeconds},
+            {"scoreSeconds", scoreSeconds}, {"leadInSeconds", leadInSeconds}};
+}
+
+DesignCost DesignCost::fromJson(const nlohmann::json& j, const std::string& file) {
+    if (!j.is_object() || j.value("format", std::string()) != "dtf-design-cost") {
+        throw RunFolderError(file + ": not a design's cost (format is not \"dtf-design-cost\")");
+    }
+    DesignCost c;
+    try {
+        c.experiments = j.at("experiments").get<long long>();
+        c.simulations = j.at("simulations").get<long long>();
+        c.raceSeconds = j.at("raceSeconds").get<double>();
+        c.estimateSeconds = j.at("estimateSeconds").get<double>();
+        c.scoreSeconds = j.at("scoreSeconds").get<double>();
+        c.leadInSeconds = j.at("leadInSeconds").get<double>();
+    } catch (const nlohmann::json::exception& e) {
+        throw RunFolderError(file + ": " + e.what());
+    }
+    return c;
+}
+
+DesignCost DesignCost::count(const std::string& folder) {
+    const fs::path dir(folder);
     const std::string settingsPath = (dir / "settings.json").string();
     const DesignSettings settings = DesignSettings::fromJson(base::loadJson(settingsPath), settingsPath);
     const Mission mission = MissionFile::load((dir / "mission.json").string());

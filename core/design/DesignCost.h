@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 namespace dtf::core {
@@ -22,9 +24,18 @@ struct DesignCost {
 
     double simulatedSeconds() const { return raceSeconds + estimateSeconds + scoreSeconds + leadInSeconds; }
 
-    /// Throws RunFolderError when `folder` holds no finished design, and the readers' errors when one of
-    /// its files is broken.
+    /// What `folder`'s finished design spent: its cost.json, which a design writes as it finishes, or,
+    /// in a folder from before there was one, counted from its race logs. So a folder keeps its cost once
+    /// its bulky race logs are gone (an archived experiment). Throws RunFolderError when `folder` holds no
+    /// finished design, and the readers' errors when one of its files is broken.
     static DesignCost of(const std::string& folder);
+
+    /// Counted from the run folder's race logs, learning record, settings and mission, whether or not the
+    /// design has finished; what a design writes into cost.json.
+    static DesignCost count(const std::string& folder);
+
+    nlohmann::json json() const;
+    static DesignCost fromJson(const nlohmann::json& j, const std::string& file);
 };
 
 } // namespace dtf::core

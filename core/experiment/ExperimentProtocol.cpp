@@ -143,6 +143,10 @@ bool ExperimentProtocol::run() {
     for (const ExperimentEntry& e : entries_) {
         ++index;
         if (fs::exists(fs::path(e.folder) / "result.json")) {
+            const fs::path cost = fs::path(e.folder) / "cost.json";
+            if (!fs::exists(cost)) { // finished by a version that did not record its cost yet
+                base::AtomicFile::writeAll(cost.string(), DesignCost::count(e.folder).json().dump(2) + "\n");
+            }
             continue;
         }
         if (start_) {

@@ -36,9 +36,9 @@ struct Run {
     QString err;
 };
 
-Run runDtf(const QStringList& arguments) {
+Run runProgram(const QString& program, const QStringList& arguments) {
     QProcess p;
-    p.setProgram(QStringLiteral(DTF_EXECUTABLE));
+    p.setProgram(program);
     p.setArguments(arguments);
     p.start();
     Run r;
@@ -52,6 +52,10 @@ Run runDtf(const QStringList& arguments) {
     r.out = QString::fromUtf8(p.readAllStandardOutput());
     r.err = QString::fromUtf8(p.readAllStandardError());
     return r;
+}
+
+Run runDtf(const QStringList& arguments) {
+    return runProgram(QStringLiteral(DTF_EXECUTABLE), arguments);
 }
 
 struct PoseLine {
@@ -1132,6 +1136,29 @@ void TestCli::experimentSmokeOnOneMission() {
     QVERIFY2(!table.isEmpty() && report.out.startsWith(table) &&
                  report.out.contains(QStringLiteral("# 3 of 3 designs done")),
              qPrintable(report.out + "\n---\n" + a.out));
+    // Its finished designs kept without their race logs (scripts/experiment-archive.sh) and put back into
+    // a new folder are the same experiment: nothing left to run, the same results and tables.
+    const QString script = QStringLiteral(DTF_TESTS_DIR "/../scripts/experiment-archive.sh");
+    const QString archive = dir.filePath(QStringLiteral("archive"));
+    const QString restored = dir.filePath(QStringLiteral("restored"));
+    const QString missions = dir.filePath(QStringLiteral("missions"));
+    const Run save =
+        runProgram(QStringLiteral("bash"), {script, QStringLiteral("save"), out, archive, missions});
+    QVERIFY2(save.exitCode == 0 && save.err.contains(QStringLiteral("kept 3 finished designs")),
+             qPrintable(describe(save)));
+    QVERIFY(!QFileInfo::exists(archive + QStringLiteral("/runs/DE/mo/design-1/races")));
+    QVERIFY(QFileInfo::exists(archive + QStringLiteral("/runs/DE/mo/design-1/cost.json")));
+    const Run back =
+        runProgram(QStringLiteral("bash"), {script, QStringLiteral("restore"), archive, restored, missions});
+    QVERIFY2(back.exitCode == 0 && back.err.contains(QStringLiteral("restored 3 finished designs")),
+             qPrintable(describe(back)));
+    QStringList again = args;
+    again.replace(again.indexOf(out), restored);
+    const Run e = runDtf(again);
+    QVERIFY2(e.exitCode == 0 && !e.err.contains(QStringLiteral("# design")), qPrintable(describe(e)));
+    QCOMPARE(readAll(restored + QStringLiteral("/results.csv")), csv);
+    QCOMPARE(runDtf(again << QStringLiteral("--report")).out, report.out);
+
     const Run c =
         runDtf({QStringLiteral("experiment"), QStringLiteral("--protocol"), QStringLiteral("quick"),
                 QStringLiteral("--missions"), QStringLiteral("DE"), QStringLiteral("--missions-dir"),

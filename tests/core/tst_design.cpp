@@ -631,13 +631,19 @@ void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {
     const std::string table = core::ExperimentProtocol::medianTable(r);
     QVERIFY2(table.find("DE") != std::string::npos && table.find("( 2)") != std::string::npos, table.c_str());
 
-    // Rerun: nothing left to do, the same results.
+    // Rerun: nothing left to do, the same results. A design finished by a version that kept no cost.json
+    // gets it back, counted from its race logs.
+    const std::string finished = out + "/runs/DE/2so/design-1";
+    const std::string cost = text(finished + "/cost.json");
+    QVERIFY(cost.find("\"experiments\"") != std::string::npos);
+    fs::remove(finished + "/cost.json");
     core::ExperimentProtocol again(p, missions, out);
     started = 0;
     again.onDesignStart([&](const auto&, int, int) { ++started; });
     QVERIFY(again.run());
     QCOMPARE(started, 0);
     QCOMPARE(text(out + "/results.json"), json);
+    QCOMPARE(text(finished + "/cost.json"), cost);
     // Other settings in the same folder are refused.
     p.budget.experimentsPerRace = 80;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::ExperimentProtocol(p, missions, out));
@@ -712,6 +718,12 @@ void TestDesign::costIsWhatTheDesignSimulated() {
     if (method == "mo-rank") { // a simulation for each pair of twin instances
         QVERIFY(static_cast<double>(c.experiments) * m.duration == 2.0 * c.raceSeconds);
     }
+    // The design recorded it in cost.json, which stands in for the race logs once they are gone.
+    QCOMPARE(DesignCost::count(folder).json().dump(), c.json().dump());
+    fs::remove_all(folder + "/races");
+    fs::remove(folder + "/iterations.jsonl");
+    const DesignCost kept = DesignCost::of(folder);
+    QCOMPARE(kept.json().dump(), c.json().dump());
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DesignCost::of(tmp.path().toStdString()));
 }
 
