@@ -21,6 +21,7 @@ save)
     out=$2 archive=$3 missions=${4:-missions}
     [[ -f "$out/protocol.json" ]] || { echo "experiment-archive: $out: no protocol.json, not an experiment" >&2; exit 1; }
     mkdir -p "$archive"
+    missionsAbs=$(cd "$missions" && pwd)
     cp "$out/protocol.json" "$archive/protocol.json"
     saved=0 skipped=0
     while IFS= read -r result; do
@@ -35,6 +36,8 @@ save)
         for f in "${kept[@]}"; do
             [[ -f "$folder/$f" ]] && cp "$folder/$f" "$archive/$rel/$f"
         done
+        # The mission file's path as MISSIONS_DIR was given, not this machine's absolute one.
+        sed -i "s|^  \"mission\": \"$missionsAbs/|  \"mission\": \"$missions/|" "$archive/$rel/settings.json"
         mission=$(sed -n 's/^  "mission": "\(.*\)",$/\1/p' "$folder/result.json")
         if ! cmp -s "$folder/mission.json" "$missions/$mission.json"; then
             cp "$folder/mission.json" "$archive/$rel/mission.json"
