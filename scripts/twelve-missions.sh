@@ -5,7 +5,7 @@
 # The twelve missions at the quick protocol with six designs of DTF-MO, DTF-2SO, DTF-2SO-seq and the
 # manual baseline (issue 19; bench/results/twelve-missions/ holds its results). Six, not five: with five
 # pairs the exact two-sided Wilcoxon signed-rank p cannot go below 2/32 = 0.0625, so no difference could be
-# significant at 0.05; with six it can (2/64). About 11 hours on 2 unshared cores (some 3 minutes per racing
+# significant at 0.05; with six it can (2/64). About 8 to 11 hours on 2 unshared cores (2 to 3 minutes per racing
 # design, 216 of them), design after design; stop it any time and run this again: finished designs are
 # skipped and the one begun resumes from its checkpoint. The run takes more sittings than a machine lives:
 # --checkpoint keeps its finished designs in bench/results/twelve-missions/runs/ (scripts/experiment-archive.sh,
