@@ -15,6 +15,8 @@
 #   bash scripts/experiment-archive.sh restore ARCHIVE OUT [MISSIONS_DIR]
 set -euo pipefail
 kept=(settings.json result.json controller.json iterations.jsonl timing.json cost.json)
+# The mission a finished design's result.json names ("mission": "AB").
+mission_of() { sed -n 's/^  "mission": "\(.*\)",$/\1/p' "$1/result.json"; }
 
 case "${1:-}" in
 save)
@@ -38,8 +40,7 @@ save)
         done
         # The mission file's path as MISSIONS_DIR was given, not this machine's absolute one.
         sed -i "s|^  \"mission\": \"$missionsAbs/|  \"mission\": \"$missions/|" "$archive/$rel/settings.json"
-        mission=$(sed -n 's/^  "mission": "\(.*\)",$/\1/p' "$folder/result.json")
-        if ! cmp -s "$folder/mission.json" "$missions/$mission.json"; then
+        if ! cmp -s "$folder/mission.json" "$missions/$(mission_of "$folder").json"; then
             cp "$folder/mission.json" "$archive/$rel/mission.json"
         fi
         saved=$((saved + 1))
@@ -64,8 +65,7 @@ restore)
         mkdir -p "$out/$rel"
         cp "$folder"/* "$out/$rel/"
         if [[ ! -f "$out/$rel/mission.json" ]]; then
-            mission=$(sed -n 's/^  "mission": "\(.*\)",$/\1/p' "$folder/result.json")
-            cp "$missions/$mission.json" "$out/$rel/mission.json"
+            cp "$missions/$(mission_of "$folder").json" "$out/$rel/mission.json"
         fi
         restored=$((restored + 1))
     done < <(find "$archive/runs" -name result.json 2>/dev/null | sort)

@@ -283,7 +283,7 @@ nlohmann::json DemonstrationDesign::finish(const ControllerDescription& controll
                                        .dump(2) +
                                    "\n");
     // What the design spent, kept beside the result so it outlives the race logs it is counted from.
-    base::AtomicFile::writeAll(path("cost.json"), DesignCost::count(folder_).json().dump(2) + "\n");
+    DesignCost::record(folder_);
     // Written last: its presence marks a finished run.
     base::AtomicFile::writeAll(path("result.json"), r.dump(2) + "\n");
     return r;

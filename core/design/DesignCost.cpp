@@ -2,12 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/design/DesignCost.h"
 
+#include "base/AtomicFile.h"
 #include "base/JsonFile.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/mission/MissionFile.h"
 #include "core/tuning/ExperimentLog.h"
 
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <utility>
@@ -21,7 +23,7 @@ DesignCost DesignCost::of(const std::string& folder) {
     if (!fs::exists(dir / "result.json")) {
         throw RunFolderError(folder + " holds no finished design (no result.json)");
     }
-    const fs::path recorded = dir / "cost.json";
+    const fs::path recorded = dir / kFileName;
     if (fs::exists(recorded)) {
         return fromJson(base::loadJson(recorded.string()), recorded.string());
     }
@@ -36,21 +38,25 @@ nlohmann::json DesignCost::json() const {
 }
 
 DesignCost DesignCost::fromJson(const nlohmann::json& j, const std::string& file) {
-    if (!j.is_object() || j.value("format", std::string()) != "dtf-design-cost") {
-        throw RunFolderError(file + ": not a design's cost (format is not \"dtf-design-cost\")");
-    }
-    DesignCost c;
     try {
-        c.experiments = j.at("experiments").get<long long>();
-        c.simulations = j.at("simulations").get<long long>();
-        c.raceSeconds = j.at("raceSeconds").get<double>();
-        c.estimateSeconds = j.at("estimateSeconds").get<double>();
-        c.scoreSeconds = j.at("scoreSeconds").get<double>();
-        c.leadInSeconds = j.at("leadInSeconds").get<double>();
-    } catch (const nlohmann::json::exception& e) {
-        throw RunFolderError(file + ": " + e.what());
+        const base::JsonField root(j, file);
+        base::checkFormatVersion(root, "dtf-design-cost", 1);
+        constexpr long long kMost = std::numeric_limits<long long>::max();
+        DesignCost c;
+        c.experiments = root["experiments"].integer(0, kMost);
+        c.simulations = root["simulations"].integer(0, kMost);
+        c.raceSeconds = root["raceSeconds"].number();
+        c.estimateSeconds = root["estimateSeconds"].number();
+        c.scoreSeconds = root["scoreSeconds"].number();
+        c.leadInSeconds = root["leadInSeconds"].number();
+        return c;
+    } catch (const base::JsonFileError& e) {
+        throw RunFolderError(e.what());
     }
-    return c;
+}
+
+void DesignCost::record(const std::string& folder) {
+    base::AtomicFile::writeAll((fs::path(folder) / kFileName).string(), count(folder).json().dump(2) + "\n");
 }
 
 DesignCost DesignCost::count(const std::string& folder) {

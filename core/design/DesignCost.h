@@ -15,6 +15,8 @@ namespace dtf::core {
 /// those experiments again). A lead-in (DTF-2SO-seq's second loop) is simulated once per seed the loop
 /// asks for, races and estimates together; a rank race simulates each pair of twin instances once.
 struct DesignCost {
+    static constexpr const char* kFileName = "cost.json"; ///< in a run folder, beside result.json
+
     long long experiments = 0;    ///< race experiments: the budget the design spent
     long long simulations = 0;    ///< simulations of every kind below
     double raceSeconds = 0.0;     ///< simulated for the races
@@ -33,6 +35,9 @@ struct DesignCost {
     /// Counted from the run folder's race logs, learning record, settings and mission, whether or not the
     /// design has finished; what a design writes into cost.json.
     static DesignCost count(const std::string& folder);
+
+    /// Counts (count()) and writes it into `folder`'s cost.json, atomically.
+    static void record(const std::string& folder);
 
     nlohmann::json json() const;
     static DesignCost fromJson(const nlohmann::json& j, const std::string& file);

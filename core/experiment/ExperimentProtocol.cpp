@@ -143,9 +143,9 @@ bool ExperimentProtocol::run() {
     for (const ExperimentEntry& e : entries_) {
         ++index;
         if (fs::exists(fs::path(e.folder) / "result.json")) {
-            const fs::path cost = fs::path(e.folder) / "cost.json";
-            if (!fs::exists(cost)) { // finished by a version that did not record its cost yet
-                base::AtomicFile::writeAll(cost.string(), DesignCost::count(e.folder).json().dump(2) + "\n");
+            if (!fs::exists(fs::path(e.folder) /
+                            DesignCost::kFileName)) { // finished by a version that kept none
+                DesignCost::record(e.folder);
             }
             continue;
         }
