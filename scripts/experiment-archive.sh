@@ -8,8 +8,10 @@
 # (about 1.5 MB a race loop): its result, controller, settings, learning record (iterations.jsonl), timing
 # and cost (cost.json, counted from the race logs when the design finished) are what the results, tables,
 # figures and replays read. Its mission.json is left out when it is the bundled mission's file, byte for
-# byte, and put back from it. Designs not finished, or finished without cost.json (by a version before
-# it: resuming the experiment writes it) stay behind; a restored experiment runs them again.
+# byte, and put back from it; the paths into MISSIONS_DIR that a design records (its mission, the manual
+# baseline's folder) are kept as MISSIONS_DIR was given, so that no machine's folders land in the
+# repository. Designs not finished, or finished without cost.json (by a version before it: resuming the
+# experiment writes it) stay behind; a restored experiment runs them again.
 #
 #   bash scripts/experiment-archive.sh save OUT ARCHIVE [MISSIONS_DIR]      (MISSIONS_DIR: default missions)
 #   bash scripts/experiment-archive.sh restore ARCHIVE OUT [MISSIONS_DIR]
@@ -24,6 +26,7 @@ save)
     [[ -f "$out/protocol.json" ]] || { echo "experiment-archive: $out: no protocol.json, not an experiment" >&2; exit 1; }
     mkdir -p "$archive"
     missionsAbs=$(cd "$missions" && pwd)
+    missionsPattern=$(printf '%s' "$missionsAbs" | sed 's/[][\\.*^$|]/\\&/g') # as a sed pattern
     cp "$out/protocol.json" "$archive/protocol.json"
     saved=0 skipped=0
     while IFS= read -r result; do
@@ -38,8 +41,11 @@ save)
         for f in "${kept[@]}"; do
             [[ -f "$folder/$f" ]] && cp "$folder/$f" "$archive/$rel/$f"
         done
-        # The mission file's path as MISSIONS_DIR was given, not this machine's absolute one.
-        sed -i "s|^  \"mission\": \"$missionsAbs/|  \"mission\": \"$missions/|" "$archive/$rel/settings.json"
+        # Paths into MISSIONS_DIR (the mission file, the manual baseline's folder and the note naming it)
+        # as MISSIONS_DIR was given, not as this machine's absolute path.
+        for f in settings.json result.json controller.json; do
+            sed -i "s|\([\"(]\)$missionsPattern/|\1$missions/|g" "$archive/$rel/$f"
+        done
         if ! cmp -s "$folder/mission.json" "$missions/$(mission_of "$folder").json"; then
             cp "$folder/mission.json" "$archive/$rel/mission.json"
         fi
@@ -72,7 +78,7 @@ restore)
     echo "experiment-archive: restored $restored finished designs from $archive into $out" >&2
     ;;
 *)
-    sed -n '5,15s/^# \{0,1\}//p' "$0" >&2
+    sed -n '5,17s/^# \{0,1\}//p' "$0" >&2
     exit 2
     ;;
 esac

@@ -143,8 +143,8 @@ bool ExperimentProtocol::run() {
     for (const ExperimentEntry& e : entries_) {
         ++index;
         if (fs::exists(fs::path(e.folder) / "result.json")) {
-            if (!fs::exists(fs::path(e.folder) /
-                            DesignCost::kFileName)) { // finished by a version that kept none
+            // A design finished by a version that kept no cost record gets one now.
+            if (!fs::exists(fs::path(e.folder) / DesignCost::kFileName)) {
                 DesignCost::record(e.folder);
             }
             continue;

@@ -6,6 +6,7 @@
 #include "sim/Recording.h"
 
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -36,10 +37,11 @@ struct Run {
     QString err;
 };
 
-Run runProgram(const QString& program, const QStringList& arguments) {
+Run runProgram(const QString& program, const QStringList& arguments, const QString& workingDirectory = {}) {
     QProcess p;
     p.setProgram(program);
     p.setArguments(arguments);
+    p.setWorkingDirectory(workingDirectory);
     p.start();
     Run r;
     if (!p.waitForStarted(10000) || !p.waitForFinished(60000)) {
@@ -592,6 +594,10 @@ QString readAll(const QString& path) {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
 }
+
+QJsonObject jsonObject(const QString& path) {
+    return QJsonDocument::fromJson(readAll(path).toUtf8()).object();
+}
 } // namespace
 
 void TestCli::tuneScenario() {
@@ -1026,10 +1032,7 @@ void TestCli::warmStartIsWrittenAndKept() {
     const QString out = dir.filePath(QStringLiteral("run"));
     const Run a = runDtf(tinyDesign(mission, QStringLiteral("mo"), out) << QStringLiteral("--warm-start"));
     QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
-    const auto object = [](const QString& file) {
-        return QJsonDocument::fromJson(readAll(file).toUtf8()).object();
-    };
-    QVERIFY(object(out + QStringLiteral("/settings.json")).value(QStringLiteral("warmStart")).toBool());
+    QVERIFY(jsonObject(out + QStringLiteral("/settings.json")).value(QStringLiteral("warmStart")).toBool());
     const Run b =
         runDtf({QStringLiteral("design"), QStringLiteral("--resume"), out, QStringLiteral("--warm-start")});
     QCOMPARE(b.exitCode, 2);
@@ -1053,13 +1056,14 @@ void TestCli::warmStartIsWrittenAndKept() {
                           QStringLiteral("--warm-start"), QStringLiteral("--quiet")});
     QVERIFY2(d.exitCode == 0, qPrintable(describe(d)));
     const auto settings = [&](const char* method) {
-        return object(experiment +
-                      QStringLiteral("/runs/DE/%1/design-1/settings.json").arg(QLatin1String(method)));
+        return jsonObject(experiment +
+                          QStringLiteral("/runs/DE/%1/design-1/settings.json").arg(QLatin1String(method)));
     };
     QVERIFY(settings("mo").value(QStringLiteral("warmStart")).toBool());
     QVERIFY(!settings("manual").contains(QStringLiteral("warmStart")));
-    QVERIFY(
-        object(experiment + QStringLiteral("/protocol.json")).value(QStringLiteral("warmStart")).toBool());
+    QVERIFY(jsonObject(experiment + QStringLiteral("/protocol.json"))
+                .value(QStringLiteral("warmStart"))
+                .toBool());
 }
 
 void TestCli::experimentSmokeOnOneMission() {
@@ -1137,19 +1141,35 @@ void TestCli::experimentSmokeOnOneMission() {
                  report.out.contains(QStringLiteral("# 3 of 3 designs done")),
              qPrintable(report.out + "\n---\n" + a.out));
     // Its finished designs kept without their race logs (scripts/experiment-archive.sh) and put back into
-    // a new folder are the same experiment: nothing left to run, the same results and tables.
+    // a new folder are the same experiment: nothing left to run, the same results and tables. The missions
+    // folder is given as a path relative to the working folder, as the repository's scripts give it.
     const QString script = QStringLiteral(DTF_TESTS_DIR "/../scripts/experiment-archive.sh");
     const QString archive = dir.filePath(QStringLiteral("archive"));
     const QString restored = dir.filePath(QStringLiteral("restored"));
-    const QString missions = dir.filePath(QStringLiteral("missions"));
-    const Run save =
-        runProgram(QStringLiteral("bash"), {script, QStringLiteral("save"), out, archive, missions});
+    const QString missions = QStringLiteral("missions");
+    const Run save = runProgram(QStringLiteral("bash"),
+                                {script, QStringLiteral("save"), out, archive, missions}, dir.path());
     QVERIFY2(save.exitCode == 0 && save.err.contains(QStringLiteral("kept 3 finished designs")),
              qPrintable(describe(save)));
     QVERIFY(!QFileInfo::exists(archive + QStringLiteral("/runs/DE/mo/design-1/races")));
     QVERIFY(QFileInfo::exists(archive + QStringLiteral("/runs/DE/mo/design-1/cost.json")));
-    const Run back =
-        runProgram(QStringLiteral("bash"), {script, QStringLiteral("restore"), archive, restored, missions});
+    // No file kept names this machine's folders: the mission and the manual baseline's folder are named
+    // as the missions folder was given.
+    QDirIterator kept(archive, QDir::Files, QDirIterator::Subdirectories);
+    while (kept.hasNext()) {
+        const QString file = kept.next();
+        QVERIFY2(!readAll(file).contains(dir.path()), qPrintable(file));
+    }
+    QCOMPARE(jsonObject(archive + QStringLiteral("/runs/DE/manual/design-1/settings.json"))
+                 .value(QStringLiteral("baselineFolder"))
+                 .toString(),
+             QStringLiteral("missions/baseline"));
+    QCOMPARE(jsonObject(archive + QStringLiteral("/runs/DE/mo/design-1/settings.json"))
+                 .value(QStringLiteral("mission"))
+                 .toString(),
+             QStringLiteral("missions/DE.json"));
+    const Run back = runProgram(QStringLiteral("bash"),
+                                {script, QStringLiteral("restore"), archive, restored, missions}, dir.path());
     QVERIFY2(back.exitCode == 0 && back.err.contains(QStringLiteral("restored 3 finished designs")),
              qPrintable(describe(back)));
     QStringList again = args;
