@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     const std::string method = argv[1];
     const auto a = designsOf(method, argv[2]), b = designsOf(method, argv[3]);
     std::printf("%s: A = %s, B = %s; designs paired by mission and seed; p: paired Wilcoxon signed-rank, "
-                "two-sided (with 5 pairs it cannot go below 0.0625)\n",
+                "two-sided (of n pairs it cannot go below 2/2^n: 0.0625 with 5, 0.0313 with 6)\n",
                 method.c_str(), argv[2], argv[3]);
     std::printf("%-8s %5s %10s %10s %8s\n", "mission", "pairs", "median A", "median B", "p");
     std::vector<double> allA, allB;

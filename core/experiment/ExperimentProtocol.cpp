@@ -333,9 +333,11 @@ std::string ExperimentProtocol::medianTable(const nlohmann::json& results) {
             }
         }
     }
-    std::string s = "median L2 on fresh seeds (designs); lowest: the method of lowest median, and the paired "
-                    "Wilcoxon signed-rank test against the runner-up over the designs of the same seed "
-                    "(significant: p < 0.05; with 5 pairs p cannot go below 0.0625)\nmission";
+    std::string s =
+        "median L2 on fresh seeds (designs); lowest: the method of lowest median, and the paired "
+        "Wilcoxon signed-rank test against the runner-up over the designs of the same seed "
+        "(significant: p < 0.05; the exact p of n pairs cannot go below 2/2^n: 0.0625 with 5, 0.0313 "
+        "with 6)\nmission";
     char t[160];
     for (DesignMethod m : present) {
         std::snprintf(t, sizeof t, " %16s", std::string(methodLabel(m)).c_str());
