@@ -834,8 +834,7 @@ void TestCli::tuneDropsForbiddenInitialConfigurations() {
 namespace {
 /// Mission DE at a tenth of its length (6 s + 6 s, the walls switching at 6 s), written to `path`.
 void writeShortDE(const QString& path) {
-    QJsonObject m =
-        QJsonDocument::fromJson(readAll(QStringLiteral(DTF_MISSIONS_DIR "/DE.json")).toUtf8()).object();
+    QJsonObject m = jsonObject(QStringLiteral(DTF_MISSIONS_DIR "/DE.json"));
     m[QStringLiteral("duration")] = 12.0;
     QJsonArray subs = m[QStringLiteral("subMissions")].toArray();
     for (int k = 0; k < 2; ++k) {
