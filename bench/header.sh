@@ -17,10 +17,11 @@ bench_header() {
 
 # Runs a command (a shell function, usually) with its output on the terminal and in FILE. The caller runs
 # under `set -euo pipefail`, so a command that fails ends the script before FILE is replaced: a failed or
-# killed run leaves the committed result as it was (its partial output stays in FILE.tmp).
+# killed run leaves the committed result as it was (its partial output stays in FILE.tmp). The local's name is
+# one no caller uses: bash scopes dynamically, so a local `out` here hid the caller's `out` from the function.
 bench_run() {
-    local out=$1
+    local bench_run_file=$1
     shift
-    "$@" | tee "$out.tmp"
-    mv "$out.tmp" "$out"
+    "$@" | tee "$bench_run_file.tmp"
+    mv "$bench_run_file.tmp" "$bench_run_file"
 }

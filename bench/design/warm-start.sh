@@ -15,20 +15,20 @@ cd "$(dirname "$0")/../.."
 source bench/header.sh
 cold=${1:-build/twelve-missions}
 missions=${2:-EA,BA,CD,AB}
-out=${WARM:-build/warm-start}
+warm=${WARM:-build/warm-start}
 archive=bench/results/warm-start
 if [[ "${1:-}" == "--checkpoint" ]]; then
-    exec bash scripts/experiment-archive.sh save "$out" "$archive"
+    exec bash scripts/experiment-archive.sh save "$warm" "$archive"
 fi
 if [[ -f "$archive/protocol.json" ]]; then
-    bash scripts/experiment-archive.sh restore "$archive" "$out"
+    bash scripts/experiment-archive.sh restore "$archive" "$warm"
 fi
 bash scripts/setup.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf dtf_bench_paired >/dev/null
 nice -n 10 build/release/app/dtf experiment --protocol quick --designs 6 --methods 2so-seq --missions "$missions" \
-    --warm-start --out "$out" --quiet >/dev/null
+    --warm-start --out "$warm" --quiet >/dev/null
 compare() {
     bench_header "bash bench/design/warm-start.sh $cold $missions" "(A: cold, B: warm start)"
-    build/release/bench/dtf_bench_paired 2so-seq "$cold" "$out"
+    build/release/bench/dtf_bench_paired 2so-seq "$cold" "$warm"
 }
 bench_run bench/results/warm-start.txt compare
