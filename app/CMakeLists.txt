@@ -41,5 +41,6 @@ dtf_configure_target(dtf-studio-screenshots)
 # `dtf figures` runs dtf-figures from dtf's own folder: the figures need Qt (offscreen), dtf does not.
 add_executable(dtf-figures dtf_figures_main.cpp)
 target_link_libraries(dtf-figures PRIVATE dtf_ui CLI11::CLI11)
+target_compile_definitions(dtf-figures PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf-figures)
 add_dependencies(dtf dtf-figures)

@@ -29,24 +29,21 @@ struct DesignOptions {
 };
 
 /// "DTF-MO on AB, seed 1: L2 0.834 (d1 0.512, d2 0.658) on 10 fresh runs, best of iteration 3; ..."
-std::string summary(const nlohmann::json& r, const std::string& folder, double seconds) {
-    std::string s = r.value("methodLabel", "?") + " on " + r.value("mission", "?") + ", seed " +
-                    std::to_string(r.value("seed", 0ULL)) + ": ";
+std::string summary(const core::DesignResult& r, const std::string& folder, double seconds) {
+    std::string s = std::string(core::methodLabel(r.method)) + " on " + r.mission + ", seed " +
+                    std::to_string(r.seed) + ": ";
     char text[256];
-    const nlohmann::json& score = r["score"];
-    std::snprintf(text, sizeof text, "L2 %.4f (", score.value("l2", 0.0));
+    std::snprintf(text, sizeof text, "L2 %.4f (", r.score.l2);
     s += text;
-    for (std::size_t k = 0; k < score["distances"].size(); ++k) {
-        std::snprintf(text, sizeof text, "%sd%zu %.4f", k ? ", " : "", k + 1,
-                      score["distances"][k].get<double>());
+    for (std::size_t k = 0; k < r.score.distances.size(); ++k) {
+        std::snprintf(text, sizeof text, "%sd%zu %.4f", k ? ", " : "", k + 1, r.score.distances[k]);
         s += text;
     }
-    s += ") on " + std::to_string(score.value("runs", 0)) + " fresh runs";
-    for (const nlohmann::json& b : r["best"]) {
-        s += ", loop " + std::to_string(b.value("loop", 0)) + " best at iteration " +
-             std::to_string(b.value("iteration", 0));
+    s += ") on " + std::to_string(r.score.runs) + " fresh runs";
+    for (const core::KeptIteration& b : r.best) {
+        s += ", loop " + std::to_string(b.loop) + " best at iteration " + std::to_string(b.iteration);
     }
-    s += "; " + std::to_string(r.value("experiments", 0LL)) + " experiments";
+    s += "; " + std::to_string(r.experiments) + " experiments";
     if (seconds > 0) {
         s += " in " + base::formatDuration(seconds);
     }
@@ -110,7 +107,7 @@ int design(const DesignOptions& o) {
     StopOnSignal stop(Cluster::current());
     run->setStopToken(stop.token());
     const auto start = std::chrono::steady_clock::now();
-    nlohmann::json result;
+    std::optional<DesignResult> result;
     try {
         result = run->run();
     } catch (const core::ControllerFileError& e) {
@@ -128,13 +125,13 @@ int design(const DesignOptions& o) {
         return 1;
     }
     progress.done();
-    if (result.is_null()) {
+    if (!result) {
         std::cerr << "dtf design: stopped; what is done is in " << folder << ": dtf design --resume "
                   << folder << " continues it\n";
         return 130;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << summary(result, folder, seconds) << "\n";
+    std::cout << summary(*result, folder, seconds) << "\n";
     return 0;
 }
 } // namespace

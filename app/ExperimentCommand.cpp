@@ -4,7 +4,9 @@
 
 #include "app/Cluster.h"
 #include "app/TerminalProgress.h"
+#include "core/experiment/ExperimentArchive.h"
 #include "core/experiment/ExperimentProtocol.h"
+#include "core/experiment/ExperimentReport.h"
 #include "core/mission/MissionFile.h"
 
 #include <chrono>
@@ -26,6 +28,8 @@ struct ExperimentOptions {
     bool warmStart = false;
     bool quiet = false;
     bool report = false;
+    std::string archive;
+    std::string restore;
 };
 
 /// The bundled missions: missions/ in the working folder (a checkout), else the source tree's.
@@ -36,8 +40,48 @@ std::string defaultMissionsDir() {
     return DTF_BUNDLED_MISSIONS;
 }
 
+/// The tables of what is finished, and the warnings of reading it.
+void printTables(const core::ResultsTable& results) {
+    for (const std::string& w : results.warnings()) {
+        std::cerr << "dtf experiment: warning: " << w << "\n";
+    }
+    const core::ExperimentReport report(results);
+    std::cout << report.medianTable() << "\n" << report.costTable();
+}
+
+/// --archive and --restore: the experiment's finished designs kept in a folder, or put back from it.
+int archiveOrRestore(const ExperimentOptions& o) {
+    try {
+        if (!o.archive.empty()) {
+            const int n = core::ExperimentArchive::save(o.out, o.archive, o.missionsDir);
+            std::cerr << "dtf experiment: kept " << n << " more finished designs of " << o.out << " in "
+                      << o.archive << "\n";
+        } else {
+            const std::string missions = o.missionsDir.empty() ? defaultMissionsDir() : o.missionsDir;
+            const int n = core::ExperimentArchive::restore(o.restore, o.out, missions);
+            std::cerr << "dtf experiment: restored " << n << " finished designs from " << o.restore
+                      << " into " << o.out << "\n";
+        }
+        return 0;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "dtf experiment: " << e.what() << "\n";
+        return 2;
+    } catch (const std::runtime_error& e) {
+        std::cerr << "dtf experiment: " << e.what() << "\n";
+        return 1;
+    }
+}
+
 int experiment(const ExperimentOptions& o) {
     using namespace core;
+    if (!o.archive.empty() || !o.restore.empty()) {
+        return archiveOrRestore(o);
+    }
+    if (o.protocol.empty()) {
+        std::cerr << "dtf experiment: --protocol is required (paper, quick or smoke), except with --archive "
+                     "or --restore\n";
+        return 2;
+    }
     std::optional<ProtocolPreset> preset = ProtocolPreset::named(o.protocol);
     if (!preset) {
         std::cerr << "dtf experiment: --protocol: unknown protocol \"" << o.protocol
@@ -71,11 +115,10 @@ int experiment(const ExperimentOptions& o) {
         std::cerr << "dtf experiment: " << e.what() << "\n";
         return 2;
     }
-    if (o.report) { // what is finished so far; a run still working on the folder goes on undisturbed
-        const nlohmann::json results = ExperimentProtocol::collect(o.out);
-        std::cout << ExperimentProtocol::medianTable(results) << "\n"
-                  << ExperimentProtocol::costTable(results, o.out);
-        std::cout << "# " << results["designs"].size() << " of " << protocol->entries().size()
+    if (o.report) { // what is finished so far, writing nothing; a run working on the folder goes on
+        const ResultsTable results = ExperimentProtocol::results(o.out, missionsDir);
+        printTables(results);
+        std::cout << "# " << results.designs().size() << " of " << protocol->entries().size()
                   << " designs done\n";
         return 0;
     }
@@ -114,18 +157,20 @@ int experiment(const ExperimentOptions& o) {
     } catch (const core::RunFolderError& e) {
         std::cerr << "dtf experiment: " << e.what() << "\n";
         return 2;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "dtf experiment: " << e.what() << "\n";
+        return 2;
     } catch (const std::runtime_error& e) {
         std::cerr << "dtf experiment: " << e.what() << "; the same command continues it\n";
         return 1;
     }
     line.reset();
-    const nlohmann::json results = ExperimentProtocol::collect(o.out);
-    std::cout << ExperimentProtocol::medianTable(results) << "\n"
-              << ExperimentProtocol::costTable(results, o.out);
+    const ResultsTable results = ExperimentProtocol::results(o.out, missionsDir);
+    printTables(results);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "# " << results["designs"].size() << " of " << protocol->entries().size()
-              << " designs done (" << base::formatDuration(seconds) << " this run); results in " << o.out
-              << "/results.json and " << o.out << "/results.csv\n";
+    std::cout << "# " << results.designs().size() << " of " << protocol->entries().size() << " designs done ("
+              << base::formatDuration(seconds) << " this run); results in " << o.out << "/results.json and "
+              << o.out << "/results.csv\n";
     if (!complete) {
         std::cerr << "dtf experiment: stopped; the same command continues it\n";
         return 130;
@@ -141,8 +186,7 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
                       "folder; rerun the same command to continue after a kill");
     cmd->add_option("--protocol", o->protocol,
                     "paper (12 missions x 10 designs, 15 iterations of 100,000 experiments), quick (a few "
-                    "hours on 2 cores) or smoke (a few minutes)")
-        ->required();
+                    "hours on 2 cores) or smoke (a few minutes); not needed with --archive or --restore");
     cmd->add_option("--missions", o->missions, "Missions to run, e.g. AB,CD,DE (default: all twelve)")
         ->delimiter(',');
     cmd->add_option("--designs", o->designs, "Designs per mission and method (default: the protocol's)")
@@ -159,6 +203,14 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
                   "Every racing method's designs warm-started (dtf design --warm-start)");
     cmd->add_flag("--report", o->report,
                   "Print the median table of the designs finished so far and exit, running nothing");
+    auto* archive =
+        cmd->add_option("--archive", o->archive,
+                        "Keep the finished designs of --out in this folder, without their race logs "
+                        "(small enough to commit), and exit");
+    cmd->add_option("--restore", o->restore,
+                    "Put the designs kept in this folder (--archive) back into --out, and exit; the same "
+                    "command then continues the experiment")
+        ->excludes(archive);
     cmd->add_flag("--quiet", o->quiet, "No progress on standard error");
     return [o]() -> int { return experiment(*o); };
 }

@@ -3,6 +3,7 @@
 #include "app/MissionCommand.h"
 
 #include "app/ControllerChoice.h"
+#include "core/design/RunFolder.h"
 #include "core/evaluation/Evaluation.h"
 #include "core/features/FeatureMap.h"
 #include "core/mission/MissionFile.h"
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace dtf::app {
 
@@ -89,35 +91,70 @@ int features(const MissionOptions& o) {
 
 struct EvaluateOptions {
     std::string mission;
+    std::string run;
     ControllerChoice controller;
     core::EvaluationSettings settings;
+    bool seedGiven = false;
+    bool runsGiven = false;
     bool json = false;
 };
 
-int evaluate(const EvaluateOptions& o) {
+int evaluate(EvaluateOptions o) {
     core::Mission m;
-    try {
-        m = core::MissionFile::load(o.mission);
-    } catch (const core::MissionFileError& e) {
-        std::cerr << "dtf evaluate: --mission " << e.what() << "\n";
-        return 2;
-    }
     sim::ControllerFactory factory;
-    try {
-        factory = o.controller.factory(&m, o.mission);
-    } catch (const std::invalid_argument& e) {
-        std::cerr << "dtf evaluate: " << e.what() << "\n";
-        return 2;
+    std::string described = o.controller.describe();
+    std::optional<core::DesignResult> recorded;
+    if (!o.run.empty()) {
+        // A run folder: its controller on its own mission, by default on the seeds its score ran.
+        try {
+            const core::RunFolder folder(o.run);
+            m = folder.mission();
+            recorded = folder.result();
+        } catch (const core::RunFolderError& e) {
+            std::cerr << "dtf evaluate: --run " << e.what() << "\n";
+            return 2;
+        } catch (const core::DesignSettingsError& e) {
+            std::cerr << "dtf evaluate: --run " << e.what() << "\n";
+            return 2;
+        }
+        factory = recorded->controller.factory();
+        described = "the controller of run " + o.run;
+        o.mission = o.run + "/mission.json";
+        if (!o.seedGiven) {
+            o.settings.seed = recorded->score.seed;
+        }
+        if (!o.runsGiven) {
+            o.settings.runs = recorded->score.runs;
+        }
+    } else {
+        try {
+            m = core::MissionFile::load(o.mission);
+        } catch (const core::MissionFileError& e) {
+            std::cerr << "dtf evaluate: --mission " << e.what() << "\n";
+            return 2;
+        }
+        try {
+            factory = o.controller.factory(&m, o.mission);
+        } catch (const std::invalid_argument& e) {
+            std::cerr << "dtf evaluate: " << e.what() << "\n";
+            return 2;
+        }
     }
     const core::Evaluation e = core::evaluate(m, factory, o.settings);
+    // The design's own score runs: the result must be the recorded one.
+    const bool sameRuns = recorded && e.seeds == recorded->score.seeds;
     if (o.json) {
         nlohmann::json j;
         j["mission"] = o.mission;
-        j["controller"] = o.controller.describe();
+        j["controller"] = described;
         j["runs"] = o.settings.runs;
         j["seed"] = o.settings.seed;
         j["seeds"] = e.seeds;
         j["L2"] = e.l2;
+        if (recorded) {
+            j["run"] = o.run;
+            j["recorded"] = {{"L2", recorded->score.l2}, {"seeds", recorded->score.seeds}};
+        }
         for (std::size_t s = 0; s < e.subMissions.size(); ++s) {
             nlohmann::json sub;
             sub["label"] = e.subMissions[s].label;
@@ -135,13 +172,25 @@ int evaluate(const EvaluateOptions& o) {
         std::cout << j.dump(1) << "\n";
         return 0;
     }
-    std::cout << "mission " << (m.name.empty() ? o.mission : m.name) << ", " << o.controller.describe()
-              << ", " << o.settings.runs << " runs from seed " << o.settings.seed << " on " << e.threads
-              << " thread" << (e.threads == 1 ? "" : "s") << "\n";
+    std::cout << "mission " << (m.name.empty() ? o.mission : m.name) << ", " << described << ", "
+              << o.settings.runs << " runs from seed " << o.settings.seed
+              << (sameRuns ? " (the seeds of the design's score)" : "") << " on " << e.threads << " thread"
+              << (e.threads == 1 ? "" : "s") << "\n";
+    std::cout << "seeds:";
+    for (const std::uint64_t seed : e.seeds) {
+        std::cout << " " << seed;
+    }
+    std::cout << "\n";
     for (std::size_t s = 0; s < e.subMissions.size(); ++s) {
         std::printf("d%zu (%s) = %.6f\n", s + 1, e.subMissions[s].label.c_str(), e.subMissions[s].distance);
     }
     std::printf("L2     = %.6f\n", e.l2);
+    if (recorded) {
+        std::printf(
+            "recorded L2 %.6f on %s\n", recorded->score.l2,
+            sameRuns ? (e.l2 == recorded->score.l2 ? "the same seeds: the same" : "the same seeds: DIFFERENT")
+                     : "its own seeds");
+    }
     return 0;
 }
 } // namespace
@@ -166,25 +215,37 @@ std::function<int()> addEvaluateCommand(CLI::App& dtf) {
     CLI::App* cmd =
         dtf.add_subcommand("evaluate", "Score a controller on a mission: d per sub-mission and L2 "
                                        "(distance of the mean features of N runs to the demonstrations)");
-    cmd->add_option("--mission", o->mission, "Mission file, e.g. missions/AB.json")->required();
+    auto* mission = cmd->add_option("--mission", o->mission, "Mission file, e.g. missions/AB.json");
+    auto* run = cmd->add_option("--run", o->run,
+                                "A design's run folder: its controller on its own mission, by default on the "
+                                "seeds of its score (which gives the recorded L2)");
     auto* fsm = cmd->add_option("--fsm", o->controller.fsm, "An AutoMoDe FSM string (quoted, one argument)");
     auto* file = cmd->add_option("--controller", o->controller.controllerFile, "A dtf-controller file");
     auto* base = cmd->add_flag("--baseline", o->controller.baseline,
                                "The manual baseline (missions/baseline/ next to the mission file)");
-    fsm->excludes(file)->excludes(base);
-    file->excludes(base);
-    cmd->add_option("--runs", o->settings.runs, "Simulations")
+    fsm->excludes(file)->excludes(base)->excludes(run);
+    file->excludes(base)->excludes(run);
+    base->excludes(run);
+    mission->excludes(run);
+    cmd->add_option("--runs", o->settings.runs, "Simulations (with --run: as many as its score)")
         ->check(CLI::Range(1, 100000))
-        ->capture_default_str();
-    cmd->add_option("--seed", o->settings.seed, "Seed of the first run (each run gets its own)")
+        ->capture_default_str()
+        ->each([o](const std::string&) { o->runsGiven = true; });
+    cmd->add_option("--seed", o->settings.seed,
+                    "Seed of the first run (each run gets its own; with --run: its score's)")
         ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
+        ->capture_default_str()
+        ->each([o](const std::string&) { o->seedGiven = true; });
     cmd->add_option("--threads", o->settings.threads, "Threads (0: every core); results do not depend on it")
         ->check(CLI::Range(0, 1024))
         ->capture_default_str();
     cmd->add_flag("--json", o->json, "Print as JSON, with mu per sub-mission and the per-run values");
     return [o]() -> int {
-        if (!o->controller.given()) {
+        if (o->run.empty() && o->mission.empty()) {
+            std::cerr << "dtf evaluate: give --mission FILE with a controller, or --run DIR\n";
+            return 2;
+        }
+        if (o->run.empty() && !o->controller.given()) {
             std::cerr << "dtf evaluate: give the controller: --fsm, --controller or --baseline\n";
             return 2;
         }

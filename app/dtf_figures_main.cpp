@@ -11,6 +11,7 @@
 #include <QSize>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -19,11 +20,17 @@ int main(int argc, char** argv) {
         "and convergence, each with its data as CSV",
         "dtf figures"};
     std::string results, out, formats = "pdf,svg,png", size = "1200x800";
-    app.add_option("--results", results, "The experiment folder (or its results.json)")->required();
+    std::string missions = std::filesystem::exists("missions/AB.json") ? "missions" : DTF_BUNDLED_MISSIONS;
+    app.add_option("--results", results,
+                   "The experiment folder, any folder of run folders, or an experiment's results.json")
+        ->required();
     app.add_option("--out", out, "The folder to write the figures into (created when missing)")->required();
     app.add_option("--format", formats, "Comma-separated: pdf, svg, png (the CSV data always)")
         ->capture_default_str();
     app.add_option("--png-size", size, "Pixel size of the PNG figures, WIDTHxHEIGHT")->capture_default_str();
+    app.add_option("--missions-dir", missions,
+                   "The bundled missions: a design of another mission of a bundled name is labelled "
+                   "\"NAME (edited k)\" (default: the bundled missions)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -48,10 +55,13 @@ int main(int argc, char** argv) {
     }
     dtf::core::ResultsTable table;
     try {
-        table = dtf::core::ResultsTable::load(results);
+        table = dtf::core::ResultsTable::load(results, missions);
     } catch (const std::exception& e) {
         std::cerr << "dtf figures: " << e.what() << "\n";
         return 2;
+    }
+    for (const std::string& warning : table.warnings()) {
+        std::cerr << "dtf figures: warning: " << warning << "\n";
     }
     qputenv("QT_QPA_PLATFORM", "offscreen"); // no display needed, whatever the environment says
     int qtArgc = 1;

@@ -26,15 +26,20 @@ std::string readAll(int fd) {
     return text;
 }
 
-std::string describeMe() {
+/// "process 12 on host h": how a lock file begins when this process holds it.
+std::string whoAmI() {
     char host[256] = {};
     ::gethostname(host, sizeof host - 1);
+    return "process " + std::to_string(::getpid()) + " on host " + host;
+}
+
+std::string describeMe() {
     const std::time_t now = std::time(nullptr);
     std::tm utc{};
     ::gmtime_r(&now, &utc);
     char when[32];
     std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", &utc);
-    return "process " + std::to_string(::getpid()) + " on host " + host + " since " + when;
+    return whoAmI() + " since " + when;
 }
 } // namespace
 
@@ -88,6 +93,12 @@ std::string FolderLock::holder(const std::string& folder) {
     }
     ::close(fd);
     return who;
+}
+
+bool FolderLock::heldByThisProcess(const std::string& folder) {
+    const std::string who = holder(folder);
+    const std::string me = whoAmI() + " ";
+    return who.compare(0, me.size(), me) == 0;
 }
 
 } // namespace dtf::base

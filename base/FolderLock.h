@@ -34,6 +34,8 @@ public:
     /// Who holds the folder's lock ("process 123 on host x since 2026-12-17 05:00:00 UTC"), or empty when
     /// nobody does.
     static std::string holder(const std::string& folder);
+    /// Whether this process holds the folder's lock.
+    static bool heldByThisProcess(const std::string& folder);
 
 private:
     int fd_ = -1;

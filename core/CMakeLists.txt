@@ -1,8 +1,15 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # core: everything a design needs (missions, features, learning, tuning, experiments). No Qt.
 configure_file(Version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp @ONLY)
+# The commit, at every build (the script rewrites Commit.cpp only when it changes).
+add_custom_target(dtf_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/Commit.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteCommit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/Commit.cpp
+  COMMENT "" VERBATIM)
 add_library(dtf_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/Commit.cpp
   SimulationSummary.cpp
   control/ControllerFile.cpp
   control/FsmExplanation.cpp
@@ -12,20 +19,28 @@ add_library(dtf_core STATIC
   design/DesignCost.cpp
   design/DesignBudget.cpp
   design/DesignMethod.cpp
+  design/DesignResult.cpp
+  design/DesignSeeds.cpp
   design/DesignSettings.cpp
+  design/DesignTiming.cpp
+  design/IterationRecord.cpp
   design/ManualBaseline.cpp
   design/RaceDesigner.cpp
+  design/RunFolder.cpp
   evaluation/Evaluation.cpp
   evaluation/LeadInStarts.cpp
   evaluation/RecordedRun.cpp
   evaluation/SimulationPool.cpp
+  experiment/ExperimentArchive.cpp
   experiment/ExperimentProtocol.cpp
+  experiment/ExperimentReport.cpp
   experiment/ResultsTable.cpp
   features/FeatureMap.cpp
   learning/ApprenticeshipLearning.cpp
   learning/MaxMarginStep.cpp
   mission/Mission.cpp
   mission/MissionFile.cpp
+  mission/MissionIdentity.cpp
   mission/RobotPlacement.cpp
   tuning/EliteTesting.cpp
   tuning/ExperimentLog.cpp
@@ -43,6 +58,7 @@ add_library(dtf_core STATIC
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Boost 1.74 REQUIRED) # header-only Boost.Math: the distributions of the race's tests
 target_link_libraries(dtf_core PUBLIC dtf_base dtf_sim)
+add_dependencies(dtf_core dtf_commit)
 # The hand-made machines shipped with the program (ManualBaseline: missions saved elsewhere find them here).
 target_compile_definitions(dtf_core PRIVATE DTF_BUNDLED_BASELINE="${PROJECT_SOURCE_DIR}/missions/baseline")
 # libsvm has no CMake package in Debian: the library and its header, found directly.

@@ -3,6 +3,7 @@
 #include "ui/MainWindow.h"
 
 #include "core/control/ControllerFile.h"
+#include "core/design/RunFolder.h"
 #include "core/mission/MissionFile.h"
 #include "ui/controller/ControllerView.h"
 #include "ui/document/FileDialogs.h"
@@ -19,6 +20,7 @@
 #include "ui/runs/RunList.h"
 #include "ui/runs/RunPanel.h"
 
+#include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -67,6 +69,20 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
     // history and the edit toolbar are out of reach.
     connect(tabs_, &QTabWidget::currentChanged, this, [this](int) { updateEditing(); });
     runs_->runList()->setBundledMissions(missionsFolder_);
+    figures_->setBundledMissions(missionsFolder_);
+    runs_->setUnsavedEditsPrompt(
+        [this] {
+            const auto answer = ask_(
+                tr("Unsaved edits"),
+                tr("%1 has unsaved edits. Save them first, so that the run names the file it ran? Or run "
+                   "the edited version as it is (the run keeps it in its folder, and names no file)?")
+                    .arg(document_ ? document_->displayName() : QString()),
+                QMessageBox::Save | QMessageBox::Ignore | QMessageBox::Cancel);
+            return answer == QMessageBox::Save     ? RunPanel::UnsavedEdits::Save
+                   : answer == QMessageBox::Ignore ? RunPanel::UnsavedEdits::RunEdited
+                                                   : RunPanel::UnsavedEdits::Cancel;
+        },
+        [this] { return save(); });
     runs_->setRunsRoot(settings::runsFolder.get().isEmpty()
                            ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
                                  QStringLiteral("/runs")
@@ -118,7 +134,12 @@ MainWindow::~MainWindow() {
 void MainWindow::setPrompts(Ask ask, Tell tell) {
     ask_ = ask ? std::move(ask)
                : Ask([this](const QString& title, const QString& text, QMessageBox::StandardButtons b) {
-                     return QMessageBox::question(this, title, text, b);
+                     QMessageBox box(QMessageBox::Question, title, text, b, this);
+                     // The one question with Ignore is whether to run a mission's unsaved edits.
+                     if (QAbstractButton* ignore = box.button(QMessageBox::Ignore)) {
+                         ignore->setText(tr("Run the edited version"));
+                     }
+                     return static_cast<QMessageBox::StandardButton>(box.exec());
                  });
     tell_ = tell ? std::move(tell) : Tell([this](const QString& title, const QString& text) {
         QMessageBox::warning(this, title, text);
@@ -287,10 +308,10 @@ void MainWindow::updateEditing() {
 
 bool MainWindow::openRunResult(const QString& folder, std::uint64_t seed) {
     try {
-        const core::Mission mission =
-            core::MissionFile::load((folder + QStringLiteral("/mission.json")).toStdString());
-        const core::ControllerDescription controller =
-            core::ControllerDescription::load((folder + QStringLiteral("/controller.json")).toStdString());
+        // The run folder holds its mission and its controller: it opens wherever it is.
+        const core::RunFolder run(folder.toStdString());
+        const core::Mission mission = run.mission();
+        const core::ControllerDescription controller = run.result().controller;
         const QString label =
             QStringLiteral("%1 (%2)").arg(QFileInfo(folder).fileName(), QString::fromStdString(mission.name));
         replay_->setRun(mission, controller, label);

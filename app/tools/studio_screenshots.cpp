@@ -9,6 +9,7 @@
 #include "core/control/ControllerFile.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/DesignMethod.h"
+#include "core/design/RunFolder.h"
 #include "core/mission/MissionFile.h"
 #include "ui/MainWindow.h"
 #include "ui/controller/ControllerView.h"
@@ -65,8 +66,8 @@ bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experi
             const QDir dir(experiment + QStringLiteral("/runs/%1/%2").arg(mission, method));
             for (const QString& d : dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
                 try {
-                    const auto r = dtf::core::DemonstrationDesign::readResult(dir.filePath(d).toStdString());
-                    designs.emplace_back(r["score"]["l2"].get<double>(), dir.filePath(d));
+                    const auto r = dtf::core::RunFolder(dir.filePath(d).toStdString()).result();
+                    designs.emplace_back(r.score.l2, dir.filePath(d));
                 } catch (const std::exception&) { // not finished
                 }
             }

@@ -13,13 +13,11 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
 using namespace dtf::core;
-namespace fs = std::filesystem;
 
 using dtf::base::median;
 
@@ -33,12 +31,10 @@ struct Design {
 std::map<std::string, std::map<long long, Design>> designsOf(const std::string& method,
                                                              const std::string& out) {
     std::map<std::string, std::map<long long, Design>> all;
-    const nlohmann::json results = ExperimentProtocol::collect(out); // kept: the loop runs over a part of it
-    for (const nlohmann::json& d : results["designs"]) {
-        if (d["method"] == method) {
-            all[d["mission"]][d["design"].get<long long>()] = {
-                d["score"]["l2"].get<double>(),
-                DesignCost::of((fs::path(out) / d["folder"].get<std::string>()).string())};
+    const ResultsTable table = ExperimentProtocol::results(out);
+    for (const DesignRecord& d : table.designs()) {
+        if (methodKey(d.method) == method && d.cost) {
+            all[d.mission][d.design] = {d.l2, *d.cost};
         }
     }
     return all;

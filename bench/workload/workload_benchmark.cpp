@@ -16,7 +16,9 @@
 #include "bench/workload/DesignWorkload.h"
 #include "bench/workload/WorkloadRun.h"
 #include "core/control/FsmString.h"
+#include "core/design/RunFolder.h"
 #include "core/mission/MissionFile.h"
+#include "core/tuning/ExperimentLog.h"
 #include "sim/control/StateMachineController.h"
 
 #include <algorithm>
@@ -40,23 +42,16 @@ double mean(const std::vector<double>& v) {
     return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
-nlohmann::json readJsonFile(const fs::path& p) {
-    std::ifstream in(p);
-    if (!in) {
-        throw std::runtime_error(p.string() + ": cannot be read");
-    }
-    return nlohmann::json::parse(in);
-}
-
 /// The race experiments of one design folder, in race order: loop, iteration, log line.
 std::vector<bench::WorkloadExperiment> designExperiments(const fs::path& folder) {
-    const nlohmann::json settings = readJsonFile(folder / "settings.json");
-    const std::string method = settings.at("method").get<std::string>();
+    const core::RunFolder run(folder.string());
+    const core::DesignSettings settings = run.settings();
+    const std::string method(core::methodKey(settings.method));
     if (method != "mo" && method != "2so") {
         throw std::runtime_error(folder.string() + ": method " + method +
                                  ": only mo and 2so designs (one simulation per experiment) are sampled");
     }
-    const core::Mission mission = core::MissionFile::load((folder / "mission.json").string());
+    const core::Mission mission = run.mission();
     if (mission.start.isFixed() || mission.start.region()) {
         throw std::runtime_error(folder.string() + ": the workload assumes the default uniform start");
     }
@@ -66,29 +61,18 @@ std::vector<bench::WorkloadExperiment> designExperiments(const fs::path& folder)
     for (int loop = 1; loop <= loops; ++loop) {
         const core::Mission m = method == "2so" ? mission.alone(static_cast<std::size_t>(loop - 1)) : mission;
         for (int iteration = 1;; ++iteration) {
-            const fs::path log =
-                folder / "races" /
-                ("loop-" + std::to_string(loop) + "-iteration-" + std::to_string(iteration) + ".jsonl");
+            const std::string log = run.raceLog(loop, iteration);
             if (!fs::exists(log)) {
                 break;
             }
-            std::ifstream in(log);
-            std::map<int, std::string> switches;
-            for (std::string line; std::getline(in, line);) {
-                if (line.empty()) {
-                    continue;
-                }
-                const nlohmann::json j = nlohmann::json::parse(line);
-                const int c = j.at("configuration").get<int>();
-                if (j.contains("switches")) {
-                    switches[c] = j.at("switches").get<std::string>();
-                }
+            const std::map<int, std::string> switches = core::ExperimentLog::readSwitches(log);
+            for (const core::Experiment& e : core::ExperimentLog::read(log)) {
                 bench::WorkloadExperiment x;
                 x.design = name;
                 x.loop = loop;
                 x.iteration = iteration;
-                x.fsm = core::formatFsmString(core::parseFsmString(switches.at(c)));
-                x.seed = j.at("seed").get<std::uint64_t>();
+                x.fsm = core::formatFsmString(core::parseFsmString(switches.at(e.configuration)));
+                x.seed = e.seed;
                 x.steps = m.steps();
                 x.walls = m.walls;
                 out.push_back(std::move(x));
@@ -133,9 +117,9 @@ int extract(const std::string& outPath, int perDesign, const std::vector<std::st
         for (std::size_t i = 0; i < k; ++i) {
             sample.push_back(all[(2 * i + 1) * n / (2 * k)]);
         }
-        const nlohmann::json settings = readJsonFile(fs::path(f) / "settings.json");
-        description += " " + all.front().design + " (seed " + std::to_string(settings.value("seed", 0)) +
-                       ", " + std::to_string(n) + " experiments)";
+        description += " " + all.front().design + " (seed " +
+                       std::to_string(core::RunFolder(f).settings().seed) + ", " + std::to_string(n) +
+                       " experiments)";
     }
     base::AtomicFile::writeAll(outPath, bench::workloadJson(sample, description).dump(1) + "\n");
     std::printf("wrote %zu experiments to %s\n", sample.size(), outPath.c_str());

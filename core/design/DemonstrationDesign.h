@@ -2,27 +2,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "core/control/ControllerFile.h"
+#include "core/design/DesignCost.h"
+#include "core/design/DesignResult.h"
 #include "core/design/DesignSettings.h"
+#include "core/design/DesignTiming.h"
+#include "core/design/RunFolder.h"
 #include "core/evaluation/SimulationPool.h"
 #include "core/learning/ApprenticeshipLearning.h"
 #include "core/tuning/IteratedRace.h"
 
-#include <nlohmann/json.hpp>
-
 #include <functional>
-#include <memory>
-#include <stdexcept>
+#include <optional>
+#include <set>
 #include <stop_token>
 #include <string>
 
 namespace dtf::core {
-
-/// A run folder that cannot be used: holds another run, holds no run, cannot be written.
-class RunFolderError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 /// Where a design stands, for a progress line or bar.
 struct DesignProgress {
@@ -37,17 +32,9 @@ struct DesignProgress {
     double estimatedSecondsLeft = 0.0;
 };
 
-/// One design from demonstrations in its run folder (docs/model.md, "Apprenticeship learning", "Design
-/// methods"):
-///
-///     settings.json      what decides the result (mission, method, budgets, seed) and the program version
-///     mission.json       the mission as it was when the run began
-///     iterations.jsonl   one line per apprenticeship iteration: loop, iteration, w, t, mu, d, L2, controller
-///     races/             each race's experiment log and checkpoint (written after every race step)
-///     controller.json    the final controller (dtf-controller)
-///     result.json        the final result: the best iteration(s) and the score on fresh seeds
-///     failure.json       why the last attempt failed (gone once an attempt starts again)
-///     .lock              held by the process working on the run (base::FolderLock)
+/// One design from demonstrations in its run folder (RunFolder; docs/model.md, "Apprenticeship learning",
+/// "Design methods"): the apprenticeship loop(s) of its method, each iteration's race logged in the folder,
+/// the learning record, and at the end the controller, its score on fresh seeds and what it cost.
 ///
 /// A killed run resumes from its folder to the same result file as an uninterrupted one: finished races
 /// replay from their logs, the interrupted one continues from its checkpoint, and everything else is
@@ -60,11 +47,11 @@ public:
     /// Opens the run in `folder` to continue it.
     static DemonstrationDesign open(const std::string& folder);
 
-    const std::string& folder() const { return folder_; }
+    const std::string& folder() const { return folder_.path(); }
+    const RunFolder& runFolder() const { return folder_; }
     const DesignSettings& settings() const { return settings_; }
     const Mission& mission() const { return mission_; }
-    /// Whether result.json exists: the run is complete.
-    bool finished() const;
+    bool finished() const { return folder_.finished(); }
 
     void setThreads(int threads) { threads_ = threads; }
     /// Where the simulations run (default: threads of this process, setThreads of them). Not owned.
@@ -74,27 +61,23 @@ public:
     void onIteration(std::function<void(int, const LearningIteration&)> f) { iteration_ = std::move(f); }
     void setStopToken(std::stop_token t) { stop_ = std::move(t); }
 
-    /// Runs (or continues) the design; returns the content of result.json, or a null json when stopped
-    /// by the stop token (the folder then resumes). Returns at once with the result of a finished run.
-    nlohmann::json run();
-
-    static nlohmann::json readResult(const std::string& folder);
-    /// Why the run in `folder` failed (failure.json, written when run() ends in an error), or empty when it
-    /// did not, or has finished since.
-    static std::string failure(const std::string& folder);
-    static std::vector<nlohmann::json> readIterations(const std::string& folder);
+    /// Runs (or continues) the design; returns its result, or nothing when stopped by the stop token (the
+    /// folder then resumes). Returns at once with the result of a finished run.
+    std::optional<DesignResult> run();
 
 private:
-    DemonstrationDesign(std::string folder, DesignSettings settings, Mission mission);
-    std::string path(const std::string& name) const;
-    nlohmann::json runLocked();
+    DemonstrationDesign(RunFolder folder, DesignSettings settings, Mission mission);
+    std::optional<DesignResult> runLocked();
     /// The mission loop `loop` designs on: the whole mission, or DTF-2SO's sub-mission alone.
     Mission loopMission(int loop) const;
     std::vector<LearningIteration> runLoop(int loop, int loops);
     void record(int loop, const LearningIteration& it);
-    nlohmann::json finish(const ControllerDescription& controller, const nlohmann::json& best);
+    DesignResult finish(const ControllerDescription& controller, const std::vector<KeptIteration>& best);
+    /// This sitting's time added to the earlier sittings'.
+    DesignTiming timingNow() const;
+    void saveTiming(bool durable);
 
-    std::string folder_;
+    RunFolder folder_;
     DesignSettings settings_;
     Mission mission_;
     int threads_ = 0;
@@ -104,15 +87,17 @@ private:
     std::function<void(const DesignProgress&)> progress_;
     std::function<void(int, const LearningIteration&)> iteration_;
     std::stop_token stop_;
-    // The iteration lines, and how many of them the file already held when the run began.
+    // The learning record's lines, and how many of them the file already held when the run began.
     std::vector<std::string> lines_;
     std::size_t persisted_ = 0;
-    std::size_t persistedAtOpen_ = 0;
+    DesignTiming before_; ///< the sittings before this one
+    DesignCost cost_;     ///< counted as the design runs
     long long used_ = 0;
     double start_ = 0.0;
-    double startCpu_ = 0.0;        ///< this process's CPU seconds (all threads) when the run began
-    long long runHere_ = 0;        ///< experiments run by this process (not replayed), for the time estimate
-    std::string leadInController_; ///< DTF-2SO-seq: the best controller of the loop before
+    double startCpu_ = 0.0;       ///< this process's CPU seconds (all threads) when the sitting began
+    double lastTimingSave_ = 0.0; ///< when timing.json was last rewritten
+    long long runHere_ = 0;       ///< experiments run by this process (not replayed), for the time estimate
+    sim::StateMachine leadIn_;    ///< DTF-2SO-seq: the best machine of the loop before
 };
 
 } // namespace dtf::core

@@ -3,12 +3,12 @@
 #include "core/design/RaceDesigner.h"
 
 #include "core/control/ControllerFile.h"
-#include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
 #include "core/evaluation/Evaluation.h"
 
 #include <map>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 
 namespace dtf::core {
@@ -80,7 +80,6 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
                                     " sub-missions");
     }
     twins_.clear();
-    simulations_ = 0;
     IteratedRace race(space(), scenario_, instanceCount());
     if (!log_.empty()) {
         race.setLog(log_);
@@ -142,15 +141,22 @@ RaceDesigner::Outcome RaceDesigner::design(const std::vector<std::vector<double>
             }
             twins_ = std::move(next);
         }
-        simulations_ += static_cast<long long>(jobs.size());
         return costs;
     }));
     Outcome out;
     out.used = r.used;
-    out.simulations = simulations_;
     out.cancelled = r.cancelled;
+    // Counted over every experiment of the race, those a resumed race replayed from its log included.
+    std::set<std::pair<int, std::uint64_t>> simulations;
+    for (const Experiment& e : r.experiments) {
+        const std::uint64_t seed = simulationSeed(e.instance, e.seed);
+        simulations.emplace(e.configuration, seed);
+        out.seeds.insert(seed);
+    }
+    out.simulations = objective_ == Objective::ByRank ? static_cast<long long>(simulations.size())
+                                                      : static_cast<long long>(r.experiments.size());
     if (!r.cancelled) {
-        out.fsm = formatFsmString(machines.toMachine(r.best()));
+        out.machine = machines.toMachine(r.best());
         for (int id : r.elites) {
             out.elites.push_back(r.configurations[static_cast<std::size_t>(id - 1)]);
         }

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -47,10 +48,15 @@ public:
     void setInitialConfigurations(std::vector<Configuration> c) { initial_ = std::move(c); }
 
     struct Outcome {
-        std::string fsm; ///< the best of the last iteration's elites, as an AutoMoDe FSM string
+        sim::StateMachine machine;         ///< the best of the last iteration's elites
         std::vector<Configuration> elites; ///< the final elites, best first
         long long used = 0;                ///< experiments of the race
-        long long simulations = 0;         ///< simulations run for them here (a rank-based pair shares one)
+        /// Simulations the race's experiments need, as a race run from start to end runs them (one per
+        /// experiment; one per pair of twin instances for ByRank), whether run here or replayed from the
+        /// log.
+        long long simulations = 0;
+        /// The distinct simulation seeds of its experiments: the runs of the mission a lead-in precedes.
+        std::set<std::uint64_t> seeds;
         bool cancelled = false;
     };
     /// weights[k]: w of sub-mission k (each the length of a feature vector).
@@ -72,7 +78,6 @@ private:
     std::function<void(const TuningProgress&)> progress_;
     std::stop_token stop_;
     std::vector<Configuration> initial_;
-    long long simulations_ = 0;
     /// Rank-based races: the features of the last step's simulations, by configuration and seed, for the
     /// instances of their other sub-missions.
     std::map<std::pair<int, std::uint64_t>, RunFeatures> twins_;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/design/DemonstrationDesign.h"
+#include "core/experiment/ResultsTable.h"
 
 #include <nlohmann/json.hpp>
 
@@ -43,14 +44,15 @@ struct ExperimentEntry {
 /// The experimental protocol of the paper on the command line: every mission x method x design in its
 /// own run folder under `out`/runs/, skipped when finished and resumed when begun, so rerunning the same
 /// command after a kill continues where it stopped; after each design the results are written again to
-/// `out`/results.json and `out`/results.csv.
+/// `out`/results.json and `out`/results.csv (ResultsTable). The tables are ExperimentReport's.
 class ExperimentProtocol {
 public:
-    /// Throws std::invalid_argument when `out` holds an experiment of other settings, or a mission is
-    /// not in missionsFolder.
+    /// Checks everything and writes nothing: throws std::invalid_argument when `out` holds an experiment
+    /// of other settings, or a mission is not in missionsFolder, or a method cannot design for one.
     ExperimentProtocol(ProtocolPreset preset, std::string missionsFolder, std::string out);
 
     const std::vector<ExperimentEntry>& entries() const { return entries_; }
+    const std::string& missionsFolder() const { return missions_; }
     void setThreads(int t) { threads_ = t; }
     /// Where the designs' simulations run (default: threads here). Not owned.
     void setPool(SimulationPool* pool) { pool_ = pool; }
@@ -60,24 +62,21 @@ public:
     void onProgress(std::function<void(const DesignProgress&)> f) { progress_ = std::move(f); }
     void setStopToken(std::stop_token t) { stop_ = std::move(t); }
 
-    /// Runs what is not done yet; false when stopped by the stop token.
+    /// Creates the experiment folder (its protocol.json) when new, and runs what is not done yet; false
+    /// when stopped by the stop token.
     bool run();
 
-    /// The results of every finished design under `out` (JSON and CSV), written atomically.
-    static nlohmann::json collect(const std::string& out);
-    /// The same for any folder tree of finished run folders (the desktop program's runs folder): each
-    /// design's number is its seed, its folder relative to `base`.
-    static nlohmann::json collectRuns(const std::string& root, const std::string& base);
-    static void writeResults(const std::string& out);
-    static std::string csv(const nlohmann::json& results);
-    /// Median fresh-seed L2 per mission and method, as a text table.
-    static std::string medianTable(const nlohmann::json& results);
-    /// What the designs of each method spent (DesignCost, read from their folders under `out`): the median
-    /// per design of the experiments and of the simulated seconds, part by part, and the sums.
-    static std::string costTable(const nlohmann::json& results, const std::string& out);
+    /// The finished designs of the experiment in `out` (none when there is none yet).
+    static ResultsTable results(const std::string& out, const std::string& bundledMissions = {});
+    /// Writes results.json and results.csv of the experiment in `out`, atomically.
+    static void writeResults(const std::string& out, const std::string& bundledMissions = {});
+    /// The protocol.json of the experiment in `out`, checked (its format and version); null when `out`
+    /// holds none. Throws std::invalid_argument naming the file and field when it is broken.
+    static nlohmann::json readProtocol(const std::string& out);
 
 private:
     DesignSettings settingsFor(const ExperimentEntry& e) const;
+    nlohmann::json protocolJson() const;
 
     ProtocolPreset preset_;
     std::string missions_;

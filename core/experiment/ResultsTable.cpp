@@ -3,28 +3,62 @@
 #include "core/experiment/ResultsTable.h"
 
 #include "base/JsonFile.h"
+#include "core/design/RunFolder.h"
 #include "core/experiment/ExperimentProtocol.h"
+#include "core/features/FeatureMap.h"
+#include "core/mission/MissionFile.h"
+#include "core/mission/MissionIdentity.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <limits>
+#include <map>
 #include <set>
 
 namespace dtf::core {
 
 namespace fs = std::filesystem;
 
-IterationRecord IterationRecord::fromJson(const nlohmann::json& j) {
-    IterationRecord r;
-    r.loop = j.at("loop").get<int>();
-    r.iteration = j.at("iteration").get<int>();
-    r.weights = j.at("weights").get<std::vector<std::vector<double>>>();
-    r.margins = j.at("margins").get<std::vector<double>>();
-    r.distances = j.at("distances").get<std::vector<double>>();
-    r.l2 = j.at("l2").get<double>();
-    return r;
+namespace {
+constexpr const char* kFormat = "dtf-experiment-results";
+
+double quantile7(const std::vector<double>& sorted, double p) {
+    const double h = (static_cast<double>(sorted.size()) - 1.0) * p;
+    const auto lo = static_cast<std::size_t>(std::floor(h));
+    const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+    return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
+
+std::vector<double> numbers(const base::JsonField& f) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        out.push_back(f[i].number());
+    }
+    return out;
+}
+
+std::vector<std::string> strings(const base::JsonField& f) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        out.push_back(f[i].string());
+    }
+    return out;
+}
+
+/// What makes two runs the same design: the mission, the method and everything that decides its result.
+std::string sameDesignKey(const std::string& identity, const DesignSettings& s, const DesignResult& r) {
+    nlohmann::json key = s.json();
+    key.erase("mission"); // the file it came from does not decide the design; its content does
+    key.erase("baselineFolder");
+    key["identity"] = identity;
+    if (s.method == DesignMethod::Manual) {
+        key["machines"] = r.controller.json(); // what the baseline folder held
+    }
+    return key.dump();
+}
+} // namespace
 
 std::vector<std::vector<double>> DesignRecord::keptWeights() const {
     std::vector<std::vector<double>> out;
@@ -48,15 +82,6 @@ std::vector<std::vector<double>> DesignRecord::keptWeights() const {
     }
     return out;
 }
-
-namespace {
-double quantile7(const std::vector<double>& sorted, double p) {
-    const double h = (static_cast<double>(sorted.size()) - 1.0) * p;
-    const auto lo = static_cast<std::size_t>(std::floor(h));
-    const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-    return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
-} // namespace
 
 BoxStatistics BoxStatistics::of(std::vector<double> values) {
     BoxStatistics s;
@@ -85,88 +110,299 @@ BoxStatistics BoxStatistics::of(std::vector<double> values) {
     return s;
 }
 
-ResultsTable ResultsTable::fromJson(const nlohmann::json& j, const std::string& source) {
+ResultsTable ResultsTable::fromRuns(const std::string& root, const std::string& base,
+                                    const std::string& bundledMissions) {
     ResultsTable t;
-    const auto fail = [&source](const std::string& path, const std::string& what) {
-        return ResultsError(source + ": " + path + ": " + what);
-    };
-    if (!j.is_object() || !j.contains("designs") || !j["designs"].is_array()) {
-        throw fail("/designs", "missing: not a results file of dtf experiment");
-    }
-    for (std::size_t i = 0; i < j["designs"].size(); ++i) {
-        const nlohmann::json& d = j["designs"][i];
-        const std::string at = "/designs/" + std::to_string(i);
-        try {
-            DesignRecord r;
-            r.mission = d.at("mission").get<std::string>();
-            const auto method = methodFromKey(d.at("method").get<std::string>());
-            if (!method) {
-                throw fail(at + "/method", "unknown method '" + d.at("method").get<std::string>() + "'");
-            }
-            r.method = *method;
-            r.design = d.at("design").get<int>();
-            r.folder = d.value("folder", "");
-            const nlohmann::json& score = d.at("score");
-            r.l2 = score.at("l2").get<double>();
-            r.distances = score.at("distances").get<std::vector<double>>();
-            r.subMissions = score.value("subMissions", std::vector<std::string>{});
-            for (const nlohmann::json& it : d.value("iterations", nlohmann::json::array())) {
-                r.iterations.push_back(IterationRecord::fromJson(it));
-            }
-            for (const nlohmann::json& b : d.value("best", nlohmann::json::array())) {
-                r.best.emplace_back(b.at("loop").get<int>(), b.at("iteration").get<int>());
-            }
-            t.designs_.push_back(std::move(r));
-        } catch (const nlohmann::json::exception& e) {
-            throw fail(at, base::jsonErrorText(e));
+    t.folder_ = fs::absolute(base).lexically_normal().string();
+    std::map<std::string, std::string> seen;    // same-design key -> the folder counted
+    std::map<std::string, std::size_t> groupOf; // identity -> group
+    std::vector<std::size_t> groupOfDesign;
+    for (const RunFolder& f : RunFolder::under(root)) {
+        if (!f.finished()) {
+            continue;
         }
+        const std::string rel = fs::relative(f.path(), base).string();
+        try {
+            const DesignSettings s = f.settings();
+            const Mission m = f.mission();
+            const DesignResult r = f.result();
+            const std::string identity = missionIdentity(m);
+            const auto [it, added] = seen.try_emplace(sameDesignKey(identity, s, r), rel);
+            if (!added) {
+                t.warnings_.push_back("the same design twice, counted once: " + it->second + " and " + rel +
+                                      " (same mission, method, budget and seed)");
+                continue;
+            }
+            const auto [g, newGroup] = groupOf.try_emplace(identity, t.groups_.size());
+            if (newGroup) {
+                t.groups_.push_back(
+                    {m.name, m.name, identity, FeatureMap::labels(m.floor, Mission::kRobots)});
+            }
+            DesignRecord d;
+            d.method = s.method;
+            d.design = static_cast<int>(r.seed);
+            d.warmStart = s.warmStart;
+            d.budget = s.budget;
+            d.folder = rel;
+            d.subMissions = r.score.subMissions;
+            d.distances = r.score.distances;
+            d.l2 = r.score.l2;
+            d.iterations = f.iterations();
+            for (const KeptIteration& b : r.best) {
+                d.best.emplace_back(b.loop, b.iteration);
+            }
+            d.cost = f.cost();
+            d.timing = f.timing();
+            t.designs_.push_back(std::move(d));
+            groupOfDesign.push_back(g->second);
+        } catch (const std::runtime_error& e) {
+            t.warnings_.push_back(rel + ": left out: " + e.what());
+        }
+    }
+    // Labels: per name, the bundled mission of that name (or else the first found) keeps the name, and
+    // every other mission of that name is "NAME (edited k)".
+    std::map<std::string, std::vector<std::size_t>> byName;
+    for (std::size_t g = 0; g < t.groups_.size(); ++g) {
+        byName[t.groups_[g].name].push_back(g);
+    }
+    for (auto& [name, groups] : byName) {
+        std::size_t plain = groups.front();
+        const fs::path bundled = fs::path(bundledMissions) / (name + ".json");
+        if (!bundledMissions.empty() && fs::exists(bundled)) {
+            try {
+                const std::string id = missionIdentity(MissionFile::load(bundled.string()));
+                for (std::size_t g : groups) {
+                    if (t.groups_[g].identity == id) {
+                        plain = g;
+                    }
+                }
+            } catch (const MissionFileError&) { // no bundled mission to compare with
+            }
+        }
+        int k = 0;
+        for (std::size_t g : groups) {
+            if (g != plain) {
+                t.groups_[g].label = name + " (edited " + std::to_string(++k) + ")";
+            }
+        }
+    }
+    for (std::size_t n = 0; n < t.designs_.size(); ++n) {
+        t.designs_[n].mission = t.groups_[groupOfDesign[n]].label;
     }
     return t;
 }
 
-ResultsTable ResultsTable::load(const std::string& path) {
-    // A folder, or anything not named *.json, is taken as the experiment folder.
-    const bool folder = fs::is_directory(path) || fs::path(path).extension() != ".json";
-    const fs::path file = folder ? fs::path(path) / "results.json" : fs::path(path);
-    if (folder && !fs::exists(file) && fs::is_directory(path)) {
-        // No experiment: a folder of run folders (the desktop program's runs), if it holds finished ones.
-        const nlohmann::json runs = ExperimentProtocol::collectRuns(path, path);
-        if (!runs["designs"].empty()) {
-            ResultsTable t = fromJson(runs, path);
-            t.folder_ = fs::absolute(path).string();
-            return t;
-        }
-        throw ResultsError(path + ": holds neither an experiment's results.json nor a finished run");
+ResultsTable ResultsTable::load(const std::string& path, const std::string& bundledMissions) {
+    if (!fs::exists(path)) {
+        throw ResultsError(path + ": no such folder or file");
     }
-    std::ifstream in(file);
-    if (!in) {
-        throw ResultsError(file.string() + ": cannot be read (an experiment folder holds results.json after "
-                                           "its first finished design)");
+    if (fs::is_directory(path)) {
+        // An experiment (its runs/), or a folder of run folders: read from the runs themselves, which
+        // results.json only repeats.
+        const fs::path runs = fs::path(path) / "runs";
+        ResultsTable t = fromRuns(fs::is_directory(runs) ? runs.string() : path, path, bundledMissions);
+        if (t.designs_.empty()) {
+            throw ResultsError(path + ": holds no finished design (neither an experiment's runs nor run "
+                                      "folders)");
+        }
+        return t;
     }
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw ResultsError(file.string() + ": not valid JSON (" + base::jsonErrorText(e) + ")");
+        j = base::loadJson(path);
+    } catch (const base::JsonFileError& e) {
+        throw ResultsError(e.what());
     }
-    ResultsTable t = fromJson(j, file.string());
-    t.folder_ = fs::absolute(file).parent_path().string();
+    ResultsTable t = fromJson(j, path);
+    t.folder_ = fs::absolute(path).parent_path().string();
     return t;
 }
 
-std::vector<std::string> ResultsTable::missions() const {
-    std::set<std::string> seen;
+ResultsTable ResultsTable::fromJson(const nlohmann::json& j, const std::string& source) {
+    ResultsTable t;
+    try {
+        const base::JsonField root(j, source);
+        const bool first = !root.has("format"); // version 1 had none, and knew missions by name only
+        if (!first) {
+            base::checkFormatVersion(root, kFormat, kVersion);
+            const base::JsonField groups = root["missions"];
+            for (std::size_t i = 0; i < groups.size(); ++i) {
+                MissionGroup g;
+                g.label = groups[i]["label"].string();
+                g.name = groups[i]["name"].string();
+                g.identity = groups[i]["identity"].string();
+                g.featureLabels = strings(groups[i]["featureLabels"]);
+                t.groups_.push_back(std::move(g));
+            }
+            t.warnings_ = strings(root["warnings"]);
+        }
+        const base::JsonField designs = root["designs"];
+        for (std::size_t i = 0; i < designs.size(); ++i) {
+            const base::JsonField d = designs[i];
+            DesignRecord r;
+            r.mission = d["mission"].string();
+            const std::string key = d["method"].string();
+            const auto method = methodFromKey(key);
+            if (!method) {
+                d["method"].fail("unknown method \"" + key + "\"");
+            }
+            r.method = *method;
+            r.design = d["design"].integerIn(0, std::numeric_limits<int>::max());
+            r.folder = d.optionalString("folder");
+            const base::JsonField score = d["score"];
+            r.l2 = score["l2"].number();
+            r.distances = numbers(score["distances"]);
+            if (score.has("subMissions")) {
+                r.subMissions = strings(score["subMissions"]);
+            }
+            if (const auto its = d.optional("iterations")) {
+                for (std::size_t k = 0; k < its->size(); ++k) {
+                    r.iterations.push_back(IterationRecord::fromJson((*its)[k]));
+                }
+            }
+            if (const auto best = d.optional("best")) {
+                for (std::size_t k = 0; k < best->size(); ++k) {
+                    r.best.emplace_back((*best)[k]["loop"].integerIn(1, 1000),
+                                        (*best)[k]["iteration"].integerIn(0, 1'000'000));
+                }
+            }
+            if (!first) {
+                r.warmStart = d["warmStart"].boolean();
+                r.budget = DesignBudget::readFrom(d["budget"]);
+                if (d.has("cost") && !d["cost"].raw().is_null()) {
+                    r.cost = DesignCost::fromJson(d["cost"].raw(), source + ": " + d["cost"].path());
+                }
+            }
+            if (first && !t.group(r.mission)) {
+                t.groups_.push_back({r.mission, r.mission, {}, {}});
+            } else if (!first && !t.group(r.mission)) {
+                d["mission"].fail("names no mission of /missions");
+            }
+            t.designs_.push_back(std::move(r));
+        }
+    } catch (const base::JsonFileError& e) {
+        throw ResultsError(e.what());
+    } catch (const std::runtime_error& e) { // a cost record's error
+        throw ResultsError(e.what());
+    }
+    return t;
+}
+
+nlohmann::json ResultsTable::json() const {
+    nlohmann::json groups = nlohmann::json::array();
+    for (const MissionGroup& g : groups_) {
+        groups.push_back({{"label", g.label},
+                          {"name", g.name},
+                          {"identity", g.identity},
+                          {"featureLabels", g.featureLabels}});
+    }
+    nlohmann::json designs = nlohmann::json::array();
     for (const DesignRecord& d : designs_) {
-        seen.insert(d.mission);
+        nlohmann::json its = nlohmann::json::array();
+        for (const IterationRecord& it : d.iterations) {
+            its.push_back(it.json());
+        }
+        nlohmann::json best = nlohmann::json::array();
+        for (const auto& [loop, iteration] : d.best) {
+            best.push_back({{"loop", loop}, {"iteration", iteration}});
+        }
+        nlohmann::json budget = nlohmann::json::object();
+        d.budget.writeTo(budget);
+        designs.push_back(
+            {{"mission", d.mission},
+             {"method", std::string(methodKey(d.method))},
+             {"design", d.design},
+             {"warmStart", d.warmStart},
+             {"budget", budget},
+             {"folder", d.folder},
+             {"score", {{"subMissions", d.subMissions}, {"distances", d.distances}, {"l2", d.l2}}},
+             {"best", best},
+             {"iterations", its},
+             {"cost", d.cost ? d.cost->json() : nlohmann::json()}});
+    }
+    return {{"format", kFormat},
+            {"version", kVersion},
+            {"missions", groups},
+            {"warnings", warnings_},
+            {"designs", designs}};
+}
+
+std::string ResultsTable::csv() const {
+    constexpr int kFeatures = 80;
+    std::string s = "mission,method,design,row,loop,iteration,d1,d2,l2,t1,t2";
+    for (int k = 1; k <= 2; ++k) {
+        for (int i = 1; i <= kFeatures; ++i) {
+            s += ",w" + std::to_string(k) + "_" + std::to_string(i);
+        }
+    }
+    s += "\n";
+    const auto number = [](double v) {
+        char t[32];
+        std::snprintf(t, sizeof t, "%.9g", v);
+        return std::string(t);
+    };
+    for (const DesignRecord& d : designs_) {
+        const std::string head =
+            d.mission + "," + std::string(methodKey(d.method)) + "," + std::to_string(d.design) + ",";
+        std::string row = head + "final,,,";
+        for (std::size_t k = 0; k < 2; ++k) {
+            row += (k < d.distances.size() ? number(d.distances[k]) : "") + ",";
+        }
+        row += number(d.l2) + ",,";
+        row += std::string(2 * kFeatures, ',');
+        s += row + "\n";
+        const bool twoLoops = designsPerSubMission(d.method);
+        for (const IterationRecord& it : d.iterations) {
+            // Which sub-mission columns this iteration's vectors go in.
+            const std::size_t first = twoLoops ? static_cast<std::size_t>(it.loop - 1) : 0;
+            std::string dcol[2], tcol[2], wcol[2];
+            for (std::size_t k = 0; k < it.distances.size() && first + k <= 1; ++k) {
+                dcol[first + k] = number(it.distances[k]);
+                if (k < it.margins.size()) {
+                    tcol[first + k] = number(it.margins[k]);
+                }
+            }
+            for (std::size_t k = 0; k < it.weights.size() && first + k <= 1; ++k) {
+                for (double w : it.weights[k]) {
+                    wcol[first + k] += ',';
+                    wcol[first + k] += number(w);
+                }
+            }
+            for (std::string& w : wcol) {
+                if (w.empty()) {
+                    w = std::string(kFeatures, ',');
+                }
+            }
+            s += head + "iteration," + std::to_string(it.loop) + "," + std::to_string(it.iteration) + "," +
+                 dcol[0] + "," + dcol[1] + "," + (twoLoops ? "" : number(it.l2)) + "," + tcol[0] + "," +
+                 tcol[1] + wcol[0] + wcol[1] + "\n";
+        }
+    }
+    return s;
+}
+
+std::vector<std::string> ResultsTable::missions() const {
+    std::set<std::string> labels;
+    for (const DesignRecord& d : designs_) {
+        labels.insert(d.mission);
     }
     std::vector<std::string> out;
     for (const std::string& m : ProtocolPreset::paperMissions()) {
-        if (seen.erase(m) != 0) {
+        if (labels.erase(m) != 0) {
             out.push_back(m);
         }
     }
-    out.insert(out.end(), seen.begin(), seen.end());
+    out.insert(out.end(), labels.begin(), labels.end());
     return out;
+}
+
+const MissionGroup* ResultsTable::group(const std::string& label) const {
+    for (const MissionGroup& g : groups_) {
+        if (g.label == label) {
+            return &g;
+        }
+    }
+    return nullptr;
 }
 
 std::vector<DesignMethod> ResultsTable::methods() const {
@@ -188,7 +424,7 @@ std::vector<const DesignRecord*> ResultsTable::designs(const std::string& missio
             out.push_back(&d);
         }
     }
-    std::sort(out.begin(), out.end(), [](auto* a, auto* b) { return a->design < b->design; });
+    std::stable_sort(out.begin(), out.end(), [](auto* a, auto* b) { return a->design < b->design; });
     return out;
 }
 

@@ -2,10 +2,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/design/DesignBudget.h"
+#include "core/design/DesignCost.h"
 #include "core/design/DesignMethod.h"
+#include "core/design/DesignTiming.h"
+#include "core/design/IterationRecord.h"
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,31 +23,30 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// One apprenticeship iteration of a design, as results.json lists it.
-struct IterationRecord {
-    int loop = 1;
-    int iteration = 0;
-    std::vector<std::vector<double>> weights; ///< one w per sub-mission of the loop; empty for iteration 0
-    std::vector<double> margins;              ///< t per sub-mission of the loop
-    std::vector<double> distances;            ///< d per sub-mission of the loop
-    double l2 = 0.0;
-
-    /// From a line of a run's iterations.jsonl, or an entry of results.json's "iterations" (the same keys);
-    /// throws nlohmann::json::exception naming the missing or mistyped field.
-    static IterationRecord fromJson(const nlohmann::json& j);
+/// One mission of a table: designs are grouped by what their mission is (its identity, a hash of its
+/// content), not by its name, so an edited copy of EA is a group of its own, with a label of its own.
+struct MissionGroup {
+    std::string label;    ///< "EA", or "EA (edited 1)" for another mission named EA
+    std::string name;     ///< the mission's name
+    std::string identity; ///< missionIdentity() of the mission as run (empty in tables of old files)
+    std::vector<std::string> featureLabels; ///< the 80 features on this mission's floor
 };
 
-/// One finished design: its fresh-seed score and its iterations.
+/// One finished design: its fresh-seed score, its iterations and what it cost.
 struct DesignRecord {
-    std::string mission;
+    std::string mission; ///< its group's label (MissionGroup::label)
     DesignMethod method = DesignMethod::Mo;
-    int design = 0;
-    std::string folder; ///< relative to the experiment folder
+    int design = 0; ///< its seed: designs of one number share it across methods
+    bool warmStart = false;
+    DesignBudget budget;
+    std::string folder; ///< relative to the table's folder
     std::vector<std::string> subMissions;
     std::vector<double> distances; ///< d per sub-mission on fresh seeds
     double l2 = 0.0;
     std::vector<IterationRecord> iterations;
-    std::vector<std::pair<int, int>> best; ///< (loop, iteration) of the controller kept, per loop
+    std::vector<std::pair<int, int>> best; ///< (loop, iteration) of the machine kept, per loop
+    std::optional<DesignCost> cost;
+    std::optional<DesignTiming> timing;
 
     /// The learned rewards of the controller kept, one w per sub-mission of the mission: the weights its
     /// race used, or, when a loop kept its initial random controller (no weights), that loop's last
@@ -62,26 +66,51 @@ struct BoxStatistics {
     static BoxStatistics of(std::vector<double> values);
 };
 
-/// An experiment's results.json (ExperimentProtocol::collect), read into records for tables and figures.
+/// The finished designs of an experiment or of any folder of run folders, for tables and figures; its
+/// JSON is an experiment's results.json.
+///
+/// Read from run folders (RunFolder), designs are grouped by their mission's identity, and a design found
+/// twice (the same mission, method, budget, warm start and seed: a copied folder, a run made again) counts
+/// once, with a warning that names both folders.
 class ResultsTable {
 public:
-    /// `source` names the file in messages.
+    static constexpr int kVersion = 2;
+
+    /// The finished runs under `root`, their folders named relative to `base`. `bundledMissions`, when
+    /// given, is the folder of the bundled missions: a group whose mission is the bundled one of its name
+    /// takes the plain name as its label.
+    static ResultsTable fromRuns(const std::string& root, const std::string& base,
+                                 const std::string& bundledMissions = {});
+    /// An experiment folder (its runs/), a folder of run folders (the desktop program's runs), or a
+    /// results.json file.
+    static ResultsTable load(const std::string& path, const std::string& bundledMissions = {});
+    /// `source` names the file in messages. Reads this version and the first (no format: missions by
+    /// name only).
     static ResultsTable fromJson(const nlohmann::json& j, const std::string& source);
-    /// An experiment folder (its results.json), the file itself, or a folder of finished run folders (the
-    /// desktop program's runs).
-    static ResultsTable load(const std::string& path);
+    nlohmann::json json() const;
+    /// One row per design ("final": the fresh-seed score) and per apprenticeship iteration ("iteration":
+    /// what the design saw); DTF-2SO's loop 1 fills the sub-mission-1 columns, loop 2 those of 2.
+    std::string csv() const;
 
     const std::vector<DesignRecord>& designs() const { return designs_; }
-    /// Missions in the order of the paper's list (others after, by name); methods in DesignMethod order.
+    const std::vector<MissionGroup>& missionGroups() const { return groups_; }
+    /// What reading the runs found wrong but could go on without: a design found twice.
+    const std::vector<std::string>& warnings() const { return warnings_; }
+    /// The groups' labels, in the order of the paper's list (others after, by label).
     std::vector<std::string> missions() const;
+    /// The group of a label (nullptr for none).
+    const MissionGroup* group(const std::string& label) const;
+    /// Methods in DesignMethod order.
     std::vector<DesignMethod> methods() const;
     std::vector<const DesignRecord*> designs(const std::string& mission, DesignMethod method) const;
     std::vector<double> l2(const std::string& mission, DesignMethod method) const;
-    /// The experiment folder (empty when read from JSON alone).
+    /// The folder the designs' folders are relative to (empty when read from JSON alone).
     const std::string& folder() const { return folder_; }
 
 private:
     std::vector<DesignRecord> designs_;
+    std::vector<MissionGroup> groups_;
+    std::vector<std::string> warnings_;
     std::string folder_;
 };
 

@@ -17,11 +17,11 @@ ApprenticeshipLearning::ApprenticeshipLearning(std::vector<std::vector<double>> 
     }
 }
 
-LearningIteration ApprenticeshipLearning::measure(int iteration, std::string controller) {
+LearningIteration ApprenticeshipLearning::measure(int iteration, sim::StateMachine machine) {
     LearningIteration it;
     it.iteration = iteration;
-    it.controller = std::move(controller);
-    it.mu = estimate_(it.controller);
+    it.machine = std::move(machine);
+    it.mu = estimate_(it.machine);
     if (it.mu.size() != expert_.size()) {
         throw std::logic_error("apprenticeship learning: the estimator gave " + std::to_string(it.mu.size()) +
                                " feature vectors for " + std::to_string(expert_.size()) + " sub-missions");
@@ -36,7 +36,7 @@ LearningIteration ApprenticeshipLearning::measure(int iteration, std::string con
 }
 
 std::vector<LearningIteration>
-ApprenticeshipLearning::run(const std::string& initial, int iterations,
+ApprenticeshipLearning::run(const sim::StateMachine& initial, int iterations,
                             const std::function<void(const LearningIteration&)>& onIteration) {
     std::vector<LearningIteration> history;
     history.push_back(measure(0, initial));

@@ -3,9 +3,9 @@
 #pragma once
 
 #include "core/learning/MaxMarginStep.h"
+#include "sim/control/StateMachine.h"
 
 #include <functional>
-#include <string>
 #include <vector>
 
 namespace dtf::core {
@@ -16,7 +16,7 @@ struct LearningIteration {
     int iteration = 0;                        ///< 0: the random initial controller
     std::vector<std::vector<double>> weights; ///< w per sub-mission (empty for iteration 0)
     std::vector<double> margins;              ///< t per sub-mission
-    std::string controller;                   ///< as the designer describes it (an FSM string)
+    sim::StateMachine machine;                ///< the controller: one machine on every robot
     std::vector<std::vector<double>> mu;      ///< mu(pi) per sub-mission
     std::vector<double> distances;            ///< d per sub-mission
     double l2 = 0.0;                          ///< sqrt(sum d^2)
@@ -33,24 +33,24 @@ struct LearningIteration {
 class ApprenticeshipLearning {
 public:
     /// The feature means per sub-mission of a controller.
-    using Estimator = std::function<std::vector<std::vector<double>>(const std::string& controller)>;
-    /// A controller designed for the given weights per sub-mission; `iteration` counts from 1.
+    using Estimator = std::function<std::vector<std::vector<double>>(const sim::StateMachine& machine)>;
+    /// A machine designed for the given weights per sub-mission; `iteration` counts from 1.
     using Designer =
-        std::function<std::string(const std::vector<std::vector<double>>& weights, int iteration)>;
+        std::function<sim::StateMachine(const std::vector<std::vector<double>>& weights, int iteration)>;
 
     /// expert[k]: mu* of sub-mission k.
     ApprenticeshipLearning(std::vector<std::vector<double>> expert, Estimator estimate, Designer design);
 
     /// Runs iteration 0 with `initial` and then `iterations` learning iterations; `onIteration`, when
     /// given, sees each one as it is done (to log it, checkpoint, report progress).
-    std::vector<LearningIteration> run(const std::string& initial, int iterations,
+    std::vector<LearningIteration> run(const sim::StateMachine& initial, int iterations,
                                        const std::function<void(const LearningIteration&)>& onIteration = {});
 
     /// The iteration with the smallest L2 (the first of equals).
     static const LearningIteration& best(const std::vector<LearningIteration>& history);
 
 private:
-    LearningIteration measure(int iteration, std::string controller);
+    LearningIteration measure(int iteration, sim::StateMachine machine);
 
     std::vector<std::vector<double>> expert_;
     Estimator estimate_;

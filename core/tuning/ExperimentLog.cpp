@@ -55,6 +55,24 @@ std::vector<Experiment> ExperimentLog::read(const std::string& path) {
     return out;
 }
 
+std::map<int, std::string> ExperimentLog::readSwitches(const std::string& path) {
+    std::map<int, std::string> out;
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.find("\"switches\"") == std::string::npos) {
+            continue;
+        }
+        try {
+            const nlohmann::json j = nlohmann::json::parse(line);
+            out[j.at("configuration").get<int>()] = j.at("switches").get<std::string>();
+        } catch (const nlohmann::json::exception&) {
+            break; // a line cut short by a kill: the log ends before it
+        }
+    }
+    return out;
+}
+
 std::vector<Experiment> ExperimentLog::resume() {
     const std::vector<Experiment> old = read(path_);
     for (const Experiment& x : old) {

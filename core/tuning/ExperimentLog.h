@@ -39,6 +39,8 @@ public:
 
     /// The experiments a log file holds, up to a line a kill may have cut short.
     static std::vector<Experiment> read(const std::string& path);
+    /// The command line each configuration of a log file has (from its first experiment), by id.
+    static std::map<int, std::string> readSwitches(const std::string& path);
 
     /// Opens an existing log to continue it: its complete records are kept (a cut last line dropped) and
     /// returned, and only later experiments are written.

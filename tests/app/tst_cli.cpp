@@ -1126,7 +1126,7 @@ void TestCli::experimentSmokeOnOneMission() {
     const Run h = runDtf({QStringLiteral("figures"), QStringLiteral("--results"),
                           dir.filePath(QStringLiteral("none")), QStringLiteral("--out"), figures});
     QCOMPARE(h.exitCode, 2);
-    QVERIFY2(h.err.contains(QStringLiteral("none/results.json: cannot be read")), qPrintable(h.err));
+    QVERIFY2(h.err.contains(QStringLiteral("none: no such folder or file")), qPrintable(h.err));
 
     const Run b = runDtf(args);
     QVERIFY2(b.exitCode == 0 && !b.err.contains(QStringLiteral("# design")), qPrintable(describe(b)));
@@ -1139,36 +1139,41 @@ void TestCli::experimentSmokeOnOneMission() {
     QVERIFY2(!table.isEmpty() && report.out.startsWith(table) &&
                  report.out.contains(QStringLiteral("# 3 of 3 designs done")),
              qPrintable(report.out + "\n---\n" + a.out));
-    // Its finished designs kept without their race logs (scripts/experiment-archive.sh) and put back into
-    // a new folder are the same experiment: nothing left to run, the same results and tables. The missions
-    // folder is given as a path relative to the working folder, as the repository's scripts give it.
-    const QString script = QStringLiteral(DTF_TESTS_DIR "/../scripts/experiment-archive.sh");
+    // --report writes nothing: not into the experiment, and no folder where there is none.
+    const QString none = dir.filePath(QStringLiteral("no-experiment"));
+    QStringList reportNone = args;
+    reportNone.replace(reportNone.indexOf(out), none);
+    const Run r0 = runDtf(reportNone << QStringLiteral("--report"));
+    QVERIFY2(r0.exitCode == 0 && r0.out.contains(QStringLiteral("# 0 of 3 designs done")),
+             qPrintable(describe(r0)));
+    QVERIFY(!QFileInfo::exists(none));
+    // Its finished designs kept without their race logs (--archive) and put back into a new folder
+    // (--restore) are the same experiment: nothing left to run, the same results and tables. The missions
+    // folder given as the repository's scripts give it keeps this machine's folders out of the archive.
     const QString archive = dir.filePath(QStringLiteral("archive"));
     const QString restored = dir.filePath(QStringLiteral("restored"));
-    const QString missions = QStringLiteral("missions");
-    const Run save = runProgram(QStringLiteral("bash"),
-                                {script, QStringLiteral("save"), out, archive, missions}, dir.path());
-    QVERIFY2(save.exitCode == 0 && save.err.contains(QStringLiteral("kept 3 finished designs")),
+    const Run save =
+        runDtf({QStringLiteral("experiment"), QStringLiteral("--out"), out, QStringLiteral("--archive"),
+                archive, QStringLiteral("--missions-dir"), dir.filePath(QStringLiteral("missions"))});
+    QVERIFY2(save.exitCode == 0 && save.err.contains(QStringLiteral("kept 3 more finished designs")),
              qPrintable(describe(save)));
     QVERIFY(!QFileInfo::exists(archive + QStringLiteral("/runs/DE/mo/design-1/races")));
     QVERIFY(QFileInfo::exists(archive + QStringLiteral("/runs/DE/mo/design-1/cost.json")));
-    // No file kept names this machine's folders: the mission and the manual baseline's folder are named
-    // as the missions folder was given.
-    QDirIterator kept(archive, QDir::Files, QDirIterator::Subdirectories);
-    while (kept.hasNext()) {
-        const QString file = kept.next();
-        QVERIFY2(!readAll(file).contains(dir.path()), qPrintable(file));
-    }
-    QCOMPARE(jsonObject(archive + QStringLiteral("/runs/DE/manual/design-1/settings.json"))
-                 .value(QStringLiteral("baselineFolder"))
-                 .toString(),
-             QStringLiteral("missions/baseline"));
-    QCOMPARE(jsonObject(archive + QStringLiteral("/runs/DE/mo/design-1/settings.json"))
-                 .value(QStringLiteral("mission"))
-                 .toString(),
-             QStringLiteral("missions/DE.json"));
-    const Run back = runProgram(QStringLiteral("bash"),
-                                {script, QStringLiteral("restore"), archive, restored, missions}, dir.path());
+    QVERIFY(QFileInfo::exists(archive + QStringLiteral("/runs/DE/mo/design-1/mission.json")));
+    // Saving again adds nothing.
+    const Run resave = runDtf(
+        {QStringLiteral("experiment"), QStringLiteral("--out"), out, QStringLiteral("--archive"), archive});
+    QVERIFY2(resave.exitCode == 0 && resave.err.contains(QStringLiteral("kept 0 more")),
+             qPrintable(describe(resave)));
+    // A kept design opens as it is: its score again on its own seeds.
+    const Run scored = runDtf({QStringLiteral("evaluate"), QStringLiteral("--run"),
+                               archive + QStringLiteral("/runs/DE/2so/design-1"), QStringLiteral("--json")});
+    QVERIFY2(scored.exitCode == 0, qPrintable(describe(scored)));
+    const QJsonObject scoredJson = QJsonDocument::fromJson(scored.out.toUtf8()).object();
+    QCOMPARE(scoredJson.value(QStringLiteral("L2")).toDouble(),
+             scoredJson.value(QStringLiteral("recorded")).toObject().value(QStringLiteral("L2")).toDouble());
+    const Run back = runDtf({QStringLiteral("experiment"), QStringLiteral("--out"), restored,
+                             QStringLiteral("--restore"), archive});
     QVERIFY2(back.exitCode == 0 && back.err.contains(QStringLiteral("restored 3 finished designs")),
              qPrintable(describe(back)));
     QStringList again = args;

@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Designs from demonstrations (issue 6): settings that cannot work are refused before anything is
-// written; the same seed gives the same design on 1 or 2 threads; a run stopped in its second iteration
-// resumes to the same result file; the result is the iteration of smallest L2; the experiment protocol
-// skips what is done and writes its results. (tst_rewardlearning checks what the rewards learn.)
+// Designs from demonstrations: settings that cannot work are refused before anything is written; the same
+// seed gives the same design on 1 or 2 threads; a run stopped in its second iteration resumes to the same
+// result file; the result is the iteration of smallest L2; the experiment protocol skips what is done and
+// writes its results. (tst_rewardlearning checks what the rewards learn.)
 #include "base/AtomicFile.h"
 #include "base/FolderLock.h"
 #include "base/JsonFile.h"
@@ -13,11 +13,14 @@
 #include "core/design/DesignCost.h"
 #include "core/design/ManualBaseline.h"
 #include "core/design/RaceDesigner.h"
+#include "core/design/RunFolder.h"
 #include "core/evaluation/Evaluation.h"
 #include "core/evaluation/LeadInStarts.h"
 #include "core/evaluation/RecordedRun.h"
 #include "core/experiment/ExperimentProtocol.h"
+#include "core/experiment/ExperimentReport.h"
 #include "core/mission/MissionFile.h"
+#include "core/mission/MissionIdentity.h"
 #include "core/tuning/ExperimentLog.h"
 #include "sim/Simulation.h"
 #include "tests/ShippedMissions.h"
@@ -48,10 +51,10 @@ std::string text(const std::string& path) {
 
 using dtf::test::shortDE;
 
-/// Two iterations of one-iteration races of 60 experiments.
+/// Two iterations of one-iteration races of 60 experiments, on a mission that is no file's content (the
+/// short DE): no mission file named.
 DesignSettings tiny(DesignMethod method) {
     DesignSettings s;
-    s.missionPath = shipped("DE");
     s.method = method;
     s.budget = {2, 60, 1, 2, 2}; // iterations, experiments per race, race iterations, estimation, score runs
     s.seed = 7;
@@ -79,11 +82,22 @@ std::string loggedSwitches(const std::string& log, int id) {
     return {};
 }
 
-nlohmann::json runIn(const std::string& folder, const DesignSettings& s, const core::Mission& m,
-                     int threads) {
+DesignResult runIn(const std::string& folder, const DesignSettings& s, const core::Mission& m, int threads) {
     DemonstrationDesign d = DemonstrationDesign::create(folder, s, m);
     d.setThreads(threads);
-    return d.run();
+    const std::optional<DesignResult> r = d.run();
+    if (!r) {
+        throw std::logic_error("the design stopped");
+    }
+    return *r;
+}
+
+std::vector<IterationRecord> iterationsOf(const std::string& folder) {
+    return RunFolder(folder).iterations();
+}
+
+std::string fsm(const sim::StateMachine& m) {
+    return core::formatFsmString(m);
 }
 
 /// Counts what is asked of the simulator: the simulations and their seconds, a lead-in mission's jobs
@@ -229,6 +243,18 @@ void TestDesign::occupiedFolderIsNotOverwritten() {
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::create(stranger, other, m));
     QCOMPARE(text(stranger + "/notes.txt"), std::string("mine\n"));
     QVERIFY_THROWS_EXCEPTION(RunFolderError, DemonstrationDesign::open(stranger));
+    // A run never names a mission file whose content is not the mission it runs (unsaved edits).
+    DesignSettings named = tiny(DesignMethod::Mo);
+    named.missionPath = shipped("DE");
+    const std::string edited = tmp.path().toStdString() + "/edited";
+    try {
+        DemonstrationDesign::create(edited, named, m);
+        QFAIL("accepted");
+    } catch (const DesignSettingsError& e) {
+        QVERIFY2(std::string(e.what()).find("is not the content of " + shipped("DE")) != std::string::npos,
+                 e.what());
+    }
+    QVERIFY(!fs::exists(edited));
 }
 
 void TestDesign::rankPairsShareOneSimulation() {
@@ -350,26 +376,25 @@ void TestDesign::sequentialSecondLoopSeesTheFirstLoopsSwarm() {
     QTemporaryDir tmp;
     const core::Mission m = shortDE();
     const std::string a = tmp.path().toStdString() + "/2so", b = tmp.path().toStdString() + "/seq";
-    const nlohmann::json ra = runIn(a, tiny(DesignMethod::TwoSo), m, 2);
-    const nlohmann::json rb = runIn(b, tiny(DesignMethod::TwoSoSeq), m, 2);
-    const auto la = DemonstrationDesign::readIterations(a), lb = DemonstrationDesign::readIterations(b);
+    const DesignResult ra = runIn(a, tiny(DesignMethod::TwoSo), m, 2);
+    const DesignResult rb = runIn(b, tiny(DesignMethod::TwoSoSeq), m, 2);
+    const auto la = iterationsOf(a), lb = iterationsOf(b);
     QCOMPARE(la.size(), lb.size());
     for (std::size_t i = 0; i < la.size(); ++i) {
-        if (la[i]["loop"] == 1) {
-            QVERIFY(la[i] == lb[i]);
-        } else if (la[i]["iteration"] == 0) {
+        if (la[i].loop == 1) {
+            QVERIFY(la[i].json() == lb[i].json() && la[i].mu == lb[i].mu && la[i].machine == lb[i].machine);
+        } else if (la[i].iteration == 0) {
             // The same initial machine, judged from other starts.
-            QVERIFY(la[i]["controller"] == lb[i]["controller"]);
-            QVERIFY(la[i]["mu"] != lb[i]["mu"]);
+            QVERIFY(la[i].machine == lb[i].machine);
+            QVERIFY(la[i].mu != lb[i].mu);
         }
     }
-    QVERIFY(ra["best"][0] == rb["best"][0]);
-    QCOMPARE(rb["method"].get<std::string>(), std::string("2so-seq"));
-    QCOMPARE(rb["methodLabel"].get<std::string>(), std::string("DTF-2SO-seq"));
-    const core::ControllerDescription c = core::ControllerDescription::load(b + "/controller.json");
+    QVERIFY(ra.best[0].machine == rb.best[0].machine && ra.best[0].l2 == rb.best[0].l2);
+    QCOMPARE(rb.method, DesignMethod::TwoSoSeq);
+    QCOMPARE(rb.json()["methodLabel"].get<std::string>(), std::string("DTF-2SO-seq"));
+    const core::ControllerDescription c = RunFolder(b).result().controller;
     QVERIFY(c.switched());
-    QCOMPARE(core::formatFsmString(*c.second),
-             core::formatFsmString(core::parseFsmString(rb["best"][1]["controller"].get<std::string>())));
+    QCOMPARE(fsm(*c.second), fsm(rb.best[1].machine));
 }
 
 void TestDesign::sameSeedSameDesignOnOneOrTwoThreads_data() {
@@ -390,65 +415,67 @@ void TestDesign::sameSeedSameDesignOnOneOrTwoThreads() {
         s.budget.experimentsPerRace = 200; // its race tests first after 10 entries
     }
     const std::string one = tmp.path().toStdString() + "/one", two = tmp.path().toStdString() + "/two";
-    const nlohmann::json r1 = runIn(one, s, m, 1);
-    const nlohmann::json r2 = runIn(two, s, m, 2);
+    const DesignResult r1 = runIn(one, s, m, 1);
+    runIn(two, s, m, 2);
     QCOMPARE(text(one + "/result.json"), text(two + "/result.json"));
     QCOMPARE(text(one + "/iterations.jsonl"), text(two + "/iterations.jsonl"));
     QCOMPARE(text(one + "/controller.json"), text(two + "/controller.json"));
 
     // Every loop has its iterations 0..2, each learned iteration with one w per sub-mission it designs
     // for, w changing from iteration to iteration; the result is the iteration of smallest L2.
-    const auto lines = DemonstrationDesign::readIterations(one);
+    const auto lines = iterationsOf(one);
     const int loops = designsPerSubMission(s.method) ? 2 : 1;
     QCOMPARE(static_cast<int>(lines.size()), loops * (s.budget.iterations + 1));
-    QCOMPARE(static_cast<int>(r1["best"].size()), loops);
+    QCOMPARE(static_cast<int>(r1.best.size()), loops);
     for (int loop = 1; loop <= loops; ++loop) {
-        std::vector<nlohmann::json> its;
+        std::vector<IterationRecord> its;
         for (const auto& l : lines) {
-            if (l["loop"] == loop) {
+            if (l.loop == loop) {
                 its.push_back(l);
             }
         }
         QCOMPARE(static_cast<int>(its.size()), s.budget.iterations + 1);
-        QVERIFY(its[0]["weights"].empty());
-        QCOMPARE(its[1]["weights"].size(), std::size_t(loops == 2 ? 1 : 2));
+        QVERIFY(its[0].weights.empty());
+        QCOMPARE(its[1].weights.size(), std::size_t(loops == 2 ? 1 : 2));
         // Each iteration's w comes from all the mu so far: a new mu changes w unless it lies beyond the
         // margin of the w before (not a support vector), and then the margin stays too.
-        if (its[1]["weights"] == its[2]["weights"]) {
-            QVERIFY(its[2]["margins"] == its[1]["margins"]);
-            for (std::size_t k = 0; k < its[1]["weights"].size(); ++k) {
+        if (its[1].weights == its[2].weights) {
+            QVERIFY(its[2].margins == its[1].margins);
+            for (std::size_t k = 0; k < its[1].weights.size(); ++k) {
                 const std::size_t sub = loops == 2 ? static_cast<std::size_t>(loop - 1) : k;
                 const std::vector<double> expert = demonstrationMean(m, m.subMissions[sub]);
-                const auto w = its[1]["weights"][k].get<std::vector<double>>();
-                const auto mu = its[1]["mu"][k].get<std::vector<double>>();
+                const std::vector<double>& w = its[1].weights[k];
+                const std::vector<double>& mu = its[1].mu[k];
                 double slack = 0.0;
                 for (std::size_t i = 0; i < w.size(); ++i) {
                     slack += w[i] * (expert[i] - mu[i]);
                 }
-                QVERIFY2(slack >= its[1]["margins"][k].get<double>() - 1e-9, method.toStdString().c_str());
+                QVERIFY2(slack >= its[1].margins[k] - 1e-9, method.toStdString().c_str());
             }
         }
         std::size_t best = 0;
         for (std::size_t i = 0; i < its.size(); ++i) {
-            if (its[i]["l2"].get<double>() < its[best]["l2"].get<double>()) {
+            if (its[i].l2 < its[best].l2) {
                 best = i;
             }
         }
-        const nlohmann::json& b = r1["best"][static_cast<std::size_t>(loop - 1)];
-        QCOMPARE(b["iteration"].get<int>(), static_cast<int>(best));
-        QVERIFY(b["controller"] == its[best]["controller"]);
+        const KeptIteration& b = r1.best[static_cast<std::size_t>(loop - 1)];
+        QCOMPARE(b.iteration, static_cast<int>(best));
+        QVERIFY(its[best].machine && b.machine == *its[best].machine);
     }
     // The controller file holds the best machine(s), joined by the switch for DTF-2SO.
     const core::ControllerDescription c = core::ControllerDescription::load(one + "/controller.json");
     QCOMPARE(c.switched(), loops == 2);
-    QCOMPARE(core::formatFsmString(c.first),
-             core::formatFsmString(core::parseFsmString(r1["best"][0]["controller"].get<std::string>())));
-    QCOMPARE(r1["score"]["distances"].size(), std::size_t{2});
-    QVERIFY(r1["score"]["l2"].get<double>() > 0.0);
+    QCOMPARE(fsm(c.first), fsm(r1.best[0].machine));
+    QCOMPARE(r1.score.distances.size(), std::size_t{2});
+    QVERIFY(r1.score.l2 > 0.0);
+    // The score's seeds are recorded: the design's score stream, one per run.
+    QCOMPARE(static_cast<int>(r1.score.seeds.size()), s.budget.scoreRuns);
+    QCOMPARE(r1.score.seeds[0], core::runSeed(r1.score.seed, 0));
     // Another seed, another design.
     s.seed = 8;
-    const nlohmann::json r3 = runIn(tmp.path().toStdString() + "/three", s, m, 2);
-    QVERIFY(r3["score"] != r1["score"]);
+    const DesignResult r3 = runIn(tmp.path().toStdString() + "/three", s, m, 2);
+    QVERIFY(r3.score.l2 != r1.score.l2);
 }
 
 void TestDesign::stoppedInSecondIterationResumesToSameResult_data() {
@@ -481,36 +508,41 @@ void TestDesign::stoppedInSecondIterationResumesToSameResult() {
                 stop.request_stop();
             }
         });
-        QVERIFY(d.run().is_null());
+        QVERIFY(!d.run());
     }
     QVERIFY(!fs::exists(cut + "/result.json"));
     // Iterations 0 and 1 of the loop, after the loops before it whole.
     const std::size_t lines = static_cast<std::size_t>((loop - 1) * (s.budget.iterations + 1) + 2);
-    QCOMPARE(DemonstrationDesign::readIterations(cut).size(), lines);
+    QCOMPARE(iterationsOf(cut).size(), lines);
+    QCOMPARE(RunFolder(cut).state(), RunState::Stopped);
     QVERIFY(fs::exists(cut + "/races/loop-" + std::to_string(loop) + "-iteration-2.jsonl.checkpoint"));
     {
         DemonstrationDesign d = DemonstrationDesign::open(cut);
         d.setThreads(1);
-        QVERIFY(!d.run().is_null());
+        QVERIFY(d.run().has_value());
     }
     QCOMPARE(text(cut + "/result.json"), text(whole + "/result.json"));
     QCOMPARE(text(cut + "/iterations.jsonl"), text(whole + "/iterations.jsonl"));
+    QCOMPARE(text(cut + "/cost.json"), text(whole + "/cost.json"));
+    // Its time is that of both sittings.
+    QCOMPARE(RunFolder(cut).timing()->sittings, 2);
+    QCOMPARE(RunFolder(whole).timing()->sittings, 1);
     // A finished run resumed again changes nothing.
     DemonstrationDesign again = DemonstrationDesign::open(cut);
     QVERIFY(again.finished());
-    QVERIFY(again.run() == DemonstrationDesign::readResult(whole));
+    QVERIFY(again.run()->json() == RunFolder(whole).result().json());
 }
 
 void TestDesign::manualBaselineIsTheShippedMachines() {
     QTemporaryDir tmp;
     const core::Mission m = shortDE();
     DesignSettings s = tiny(DesignMethod::Manual);
-    const nlohmann::json r = runIn(tmp.path().toStdString() + "/manual", s, m, 2);
+    const DesignResult r = runIn(tmp.path().toStdString() + "/manual", s, m, 2);
     const core::ControllerDescription c = manualBaseline(m, baselineFolderFor(m, shipped("DE")));
     QVERIFY(c.switched());
-    QVERIFY(r["controller"] == c.json());
-    QCOMPARE(r["iterations"].get<int>(), 0);
-    QVERIFY(DemonstrationDesign::readIterations(tmp.path().toStdString() + "/manual").empty());
+    QVERIFY(r.controller.json() == c.json());
+    QCOMPARE(r.iterations, 0);
+    QVERIFY(iterationsOf(tmp.path().toStdString() + "/manual").empty());
     // A missing machine is named.
     s.baselineFolder = tmp.path().toStdString() + "/nowhere";
     try {
@@ -521,8 +553,10 @@ void TestDesign::manualBaselineIsTheShippedMachines() {
     }
     // The run that failed keeps its reason (the GUI lists it as failed, not as stopped and resumable).
     const std::string failed = tmp.path().toStdString() + "/manual2";
-    QVERIFY(DemonstrationDesign::failure(failed).find("nowhere/D.json") != std::string::npos);
-    QVERIFY(DemonstrationDesign::failure(tmp.path().toStdString() + "/manual").empty());
+    QVERIFY(RunFolder(failed).failure().find("nowhere/D.json") != std::string::npos);
+    QCOMPARE(RunFolder(failed).state(), RunState::Failed);
+    QVERIFY(RunFolder(tmp.path().toStdString() + "/manual").failure().empty());
+    QCOMPARE(RunFolder(tmp.path().toStdString() + "/manual").state(), RunState::Finished);
 }
 
 void TestDesign::manualBaselineForAMissionSavedAnywhere() {
@@ -537,8 +571,8 @@ void TestDesign::manualBaselineForAMissionSavedAnywhere() {
              (fs::path(shipped("DE")).parent_path() / "baseline").string());
     DesignSettings s = tiny(DesignMethod::Manual);
     s.missionPath = copy;
-    const nlohmann::json r = runIn(tmp.path().toStdString() + "/run", s, m, 1);
-    QVERIFY(r["controller"] == manualBaseline(m, bundledBaselineFolder()).json());
+    const DesignResult r = runIn(tmp.path().toStdString() + "/run", s, m, 1);
+    QVERIFY(r.controller.json() == manualBaseline(m, bundledBaselineFolder()).json());
     // A baseline/ beside the mission comes first.
     fs::create_directories(fs::path(copy).parent_path() / "baseline");
     for (const char* label : {"D", "E"}) {
@@ -582,11 +616,14 @@ void TestDesign::runFolderIsLockedWhileARunWorks() {
                      e.what());
         }
         QVERIFY(!fs::exists(folder + "/iterations.jsonl"));
-        QVERIFY(DemonstrationDesign::failure(folder).empty()); // refused is not failed
+        QVERIFY(RunFolder(folder).failure().empty()); // refused is not failed
+        // Held by this process: running here.
+        QCOMPARE(RunFolder(folder).state(), RunState::Running);
     }
     QVERIFY(base::FolderLock::holder(folder).empty());
+    QCOMPARE(RunFolder(folder).state(), RunState::Stopped);
     DemonstrationDesign d = DemonstrationDesign::open(folder);
-    QVERIFY(!d.run().is_null());
+    QVERIFY(d.run().has_value());
     // The experiment folder is locked the same way.
     core::ProtocolPreset p;
     p.name = "test";
@@ -595,6 +632,8 @@ void TestDesign::runFolderIsLockedWhileARunWorks() {
     p.methods = {DesignMethod::Manual};
     const std::string out = tmp.path().toStdString() + "/experiment";
     core::ExperimentProtocol protocol(p, std::string(DTF_MISSIONS_DIR), out);
+    QVERIFY(!fs::exists(out)); // checking writes nothing
+    fs::create_directories(out);
     const base::FolderLock holder(out);
     QVERIFY_THROWS_EXCEPTION(RunFolderError, protocol.run());
 }
@@ -621,29 +660,28 @@ void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {
     QVERIFY(first.run());
     QCOMPARE(started, 6);
     const std::string json = text(out + "/results.json"), csv = text(out + "/results.csv");
-    const nlohmann::json r = nlohmann::json::parse(json);
-    QCOMPARE(r["designs"].size(), std::size_t{6});
+    const ResultsTable r = ResultsTable::load(out + "/results.json");
+    QCOMPARE(r.designs().size(), std::size_t{6});
+    QCOMPARE(r.missionGroups().size(), std::size_t{1});
+    QCOMPARE(r.missionGroups()[0].identity, missionIdentity(shortDE()));
     // 6 final rows, and per design iterations 0..1 (DTF-2SO: two loops; manual: none): header + 6 + 2*(2 +
     // 4).
     QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), std::ptrdiff_t{1 + 6 + 2 * (2 + 4)});
     QVERIFY(csv.rfind("mission,method,design,row,loop,iteration,d1,d2,l2,t1,t2,w1_1,", 0) == 0);
     QVERIFY(csv.find("\nDE,manual,2,final,,,") != std::string::npos);
-    const std::string table = core::ExperimentProtocol::medianTable(r);
+    // The table from the run folders is the one results.json holds.
+    QCOMPARE(core::ExperimentProtocol::results(out).json().dump(), r.json().dump());
+    const std::string table = core::ExperimentReport(r).medianTable();
     QVERIFY2(table.find("DE") != std::string::npos && table.find("( 2)") != std::string::npos, table.c_str());
 
-    // Rerun: nothing left to do, the same results. A design finished by a version that kept no cost.json
-    // gets it back, counted from its race logs.
-    const std::string finished = out + "/runs/DE/2so/design-1";
-    const std::string cost = text(finished + "/cost.json");
-    QVERIFY(cost.find("\"experiments\"") != std::string::npos);
-    fs::remove(finished + "/cost.json");
+    // Rerun: nothing left to do, the same results.
     core::ExperimentProtocol again(p, missions, out);
     started = 0;
     again.onDesignStart([&](const auto&, int, int) { ++started; });
     QVERIFY(again.run());
     QCOMPARE(started, 0);
     QCOMPARE(text(out + "/results.json"), json);
-    QCOMPARE(text(finished + "/cost.json"), cost);
+    QCOMPARE(text(out + "/results.csv"), csv);
     // Other settings in the same folder are refused.
     p.budget.experimentsPerRace = 80;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::ExperimentProtocol(p, missions, out));
@@ -656,8 +694,10 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
     nlohmann::json r;
     r["designs"] = nlohmann::json::array();
     const auto add = [&](const std::string& mission, const std::string& method, int design, double l2) {
-        r["designs"].push_back(
-            {{"mission", mission}, {"method", method}, {"design", design}, {"score", {{"l2", l2}}}});
+        r["designs"].push_back({{"mission", mission},
+                                {"method", method},
+                                {"design", design},
+                                {"score", {{"l2", l2}, {"distances", {l2, 0.0}}}}});
     };
     for (int n = 1; n <= 6; ++n) {
         add("XY", "2so", n, 1.0 + 0.1 * n);
@@ -667,7 +707,8 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
         add("YX", "2so-seq", n, 1.0 + (n % 2 ? 0.01 * n : -0.01 * n));
         add("YX", "manual", n, 3.0);
     }
-    const std::string table = core::ExperimentProtocol::medianTable(r);
+    const ResultsTable results = ResultsTable::fromJson(r, "results.json");
+    const std::string table = core::ExperimentReport(results).medianTable();
     const auto line = [&](const std::string& start) {
         const std::size_t at = table.find("\n" + start);
         return at == std::string::npos ? std::string()
@@ -705,26 +746,25 @@ void TestDesign::costIsWhatTheDesignSimulated() {
     CountingPool pool;
     DemonstrationDesign d = DemonstrationDesign::create(folder, s, m);
     d.setPool(&pool);
-    const nlohmann::json r = d.run();
-    const DesignCost c = DesignCost::of(folder);
-    QCOMPARE(c.experiments, r["experiments"].get<long long>());
+    const DesignResult r = *d.run();
+    const DesignCost c = *RunFolder(folder).cost();
+    QCOMPARE(c.experiments, r.experiments);
     QCOMPARE(c.simulations, pool.simulations);
     QCOMPARE(c.simulatedSeconds(), pool.seconds);
     QCOMPARE(c.scoreSeconds, s.budget.scoreRuns * m.duration);
     QCOMPARE(c.leadInSeconds > 0.0, method == "2so-seq");
-    // Beside the cost, what it took here: wall and CPU seconds of this process.
-    const nlohmann::json timing = base::loadJson(folder + "/timing.json");
-    QVERIFY(timing["seconds"].get<double>() > 0.0 && timing["cpuSecondsHere"].get<double>() > 0.0);
+    // Beside the cost, what it took: wall and CPU seconds, in one sitting.
+    const DesignTiming timing = *RunFolder(folder).timing();
+    QVERIFY(timing.seconds > 0.0 && timing.cpuSeconds > 0.0);
+    QCOMPARE(timing.sittings, 1);
     if (method == "mo-rank") { // a simulation for each pair of twin instances
         QVERIFY(static_cast<double>(c.experiments) * m.duration == 2.0 * c.raceSeconds);
     }
-    // The design recorded it in cost.json, which stands in for the race logs once they are gone.
-    QCOMPARE(DesignCost::count(folder).json().dump(), c.json().dump());
+    // The design recorded it in cost.json, which outlives the race logs.
     fs::remove_all(folder + "/races");
     fs::remove(folder + "/iterations.jsonl");
-    const DesignCost kept = DesignCost::of(folder);
-    QCOMPARE(kept.json().dump(), c.json().dump());
-    QVERIFY_THROWS_EXCEPTION(RunFolderError, DesignCost::of(tmp.path().toStdString()));
+    QCOMPARE(RunFolder(folder).cost()->json().dump(), c.json().dump());
+    QVERIFY(!RunFolder(tmp.path().toStdString()).cost());
 }
 
 void TestDesign::warmStartRacesTheElitesOfTheRaceBefore() {
@@ -735,14 +775,14 @@ void TestDesign::warmStartRacesTheElitesOfTheRaceBefore() {
     const std::string cold = tmp.path().toStdString() + "/cold", warm = tmp.path().toStdString() + "/warm";
     DesignSettings s = tiny(DesignMethod::TwoSo);
     s.budget.iterations = 3;
-    const nlohmann::json rc = runIn(cold, s, m, 2);
+    const DesignResult rc = runIn(cold, s, m, 2);
     s.warmStart = true;
-    const nlohmann::json rw = runIn(warm, s, m, 2);
-    QVERIFY(DesignSettings::fromJson(base::loadJson(warm + "/settings.json"), "settings.json").warmStart);
-    QVERIFY(!DesignSettings::fromJson(base::loadJson(cold + "/settings.json"), "settings.json").warmStart);
-    QVERIFY(!nlohmann::json::parse(text(cold + "/settings.json")).contains("warmStart"));
-    const auto lines = DemonstrationDesign::readIterations(warm);
-    const auto fsm = [](const std::string& switches) {
+    const DesignResult rw = runIn(warm, s, m, 2);
+    QVERIFY(RunFolder(warm).settings().warmStart);
+    QVERIFY(!RunFolder(cold).settings().warmStart);
+    QVERIFY(text(cold + "/settings.json").find("warmStart") == std::string::npos);
+    const auto lines = iterationsOf(warm);
+    const auto canonical = [](const std::string& switches) {
         return core::formatFsmString(core::parseFsmString(switches));
     };
     for (int loop = 1; loop <= 2; ++loop) {
@@ -752,16 +792,16 @@ void TestDesign::warmStartRacesTheElitesOfTheRaceBefore() {
             const std::string log = warm + races + std::to_string(it) + ".jsonl";
             QVERIFY(text(log) != text(cold + races + std::to_string(it) + ".jsonl"));
             // Configuration 1 is the best of the race before: the machine that iteration learned.
-            const auto before = std::find_if(lines.begin(), lines.end(), [&](const nlohmann::json& l) {
-                return l["loop"] == loop && l["iteration"] == it - 1;
+            const auto before = std::find_if(lines.begin(), lines.end(), [&](const IterationRecord& l) {
+                return l.loop == loop && l.iteration == it - 1;
             });
-            QVERIFY(before != lines.end());
-            QCOMPARE(fsm(loggedSwitches(log, 1)), fsm((*before)["controller"].get<std::string>()));
+            QVERIFY(before != lines.end() && before->machine);
+            QCOMPARE(canonical(loggedSwitches(log, 1)), fsm(*before->machine));
             QVERIFY(static_cast<long long>(ExperimentLog::read(log).size()) <= s.budget.experimentsPerRace);
         }
     }
-    QVERIFY(rw["experiments"].get<long long>() <= 2 * s.budget.experimentsPerLoop());
-    QVERIFY(rc["experiments"].get<long long>() <= 2 * s.budget.experimentsPerLoop());
+    QVERIFY(rw.experiments <= 2 * s.budget.experimentsPerLoop());
+    QVERIFY(rc.experiments <= 2 * s.budget.experimentsPerLoop());
     // The manual baseline races nothing to start warm.
     DesignSettings manual = tiny(DesignMethod::Manual);
     manual.warmStart = true;

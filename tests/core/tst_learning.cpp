@@ -10,6 +10,7 @@
 #include <cmath>
 
 using namespace dtf::core;
+namespace sim = dtf::sim;
 
 class TestLearning : public QObject {
     Q_OBJECT
@@ -92,32 +93,27 @@ void TestLearning::badInput() {
 }
 
 void TestLearning::loopOnAToyProblem() {
-    // A toy world where a "controller" is its own feature vector (two sub-missions of 3 features, written
-    // as text), and the designer steps from the last controller a fixed distance along the learned w (and
-    // a little aside). The
-    // loop must add one mu per iteration, learn w that changes, and return the controller of least L2.
+    // A toy world where a controller stands for a feature vector (two sub-missions of 3 features): the
+    // machine's exploration parameter is its index among the vectors the toy designer made, and the
+    // designer steps from the last one a fixed distance along the learned w (and a little aside). The loop
+    // must add one mu per iteration, learn w that changes, and return the controller of least L2.
     const std::vector<std::vector<double>> expert{{1.0, 0.0, 0.5}, {0.0, 1.0, 0.5}};
-    const auto encode = [](const std::vector<std::vector<double>>& v) {
-        QString s;
-        for (const auto& sub : v) {
-            for (double x : sub) {
-                s += QString::number(x, 'g', 17) + " ";
-            }
-        }
-        return s.toStdString();
+    std::vector<std::vector<std::vector<double>>> made;
+    const auto encode = [&made](const std::vector<std::vector<double>>& v) {
+        made.push_back(v);
+        sim::StateMachine m;
+        m.states.emplace_back();
+        m.states[0].behaviour.type = sim::BehaviourType::Exploration;
+        m.states[0].behaviour.randomWalkSteps = static_cast<int>(made.size()) - 1;
+        return m;
     };
-    const auto decode = [](const std::string& s) {
-        const QStringList parts = QString::fromStdString(s).split(' ', Qt::SkipEmptyParts);
-        std::vector<std::vector<double>> v(2);
-        for (int i = 0; i < parts.size(); ++i) {
-            v[static_cast<std::size_t>(i / 3)].push_back(parts[i].toDouble());
-        }
-        return v;
+    const auto decode = [&made](const sim::StateMachine& m) {
+        return made.at(static_cast<std::size_t>(m.states.at(0).behaviour.randomWalkSteps));
     };
     std::vector<std::vector<double>> last{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
     int designs = 0;
     ApprenticeshipLearning loop(
-        expert, [&](const std::string& c) { return decode(c); },
+        expert, [&](const sim::StateMachine& c) { return decode(c); },
         [&](const std::vector<std::vector<double>>& w, int iteration) {
             ++designs;
             [&] { QCOMPARE(iteration, designs); }();

@@ -6,6 +6,7 @@
 // Some 25 s of designs: labelled "slow", so the sanitizer preset, which runs the same code in tst_design,
 // leaves it out.
 #include "core/design/DemonstrationDesign.h"
+#include "core/design/RunFolder.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
 #include "tests/ShippedMissions.h"
@@ -22,11 +23,10 @@ using dtf::test::shipped;
 
 namespace {
 
-nlohmann::json runIn(const std::string& folder, const DesignSettings& s, const core::Mission& m,
-                     int threads) {
+void runIn(const std::string& folder, const DesignSettings& s, const core::Mission& m, int threads) {
     DemonstrationDesign d = DemonstrationDesign::create(folder, s, m);
     d.setThreads(threads);
-    return d.run();
+    d.run();
 }
 
 /// The share of the positive weight of w that lies on features [from, from + 20).
@@ -68,21 +68,20 @@ void TestRewardLearning::learnedRewardsPointAtTheTriangles() {
     QTemporaryDir tmp;
     runIn(tmp.path().toStdString() + "/run", s, core::MissionFile::load(s.missionPath), 0);
     int checked = 0; // weight vectors looked at: the test must not pass on an empty file
-    for (const nlohmann::json& it : DemonstrationDesign::readIterations(tmp.path().toStdString() + "/run")) {
-        if (it["iteration"] == 0) {
+    for (const IterationRecord& it : RunFolder(tmp.path().toStdString() + "/run").iterations()) {
+        if (it.iteration == 0) {
             continue;
         }
-        const int loop = it["loop"];
-        for (std::size_t k = 0; k < it["weights"].size(); ++k) {
+        const int loop = it.loop;
+        for (std::size_t k = 0; k < it.weights.size(); ++k) {
             const std::size_t sub = s.method == DesignMethod::TwoSo ? static_cast<std::size_t>(loop - 1) : k;
-            const auto w = it["weights"][k].get<std::vector<double>>();
+            const std::vector<double>& w = it.weights[k];
             const std::size_t from = sub == 0 ? 40 : 20;
             const auto top = static_cast<std::size_t>(std::max_element(w.begin(), w.end()) - w.begin());
             const double share = positiveShare(w, from);
             qInfo("%s iteration %d, w%zu: largest weight on feature %zu, %.0f %% of the positive weight on "
                   "features %zu-%zu",
-                  qPrintable(method), it["iteration"].get<int>(), sub + 1, top, 100.0 * share, from,
-                  from + 19);
+                  qPrintable(method), it.iteration, sub + 1, top, 100.0 * share, from, from + 19);
             QVERIFY(top >= from && top < from + 20);
             QVERIFY(share > 0.5);
             ++checked;

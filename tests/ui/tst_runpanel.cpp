@@ -6,11 +6,14 @@
 
 #include "base/FolderLock.h"
 #include "core/design/DemonstrationDesign.h"
+#include "core/design/RunFolder.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
+#include "core/mission/MissionIdentity.h"
 #include "tests/ShippedMissions.h"
 #include "ui/MainWindow.h"
 #include "ui/document/MissionDocument.h"
+#include "ui/editor/MoveRobots.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/plots/L2BoxPlot.h"
@@ -194,20 +197,105 @@ private slots:
         QCOMPARE(finished[0][0].toString(), first);
         QCOMPARE(finished[1][0].toString(), second);
         // The same seed gave the same design.
-        QCOMPARE(core::DemonstrationDesign::readResult(first.toStdString()),
-                 core::DemonstrationDesign::readResult(second.toStdString()));
+        QCOMPARE(core::RunFolder(first.toStdString()).result().json(),
+                 core::RunFolder(second.toStdString()).result().json());
+    }
+
+    /// A run folder begun with these settings on the short DE, with `iterations` lines of its record.
+    static core::RunFolder begun(const QTemporaryDir& tmp, const QString& name, core::DesignSettings s,
+                                 int iterations = 0) {
+        s.missionPath.clear();
+        const core::RunFolder f =
+            core::RunFolder::create(tmp.filePath(name).toStdString(), s, test::shortDE());
+        std::vector<std::string> lines;
+        for (int i = 0; i < iterations; ++i) {
+            core::LearningIteration it;
+            it.iteration = i;
+            it.machine.states.emplace_back();
+            lines.push_back(core::RunFolder::iterationLine(1, it));
+        }
+        f.writeIterations(lines);
+        return f;
+    }
+
+    void unsavedEditsAskFirstAndTheRunRecordsWhatItRan() {
+        // A design started with unsaved edits asks: Cancel starts nothing; Run the edited version runs the
+        // mission in the editor and names no file; Save saves first and the run names the file, which then
+        // holds what it ran.
+        Studio s;
+        QMessageBox::StandardButton answer = QMessageBox::Cancel;
+        QStringList asked;
+        s.window->setPrompts(
+            [&](const QString& title, const QString&, QMessageBox::StandardButtons buttons) {
+                asked << title;
+                [&] {
+                    QVERIFY(buttons.testFlag(QMessageBox::Ignore) && buttons.testFlag(QMessageBox::Save));
+                }();
+                return answer;
+            },
+            [](const QString&, const QString&) {});
+        DesignSettings manual = smoke(1, 60, 1);
+        manual.method = DesignMethod::Manual;
+        s.panel()->setSettings(manual);
+        ui::MissionDocument* doc = s.window->document();
+        std::vector<sim::Vec2> moved = doc->robots(0, 0);
+        moved[0].x += 0.01;
+        doc->undoStack()->push(new ui::MoveRobots(doc, 0, 0, moved, QStringLiteral("nudge")));
+        QVERIFY(doc->isModified());
+        const std::string onDisk =
+            core::missionIdentity(core::MissionFile::load(doc->filePath().toStdString()));
+        const std::string inEditor = core::missionIdentity(doc->mission());
+        QVERIFY(onDisk != inEditor);
+
+        QCOMPARE(s.panel()->start(), QString());
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(s.panel()->message().contains(QStringLiteral("unsaved edits")),
+                 qPrintable(s.panel()->message()));
+
+        QSignalSpy finished(s.panel(), &ui::RunPanel::runFinished);
+        answer = QMessageBox::Ignore;
+        const QString edited = s.panel()->start();
+        QVERIFY2(!edited.isEmpty(), qPrintable(s.panel()->message()));
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+        const core::RunFolder ranEdited(edited.toStdString());
+        QCOMPARE(core::missionIdentity(ranEdited.mission()), inEditor);
+        QVERIFY(ranEdited.settings().missionPath.empty());
+        QVERIFY(doc->isModified()); // still unsaved
+        s.panel()->openRun(edited);
+        QVERIFY2(s.panel()->resultText().contains(QStringLiteral("from unsaved edits, not a file")),
+                 qPrintable(s.panel()->resultText()));
+
+        answer = QMessageBox::Save;
+        const QString saved = s.panel()->start();
+        QVERIFY2(!saved.isEmpty(), qPrintable(s.panel()->message()));
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 60000);
+        QVERIFY(!doc->isModified());
+        const core::RunFolder ranSaved(saved.toStdString());
+        QCOMPARE(ranSaved.settings().missionPath, doc->filePath().toStdString());
+        QCOMPARE(core::missionIdentity(core::MissionFile::load(doc->filePath().toStdString())), inEditor);
+        QCOMPARE(core::missionIdentity(ranSaved.mission()), inEditor);
+        // Without edits nothing is asked.
+        QVERIFY(!s.panel()->start().isEmpty());
+        QCOMPARE(asked.size(), 3);
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 3, 60000);
     }
 
     void summaryOfAnUnfinishedRunCountsInEnglish() {
-        // Issue 20, item 8: "1 iteration", not "1 iterations"; the manual baseline shows its machines.
-        nlohmann::json settings = core::DesignSettings{}.json();
-        QVERIFY(ui::runSummary(QStringLiteral("f"), settings, nullptr, 1)
+        // "1 iteration", not "1 iterations"; the manual baseline shows its machines.
+        QTemporaryDir tmp;
+        core::DesignSettings settings;
+        QVERIFY(ui::runSummary(begun(tmp, QStringLiteral("one"), settings, 1))
                     .contains(QStringLiteral("Not finished: 1 iteration so far.")));
-        QVERIFY(ui::runSummary(QStringLiteral("f"), settings, nullptr, 2)
+        QVERIFY(ui::runSummary(begun(tmp, QStringLiteral("two"), settings, 2))
                     .contains(QStringLiteral("Not finished: 2 iterations so far.")));
-        settings["method"] = "manual";
-        settings["baselineFolder"] = "/somewhere/baseline";
-        const QString manual = ui::runSummary(QStringLiteral("f"), settings, nullptr, 0);
+        // The mission it ran, by name and identity; not a file, when it came from unsaved edits.
+        const QString summary = ui::runSummary(begun(tmp, QStringLiteral("three"), settings));
+        QVERIFY2(summary.contains(QStringLiteral("Mission: DE (identity %1), from unsaved edits")
+                                      .arg(QString::fromStdString(core::missionIdentity(test::shortDE())))),
+                 qPrintable(summary));
+        settings.method = DesignMethod::Manual;
+        settings.baselineFolder = "/somewhere/baseline";
+        const QString manual = ui::runSummary(begun(tmp, QStringLiteral("manual"), settings));
         QVERIFY2(manual.contains(QStringLiteral("Method: manual\n")) &&
                      manual.contains(QStringLiteral("Baseline machines: /somewhere/baseline")) &&
                      !manual.contains(QStringLiteral("Budget")),
@@ -235,10 +323,11 @@ private slots:
         form.setSettings(s);
         QVERIFY(box->isEnabled() && !form.settings().warmStart);
         s.warmStart = true;
-        QVERIFY(ui::runSummary(QStringLiteral("f"), s.json(), nullptr, 0)
-                    .contains(QStringLiteral("warm-started")));
+        QTemporaryDir tmp;
+        QVERIFY(
+            ui::runSummary(begun(tmp, QStringLiteral("warm"), s)).contains(QStringLiteral("warm-started")));
         s.warmStart = false;
-        QVERIFY(!ui::runSummary(QStringLiteral("f"), s.json(), nullptr, 0).contains(QStringLiteral("warm")));
+        QVERIFY(!ui::runSummary(begun(tmp, QStringLiteral("cold"), s)).contains(QStringLiteral("warm")));
     }
 
     void settingsThatDoNotFitAreRefused() {
@@ -317,7 +406,7 @@ private slots:
         manual.baselineFolder.clear();
         core::DemonstrationDesign d = core::DemonstrationDesign::create(
             bundled.toStdString(), manual, core::MissionFile::load(manual.missionPath));
-        QVERIFY(!d.run().is_null());
+        QVERIFY(d.run().has_value());
         s.panel()->runList()->refresh();
         const auto missionShown = [&](const QString& folder) {
             for (int i = 0; i < s.panel()->runList()->topLevelItemCount(); ++i) {
@@ -337,9 +426,7 @@ private slots:
         QVERIFY(exportOne->isEnabled() && exportAll->isEnabled());
         // A folder with neither results nor runs says so.
         QVERIFY(!f->openExperiment(s.dir.filePath(QStringLiteral("runs/bundled-DE/races"))));
-        QVERIFY2(
-            f->message().contains(QStringLiteral("neither an experiment's results.json nor a finished run")),
-            qPrintable(f->message()));
+        QVERIFY2(f->message().contains(QStringLiteral("holds no finished design")), qPrintable(f->message()));
     }
 
     void figuresOfAnExperimentShowInTheWindow() {
@@ -348,7 +435,8 @@ private slots:
         Studio s;
         ui::FigureBrowser* f = s.window->figureBrowser();
         QVERIFY(!f->openExperiment(s.dir.filePath(QStringLiteral("nothing"))));
-        QVERIFY2(f->message().contains(QStringLiteral("results.json")), qPrintable(f->message()));
+        QVERIFY2(f->message().contains(QStringLiteral("nothing: no such folder or file")),
+                 qPrintable(f->message()));
         const QString missions = s.dir.filePath(QStringLiteral("missions"));
         QDir().mkpath(missions + QStringLiteral("/baseline"));
         core::MissionFile::save(shortDE(), (missions + QStringLiteral("/DE.json")).toStdString());

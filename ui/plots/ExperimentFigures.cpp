@@ -3,7 +3,7 @@
 #include "ui/plots/ExperimentFigures.h"
 
 #include "core/features/FeatureMap.h"
-#include "core/mission/MissionFile.h"
+#include "core/mission/Mission.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/DistanceScatter.h"
 #include "ui/plots/FigureExport.h"
@@ -12,27 +12,32 @@
 
 #include <QDir>
 
-#include <filesystem>
-
 namespace dtf::ui {
 
 namespace {
 std::vector<std::string> featureLabels(const core::ResultsTable& results, const std::string& mission) {
-    for (core::DesignMethod m : results.methods()) {
-        for (const core::DesignRecord* d : results.designs(mission, m)) {
-            const std::filesystem::path file =
-                std::filesystem::path(results.folder()) / d->folder / "mission.json";
-            if (!results.folder().empty() && std::filesystem::exists(file)) {
-                try {
-                    const core::Mission mm = core::MissionFile::load(file.string());
-                    return core::FeatureMap::labels(mm.floor, core::Mission::kRobots);
-                } catch (const std::exception&) {
-                    // fall back on the paper's floor below
-                }
-            }
+    const core::MissionGroup* g = results.group(mission);
+    if (g != nullptr && !g->featureLabels.empty()) {
+        return g->featureLabels;
+    }
+    // A table of an old results file knows no floor: the paper's.
+    return core::FeatureMap::labels(core::Mission::paperTemplate().floor, core::Mission::kRobots);
+}
+
+/// A mission's label as part of a file name: "EA (edited 1)" -> "EA-edited-1".
+QString fileNamePart(const std::string& label) {
+    QString out;
+    for (const QChar c : QString::fromStdString(label)) {
+        if (c.isLetterOrNumber() || c == '_' || c == '-') {
+            out += c;
+        } else if (!out.endsWith('-')) {
+            out += '-';
         }
     }
-    return core::FeatureMap::labels(core::Mission::paperTemplate().floor, core::Mission::kRobots);
+    while (out.endsWith('-')) {
+        out.chop(1);
+    }
+    return out;
 }
 
 /// One convergence plot for a mission: the L2 estimate per iteration of every design, a line each, coloured
@@ -98,7 +103,7 @@ std::vector<ExperimentFigures::Item> ExperimentFigures::build(const core::Result
     std::vector<Item> out;
     out.push_back({QStringLiteral("l2-boxplot"), std::make_unique<L2BoxPlot>(results)});
     for (const std::string& m : results.missions()) {
-        const QString name = QString::fromStdString(m);
+        const QString name = fileNamePart(m);
         out.push_back({QStringLiteral("weights-") + name,
                        std::make_unique<WeightHeatMap>(results, m, featureLabels(results, m))});
         out.push_back({QStringLiteral("scatter-") + name, std::make_unique<DistanceScatter>(results, m)});

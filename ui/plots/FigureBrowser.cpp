@@ -76,7 +76,7 @@ FigureBrowser::FigureBrowser(QWidget* parent)
 
 bool FigureBrowser::openExperiment(const QString& folder) {
     try {
-        results_ = core::ResultsTable::load(folder.toStdString());
+        results_ = core::ResultsTable::load(folder.toStdString(), bundled_.toStdString());
     } catch (const std::exception& e) {
         message_->setText(QString::fromUtf8(e.what()));
         emit statusMessage(message_->text(), 0);
@@ -95,9 +95,13 @@ bool FigureBrowser::openExperiment(const QString& folder) {
         b->setEnabled(!items_.empty());
     }
     const std::size_t designs = results_.designs().size(), missions = results_.missions().size();
-    message_->setText(tr("%1: %2 of %3")
-                          .arg(folder, designs == 1 ? tr("1 design") : tr("%1 designs").arg(designs),
-                               missions == 1 ? tr("1 mission") : tr("%1 missions").arg(missions)));
+    QString text = tr("%1: %2 of %3")
+                       .arg(folder, designs == 1 ? tr("1 design") : tr("%1 designs").arg(designs),
+                            missions == 1 ? tr("1 mission") : tr("%1 missions").arg(missions));
+    for (const QString& w : warnings()) {
+        text += QStringLiteral("\n") + tr("Warning: %1").arg(w);
+    }
+    message_->setText(text);
     list_->setCurrentRow(0);
     return true;
 }
@@ -148,6 +152,14 @@ QStringList FigureBrowser::exportAll(const QString& folder, int formats) {
         message_->setText(QString::fromUtf8(e.what()));
         return {};
     }
+}
+
+QStringList FigureBrowser::warnings() const {
+    QStringList out;
+    for (const std::string& w : results_.warnings()) {
+        out << QString::fromStdString(w);
+    }
+    return out;
 }
 
 QString FigureBrowser::message() const {

@@ -23,9 +23,15 @@ class FigureBrowser : public QWidget {
 public:
     explicit FigureBrowser(QWidget* parent = nullptr);
 
-    /// Reads folder/results.json, or the finished runs under folder; false (with the reason shown) when it
-    /// cannot.
+    /// The bundled missions: a design of the bundled mission of a name is labelled by the name alone, one
+    /// of another mission of that name "NAME (edited k)".
+    void setBundledMissions(const QString& folder) { bundled_ = folder; }
+    /// Reads the finished runs of an experiment folder or under any folder (or a results.json file); false
+    /// (with the reason shown) when it cannot. Designs are grouped by their mission's content, and a design
+    /// found twice counts once, with a warning naming both folders.
     bool openExperiment(const QString& folder);
+    /// What reading the runs found wrong but could go on without.
+    QStringList warnings() const;
     int figureCount() const { return static_cast<int>(items_.size()); }
     Figure* figure(int i) const;
     QString figureName(int i) const;
@@ -38,6 +44,7 @@ signals:
     void statusMessage(const QString& text, int timeoutMs = 0);
 
 private:
+    QString bundled_;
     core::ResultsTable results_;
     std::vector<ExperimentFigures::Item> items_;
     QListWidget* list_;

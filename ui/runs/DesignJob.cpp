@@ -89,12 +89,11 @@ void DesignJob::work(std::stop_token stop) {
             r.l2 = it.l2;
             post([this, r] { emit iterationDone(r); });
         });
-        const nlohmann::json result = run.run();
-        const bool completed = !result.is_null();
-        const QString message =
-            completed
-                ? QStringLiteral("L2 %1 on fresh seeds").arg(result["score"]["l2"].get<double>(), 0, 'f', 3)
-                : QStringLiteral("stopped; resumable");
+        const std::optional<core::DesignResult> result = run.run();
+        const bool completed = result.has_value();
+        const QString message = completed
+                                    ? QStringLiteral("L2 %1 on fresh seeds").arg(result->score.l2, 0, 'f', 3)
+                                    : QStringLiteral("stopped; resumable");
         post([this, completed, message] {
             running_ = false;
             emit finished(completed, message);

@@ -2,15 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/runs/RunList.h"
 
-#include "base/FolderLock.h"
-#include "core/design/DemonstrationDesign.h"
 #include "core/mission/MissionFile.h"
+#include "core/mission/MissionIdentity.h"
 
 #include <QDir>
-#include <QDirIterator>
-#include <QFile>
 #include <QFileInfo>
-#include <nlohmann/json.hpp>
+
+#include <optional>
 
 namespace dtf::ui {
 
@@ -19,14 +17,6 @@ constexpr int kFolderRole = Qt::UserRole + 1;
 constexpr int kStateRole = Qt::UserRole + 2;
 
 } // namespace
-
-nlohmann::json readRunFile(const QString& folder, const char* name) {
-    QFile f(folder + '/' + QLatin1String(name));
-    if (!f.open(QIODevice::ReadOnly)) {
-        return {};
-    }
-    return nlohmann::json::parse(f.readAll().toStdString(), nullptr, false);
-}
 
 RunList::RunList(QWidget* parent) : QTreeWidget(parent) {
     setHeaderLabels({tr("Run"), tr("Mission"), tr("Method"), tr("Seed"), tr("State")});
@@ -40,32 +30,48 @@ RunList::RunList(QWidget* parent) : QTreeWidget(parent) {
 
 void RunList::setBundledMissions(const QString& folder) {
     bundled_ = folder;
-    bundledText_.clear();
+    bundledIdentity_.clear();
     refresh();
 }
 
-bool RunList::isBundled(const nlohmann::json& mission) {
-    if (bundled_.isEmpty() || !mission.is_object()) {
+bool RunList::isBundled(const std::string& name, const std::string& identity) {
+    if (bundled_.isEmpty()) {
         return true; // nothing to compare with: no mark
     }
-    try {
-        const std::string name = mission.value("name", std::string());
-        auto it = bundledText_.find(name);
-        if (it == bundledText_.end()) {
-            const QString file = bundled_ + '/' + QString::fromStdString(name) + QStringLiteral(".json");
-            std::string text;
+    auto it = bundledIdentity_.find(name);
+    if (it == bundledIdentity_.end()) {
+        const QString file = bundled_ + '/' + QString::fromStdString(name) + QStringLiteral(".json");
+        std::string id;
+        try {
             if (QFileInfo::exists(file)) {
-                text = core::MissionFile::toJson(core::MissionFile::load(file.toStdString())).dump();
+                id = core::missionIdentity(core::MissionFile::load(file.toStdString()));
             }
-            it = bundledText_.emplace(name, text).first;
+        } catch (const std::exception&) { // no bundled mission of that name to compare with
         }
-        // Both as MissionFile writes them, so that layout and number formatting do not count.
-        return !it->second.empty() &&
-               core::MissionFile::toJson(core::MissionFile::fromJson(mission, "mission.json")).dump() ==
-                   it->second;
-    } catch (const std::exception&) {
-        return false;
+        it = bundledIdentity_.emplace(name, id).first;
     }
+    return !it->second.empty() && it->second == identity;
+}
+
+const RunList::MissionSeen* RunList::missionOf(const core::RunFolder& folder) {
+    // Read again only when the file changes: a runs folder of hundreds of designs refreshes at once.
+    const QFileInfo file(QString::fromStdString(folder.path()) + QStringLiteral("/mission.json"));
+    if (!file.exists()) {
+        return nullptr;
+    }
+    const QDateTime modified = file.lastModified();
+    auto it = missions_.find(folder.path());
+    if (it == missions_.end() || it->second.modified != modified) {
+        try {
+            const core::Mission m = folder.mission();
+            it = missions_
+                     .insert_or_assign(folder.path(), MissionSeen{modified, m.name, core::missionIdentity(m)})
+                     .first;
+        } catch (const std::exception&) {
+            return nullptr;
+        }
+    }
+    return &it->second;
 }
 
 void RunList::setRoot(const QString& folder) {
@@ -80,9 +86,8 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
         return;
     }
     QStringList folders;
-    QDirIterator it(root_, {QStringLiteral("settings.json")}, QDir::Files, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        folders << QFileInfo(it.next()).absolutePath();
+    for (const core::RunFolder& f : core::RunFolder::under(root_.toStdString())) {
+        folders << QString::fromStdString(f.path());
     }
     for (const QString& q : queued + running) { // a job's folder appears when its thread has made it
         if (!folders.contains(q)) {
@@ -90,52 +95,67 @@ void RunList::refresh(const QStringList& running, const QStringList& queued) {
         }
     }
     for (const QString& folder : folders) {
-        const nlohmann::json settings = readRunFile(folder, "settings.json");
-        const nlohmann::json mission = readRunFile(folder, "mission.json");
-        const nlohmann::json result = readRunFile(folder, "result.json");
+        const core::RunFolder run(folder.toStdString());
         QString state, shown, reason;
+        std::optional<core::DesignSettings> settings;
+        try {
+            settings = run.settings();
+        } catch (const std::exception&) { // not yet written, or broken: shown without
+        }
         if (running.contains(folder)) {
             state = QStringLiteral("running");
             shown = tr("running");
         } else if (queued.contains(folder)) {
             state = QStringLiteral("queued");
             shown = tr("queued");
-        } else if (result.is_object() && result.contains("score")) {
-            state = QStringLiteral("finished");
-            shown = tr("finished: L2 %1").arg(result["score"].value("l2", 0.0), 0, 'f', 3);
-        } else if (const std::string who = base::FolderLock::holder(folder.toStdString()); !who.empty()) {
-            // Another process (dtf design, another window) works on it: neither stopped nor failed.
-            state = QStringLiteral("busy");
-            shown = tr("in use by %1").arg(QString::fromStdString(who));
-        } else if (const std::string why = core::DemonstrationDesign::failure(folder.toStdString());
-                   !why.empty()) {
-            state = QStringLiteral("failed");
-            reason = QString::fromStdString(why);
-            shown = tr("failed: %1").arg(reason);
         } else {
-            state = QStringLiteral("stopped");
-            shown = tr("stopped (resumable)");
+            const core::RunState s = run.state();
+            state = QString::fromUtf8(core::stateKey(s).data());
+            switch (s) {
+            case core::RunState::Finished:
+                try {
+                    shown = tr("finished: L2 %1").arg(run.result().score.l2, 0, 'f', 3);
+                } catch (const std::exception& e) {
+                    state = QStringLiteral("failed");
+                    reason = QString::fromUtf8(e.what());
+                    shown = tr("broken: %1").arg(reason);
+                }
+                break;
+            case core::RunState::InUse:
+            case core::RunState::Running: // held here, but by none of this program's jobs
+                // Another process (dtf design, another window) works on it: neither stopped nor failed.
+                state = QStringLiteral("busy");
+                shown = tr("in use by %1").arg(QString::fromStdString(run.holder()));
+                break;
+            case core::RunState::Failed:
+                reason = QString::fromStdString(run.failure());
+                shown = tr("failed: %1").arg(reason);
+                break;
+            case core::RunState::Stopped:
+            case core::RunState::Empty:
+                shown = tr("stopped (resumable)");
+                break;
+            }
         }
-        QString method;
-        if (settings.is_object()) {
-            const auto m = core::methodFromKey(settings.value("method", ""));
-            method = m ? QString::fromUtf8(core::methodLabel(*m).data()) : QString();
-        }
-        QString missionName =
-            mission.is_object() ? QString::fromStdString(mission.value("name", "")) : QString();
-        const bool edited = mission.is_object() && !isBundled(mission);
+        const QString method =
+            settings ? QString::fromUtf8(core::methodLabel(settings->method).data()) : QString();
+        const MissionSeen* mission = missionOf(run);
+        QString missionName = mission != nullptr ? QString::fromStdString(mission->name) : QString();
+        const bool edited = mission != nullptr && !isBundled(mission->name, mission->identity);
         if (edited) {
             missionName += tr(" (edited)");
         }
-        auto* item = new QTreeWidgetItem(
-            this, {QDir(root_).relativeFilePath(folder), missionName, method,
-                   settings.is_object() ? QString::number(settings.value("seed", 0LL)) : QString(), shown});
+        auto* item =
+            new QTreeWidgetItem(this, {QDir(root_).relativeFilePath(folder), missionName, method,
+                                       settings ? QString::number(settings->seed) : QString(), shown});
         item->setData(0, kFolderRole, folder);
         item->setData(0, kStateRole, state);
         item->setToolTip(0, folder);
-        if (settings.is_object()) {
-            item->setToolTip(1, (edited ? tr("Not the bundled mission of this name: ") : QString()) +
-                                    QString::fromStdString(settings.value("mission", std::string())));
+        if (settings) {
+            const QString file = settings->missionPath.empty()
+                                     ? tr("unsaved edits, not a file")
+                                     : QString::fromStdString(settings->missionPath);
+            item->setToolTip(1, (edited ? tr("Not the bundled mission of this name: ") : QString()) + file);
         }
         if (!reason.isEmpty()) {
             item->setToolTip(4, reason);

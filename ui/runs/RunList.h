@@ -2,21 +2,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/design/RunFolder.h"
+
+#include <QDateTime>
 #include <QTreeWidget>
-#include <nlohmann/json.hpp>
 
 #include <map>
 #include <string>
 
 namespace dtf::ui {
 
-/// A run folder's JSON file (settings.json, mission.json, result.json), or null when it is not there (yet)
-/// or does not parse: the run views show what is there and never fail on a run still being written.
-nlohmann::json readRunFile(const QString& folder, const char* name);
-
-/// The design runs in a folder, whether started here or by `dtf design --out` (any sub-folder holding a
-/// settings.json of a design): mission, method, seed, and their state: finished (with the fresh-seed L2),
-/// stopped (resumable), running or queued.
+/// The design runs in a folder, whether started here or by `dtf design --out` (any run folder under it,
+/// core::RunFolder): mission, method, seed, and their state: finished (with the fresh-seed L2), stopped
+/// (resumable), failed, in use elsewhere, running or queued. A run still being written shows what is there.
 class RunList : public QTreeWidget {
     Q_OBJECT
 public:
@@ -41,13 +39,20 @@ signals:
     void runActivated(const QString& folder);
 
 private:
-    /// Whether a run's mission (its mission.json) is the bundled mission of its name.
-    bool isBundled(const nlohmann::json& mission);
+    struct MissionSeen {
+        QDateTime modified; ///< of its mission.json when read
+        std::string name;
+        std::string identity;
+    };
+    /// Whether a mission of this name and identity is the bundled mission of its name.
+    bool isBundled(const std::string& name, const std::string& identity);
+    /// The name and identity of a run's mission, or nullptr when it cannot be read (yet).
+    const MissionSeen* missionOf(const core::RunFolder& folder);
 
     QString root_;
     QString bundled_;
-    std::map<std::string, std::string>
-        bundledText_; ///< name -> the bundled mission, as MissionFile writes it
+    std::map<std::string, std::string> bundledIdentity_; ///< name -> the bundled mission's identity
+    std::map<std::string, MissionSeen> missions_;        ///< by run folder
 };
 
 } // namespace dtf::ui

@@ -187,7 +187,27 @@ QString RunPanel::start() {
         showMessage(tr("Open a mission first."), true);
         return {};
     }
-    const DesignSettings s = settings();
+    bool edited = document_->isModified();
+    if (edited && askUnsaved_) {
+        switch (askUnsaved_()) {
+        case UnsavedEdits::Cancel:
+            showMessage(tr("Not started: the mission has unsaved edits."), false);
+            return {};
+        case UnsavedEdits::Save:
+            if (!save_ || !save_()) {
+                showMessage(tr("Not started: the mission was not saved."), true);
+                return {};
+            }
+            edited = document_->isModified();
+            break;
+        case UnsavedEdits::RunEdited:
+            break;
+        }
+    }
+    DesignSettings s = settings();
+    if (edited) {
+        s.missionPath.clear(); // the edits are no file's content: the run keeps them in its own folder
+    }
     try {
         s.check(document_->mission());
     } catch (const std::exception& e) {
@@ -270,21 +290,18 @@ void RunPanel::refreshList() {
 }
 
 void RunPanel::openRun(const QString& folder) {
-    const nlohmann::json settings = readRunFile(folder, "settings.json");
-    const nlohmann::json result = readRunFile(folder, "result.json");
-    // The iterations so far (a run being written may end in a line not yet complete: shown up to there).
+    const core::RunFolder run(folder.toStdString());
+    // The iterations so far (a run being written, or a broken record, shows what can be read).
     std::vector<core::IterationRecord> its;
     try {
-        for (const nlohmann::json& j : core::DemonstrationDesign::readIterations(folder.toStdString())) {
-            its.push_back(core::IterationRecord::fromJson(j));
-        }
-    } catch (const nlohmann::json::exception&) {
+        its = run.iterations();
+    } catch (const std::exception&) {
     }
     if (queue_->running() == nullptr || queue_->running()->folder() != folder) {
         convergence_->reset(QDir(runsRoot()).relativeFilePath(folder));
         convergence_->setIterations(its);
     }
-    result_->setPlainText(runSummary(folder, settings, result, its.size()));
+    result_->setPlainText(runSummary(run));
 }
 
 QString RunPanel::progressText() const {

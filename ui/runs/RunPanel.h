@@ -6,6 +6,8 @@
 
 #include <QWidget>
 
+#include <functional>
+
 class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
@@ -39,8 +41,23 @@ public:
     void setSettings(const core::DesignSettings& s);
     void setThreads(int threads);
 
+    /// What to do when a design starts while the mission has unsaved edits.
+    enum class UnsavedEdits {
+        Save,      ///< save the mission first, then run it: the run names its file
+        RunEdited, ///< run the mission as it is in the editor: the run names no file
+        Cancel,
+    };
+    /// How the panel asks about unsaved edits, and how it saves the document (false: not saved). Without
+    /// them, the edited version runs.
+    void setUnsavedEditsPrompt(std::function<UnsavedEdits()> ask, std::function<bool()> save) {
+        askUnsaved_ = std::move(ask);
+        save_ = std::move(save);
+    }
+
     /// Queues a design of the document's mission with the panel's settings; returns its folder, or an empty
-    /// string (with the reason shown) when the settings do not fit the mission.
+    /// string (with the reason shown) when the settings do not fit the mission or the start is cancelled.
+    /// With unsaved edits it asks first (setUnsavedEditsPrompt): the run records the mission it runs, and
+    /// names its file only when the file holds that mission.
     QString start();
     /// Queues the continuation of a stopped run.
     bool resume(const QString& folder);
@@ -73,6 +90,8 @@ private:
     void showMessage(const QString& text, bool error);
 
     MissionDocument* document_ = nullptr;
+    std::function<UnsavedEdits()> askUnsaved_;
+    std::function<bool()> save_;
     DesignSettingsForm* form_;
     DesignQueue* queue_;
     QPushButton *startButton_, *cancelButton_, *resumeButton_;

@@ -2,17 +2,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <QString>
-#include <nlohmann/json.hpp>
+#include "core/design/RunFolder.h"
 
-#include <cstddef>
+#include <QString>
 
 namespace dtf::ui {
 
-/// The text the run panel shows for a run folder: its settings, and either the fresh-seed score with the
-/// controller each loop kept, or how far an unfinished run got. `settings` and `result` are the folder's
-/// settings.json and result.json, null when missing; `iterations` the iterations written so far.
-QString runSummary(const QString& folder, const nlohmann::json& settings, const nlohmann::json& result,
-                   std::size_t iterations);
+/// The text the run panel shows for a run folder: its settings and the mission it ran, and either the
+/// fresh-seed score with its seeds and the machine each loop kept, or how far an unfinished run got. A run
+/// still being written (or a broken file) shows what can be read, and says what cannot.
+QString runSummary(const core::RunFolder& folder);
 
 } // namespace dtf::ui
