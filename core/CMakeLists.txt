@@ -36,6 +36,7 @@ add_library(dtf_core STATIC
   tuning/RaceBudget.cpp
   tuning/SamplingModel.cpp
   tuning/ScenarioFile.cpp
+  tuning/ScenarioOptions.cpp
   tuning/Statistics.cpp
   tuning/TargetRunner.cpp
   tuning/TuningSpace.cpp

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/tuning/ScenarioFile.h"
 
+#include "core/tuning/ScenarioOptions.h"
 #include "core/tuning/TextLines.h"
 
 #include <algorithm>
@@ -18,129 +19,6 @@ namespace dtf::core {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// How dtf treats an irace option.
-enum class Treatment {
-    Honoured,      ///< read and used
-    NoEffect,      ///< without an option that dtf refuses, irace does not use it either: accepted as it is
-    OnlyAtDefault, ///< refused unless set to irace's default
-};
-
-struct OptionRule {
-    const char* name;
-    const char* iraceDefault; ///< as irace 3.5's defaultScenario() gives it ("" for none)
-    Treatment treatment;
-    const char* why; ///< for OnlyAtDefault: why dtf does not do it, and what to do instead
-};
-
-// Every option of irace 3.5 (names(defaultScenario()) of the Debian package r-cran-irace 3.5), in its order.
-constexpr OptionRule kOptions[] = {
-    {"scenarioFile", "./scenario.txt", Treatment::NoEffect, ""},
-    {"execDir", "./", Treatment::Honoured, ""},
-    {"parameterFile", "./parameters.txt", Treatment::Honoured, ""},
-    {"forbiddenExps", "", Treatment::OnlyAtDefault,
-     "it is an R object set from R code; a scenario file gives forbiddenFile"},
-    {"forbiddenFile", "", Treatment::Honoured, ""},
-    {"initConfigurations", "", Treatment::OnlyAtDefault,
-     "it is an R object set from R code; a scenario file gives configurationsFile"},
-    {"configurationsFile", "", Treatment::Honoured, ""},
-    {"logFile", "./irace.Rdata", Treatment::OnlyAtDefault,
-     "dtf writes its own log (JSON lines, dtf tune --log), not irace's R data file"},
-    {"recoveryFile", "", Treatment::OnlyAtDefault, "dtf resumes a run from its own log (dtf tune --resume)"},
-    {"instances", "", Treatment::OnlyAtDefault,
-     "it is an R object set from R code; a scenario file gives trainInstancesDir or trainInstancesFile"},
-    {"trainInstancesDir", "./Instances", Treatment::Honoured, ""},
-    {"trainInstancesFile", "", Treatment::Honoured, ""},
-    {"sampleInstances", "1", Treatment::Honoured, ""},
-    {"testInstancesDir", "", Treatment::Honoured, ""},
-    {"testInstancesFile", "", Treatment::Honoured, ""},
-    {"testInstances", "", Treatment::OnlyAtDefault,
-     "it is an R object set from R code; a scenario file gives testInstancesDir or testInstancesFile"},
-    {"testNbElites", "1", Treatment::Honoured, ""},
-    {"testIterationElites", "0", Treatment::Honoured, ""},
-    {"testType", "", Treatment::Honoured, ""},
-    {"firstTest", "5", Treatment::Honoured, ""},
-    {"eachTest", "1", Treatment::Honoured, ""},
-    {"targetRunner", "./target-runner", Treatment::Honoured, ""},
-    {"targetRunnerLauncher", "", Treatment::OnlyAtDefault,
-     "dtf starts the target runner itself; call the launcher from the target runner"},
-    {"targetRunnerLauncherArgs", "{targetRunner} {targetRunnerArgs}", Treatment::NoEffect,
-     ""}, // only with targetRunnerLauncher
-    {"targetRunnerRetries", "0", Treatment::Honoured, ""},
-    {"targetRunnerData", "", Treatment::OnlyAtDefault, "it is an R object passed to an R target runner"},
-    {"targetRunnerParallel", "", Treatment::OnlyAtDefault,
-     "it is an R function; dtf runs `parallel` target runners at a time itself"},
-    {"targetEvaluator", "", Treatment::OnlyAtDefault,
-     "dtf takes each cost from the target runner's own output; have the target runner print the cost"},
-    {"deterministic", "0", Treatment::Honoured, ""},
-    {"maxExperiments", "0", Treatment::Honoured, ""},
-    {"maxTime", "0", Treatment::OnlyAtDefault, "dtf has no time budget; give the budget as maxExperiments"},
-    {"budgetEstimation", "0.02", Treatment::NoEffect, ""},  // only with maxTime
-    {"minMeasurableTime", "0.01", Treatment::NoEffect, ""}, // only with maxTime
-    {"parallel", "0", Treatment::Honoured, ""},
-    {"loadBalancing", "1", Treatment::OnlyAtDefault,
-     "dtf always hands the next experiment to the first free thread"},
-    {"mpi", "0", Treatment::OnlyAtDefault,
-     "dtf tune runs target runners on this machine (parallel); dtf design and dtf experiment run under "
-     "mpirun"},
-    {"batchmode", "0", Treatment::OnlyAtDefault,
-     "dtf tune runs target runners on this machine (parallel), not through a batch queue"},
-    {"digits", "4", Treatment::Honoured, ""},
-    {"quiet", "0", Treatment::Honoured, ""},
-    {"debugLevel", "0", Treatment::OnlyAtDefault,
-     "dtf prints its progress on standard error (--quiet silences it) and every experiment in its log"},
-    {"seed", "NA", Treatment::Honoured, ""},
-    {"softRestart", "1", Treatment::Honoured, ""},
-    {"softRestartThreshold", "", Treatment::Honoured, ""},
-    {"elitist", "1", Treatment::Honoured, ""},
-    {"elitistNewInstances", "1", Treatment::Honoured, ""},
-    {"elitistLimit", "2", Treatment::Honoured, ""},
-    {"repairConfiguration", "", Treatment::OnlyAtDefault, "it is an R function; use forbiddenFile"},
-    {"capping", "0", Treatment::OnlyAtDefault, "dtf has no adaptive capping: it races on costs alone"},
-    {"cappingType", "median", Treatment::NoEffect, ""},  // only with capping
-    {"boundType", "candidate", Treatment::NoEffect, ""}, // only with capping
-    {"boundMax", "0", Treatment::OnlyAtDefault, "dtf passes no bound to the target runner"},
-    {"boundDigits", "0", Treatment::NoEffect, ""},    // only with capping
-    {"boundPar", "1", Treatment::NoEffect, ""},       // only with capping
-    {"boundAsTimeout", "1", Treatment::NoEffect, ""}, // only with capping
-    {"postselection", "0", Treatment::OnlyAtDefault, "dtf has no post-selection race"},
-    {"aclib", "0", Treatment::OnlyAtDefault, "dtf reads a plain cost, not ACLib's output format"},
-    {"nbIterations", "0", Treatment::Honoured, ""},
-    {"nbExperimentsPerIteration", "0", Treatment::Honoured, ""},
-    {"minNbSurvival", "0", Treatment::Honoured, ""},
-    {"nbConfigurations", "0", Treatment::Honoured, ""},
-    {"mu", "5", Treatment::Honoured, ""},
-    {"confidence", "0.95", Treatment::Honoured, ""},
-};
-
-const OptionRule* ruleFor(const std::string& name) {
-    for (const OptionRule& r : kOptions) {
-        if (name == r.name) {
-            return &r;
-        }
-    }
-    return nullptr;
-}
-
-/// Edit distance, to suggest the option a misspelt name meant.
-std::size_t distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) {
-        row[j] = j;
-    }
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                              std::tolower(static_cast<unsigned char>(b[j - 1]));
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
 
 /// A value as an R assignment writes it.
 struct RValue {
@@ -200,14 +78,6 @@ struct Option {
 
 } // namespace
 
-std::vector<std::string> ScenarioFile::iraceOptions() {
-    std::vector<std::string> names;
-    for (const OptionRule& r : kOptions) {
-        names.emplace_back(r.name);
-    }
-    return names;
-}
-
 std::string ScenarioFile::describe(const Unsupported& u) const {
     return path + ":" + std::to_string(u.line) + ": " + u.option + " = " + u.value +
            ": dtf does not support it (" + u.why + ")";
@@ -240,19 +110,12 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
         }
         const std::string name = trim(text.substr(0, eq));
         const std::string written = trim(text.substr(eq + 1));
-        const OptionRule* rule = ruleFor(name);
-        if (rule == nullptr && name.starts_with(".")) {
+        const ScenarioOption* option = findScenarioOption(name);
+        if (option == nullptr && name.starts_with(".")) {
             continue; // irace's user variables (names that start with a dot): for R code, not for irace
         }
-        if (rule == nullptr) {
-            std::string closest;
-            std::size_t best = 3;
-            for (const OptionRule& r : kOptions) {
-                if (const std::size_t d = distance(name, r.name); d < best) {
-                    best = d;
-                    closest = r.name;
-                }
-            }
+        if (option == nullptr) {
+            const std::string closest(closestScenarioOption(name));
             throw ScenarioFileError(at + "unknown option \"" + name + "\": irace 3.5 has no such option" +
                                     (closest.empty() ? "" : " (did you mean " + closest + "?)"));
         }
@@ -262,8 +125,9 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
                                     ": a value is a quoted text, a number, TRUE, FALSE, NA or NULL");
         }
         options[name] = {written, *value, number};
-        if (rule->treatment == Treatment::OnlyAtDefault && !isDefault(*value, rule->iraceDefault)) {
-            s.unsupported.push_back({name, written, number, rule->why});
+        if (option->status == OptionStatus::Refused &&
+            !isDefault(*value, std::string(option->iraceDefault))) {
+            s.unsupported.push_back({name, written, number, std::string(option->reason)});
         }
     }
     const auto where = [&](const std::string& name) {
@@ -384,8 +248,8 @@ ScenarioFile ScenarioFile::load(const std::string& path) {
             std::string t = string(name);
             std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
             if (t == "t-test" || t == "t-test-bonferroni" || t == "t-test-holm") {
-                s.unsupported.push_back({name, o.text, o.line,
-                                         "dtf races with the Friedman test (F-test) only, not the t-tests"});
+                s.unsupported.push_back(
+                    {name, o.text, o.line, std::string(findScenarioOption(name)->reason)});
             } else if (t != "f-test" && t != "friedman") { // irace's names of the Friedman test
                 throw ScenarioFileError(where(name) +
                                         " must be F-test (or friedman), t-test, t-test-bonferroni "

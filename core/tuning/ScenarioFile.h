@@ -15,11 +15,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// An irace 3.5 scenario file (R assignments, `name = value`, `#` comments). Every option irace 3.5 knows
-/// is either honoured or, when set to anything but irace's default, listed in `unsupported` with the
-/// reason (docs/iterated-frace.md, "Scenario options", has the table); an option irace does not know, or
-/// a value of the wrong kind, is an error that names the file, the line and the option. Relative paths are
-/// taken from the scenario file's folder.
+/// An irace 3.5 scenario file (R assignments, `name = value`, `#` comments). Each option irace 3.5 knows is
+/// read as its row of scenarioOptions() says: honoured, accepted without effect, or, when set to a value dtf
+/// does not do, listed in `unsupported` with the row's reason; an option irace does not know, or a value of
+/// the wrong kind, is an error that names the file, the line and the option. Relative paths are taken from
+/// the scenario file's folder.
 struct ScenarioFile {
     /// An option set to something dtf does not do.
     struct Unsupported {
@@ -45,8 +45,6 @@ struct ScenarioFile {
     std::vector<Unsupported> unsupported;
 
     static ScenarioFile load(const std::string& path);
-    /// The names of irace 3.5's options, in irace's order (what load() knows).
-    static std::vector<std::string> iraceOptions();
 
     /// One line for an unsupported option: "scenario.txt:7: maxTime = 3600: dtf does not support it (...)".
     std::string describe(const Unsupported& u) const;

@@ -8,6 +8,7 @@
 #include "core/tuning/InitialConfigurations.h"
 #include "core/tuning/IteratedRace.h"
 #include "core/tuning/ScenarioFile.h"
+#include "core/tuning/ScenarioOptions.h"
 #include "core/tuning/TargetRunner.h"
 #include "core/tuning/TuningSpace.h"
 
@@ -220,6 +221,7 @@ private slots:
     void defaultValuesAreAccepted();
     void unknownOptionsAndBadValues_data();
     void unknownOptionsAndBadValues();
+    void closestOption();
 
     void forbiddenExpressions();
     void badForbiddenFiles_data();
@@ -301,13 +303,25 @@ void TestTuneScenario::everyIraceOptionIsHandled() {
                                          "mu",
                                          "confidence"};
     QCOMPARE(irace.size(), std::size_t{62});
-    QCOMPARE(ScenarioFile::iraceOptions(), irace); // what the reader knows is irace's list, in its order
+    std::vector<std::string> known; // what the reader knows is irace's list, in its order
+    for (const ScenarioOption& o : scenarioOptions()) {
+        known.emplace_back(o.name);
+    }
+    QCOMPARE(known, irace);
+    // The cases below test each option as its row in the table says.
     std::set<std::string> covered;
     for (const auto& [name, h] : honouredOptions()) {
         covered.insert(name);
+        const OptionStatus status = findScenarioOption(name)->status;
+        QVERIFY2(status != OptionStatus::Refused, name);
     }
     for (const auto& [name, line] : refusedOptions()) {
         covered.insert(name);
+        const OptionStatus status = findScenarioOption(name)->status;
+        QVERIFY2(status == OptionStatus::Refused || status == OptionStatus::InPart, name);
+    }
+    for (const ScenarioOption& o : scenarioOptions()) {
+        QVERIFY2(!o.reason.empty(), std::string(o.name).c_str()); // every row says why
     }
     for (const std::string& name : irace) {
         QVERIFY2(covered.count(name) == 1, name.c_str());
@@ -405,6 +419,16 @@ void TestTuneScenario::unknownOptionsAndBadValues() {
     } catch (const ScenarioFileError& e) {
         QVERIFY2(QString::fromUtf8(e.what()).contains(named), e.what());
     }
+}
+
+void TestTuneScenario::closestOption() {
+    QCOMPARE(closestScenarioOption("maxExperiment"), std::string_view("maxExperiments"));
+    QCOMPARE(closestScenarioOption("MAXTIME"), std::string_view("maxTime")); // letter case aside
+    QCOMPARE(closestScenarioOption("paralel"), std::string_view("parallel"));
+    QCOMPARE(closestScenarioOption("colour"), std::string_view()); // nothing within two edits
+    QVERIFY(findScenarioOption("maxTime") != nullptr);
+    QCOMPARE(findScenarioOption("maxTime")->status, OptionStatus::Refused);
+    QVERIFY(findScenarioOption("maxtime") == nullptr); // R's names are case-sensitive
 }
 
 void TestTuneScenario::forbiddenExpressions() {
