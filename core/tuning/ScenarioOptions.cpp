@@ -69,8 +69,8 @@ constexpr ScenarioOption kOptions[] = {
     {"debugLevel", "0", Refused,
      "dtf prints its progress on standard error (--quiet silences it) and every experiment in its log"},
     {"seed", "NA", Honoured, "the tuner's seed (default 1; dtf tune --seed overrides it)"},
-    {"softRestart", "1", Honoured, "models widened when sampling gives configurations like the elites"},
-    {"softRestartThreshold", "", Honoured, "how alike that is (default 10^-digits)"},
+    {"softRestart", "1", Honoured, "the models widened when sampling gives nearly identical configurations"},
+    {"softRestartThreshold", "", Honoured, "how near is nearly identical (default 10^-digits)"},
     {"elitist", "1", Honoured, "elites carried from race to race with their results"},
     {"elitistNewInstances", "1", Honoured, "new entries run first in each elitist race from iteration 2"},
     {"elitistLimit", "2", Honoured,
@@ -89,8 +89,10 @@ constexpr ScenarioOption kOptions[] = {
     {"nbExperimentsPerIteration", "0", Honoured,
      "the budget of an iteration (0: from the budget left), never above what is left"},
     {"minNbSurvival", "0", Honoured, "the survivors that end a race (0: floor(2 + log2 d))"},
-    {"nbConfigurations", "0", Honoured, "the configurations of a race, when its budget allows (0: from it)"},
-    {"mu", "5", Honoured, "max(mu, firstTest) divides an iteration's budget"},
+    {"nbConfigurations", "0", Honoured,
+     "the configurations of a race, when its budget allows (0: from the budget)"},
+    {"mu", "5", Honoured,
+     "in the configurations of iteration j: B_j / (max(mu, firstTest) + eachTest min(5, j))"},
     {"confidence", "0.95", Honoured, "the confidence level of the elimination tests"},
 };
 

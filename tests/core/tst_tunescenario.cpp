@@ -13,6 +13,7 @@
 #include "core/tuning/TuningSpace.h"
 
 #include <QDir>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -222,6 +223,7 @@ private slots:
     void unknownOptionsAndBadValues_data();
     void unknownOptionsAndBadValues();
     void closestOption();
+    void docsListTheOptionTable();
 
     void forbiddenExpressions();
     void badForbiddenFiles_data();
@@ -429,6 +431,55 @@ void TestTuneScenario::closestOption() {
     QVERIFY(findScenarioOption("maxTime") != nullptr);
     QCOMPARE(findScenarioOption("maxTime")->status, OptionStatus::Refused);
     QVERIFY(findScenarioOption("maxtime") == nullptr); // R's names are case-sensitive
+}
+
+void TestTuneScenario::docsListTheOptionTable() {
+    // docs/iterated-frace.md, "Scenario options", is scenarioOptions() row for row: what the docs say dtf
+    // does with an option is what it does. Cells are compared without their backticks (the docs set names as
+    // code).
+    QFile f(QStringLiteral(DTF_DOCS_DIR "/iterated-frace.md"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(f.readAll());
+    const qsizetype from = text.indexOf(QStringLiteral("\n## Scenario options\n"));
+    QVERIFY(from >= 0);
+    const QString section = text.mid(from, text.indexOf(QStringLiteral("\n## "), from + 1) - from);
+    QStringList rows;
+    for (const QString& line : section.split(QLatin1Char('\n'))) {
+        if (line.startsWith(QStringLiteral("| `"))) {
+            rows.append(line);
+        }
+    }
+    const auto options = scenarioOptions();
+    QCOMPARE(static_cast<std::size_t>(rows.size()), options.size());
+    const auto word = [](OptionStatus s) {
+        switch (s) {
+        case OptionStatus::Honoured:
+            return "honoured";
+        case OptionStatus::InPart:
+            return "in part";
+        case OptionStatus::NoEffect:
+            return "no effect";
+        case OptionStatus::Refused:
+            return "refused";
+        }
+        return "?";
+    };
+    const auto plain = [](std::string_view s) {
+        return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())).remove(QLatin1Char('`'));
+    };
+    for (std::size_t k = 0; k < options.size(); ++k) {
+        const QString row = rows[static_cast<qsizetype>(k)];
+        QStringList cells = row.mid(2, row.size() - 4).split(QStringLiteral(" | "));
+        QCOMPARE(cells.size(), 4);
+        for (QString& c : cells) {
+            c = c.trimmed().remove(QLatin1Char('`'));
+        }
+        const ScenarioOption& o = options[k];
+        QCOMPARE(cells[0], plain(o.name));
+        QCOMPARE(cells[1], plain(o.iraceDefault));
+        QCOMPARE(cells[2], QString::fromLatin1(word(o.status)));
+        QCOMPARE(cells[3], plain(o.reason));
+    }
 }
 
 void TestTuneScenario::forbiddenExpressions() {
