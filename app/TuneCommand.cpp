@@ -2,28 +2,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/TuneCommand.h"
 
+#include "core/tuning/ConfigurationTable.h"
 #include "core/tuning/EliteTesting.h"
 #include "core/tuning/ForbiddenConfigurations.h"
 #include "core/tuning/InitialConfigurations.h"
+#include "core/tuning/IraceNote.h"
 #include "core/tuning/IteratedRace.h"
+#include "core/tuning/RTable.h"
 #include "core/tuning/ScenarioFile.h"
 #include "core/tuning/TargetRunner.h"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <ctime>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <mutex>
-#include <numeric>
-#include <sstream>
 #include <sys/resource.h>
 
 namespace dtf::app {
@@ -39,132 +35,6 @@ struct TuneOptions {
     bool quiet = false;
     bool ignoreUnsupported = false;
 };
-
-/// irace's notes: "# 2026-12-17 08:00:00 UTC: text".
-std::string note(const std::string& text) {
-    const std::time_t t = std::time(nullptr);
-    std::tm utc{};
-    gmtime_r(&t, &utc);
-    std::ostringstream out;
-    out << "# " << std::put_time(&utc, "%Y-%m-%d %H:%M:%S") << " UTC: " << text;
-    return out.str();
-}
-
-/// Numbers as R prints a column of them: 7 significant digits, trailing zeros dropped, and one number of
-/// decimals for the whole column (the most any of its numbers needs).
-std::vector<std::string> rColumn(const std::vector<double>& xs) {
-    int decimals = 0;
-    for (double x : xs) {
-        if (!std::isfinite(x) || x == 0.0) {
-            continue;
-        }
-        char full[64], shorter[64];
-        std::snprintf(full, sizeof full, "%.6e", x);
-        const double seven = std::strtod(full, nullptr);
-        int sig = 7;
-        for (int k = 1; k < 7; ++k) {
-            std::snprintf(shorter, sizeof shorter, "%.*e", k - 1, x);
-            if (std::strtod(shorter, nullptr) == seven) {
-                sig = k;
-                break;
-            }
-        }
-        const int exponent = static_cast<int>(std::floor(std::log10(std::abs(seven))));
-        decimals = std::max(decimals, sig - 1 - exponent);
-    }
-    std::vector<std::string> out;
-    for (double x : xs) {
-        if (std::isnan(x)) {
-            out.emplace_back("NA");
-        } else if (std::isinf(x)) {
-            out.emplace_back(x > 0 ? "Inf" : "-Inf");
-        } else {
-            char b[64];
-            std::snprintf(b, sizeof b, "%.*f", decimals, x);
-            out.emplace_back(b);
-        }
-    }
-    return out;
-}
-
-/// A table as R prints a data frame or a matrix: row names left-aligned, columns right-aligned under their
-/// names.
-void printTable(std::ostream& out, const std::vector<std::string>& rows,
-                const std::vector<std::string>& names, const std::vector<std::vector<std::string>>& columns) {
-    std::size_t rowWidth = 0;
-    for (const std::string& r : rows) {
-        rowWidth = std::max(rowWidth, r.size());
-    }
-    std::vector<std::size_t> widths;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-        std::size_t w = names[k].size();
-        for (const std::string& v : columns[k]) {
-            w = std::max(w, v.size());
-        }
-        widths.push_back(w);
-    }
-    out << std::string(rowWidth, ' ');
-    for (std::size_t k = 0; k < names.size(); ++k) {
-        out << " " << std::setw(static_cast<int>(widths[k])) << names[k];
-    }
-    out << "\n";
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-        out << std::left << std::setw(static_cast<int>(rowWidth)) << rows[r] << std::right;
-        for (std::size_t k = 0; k < names.size(); ++k) {
-            out << " " << std::setw(static_cast<int>(widths[k])) << columns[k][r];
-        }
-        out << "\n";
-    }
-}
-
-/// A table of configurations as irace prints one: the id, then the parameters in irace's order (a stable
-/// sort by depth: those without conditions first, each conditional one after what it depends on), NA for
-/// the inactive ones.
-void printConfigurations(std::ostream& out, const core::TuningSpace& space, const core::TuningResult& result,
-                         const std::vector<int>& ids, int digits) {
-    const auto& ps = space.parameters();
-    std::vector<int> depth(ps.size(), 0);
-    for (int i : space.order()) { // every parameter comes after those it depends on
-        const core::TuningParameter& p = ps[static_cast<std::size_t>(i)];
-        std::vector<std::string> names = p.lower.names();
-        names.insert(names.end(), p.upper.names().begin(), p.upper.names().end());
-        if (p.condition) {
-            names.insert(names.end(), p.condition->names().begin(), p.condition->names().end());
-        }
-        for (const std::string& n : names) {
-            auto& d = depth[static_cast<std::size_t>(i)];
-            d = std::max(d, depth[static_cast<std::size_t>(space.indexOf(n))] + 1);
-        }
-    }
-    std::vector<std::size_t> order(ps.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
-    std::vector<std::string> rows, names;
-    std::vector<std::vector<std::string>> columns;
-    for (int id : ids) {
-        rows.push_back(std::to_string(id));
-    }
-    for (std::size_t i : order) {
-        names.push_back(ps[i].name);
-        std::vector<std::string> column;
-        if (ps[i].isNumeric()) {
-            std::vector<double> xs;
-            for (int id : ids) {
-                const core::Value& v = result.configurations[static_cast<std::size_t>(id - 1)][i];
-                xs.push_back(v.isNa() ? std::nan("") : v.number);
-            }
-            column = rColumn(xs);
-        } else {
-            for (int id : ids) {
-                const core::Value& v = result.configurations[static_cast<std::size_t>(id - 1)][i];
-                column.push_back(v.isNa() ? "<NA>" : core::TuningSpace::format(v, ps[i].type, digits));
-            }
-        }
-        columns.push_back(std::move(column));
-    }
-    printTable(out, rows, names, columns);
-}
 
 int tune(const TuneOptions& o) {
     using namespace core;
@@ -249,7 +119,7 @@ int tune(const TuneOptions& o) {
             return; // irace's quiet silences its notes too
         }
         const std::lock_guard lock(noteMutex);
-        std::cerr << note(text) << "\n";
+        std::cerr << iraceNote(text) << "\n";
     };
     TargetRunner runner(file.targetRunner, file.execDir, file.instances, space, file.scenario.digits);
     runner.setRetries(file.targetRunnerRetries, retryNote);
@@ -337,7 +207,7 @@ int tune(const TuneOptions& o) {
     std::cout << "# Best configurations (first number is the configuration ID; listed from best to worst "
                  "according to "
                  "the sum of ranks):\n";
-    printConfigurations(std::cout, space, result, result.elites, file.scenario.digits);
+    configurationTable(space, result.configurations, result.elites, file.scenario.digits).print(std::cout);
     std::cout << "# Best configurations as commandlines (first number is the configuration ID; same order as "
                  "above):\n";
     for (int id : result.elites) {
@@ -351,29 +221,29 @@ int tune(const TuneOptions& o) {
               << " \n# Testing iteration configurations: " << (file.testIterationElites ? "TRUE" : "FALSE")
               << " \n";
     if (file.testNbElites > 0 && file.testInstances.empty()) {
-        std::cout << note("No test instances, skip testing") << "\n";
+        std::cout << iraceNote("No test instances, skip testing") << "\n";
     }
     if (!tested.empty()) {
         std::string list;
         for (int id : tested) {
             list += (list.empty() ? "" : " ") + std::to_string(id);
         }
-        std::cout << note("Testing configurations (in no particular order): " + list) << "\n";
-        printConfigurations(std::cout, space, result, tested, file.scenario.digits);
-        std::cout << note("Testing results (column number is configuration ID in no particular order):")
+        std::cout << iraceNote("Testing configurations (in no particular order): " + list) << "\n";
+        configurationTable(space, result.configurations, tested, file.scenario.digits).print(std::cout);
+        std::cout << iraceNote("Testing results (column number is configuration ID in no particular order):")
                   << "\n";
-        std::vector<std::string> names;
-        std::vector<std::vector<std::string>> columns;
+        RTable costs;
+        costs.rowNames = test.instanceIds;
         for (std::size_t c = 0; c < tested.size(); ++c) {
-            names.push_back(std::to_string(tested[c]));
+            costs.columnNames.push_back(std::to_string(tested[c]));
             std::vector<double> xs;
             for (const std::vector<double>& row : test.costs) {
                 xs.push_back(row[c]);
             }
-            columns.push_back(rColumn(xs));
+            costs.columns.push_back(rColumn(xs));
         }
-        printTable(std::cout, test.instanceIds, names, columns);
-        std::cout << note("Finished testing") << "\n";
+        costs.print(std::cout);
+        std::cout << iraceNote("Finished testing") << "\n";
     }
     return 0;
 }

@@ -27,12 +27,15 @@ add_library(dtf_core STATIC
   mission/Mission.cpp
   mission/MissionFile.cpp
   mission/RobotPlacement.cpp
+  tuning/ConfigurationTable.cpp
   tuning/EliteTesting.cpp
   tuning/ExperimentLog.cpp
   tuning/Expression.cpp
   tuning/ForbiddenConfigurations.cpp
   tuning/InitialConfigurations.cpp
+  tuning/IraceNote.cpp
   tuning/IteratedRace.cpp
+  tuning/RTable.cpp
   tuning/RaceBudget.cpp
   tuning/SamplingModel.cpp
   tuning/ScenarioFile.cpp
