@@ -59,16 +59,13 @@ int tune(const TuneOptions& o) {
             forbidden = ForbiddenConfigurations::load(file.forbiddenFile, space);
         }
         if (!file.configurationsFile.empty()) {
-            // As irace: the forbidden ones are dropped with a warning (naming the row and the rule here).
-            for (InitialConfiguration& c : loadInitialConfigurations(file.configurationsFile, space)) {
-                if (const auto* rule = forbidden.forbidding(c.configuration)) {
-                    std::cerr << "dtf tune: warning: " << file.configurationsFile << ":" << c.line
-                              << ": the initial configuration is forbidden by " << forbidden.source() << ":"
-                              << rule->line << " (" << rule->expression.text() << "); dropped\n";
-                } else {
-                    initial.push_back(std::move(c.configuration));
-                }
+            AllowedConfigurations allowed =
+                dropForbidden(loadInitialConfigurations(file.configurationsFile, space),
+                              file.configurationsFile, forbidden);
+            for (const std::string& warning : allowed.warnings) {
+                std::cerr << "dtf tune: warning: " << warning << "\n";
             }
+            initial = std::move(allowed.configurations);
         }
     } catch (const ScenarioFileError& e) {
         std::cerr << "dtf tune: " << e.what() << "\n";

@@ -176,4 +176,20 @@ std::vector<InitialConfiguration> loadInitialConfigurations(const std::string& p
     return parseInitialConfigurations(*text, path, space);
 }
 
+AllowedConfigurations dropForbidden(std::vector<InitialConfiguration> initial, const std::string& source,
+                                    const ForbiddenConfigurations& forbidden) {
+    AllowedConfigurations allowed;
+    for (InitialConfiguration& c : initial) {
+        if (const auto* rule = forbidden.forbidding(c.configuration)) {
+            allowed.warnings.push_back(source + ":" + std::to_string(c.line) +
+                                       ": the initial configuration is forbidden by " + forbidden.source() +
+                                       ":" + std::to_string(rule->line) + " (" + rule->expression.text() +
+                                       "); dropped");
+        } else {
+            allowed.configurations.push_back(std::move(c.configuration));
+        }
+    }
+    return allowed;
+}
+
 } // namespace dtf::core

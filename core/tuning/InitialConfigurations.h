@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/tuning/ForbiddenConfigurations.h"
 #include "core/tuning/TuningSpace.h"
 
 #include <stdexcept>
@@ -31,5 +32,17 @@ std::vector<InitialConfiguration>
 parseInitialConfigurations(const std::string& text, const std::string& source, const TuningSpace& space);
 std::vector<InitialConfiguration> loadInitialConfigurations(const std::string& path,
                                                             const TuningSpace& space);
+
+/// Initial configurations without the forbidden ones, which irace drops with a warning.
+struct AllowedConfigurations {
+    std::vector<Configuration> configurations; ///< the others, in file order (ids 1, 2, ... without gaps)
+    /// One per row dropped, naming it and the rule: "configurations.txt:4: the initial configuration is
+    /// forbidden by forbidden.txt:2 (x < -3); dropped".
+    std::vector<std::string> warnings;
+};
+
+/// Drops from `initial`, read from `source`, the configurations that `forbidden` forbids.
+AllowedConfigurations dropForbidden(std::vector<InitialConfiguration> initial, const std::string& source,
+                                    const ForbiddenConfigurations& forbidden);
 
 } // namespace dtf::core

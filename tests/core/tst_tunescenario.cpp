@@ -229,6 +229,7 @@ private slots:
     void badForbiddenFiles_data();
     void badForbiddenFiles();
     void initialConfigurations();
+    void forbiddenInitialConfigurationsDropped();
     void badConfigurationsFiles_data();
     void badConfigurationsFiles();
 
@@ -550,6 +551,36 @@ void TestTuneScenario::initialConfigurations() {
     QCOMPARE(s.commandLine(cs[1].configuration),
              std::string("--x -2.5 --n 0 --algo a --level high --fixed one"));
     QVERIFY(cs[1].configuration[3].isNa());
+}
+
+void TestTuneScenario::forbiddenInitialConfigurationsDropped() {
+    // As irace: a forbidden row is dropped with a warning (here naming the row and the rule), the others
+    // kept in order.
+    const TuningSpace s = space();
+    const std::vector<InitialConfiguration> cs = parseInitialConfigurations(
+        "x n algo y level\n1.3 7 b 0.2 mid\n-4 18 a NA low\n2 3 c NA high\n-4.5 1 c NA mid\n3 1 c NA low\n",
+        "configurations.txt", s);
+    const ForbiddenConfigurations f =
+        ForbiddenConfigurations::parse("# far left\nx < -3\n(algo == \"c\") & (n < 2)\n", "forbidden.txt", s);
+    const AllowedConfigurations allowed = dropForbidden(cs, "configurations.txt", f);
+    QCOMPARE(allowed.configurations.size(), std::size_t{2});
+    QCOMPARE(allowed.configurations[0], cs[0].configuration);
+    QCOMPARE(allowed.configurations[1], cs[2].configuration);
+    QCOMPARE(allowed.warnings.size(), std::size_t{3});
+    QCOMPARE(allowed.warnings[0],
+             std::string("configurations.txt:3: the initial configuration is forbidden by "
+                         "forbidden.txt:2 (x < -3); dropped"));
+    // The first rule that forbids it is named (line 5 breaks both).
+    QCOMPARE(allowed.warnings[1],
+             std::string("configurations.txt:5: the initial configuration is forbidden by "
+                         "forbidden.txt:2 (x < -3); dropped"));
+    QCOMPARE(allowed.warnings[2],
+             std::string("configurations.txt:6: the initial configuration is forbidden by "
+                         "forbidden.txt:3 ((algo == \"c\") & (n < 2)); dropped"));
+    // With no forbidden file, nothing is dropped.
+    const AllowedConfigurations all = dropForbidden(cs, "configurations.txt", ForbiddenConfigurations());
+    QCOMPARE(all.configurations.size(), cs.size());
+    QVERIFY(all.warnings.empty());
 }
 
 void TestTuneScenario::badConfigurationsFiles_data() {
