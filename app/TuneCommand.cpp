@@ -2,17 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/TuneCommand.h"
 
-#include "core/tuning/ConfigurationTable.h"
 #include "core/tuning/EliteTesting.h"
 #include "core/tuning/ForbiddenConfigurations.h"
 #include "core/tuning/InitialConfigurations.h"
 #include "core/tuning/IraceNote.h"
 #include "core/tuning/IteratedRace.h"
-#include "core/tuning/RTable.h"
 #include "core/tuning/ScenarioFile.h"
 #include "core/tuning/TargetRunner.h"
-
-#include <nlohmann/json.hpp>
+#include "core/tuning/TuningReport.h"
 
 #include <chrono>
 #include <cstdio>
@@ -35,6 +32,14 @@ struct TuneOptions {
     bool quiet = false;
     bool ignoreUnsupported = false;
 };
+
+/// The CPU time of this process alone: the target runs are child processes, not counted.
+double cpuSecondsSelf() {
+    rusage self{};
+    getrusage(RUSAGE_SELF, &self);
+    return static_cast<double>(self.ru_utime.tv_sec + self.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(self.ru_utime.tv_usec + self.ru_stime.tv_usec);
+}
 
 int tune(const TuneOptions& o) {
     using namespace core;
@@ -160,87 +165,20 @@ int tune(const TuneOptions& o) {
             return 1;
         }
     }
+    const TuningReport report{.space = space,
+                              .result = result,
+                              .digits = file.scenario.digits,
+                              .seconds = seconds,
+                              .cpuSecondsSelf = cpuSecondsSelf(),
+                              .log = log,
+                              .testNbElites = file.testNbElites,
+                              .testIterationElites = file.testIterationElites,
+                              .hasTestInstances = !file.testInstances.empty(),
+                              .test = std::move(test)};
     if (o.json) {
-        nlohmann::json j;
-        j["experiments"] = result.used;
-        j["iterations"] = result.iterations;
-        j["seconds"] = seconds;
-        // The tuner's own CPU time, without the target runs (they are child processes).
-        rusage self{};
-        getrusage(RUSAGE_SELF, &self);
-        j["cpuSecondsSelf"] = static_cast<double>(self.ru_utime.tv_sec + self.ru_stime.tv_sec) +
-                              1e-6 * static_cast<double>(self.ru_utime.tv_usec + self.ru_stime.tv_usec);
-        j["log"] = log;
-        for (int id : result.elites) {
-            const Configuration& c = result.configurations[static_cast<std::size_t>(id - 1)];
-            nlohmann::json values;
-            for (std::size_t i = 0; i < c.size(); ++i) {
-                if (!c[i].isNa()) {
-                    values[space.parameters()[i].name] =
-                        TuningSpace::format(c[i], space.parameters()[i].type, file.scenario.digits);
-                }
-            }
-            j["elites"].push_back({{"id", id},
-                                   {"values", values},
-                                   {"commandLine", space.commandLine(c, file.scenario.digits)}});
-        }
-        if (!tested.empty()) {
-            nlohmann::json t;
-            t["configurations"] = test.configurations;
-            t["instances"] = test.instanceIds;
-            t["seeds"] = test.seeds;
-            t["costs"] = test.costs; // [instance][configuration]
-            j["testing"] = t;
-        }
-        std::cout << j.dump(1) << "\n";
-        return 0;
-    }
-    if (file.quiet) {
-        return 0; // the scenario's quiet: as irace, nothing printed (the log and --json hold the results)
-    }
-    // As irace prints its final elites.
-    std::cout << "# " << result.used << " experiments in " << result.iterations << " iterations, " << seconds
-              << " s\n";
-    std::cout << "# Best configurations (first number is the configuration ID; listed from best to worst "
-                 "according to "
-                 "the sum of ranks):\n";
-    configurationTable(space, result.configurations, result.elites, file.scenario.digits).print(std::cout);
-    std::cout << "# Best configurations as commandlines (first number is the configuration ID; same order as "
-                 "above):\n";
-    for (int id : result.elites) {
-        std::cout << id << "  "
-                  << space.commandLine(result.configurations[static_cast<std::size_t>(id - 1)],
-                                       file.scenario.digits)
-                  << "\n";
-    }
-    // As irace prints its testing phase (whether or not there are test instances).
-    std::cout << "\n\n# Testing of elite configurations: " << file.testNbElites
-              << " \n# Testing iteration configurations: " << (file.testIterationElites ? "TRUE" : "FALSE")
-              << " \n";
-    if (file.testNbElites > 0 && file.testInstances.empty()) {
-        std::cout << iraceNote("No test instances, skip testing") << "\n";
-    }
-    if (!tested.empty()) {
-        std::string list;
-        for (int id : tested) {
-            list += (list.empty() ? "" : " ") + std::to_string(id);
-        }
-        std::cout << iraceNote("Testing configurations (in no particular order): " + list) << "\n";
-        configurationTable(space, result.configurations, tested, file.scenario.digits).print(std::cout);
-        std::cout << iraceNote("Testing results (column number is configuration ID in no particular order):")
-                  << "\n";
-        RTable costs;
-        costs.rowNames = test.instanceIds;
-        for (std::size_t c = 0; c < tested.size(); ++c) {
-            costs.columnNames.push_back(std::to_string(tested[c]));
-            std::vector<double> xs;
-            for (const std::vector<double>& row : test.costs) {
-                xs.push_back(row[c]);
-            }
-            costs.columns.push_back(rColumn(xs));
-        }
-        costs.print(std::cout);
-        std::cout << iraceNote("Finished testing") << "\n";
+        std::cout << report.json().dump(1) << "\n";
+    } else if (!file.quiet) { // the scenario's quiet: as irace, nothing printed (the log and --json hold it)
+        report.print(std::cout);
     }
     return 0;
 }

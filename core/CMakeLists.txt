@@ -42,6 +42,7 @@ add_library(dtf_core STATIC
   tuning/ScenarioOptions.cpp
   tuning/Statistics.cpp
   tuning/TargetRunner.cpp
+  tuning/TuningReport.cpp
   tuning/TuningSpace.cpp
 )
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})

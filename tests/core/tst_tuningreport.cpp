@@ -1,12 +1,14 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What dtf tune prints, as irace prints it: R's columns of numbers and its tables, the table of
-// configurations with the parameters in irace's order, irace's notes.
+// configurations with the parameters in irace's order, irace's notes, the report of a run (text and JSON).
 #include "core/tuning/ConfigurationTable.h"
 #include "core/tuning/IraceNote.h"
 #include "core/tuning/RTable.h"
+#include "core/tuning/TuningReport.h"
 #include "core/tuning/TuningSpace.h"
 
+#include <QRegularExpression>
 #include <QTest>
 
 #include <cmath>
@@ -29,6 +31,27 @@ QString printed(const RTable& t) {
     t.print(out);
     return QString::fromStdString(out.str());
 }
+/// A run's result made by hand: three configurations, elites 2 then 1, two iterations.
+TuningResult result() {
+    TuningResult r;
+    r.configurations = {
+        {Value::of(0.25), Value::of(std::string("b")), Value::of(2.0), Value::of(3.0)},
+        {Value::na(), Value::of(std::string("a")), Value::of(0.0), Value::of(1.0)},
+        {Value::of(0.5), Value::of(std::string("b")), Value::of(4.0), Value::of(5.0)},
+    };
+    r.elites = {2, 1};
+    r.iterationElites = {{3, 1}, {2, 1}};
+    r.used = 120;
+    r.iterations = 2;
+    return r;
+}
+
+/// The time stamps of irace's notes, which change from run to run, as DATE.
+QString withoutDates(const std::string& text) {
+    static const QRegularExpression stamp(
+        QStringLiteral("# \\d{4}-\\d\\d-\\d\\d \\d\\d:\\d\\d:\\d\\d UTC: "));
+    return QString::fromStdString(text).replace(stamp, QStringLiteral("# DATE UTC: "));
+}
 } // namespace
 
 class TestTuningReport : public QObject {
@@ -40,6 +63,9 @@ private slots:
     void parametersInIraceOrder();
     void configurationTable();
     void note();
+    void reportWithoutTestInstances();
+    void reportWithTesting();
+    void reportAsJson();
 };
 
 void TestTuningReport::rColumn_data() {
@@ -120,6 +146,94 @@ void TestTuningReport::note() {
     const std::string now = iraceNote("x");
     QVERIFY(now.starts_with("# 20") && now.ends_with(" UTC: x"));
     QCOMPARE(now.size(), std::string("# 2026-12-17 08:00:00 UTC: x").size());
+}
+
+void TestTuningReport::reportWithoutTestInstances() {
+    const TuningSpace space = TuningSpace::parse(kSpace, "parameters.txt");
+    const TuningResult r = result();
+    const TuningReport report{.space = space, .result = r, .digits = 4, .seconds = 1.5, .log = "run.log"};
+    std::ostringstream out;
+    report.print(out);
+    // irace's headings of the testing phase come whether or not there are test instances.
+    QCOMPARE(
+        withoutDates(out.str()),
+        QStringLiteral("# 120 experiments in 2 iterations, 1.5 s\n"
+                       "# Best configurations (first number is the configuration ID; listed from best to "
+                       "worst according to the sum of ranks):\n"
+                       "  algo m    y k\n"
+                       "2    a 1   NA 0\n"
+                       "1    b 3 0.25 2\n"
+                       "# Best configurations as commandlines (first number is the configuration ID; same "
+                       "order as above):\n"
+                       "2  --algo a --k 0 --m 1\n"
+                       "1  --y 0.25 --algo b --k 2 --m 3\n"
+                       "\n\n# Testing of elite configurations: 1 \n"
+                       "# Testing iteration configurations: FALSE \n"
+                       "# DATE UTC: No test instances, skip testing\n"));
+}
+
+void TestTuningReport::reportWithTesting() {
+    const TuningSpace space = TuningSpace::parse(kSpace, "parameters.txt");
+    const TuningResult r = result();
+    EliteTest test;
+    test.configurations = {3, 1};
+    test.instanceIds = {"1t", "2t"};
+    test.seeds = {11, 12};
+    test.costs = {{0.5, 1.25}, {-2.0, 3.0}};
+    const TuningReport report{.space = space,
+                              .result = r,
+                              .digits = 4,
+                              .seconds = 2.0,
+                              .log = "run.log",
+                              .testNbElites = 2,
+                              .testIterationElites = true,
+                              .hasTestInstances = true,
+                              .test = test};
+    std::ostringstream out;
+    report.print(out);
+    const QString text = withoutDates(out.str());
+    const qsizetype testing = text.indexOf(QStringLiteral("\n\n# Testing of elite configurations: 2 \n"));
+    QVERIFY(testing > 0);
+    // The tested configurations, then a row of costs per test instance and a column per configuration.
+    QCOMPARE(text.mid(testing),
+             QStringLiteral("\n\n# Testing of elite configurations: 2 \n"
+                            "# Testing iteration configurations: TRUE \n"
+                            "# DATE UTC: Testing configurations (in no particular order): 3 1\n"
+                            "  algo m    y k\n"
+                            "3    b 5 0.50 4\n"
+                            "1    b 3 0.25 2\n"
+                            "# DATE UTC: Testing results (column number is configuration ID "
+                            "in no particular order):\n"
+                            "      3    1\n"
+                            "1t  0.5 1.25\n"
+                            "2t -2.0 3.00\n"
+                            "# DATE UTC: Finished testing\n"));
+}
+
+void TestTuningReport::reportAsJson() {
+    const TuningSpace space = TuningSpace::parse(kSpace, "parameters.txt");
+    const TuningResult r = result();
+    TuningReport report{
+        .space = space, .result = r, .digits = 4, .seconds = 2.5, .cpuSecondsSelf = 0.25, .log = "run.log"};
+    nlohmann::json j = report.json();
+    QCOMPARE(j["experiments"].get<long long>(), 120LL);
+    QCOMPARE(j["iterations"].get<int>(), 2);
+    QCOMPARE(j["seconds"].get<double>(), 2.5);
+    QCOMPARE(j["cpuSecondsSelf"].get<double>(), 0.25);
+    QCOMPARE(j["log"].get<std::string>(), std::string("run.log"));
+    QCOMPARE(j["elites"].size(), std::size_t{2});
+    QCOMPARE(j["elites"][0]["id"].get<int>(), 2);
+    // Values as irace writes them, inactive ones left out.
+    QCOMPARE(j["elites"][0]["values"].dump(), std::string(R"({"algo":"a","k":"0","m":"1"})"));
+    QCOMPARE(j["elites"][1]["commandLine"].get<std::string>(), std::string("--y 0.25 --algo b --k 2 --m 3"));
+    QVERIFY(!j.contains("testing")); // no testing phase ran
+    report.test.configurations = {1};
+    report.test.instanceIds = {"1t"};
+    report.test.seeds = {7};
+    report.test.costs = {{0.5}};
+    j = report.json();
+    QCOMPARE(j["testing"].dump(),
+             std::string(R"({"configurations":[1],"costs":[[0.5]],"instances":["1t"],"seeds":[7]})"));
 }
 
 QTEST_GUILESS_MAIN(TestTuningReport)
