@@ -43,6 +43,7 @@ add_library(dtf_core STATIC
   tuning/Statistics.cpp
   tuning/TargetRunner.cpp
   tuning/TuningReport.cpp
+  tuning/TuningRun.cpp
   tuning/TuningSpace.cpp
 )
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -27,6 +27,8 @@ dtf_add_test(tst_statistics core/tst_statistics.cpp dtf_core)
 dtf_add_test(tst_learning core/tst_learning.cpp dtf_core)
 dtf_add_test(tst_tuning core/tst_tuning.cpp dtf_core)
 dtf_add_test(tst_tuningreport core/tst_tuningreport.cpp dtf_core)
+dtf_add_test(tst_tuningrun core/tst_tuningrun.cpp dtf_core)
+target_compile_definitions(tst_tuningrun PRIVATE DTF_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
 dtf_add_test(tst_tunescenario core/tst_tunescenario.cpp dtf_core)
 # It checks that the docs list the scenario options as the code has them.
 target_compile_definitions(tst_tunescenario PRIVATE DTF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
