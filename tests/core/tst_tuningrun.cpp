@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A whole dtf tune run without the executable: a scenario of tests/data/tune with its shell target runner,
-// what goes to standard output and error, and the exit status.
+// A whole dtf tune run without the executable: a scenario on the space of tests/data/tune with a shell target
+// runner, what goes to standard output and error, and the exit status.
 #include "core/tuning/ExperimentLog.h"
 #include "core/tuning/TuningRun.h"
 
@@ -42,20 +42,28 @@ std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
-/// A copy of tests/data/tune (its space, instances and target runner) with a scenario of its own: the
-/// minimal one and the lines `extra`.
+/// The space, instances and configurations of tests/data/tune with a target runner and a scenario of its
+/// own: the minimal one and the lines `extra`.
 struct ScenarioFolder {
     QTemporaryDir dir;
     std::string path(const char* name) const { return dir.filePath(QString::fromLatin1(name)).toStdString(); }
     void write(const char* name, const std::string& text) const { std::ofstream(path(name)) << text; }
+    void executable(const char* name, const std::string& text) const {
+        write(name, text);
+        QFile::setPermissions(dir.filePath(QString::fromLatin1(name)),
+                              QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    }
     std::string scenario(const std::string& extra) const {
-        for (const char* name : {"parameters.txt", "instances.txt", "target-runner", "configurations.txt",
-                                 "test-instances.txt"}) {
+        for (const char* name :
+             {"parameters.txt", "instances.txt", "configurations.txt", "test-instances.txt"}) {
             const QString to = dir.filePath(QString::fromLatin1(name));
             if (!QFile::exists(to)) {
                 QFile::copy(QStringLiteral(DTF_TESTS_DIR "/data/tune/") + QString::fromLatin1(name), to);
             }
         }
+        // A cost from the configuration id and the seed, in the shell alone: one process per experiment
+        // keeps the many runs here quick.
+        executable("target-runner", "#!/bin/sh\necho $(( ($1 * 7919 + $3) % 1000 ))\n");
         write("scenario.txt", "parameterFile = \"./parameters.txt\"\ntargetRunner = \"./target-runner\"\n"
                               "trainInstancesFile = \"./instances.txt\"\nmaxExperiments = 200\nseed = 3\n" +
                                   extra + "\n");
@@ -279,9 +287,7 @@ void TestTuningRun::badInputIsOneLine() {
 void TestTuningRun::failingTargetRunner() {
     // Retries are irace's notes on standard error; the error names the log that --resume continues.
     ScenarioFolder f;
-    f.write("failing-runner", "#!/bin/sh\necho oops\nexit 3\n");
-    QFile::setPermissions(QString::fromStdString(f.path("failing-runner")),
-                          QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    f.executable("failing-runner", "#!/bin/sh\necho oops\nexit 3\n");
     const TuningRun::Options o =
         f.options("targetRunner = \"./failing-runner\"\ntargetRunnerRetries = 1\nparallel = 1");
     const Ran r = run(o);
@@ -301,9 +307,7 @@ void TestTuningRun::failingTargetRunner() {
 void TestTuningRun::failingTestingPhase() {
     // A runner that fails on test instances only (ids 1t, 2t, ...): the tuning is done and kept.
     ScenarioFolder f;
-    f.write("test-fails", "#!/bin/sh\ncase \"$2\" in *t) echo nope; exit 1;; esac\necho 1\n");
-    QFile::setPermissions(QString::fromStdString(f.path("test-fails")),
-                          QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    f.executable("test-fails", "#!/bin/sh\ncase \"$2\" in *t) echo nope; exit 1;; esac\necho 1\n");
     const TuningRun::Options o =
         f.options("targetRunner = \"./test-fails\"\ntestInstancesFile = \"./test-instances.txt\"");
     const Ran r = run(o);
