@@ -20,6 +20,7 @@ struct RTable {
     std::vector<std::string> columnNames;
     std::vector<std::vector<std::string>> columns; ///< one per name, one cell per row
 
+    /// The line of names, then a line per row.
     void print(std::ostream& out) const;
 };
 

@@ -27,7 +27,7 @@ public:
     };
 
     /// dtf's exit statuses.
-    static constexpr int kDone = 0;
+    static constexpr int kDone = 0;     ///< the run is complete and reported
     static constexpr int kFailed = 1;   ///< a target runner failed; the log keeps the run for --resume
     static constexpr int kBadInput = 2; ///< a file or option cannot be used; said in one line each
 
