@@ -42,17 +42,23 @@ add_library(dtf_core STATIC
   mission/MissionFile.cpp
   mission/MissionIdentity.cpp
   mission/RobotPlacement.cpp
+  tuning/ConfigurationTable.cpp
   tuning/EliteTesting.cpp
   tuning/ExperimentLog.cpp
   tuning/Expression.cpp
   tuning/ForbiddenConfigurations.cpp
   tuning/InitialConfigurations.cpp
+  tuning/IraceNote.cpp
   tuning/IteratedRace.cpp
+  tuning/RTable.cpp
   tuning/RaceBudget.cpp
   tuning/SamplingModel.cpp
   tuning/ScenarioFile.cpp
+  tuning/ScenarioOptions.cpp
   tuning/Statistics.cpp
   tuning/TargetRunner.cpp
+  tuning/TuningReport.cpp
+  tuning/TuningRun.cpp
   tuning/TuningSpace.cpp
 )
 target_include_directories(dtf_core PUBLIC ${PROJECT_SOURCE_DIR})

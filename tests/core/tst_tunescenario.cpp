@@ -8,10 +8,12 @@
 #include "core/tuning/InitialConfigurations.h"
 #include "core/tuning/IteratedRace.h"
 #include "core/tuning/ScenarioFile.h"
+#include "core/tuning/ScenarioOptions.h"
 #include "core/tuning/TargetRunner.h"
 #include "core/tuning/TuningSpace.h"
 
 #include <QDir>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -220,11 +222,14 @@ private slots:
     void defaultValuesAreAccepted();
     void unknownOptionsAndBadValues_data();
     void unknownOptionsAndBadValues();
+    void closestOption();
+    void docsListTheOptionTable();
 
     void forbiddenExpressions();
     void badForbiddenFiles_data();
     void badForbiddenFiles();
     void initialConfigurations();
+    void forbiddenInitialConfigurationsDropped();
     void badConfigurationsFiles_data();
     void badConfigurationsFiles();
 
@@ -301,13 +306,25 @@ void TestTuneScenario::everyIraceOptionIsHandled() {
                                          "mu",
                                          "confidence"};
     QCOMPARE(irace.size(), std::size_t{62});
-    QCOMPARE(ScenarioFile::iraceOptions(), irace); // what the reader knows is irace's list, in its order
+    std::vector<std::string> known; // what the reader knows is irace's list, in its order
+    for (const ScenarioOption& o : scenarioOptions()) {
+        known.emplace_back(o.name);
+    }
+    QCOMPARE(known, irace);
+    // The cases below test each option as its row in the table says.
     std::set<std::string> covered;
     for (const auto& [name, h] : honouredOptions()) {
         covered.insert(name);
+        const OptionStatus status = findScenarioOption(name)->status;
+        QVERIFY2(status != OptionStatus::Refused, name);
     }
     for (const auto& [name, line] : refusedOptions()) {
         covered.insert(name);
+        const OptionStatus status = findScenarioOption(name)->status;
+        QVERIFY2(status == OptionStatus::Refused || status == OptionStatus::InPart, name);
+    }
+    for (const ScenarioOption& o : scenarioOptions()) {
+        QVERIFY2(!o.reason.empty(), std::string(o.name).c_str()); // every row says why
     }
     for (const std::string& name : irace) {
         QVERIFY2(covered.count(name) == 1, name.c_str());
@@ -407,6 +424,65 @@ void TestTuneScenario::unknownOptionsAndBadValues() {
     }
 }
 
+void TestTuneScenario::closestOption() {
+    QCOMPARE(closestScenarioOption("maxExperiment"), std::string_view("maxExperiments"));
+    QCOMPARE(closestScenarioOption("MAXTIME"), std::string_view("maxTime")); // letter case aside
+    QCOMPARE(closestScenarioOption("paralel"), std::string_view("parallel"));
+    QCOMPARE(closestScenarioOption("colour"), std::string_view()); // nothing within two edits
+    QVERIFY(findScenarioOption("maxTime") != nullptr);
+    QCOMPARE(findScenarioOption("maxTime")->status, OptionStatus::Refused);
+    QVERIFY(findScenarioOption("maxtime") == nullptr); // R's names are case-sensitive
+}
+
+void TestTuneScenario::docsListTheOptionTable() {
+    // docs/iterated-frace.md, "Scenario options", is scenarioOptions() row for row: what the docs say dtf
+    // does with an option is what it does. Cells are compared without their backticks (the docs set names as
+    // code).
+    QFile f(QStringLiteral(DTF_DOCS_DIR "/iterated-frace.md"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(f.readAll());
+    const qsizetype from = text.indexOf(QStringLiteral("\n## Scenario options\n"));
+    QVERIFY(from >= 0);
+    const QString section = text.mid(from, text.indexOf(QStringLiteral("\n## "), from + 1) - from);
+    QStringList rows;
+    for (const QString& line : section.split(QLatin1Char('\n'))) {
+        if (line.startsWith(QStringLiteral("| `"))) {
+            rows.append(line);
+        }
+    }
+    const auto options = scenarioOptions();
+    QCOMPARE(static_cast<std::size_t>(rows.size()), options.size());
+    const auto word = [](OptionStatus s) {
+        switch (s) {
+        case OptionStatus::Honoured:
+            return "honoured";
+        case OptionStatus::InPart:
+            return "in part";
+        case OptionStatus::NoEffect:
+            return "no effect";
+        case OptionStatus::Refused:
+            return "refused";
+        }
+        return "?";
+    };
+    const auto plain = [](std::string_view s) {
+        return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())).remove(QLatin1Char('`'));
+    };
+    for (std::size_t k = 0; k < options.size(); ++k) {
+        const QString row = rows[static_cast<qsizetype>(k)];
+        QStringList cells = row.mid(2, row.size() - 4).split(QStringLiteral(" | "));
+        QCOMPARE(cells.size(), 4);
+        for (QString& c : cells) {
+            c = c.trimmed().remove(QLatin1Char('`'));
+        }
+        const ScenarioOption& o = options[k];
+        QCOMPARE(cells[0], plain(o.name));
+        QCOMPARE(cells[1], plain(o.iraceDefault));
+        QCOMPARE(cells[2], QString::fromLatin1(word(o.status)));
+        QCOMPARE(cells[3], plain(o.reason));
+    }
+}
+
 void TestTuneScenario::forbiddenExpressions() {
     const TuningSpace s = space();
     const ForbiddenConfigurations f = ForbiddenConfigurations::parse(
@@ -475,6 +551,36 @@ void TestTuneScenario::initialConfigurations() {
     QCOMPARE(s.commandLine(cs[1].configuration),
              std::string("--x -2.5 --n 0 --algo a --level high --fixed one"));
     QVERIFY(cs[1].configuration[3].isNa());
+}
+
+void TestTuneScenario::forbiddenInitialConfigurationsDropped() {
+    // As irace: a forbidden row is dropped with a warning (here naming the row and the rule), the others
+    // kept in order.
+    const TuningSpace s = space();
+    const std::vector<InitialConfiguration> cs = parseInitialConfigurations(
+        "x n algo y level\n1.3 7 b 0.2 mid\n-4 18 a NA low\n2 3 c NA high\n-4.5 1 c NA mid\n3 1 c NA low\n",
+        "configurations.txt", s);
+    const ForbiddenConfigurations f =
+        ForbiddenConfigurations::parse("# far left\nx < -3\n(algo == \"c\") & (n < 2)\n", "forbidden.txt", s);
+    const AllowedConfigurations allowed = dropForbidden(cs, "configurations.txt", f);
+    QCOMPARE(allowed.configurations.size(), std::size_t{2});
+    QCOMPARE(allowed.configurations[0], cs[0].configuration);
+    QCOMPARE(allowed.configurations[1], cs[2].configuration);
+    QCOMPARE(allowed.warnings.size(), std::size_t{3});
+    QCOMPARE(allowed.warnings[0],
+             std::string("configurations.txt:3: the initial configuration is forbidden by "
+                         "forbidden.txt:2 (x < -3); dropped"));
+    // The first rule that forbids it is named (line 5 breaks both).
+    QCOMPARE(allowed.warnings[1],
+             std::string("configurations.txt:5: the initial configuration is forbidden by "
+                         "forbidden.txt:2 (x < -3); dropped"));
+    QCOMPARE(allowed.warnings[2],
+             std::string("configurations.txt:6: the initial configuration is forbidden by "
+                         "forbidden.txt:3 ((algo == \"c\") & (n < 2)); dropped"));
+    // With no forbidden file, nothing is dropped.
+    const AllowedConfigurations all = dropForbidden(cs, "configurations.txt", ForbiddenConfigurations());
+    QCOMPARE(all.configurations.size(), cs.size());
+    QVERIFY(all.warnings.empty());
 }
 
 void TestTuneScenario::badConfigurationsFiles_data() {
