@@ -17,14 +17,14 @@ cold=${1:-build/twelve-missions}
 missions=${2:-EA,BA,CD,AB}
 warm=${WARM:-build/warm-start}
 archive=bench/results/warm-start
-if [[ "${1:-}" == "--checkpoint" ]]; then
-    exec bash scripts/experiment-archive.sh save "$warm" "$archive"
-fi
-if [[ -f "$archive/protocol.json" ]]; then
-    bash scripts/experiment-archive.sh restore "$archive" "$warm"
-fi
 bash scripts/setup.sh
 cmake --preset release >/dev/null && cmake --build --preset release --target dtf dtf_bench_paired >/dev/null
+if [[ "${1:-}" == "--checkpoint" ]]; then
+    exec build/release/app/dtf experiment --out "$warm" --archive "$archive" --missions-dir missions
+fi
+if [[ -f "$archive/protocol.json" ]]; then
+    build/release/app/dtf experiment --out "$warm" --restore "$archive" --missions-dir missions
+fi
 nice -n 10 build/release/app/dtf experiment --protocol quick --designs 6 --methods 2so-seq --missions "$missions" \
     --warm-start --out "$warm" --quiet >/dev/null
 compare() {

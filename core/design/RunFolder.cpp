@@ -200,6 +200,10 @@ Mission RunFolder::mission() const {
     }
 }
 
+bool RunFolder::holdsMission() const {
+    return fs::exists(file(kMission));
+}
+
 DesignResult RunFolder::result() const {
     if (!finished()) {
         throw RunFolderError(path_ + " holds no finished design (no result.json)");
@@ -306,7 +310,7 @@ void RunFolder::clearFailure() const {
     fs::remove(file(kFailure), ec);
 }
 
-void RunFolder::copyFinishedTo(const std::string& destination, const Mission* mission,
+void RunFolder::copyFinishedTo(const std::string& destination, const std::string& missionFile,
                                const std::optional<PathChange>& paths) const {
     DesignResult r = result(); // refuses an unfinished or broken run before anything is written
     const auto changed = [&paths](std::string text) {
@@ -320,8 +324,15 @@ void RunFolder::copyFinishedTo(const std::string& destination, const Mission* mi
         return text;
     };
     const bool hasMission = fs::exists(file(kMission));
-    if (!hasMission && mission == nullptr) {
+    if (!hasMission && missionFile.empty()) {
         throw RunFolderError(path_ + " holds no mission.json");
+    }
+    if (!hasMission) {
+        try {
+            MissionFile::load(missionFile); // a mission, before it is copied in
+        } catch (const MissionFileError& e) {
+            throw RunFolderError(e.what());
+        }
     }
     std::error_code ec;
     if (fs::exists(destination) && !(fs::is_directory(destination) && fs::is_empty(destination, ec))) {
@@ -354,11 +365,11 @@ void RunFolder::copyFinishedTo(const std::string& destination, const Mission* mi
         }
     }
     if (!hasMission) {
-        try {
-            MissionFile::save(*mission, to.file(kMission));
-        } catch (const std::runtime_error& e) {
-            throw RunFolderError(destination + ": " + e.what());
+        const std::optional<std::string> text = base::readFile(missionFile);
+        if (!text) {
+            throw RunFolderError(missionFile + ": cannot be read");
         }
+        writeText(to.file(kMission), *text);
     }
     // The result in the current version (a version-1 file gains its score's seeds); written last, as a
     // design writes it.

@@ -69,6 +69,8 @@ public:
     std::string program() const;
     /// The mission as it was run.
     Mission mission() const;
+    /// Whether the folder holds its mission (archives of an earlier version left it out).
+    bool holdsMission() const;
     /// Throws RunFolderError when the run has not finished.
     DesignResult result() const;
     /// The learning record so far.
@@ -104,9 +106,9 @@ public:
 
     /// Copies a finished run into `destination` (created, empty) without its race logs, which are most
     /// of its size: what an archive keeps. The result is written in the current format. A folder written
-    /// by a version that left the mission out of archives takes `mission` instead; `paths`, when given,
-    /// changes the paths the run names.
-    void copyFinishedTo(const std::string& destination, const Mission* mission = nullptr,
+    /// by a version that left the mission out of archives (when it was the bundled file, byte for byte)
+    /// takes a copy of `missionFile` instead; `paths`, when given, changes the paths the run names.
+    void copyFinishedTo(const std::string& destination, const std::string& missionFile = {},
                         const std::optional<PathChange>& paths = std::nullopt) const;
 
 private:

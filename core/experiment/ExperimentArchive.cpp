@@ -6,7 +6,6 @@
 #include "base/FolderLock.h"
 #include "core/design/RunFolder.h"
 #include "core/experiment/ExperimentProtocol.h"
-#include "core/mission/MissionFile.h"
 
 #include <filesystem>
 #include <optional>
@@ -53,8 +52,8 @@ int copyFinished(const std::string& from, const std::string& to, const std::stri
         if (RunFolder(dest.string()).finished()) {
             continue;
         }
-        std::optional<Mission> mission;
-        if (!fs::exists(fs::path(f.path()) / "mission.json")) {
+        std::string missionFile;
+        if (!f.holdsMission()) {
             const std::string name = f.result().mission;
             const fs::path file = fs::path(missionsFolder) / (name + ".json");
             if (missionsFolder.empty() || !fs::exists(file)) {
@@ -63,11 +62,11 @@ int copyFinished(const std::string& from, const std::string& to, const std::stri
                                             "version): give the folder of its mission " +
                                             name + " (--missions-dir)");
             }
-            mission = MissionFile::load(file.string());
+            missionFile = file.string();
         }
         std::error_code ec;
         fs::remove_all(dest, ec); // begun there and not finished: the finished one replaces it
-        f.copyFinishedTo(dest.string(), mission ? &*mission : nullptr, paths);
+        f.copyFinishedTo(dest.string(), missionFile, paths);
         ++copied;
     }
     return copied;
