@@ -43,7 +43,7 @@ foreach(t tst_features tst_missionfile tst_evaluation tst_design tst_rewardlearn
 endforeach()
 
 # The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim.
-dtf_add_test(tst_cli app/tst_cli.cpp dtf_sim)
+dtf_add_test(tst_cli app/tst_cli.cpp dtf_core)
 target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>"
                                            DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                                            DTF_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")

@@ -3,6 +3,8 @@
 // The `dtf simulate` command line, run as a real process: output, exit statuses, one-line errors, repeatable
 // runs, JSON and recordings.
 
+#include "core/design/RunFolder.h"
+#include "core/mission/MissionFile.h"
 #include "sim/Recording.h"
 
 #include <QDir>
@@ -18,8 +20,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <bit>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <memory>
 #include <sys/types.h>
 #include <vector>
@@ -108,6 +112,8 @@ private slots:
     void fsmRandomAndParameters();
     void evaluateBaseline();
     void evaluateJson();
+    void evaluateRunGivesTheRecordedScore_data();
+    void evaluateRunGivesTheRecordedScore();
     void evaluateBadInput_data();
     void evaluateBadInput();
     void missionCheck();
@@ -127,6 +133,7 @@ private slots:
     void designKilledInSecondIterationResumes();
     void warmStartIsWrittenAndKept();
     void experimentSmokeOnOneMission();
+    void figuresGroupByMissionNotName();
     // Declared whether or not MPI was found, so that a build without it reports them as skipped instead
     // of passing with fewer tests (issue 21).
     void mpiDesignIsIdenticalToLocal_data();
@@ -510,6 +517,54 @@ void TestCli::evaluateJson() {
     QCOMPARE(c.value(QStringLiteral("muTarget")).toArray().size(), 80);
     QCOMPARE(c.value(QStringLiteral("runs")).toArray().size(), 3);
     QCOMPARE(j.value(QStringLiteral("L2")).toDouble(), c.value(QStringLiteral("d")).toDouble());
+}
+
+void TestCli::evaluateRunGivesTheRecordedScore_data() {
+    QTest::addColumn<QString>("method");
+    for (const char* m : {"mo", "2so", "2so-seq", "manual"}) {
+        QTest::newRow(m) << QString::fromLatin1(m);
+    }
+}
+
+void TestCli::evaluateRunGivesTheRecordedScore() {
+    // A committed design of the twelve-mission experiment, scored again from its own folder: its
+    // controller on its mission and its score's seeds give the L2 it recorded, to the bit; other seeds
+    // another number.
+    QFETCH(QString, method);
+    const QString folder =
+        QStringLiteral(DTF_TESTS_DIR "/../bench/results/twelve-missions/runs/EA/%1/design-1").arg(method);
+    const dtf::core::DesignResult recorded = dtf::core::RunFolder(folder.toStdString()).result();
+    const Run j =
+        runDtf({QStringLiteral("evaluate"), QStringLiteral("--run"), folder, QStringLiteral("--json")});
+    QVERIFY2(j.exitCode == 0, qPrintable(describe(j)));
+    // The number as printed (shortest round trip), read back to a double.
+    const QRegularExpressionMatch l2 =
+        QRegularExpression(QStringLiteral("\"L2\": ([-+0-9.eE]+)")).match(j.out);
+    QVERIFY2(l2.hasMatch(), qPrintable(j.out));
+    const double printed = std::strtod(l2.captured(1).toLatin1().constData(), nullptr);
+    QCOMPARE(std::bit_cast<std::uint64_t>(printed), std::bit_cast<std::uint64_t>(recorded.score.l2));
+    const Run t = runDtf({QStringLiteral("evaluate"), QStringLiteral("--run"), folder});
+    QVERIFY2(t.exitCode == 0 && t.out.contains(QStringLiteral("(the seeds of the design's score)")) &&
+                 t.out.contains(QStringLiteral("the same seeds: the same")) &&
+                 t.out.contains(QStringLiteral("seeds: %1 ").arg(recorded.score.seeds[0])) &&
+                 t.out.contains(QStringLiteral("L2     = %1").arg(recorded.score.l2, 0, 'f', 6)),
+             qPrintable(describe(t)));
+    if (method == QStringLiteral("2so-seq")) {
+        QCOMPARE(QString::number(recorded.score.l2, 'f', 4),
+                 QStringLiteral("1.2649")); // as the README has it
+        // Seeds of one's own: another score, and said so.
+        const Run other =
+            runDtf({QStringLiteral("evaluate"), QStringLiteral("--run"), folder, QStringLiteral("--seed"),
+                    QStringLiteral("1"), QStringLiteral("--runs"), QStringLiteral("10")});
+        QVERIFY2(other.exitCode == 0 && other.out.contains(QStringLiteral("on its own seeds")) &&
+                     !other.out.contains(QStringLiteral("L2     = 1.264895")),
+                 qPrintable(describe(other)));
+    }
+    // A folder that holds no run is named.
+    const Run none =
+        runDtf({QStringLiteral("evaluate"), QStringLiteral("--run"), QStringLiteral(DTF_TESTS_DIR)});
+    QCOMPARE(none.exitCode, 2);
+    QVERIFY2(none.err.contains(QStringLiteral(DTF_TESTS_DIR)), qPrintable(describe(none)));
 }
 
 void TestCli::evaluateBadInput_data() {
@@ -1063,6 +1118,46 @@ void TestCli::warmStartIsWrittenAndKept() {
     QVERIFY(jsonObject(experiment + QStringLiteral("/protocol.json"))
                 .value(QStringLiteral("warmStart"))
                 .toBool());
+}
+
+void TestCli::figuresGroupByMissionNotName() {
+    // Two missions named AB (the bundled one and an edited copy) are two groups with labels of their own;
+    // a run folder copied beside its original is the same design, counted once, with a warning naming both.
+    QTemporaryDir dir;
+    dtf::core::Mission edited = dtf::core::MissionFile::load(mission("AB").toStdString());
+    edited.subMissions[0].demonstrations[0].robots[0].x += 0.01;
+    const QString editedFile = dir.filePath(QStringLiteral("AB.json"));
+    dtf::core::MissionFile::save(edited, editedFile.toStdString());
+    const QString runs = dir.filePath(QStringLiteral("runs"));
+    for (const auto& [file, name] : {std::pair{mission("AB"), QStringLiteral("bundled")},
+                                     std::pair{editedFile, QStringLiteral("edited")}}) {
+        const Run d =
+            runDtf({QStringLiteral("design"), QStringLiteral("--mission"), file, QStringLiteral("--method"),
+                    QStringLiteral("manual"), QStringLiteral("--score-runs"), QStringLiteral("2"),
+                    QStringLiteral("--out"), runs + '/' + name, QStringLiteral("--quiet")});
+        QVERIFY2(d.exitCode == 0, qPrintable(describe(d)));
+    }
+    const Run copy =
+        runProgram(QStringLiteral("cp"),
+                   {QStringLiteral("-r"), runs + QStringLiteral("/bundled"), runs + QStringLiteral("/copy")});
+    QCOMPARE(copy.exitCode, 0);
+    const QString figures = dir.filePath(QStringLiteral("figures"));
+    const Run f =
+        runDtf({QStringLiteral("figures"), QStringLiteral("--results"), runs, QStringLiteral("--out"),
+                figures, QStringLiteral("--format"), QStringLiteral("png")});
+    QVERIFY2(f.exitCode == 0 && f.out.contains(QStringLiteral("(2 designs, 2 missions)")),
+             qPrintable(describe(f)));
+    QCOMPARE(f.err.count(QStringLiteral("warning:")), 1);
+    QVERIFY2(f.err.contains(QStringLiteral("the same design twice")) &&
+                 f.err.contains(QStringLiteral("bundled")) && f.err.contains(QStringLiteral("copy")),
+             qPrintable(f.err));
+    for (const char* name : {"weights-AB.png", "weights-AB-edited-1.png"}) {
+        QVERIFY2(QFile::exists(figures + '/' + QLatin1String(name)), name);
+    }
+    const QString boxes = readAll(figures + QStringLiteral("/l2-boxplot.csv"));
+    QVERIFY2(boxes.contains(QStringLiteral("\nAB,manual,1,")) &&
+                 boxes.contains(QStringLiteral("\nAB (edited 1),manual,1,")),
+             qPrintable(boxes));
 }
 
 void TestCli::experimentSmokeOnOneMission() {

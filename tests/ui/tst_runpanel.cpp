@@ -5,6 +5,7 @@
 // design runs; the figures of an experiment show in the window.
 
 #include "base/FolderLock.h"
+#include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/RunFolder.h"
 #include "core/experiment/ExperimentProtocol.h"
@@ -12,12 +13,14 @@
 #include "core/mission/MissionIdentity.h"
 #include "tests/ShippedMissions.h"
 #include "ui/MainWindow.h"
+#include "ui/controller/ControllerView.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/editor/MoveRobots.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/plots/L2BoxPlot.h"
 #include "ui/plots/NotchedBoxPlot.h"
+#include "ui/replay/ReplayView.h"
 #include "ui/runs/DesignSettingsForm.h"
 #include "ui/runs/RunList.h"
 #include "ui/runs/RunPanel.h"
@@ -34,6 +37,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+
+#include <filesystem>
 
 using namespace dtf;
 using core::DesignMethod;
@@ -278,6 +283,73 @@ private slots:
         QVERIFY(!s.panel()->start().isEmpty());
         QCOMPARE(asked.size(), 3);
         QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 3, 60000);
+    }
+
+    void committedDesignsOpenInReplayAndController() {
+        // The twelve-mission experiment's designs, as committed: the run list shows their mission, and one
+        // of each method opens in Replay (its run simulated again) and in Controller, from its folder alone.
+        Studio s;
+        QStringList told;
+        s.window->setPrompts(
+            [](const QString&, const QString&, QMessageBox::StandardButtons) { return QMessageBox::Yes; },
+            [&](const QString& title, const QString& text) { told << title + ": " + text; });
+        const QString committed = QStringLiteral(DTF_MISSIONS_DIR "/../bench/results/twelve-missions/runs");
+        s.panel()->setRunsRoot(committed);
+        QCOMPARE(s.panel()->runList()->folders().size(), 288);
+        for (const char* method : {"mo", "2so", "2so-seq", "manual"}) {
+            const QString folder =
+                QDir(committed).absoluteFilePath(QStringLiteral("EA/%1/design-1").arg(QLatin1String(method)));
+            QCOMPARE(s.panel()->runList()->state(folder), QStringLiteral("finished"));
+            const QList<QTreeWidgetItem*> rows = s.panel()->runList()->findItems(
+                QStringLiteral("EA/%1/design-1").arg(QLatin1String(method)), Qt::MatchExactly, 0);
+            QCOMPARE(rows.size(), 1);
+            QCOMPARE(rows[0]->text(1), QStringLiteral("EA")); // the bundled EA: no "(edited)"
+            QVERIFY2(s.window->openRunResult(folder, 1), qPrintable(told.join('\n')));
+            QCOMPARE(s.window->replayView()->frameCount(), 1201); // 120 s of 100-ms steps, and the start
+            const core::DesignResult r = core::RunFolder(folder.toStdString()).result();
+            const QString text = s.window->controllerView()->automodeText();
+            QVERIFY2(text.contains(QString::fromStdString(core::formatFsmString(r.controller.first))),
+                     qPrintable(text));
+        }
+        QVERIFY2(told.isEmpty(), qPrintable(told.join('\n')));
+    }
+
+    void figuresGroupByMissionNotName() {
+        // In the Figures tab as on the command line: a design of the bundled AB and one of an edited AB are
+        // two missions, and a copied run folder is one design, with a warning naming both folders.
+        Studio s;
+        const core::Mission bundled = core::MissionFile::load(DTF_MISSIONS_DIR "/AB.json");
+        core::Mission edited = bundled;
+        edited.subMissions[1].demonstrations[2].robots[3].y += 0.01;
+        const QString runs = s.dir.filePath(QStringLiteral("grouped"));
+        DesignSettings manual = smoke(1, 60, 1);
+        manual.method = DesignMethod::Manual;
+        manual.budget.scoreRuns = 2;
+        for (const auto& [m, name] : {std::pair{bundled, "bundled"}, std::pair{edited, "edited"}}) {
+            core::DemonstrationDesign d = core::DemonstrationDesign::create(
+                (runs + '/' + QLatin1String(name)).toStdString(), manual, m);
+            QVERIFY(d.run().has_value());
+        }
+        std::filesystem::copy((runs + QStringLiteral("/bundled")).toStdString(),
+                              (runs + QStringLiteral("/copy")).toStdString(),
+                              std::filesystem::copy_options::recursive);
+        ui::FigureBrowser* f = s.window->figureBrowser();
+        QVERIFY2(f->openExperiment(runs), qPrintable(f->message()));
+        QCOMPARE(f->warnings().size(), 1);
+        QVERIFY2(f->warnings()[0].contains(QStringLiteral("bundled")) &&
+                     f->warnings()[0].contains(QStringLiteral("copy")),
+                 qPrintable(f->warnings()[0]));
+        QVERIFY2(f->message().contains(QStringLiteral("2 designs")) &&
+                     f->message().contains(QStringLiteral("2 missions")) &&
+                     f->message().contains(QStringLiteral("Warning: the same design twice")),
+                 qPrintable(f->message()));
+        QStringList names;
+        for (int i = 0; i < f->figureCount(); ++i) {
+            names << f->figureName(i);
+        }
+        QVERIFY2(names.contains(QStringLiteral("weights-AB")) &&
+                     names.contains(QStringLiteral("weights-AB-edited-1")),
+                 qPrintable(names.join(' ')));
     }
 
     void summaryOfAnUnfinishedRunCountsInEnglish() {
