@@ -47,7 +47,7 @@ std::string summary(const core::DesignResult& r, const std::string& folder, doub
     if (seconds > 0) {
         s += " in " + base::formatDuration(seconds);
     }
-    return s + " -> " + folder + "/controller.json";
+    return s + " -> " + core::RunFolder(folder).controllerFile();
 }
 
 int design(const DesignOptions& o) {
@@ -56,7 +56,7 @@ int design(const DesignOptions& o) {
     try {
         if (!o.resume.empty()) {
             if (!o.out.empty() || !o.mission.empty() || !o.method.empty() || o.warmStart) {
-                std::cerr << "dtf design: --resume DIR takes its settings from DIR/settings.json: give no "
+                std::cerr << "dtf design: --resume DIR takes its settings from the run in DIR: give no "
                              "--mission, --method, --warm-start or --out with it\n";
                 return 2;
             }

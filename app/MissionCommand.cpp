@@ -110,6 +110,7 @@ int evaluate(EvaluateOptions o) {
             const core::RunFolder folder(o.run);
             m = folder.mission();
             recorded = folder.result();
+            o.mission = folder.missionFile();
         } catch (const core::RunFolderError& e) {
             std::cerr << "dtf evaluate: --run " << e.what() << "\n";
             return 2;
@@ -119,7 +120,6 @@ int evaluate(EvaluateOptions o) {
         }
         factory = recorded->controller.factory();
         described = "the controller of run " + o.run;
-        o.mission = o.run + "/mission.json";
         if (!o.seedGiven) {
             o.settings.seed = recorded->score.seed;
         }

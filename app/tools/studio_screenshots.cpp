@@ -281,8 +281,7 @@ int main(int argc, char** argv) {
                 const QString f =
                     QString::fromLocal8Bit(argv[2]) + QStringLiteral("/runs/DE/2so/design-%1").arg(n);
                 try {
-                    const auto c = dtf::core::ControllerDescription::load(
-                        (f + QStringLiteral("/controller.json")).toStdString());
+                    const auto c = dtf::core::RunFolder(f.toStdString()).result().controller;
                     const int states =
                         static_cast<int>(c.first.states.size() + (c.second ? c.second->states.size() : 0));
                     if (states > most) {

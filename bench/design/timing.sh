@@ -17,7 +17,7 @@ rm -rf "$work" && mkdir -p "$work"
 timing() {
 bench_header "bash bench/design/timing.sh"
 python3 - "$work" <<'PY'
-import json, os, resource, subprocess, sys, time
+import os, re, resource, subprocess, sys, time
 work = sys.argv[1]
 dtf = "build/release/app/dtf"
 presets = {  # as core/experiment/ExperimentProtocol.cpp defines them
@@ -28,12 +28,12 @@ def design(method, preset):
     out = f"{work}/{method}-{preset}"
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
-    subprocess.run([dtf, "design", "--mission", "missions/AB.json", "--method", method, "--quiet", "--out", out]
-                   + presets[preset], check=True, stdout=subprocess.DEVNULL)
+    line = subprocess.run([dtf, "design", "--mission", "missions/AB.json", "--method", method, "--quiet",
+                           "--out", out] + presets[preset], check=True, stdout=subprocess.PIPE, text=True).stdout
     wall = time.monotonic() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    experiments = json.load(open(f"{out}/result.json"))["experiments"]
+    experiments = int(re.search(r"; (\d+) experiments", line).group(1))  # from the design's summary line
     print(f"{method:4s} AB {preset:6s}: {experiments:7d} experiments  {wall:8.1f} s wall  {cpu:8.1f} s cpu  "
           f"({1000 * wall / experiments:.2f} ms wall, {1000 * cpu / experiments:.2f} ms cpu per experiment)")
     return wall / experiments, cpu / experiments, wall

@@ -14,8 +14,7 @@ work=build/workload-designs
 mkdir -p "$work"
 design() { # method mission
   local out="$work/$1-$2"
-  if [ -f "$out/result.json" ]; then return; fi
-  if [ -f "$out/settings.json" ]; then
+  if [ -d "$out" ]; then # begun: resumed (a finished run returns at once)
     "$dtf" design --resume "$out" --threads 2 --quiet
   else
     "$dtf" design --mission "missions/$2.json" --method "$1" --iterations 4 --budget 2500 --seed 1 --threads 2 --out "$out" --quiet

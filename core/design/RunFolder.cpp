@@ -200,6 +200,14 @@ Mission RunFolder::mission() const {
     }
 }
 
+std::string RunFolder::missionFile() const {
+    return file(kMission);
+}
+
+std::string RunFolder::controllerFile() const {
+    return file(kController);
+}
+
 bool RunFolder::holdsMission() const {
     return fs::exists(file(kMission));
 }

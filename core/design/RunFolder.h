@@ -71,6 +71,10 @@ public:
     Mission mission() const;
     /// Whether the folder holds its mission (archives of an earlier version left it out).
     bool holdsMission() const;
+    /// The files a person or another tool opens: the mission as run, and the designed controller (a
+    /// `dtf-controller` file, for `dtf simulate --controller` and the AutoMoDe tooling).
+    std::string missionFile() const;
+    std::string controllerFile() const;
     /// Throws RunFolderError when the run has not finished.
     DesignResult result() const;
     /// The learning record so far.

@@ -1086,7 +1086,7 @@ void TestCli::warmStartIsWrittenAndKept() {
     const QString out = dir.filePath(QStringLiteral("run"));
     const Run a = runDtf(tinyDesign(mission, QStringLiteral("mo"), out) << QStringLiteral("--warm-start"));
     QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
-    QVERIFY(jsonObject(out + QStringLiteral("/settings.json")).value(QStringLiteral("warmStart")).toBool());
+    QVERIFY(dtf::core::RunFolder(out.toStdString()).settings().warmStart);
     const Run b =
         runDtf({QStringLiteral("design"), QStringLiteral("--resume"), out, QStringLiteral("--warm-start")});
     QCOMPARE(b.exitCode, 2);
@@ -1110,11 +1110,13 @@ void TestCli::warmStartIsWrittenAndKept() {
                           QStringLiteral("--warm-start"), QStringLiteral("--quiet")});
     QVERIFY2(d.exitCode == 0, qPrintable(describe(d)));
     const auto settings = [&](const char* method) {
-        return jsonObject(experiment +
-                          QStringLiteral("/runs/DE/%1/design-1/settings.json").arg(QLatin1String(method)));
+        return dtf::core::RunFolder(
+                   (experiment + QStringLiteral("/runs/DE/%1/design-1").arg(QLatin1String(method)))
+                       .toStdString())
+            .settings();
     };
-    QVERIFY(settings("mo").value(QStringLiteral("warmStart")).toBool());
-    QVERIFY(!settings("manual").contains(QStringLiteral("warmStart")));
+    QVERIFY(settings("mo").warmStart);
+    QVERIFY(!settings("manual").warmStart);
     QVERIFY(jsonObject(experiment + QStringLiteral("/protocol.json"))
                 .value(QStringLiteral("warmStart"))
                 .toBool());

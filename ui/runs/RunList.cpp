@@ -55,7 +55,7 @@ bool RunList::isBundled(const std::string& name, const std::string& identity) {
 
 const RunList::MissionSeen* RunList::missionOf(const core::RunFolder& folder) {
     // Read again only when the file changes: a runs folder of hundreds of designs refreshes at once.
-    const QFileInfo file(QString::fromStdString(folder.path()) + QStringLiteral("/mission.json"));
+    const QFileInfo file(QString::fromStdString(folder.missionFile()));
     if (!file.exists()) {
         return nullptr;
     }

@@ -40,7 +40,7 @@ signals:
 
 private:
     struct MissionSeen {
-        QDateTime modified; ///< of its mission.json when read
+        QDateTime modified; ///< of its mission file when read
         std::string name;
         std::string identity;
     };
