@@ -13,16 +13,16 @@ mkdir -p docs
 experiment=build/screenshots-experiment
 ./build/release/app/dtf experiment --protocol smoke --missions AB,DE --designs 3 --out "$experiment" --quiet
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs "$experiment"
-# docs/figures/ holds the figures of issue 19's twelve-mission experiment (scripts/twelve-missions.sh) when it
+# docs/figures/ holds the figures of the twelve-mission experiment (scripts/twelve-missions.sh) when it
 # is here, else the smoke experiment's.
 twelve=${TWELVE:-build/twelve-missions}
 results=$experiment
 [[ -d "$twelve/runs" ]] && results=$twelve
 ./build/release/app/dtf figures --results "$results" --out docs/figures --format png,svg,pdf --png-size 1200x800
-# The state diagrams of the controllers kept in docs/controllers/, and the run list and figures of issue 20.
+# The state diagrams of the controllers kept in docs/controllers/, and the run list with a failed and an edited run, and the figures of the runs.
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --controllers
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --runs
-# The replays of EA and BA in issue 19's twelve-mission experiment, when it is here.
+# The replays of EA and BA in the twelve-mission experiment, when it is here.
 if [[ -d "$twelve/runs" ]]; then
     QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --replays "$twelve"
 fi

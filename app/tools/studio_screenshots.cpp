@@ -5,7 +5,7 @@
 // opens the real window on the bundled mission AB, puts it in the states a user would (editing, a smoke
 // design mid-run, its replay at 60 s, its state diagram, the figures of the smoke experiment EXPERIMENT), and
 // saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
-// scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in issue 19's experiment.
+// scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in the twelve-mission experiment.
 #include "core/control/ControllerFile.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/DesignMethod.h"
@@ -50,7 +50,7 @@ bool shoot(QWidget& w, const QString& path) {
     return ok;
 }
 
-/// The replays of issue 19's missions EA and BA: for each method the design of median L2 in EXPERIMENT,
+/// The replays of the twelve-mission experiment's missions EA and BA: for each method the design of median L2 in EXPERIMENT,
 /// replayed on seed 1 in the replay view, at 60 s (the walls turn blue) and at 120 s; one image per
 /// mission, the methods side by side, each panel the screen's pixels of the replay view.
 bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experiment) {
@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
         return ok ? 0 : 1;
     }
     if (runsOnly) {
-        // The run list with what issue 20 added: a manual run of a mission saved outside missions/ (the
+        // The run list with its harder cases: a manual run of a mission saved outside missions/ (the
         // bundled machines, marked "(edited)" when it is not the bundled mission), a run of the bundled
         // one, and a run that failed (listed with its reason, not as resumable); then their figures.
         QTemporaryDir runs;

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Do designs work? The `quick` protocol on missions AB, CD and DE (3 designs each of DTF-MO, DTF-2SO and
 # the manual baseline, every design scored on 10 fresh seeds), then the table of median L2 and the check
-# of issue 6: DTF-2SO and DTF-MO each beat the manual baseline's median on at least two of the three.
+# that DTF-2SO and DTF-MO each beat the manual baseline's median on at least two of the three.
 # About 55 minutes on 2 cores. Writes bench/results/design-quick.txt. Rerunning continues a killed run; `rm -rf build/bench-quick` starts over.
 #
 #   bash bench/design/quality.sh [MISSIONS]

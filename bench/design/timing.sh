@@ -54,7 +54,7 @@ print(f"paper protocol (12 x 10 x MO+2SO): {hours(protocol_wall)} wall ({protoco
 quick_protocol = 12 * 3 * (mo_quick + so_quick)
 print(f"quick protocol (12 x 3 x MO+2SO, the designs above): {hours(quick_protocol)} wall on this machine "
       "(the manual baseline only scores: seconds a design)")
-# Issue 18's targets, against this file's figures before it (161.8 s for the quick DTF-MO design of AB).
+# The speed targets of the design time, against this file's figures before they were set (161.8 s for the quick DTF-MO design of AB).
 def verdict(ok): return "met" if ok else "NOT met"
 print(f"target: quick DTF-MO of AB <= 161.8 / 3 = 53.9 s wall: {verdict(mo_quick <= 161.8 / 3)} ({mo_quick:.1f} s)")
 print(f"target: paper-budget DTF-MO <= 2.5 h wall: {verdict(mo_wall * paper <= 2.5 * 3600)} "

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The fidelity check (issue 16): our simulator against runs of ARGoS3, the paper's simulator, on the same
+// The fidelity check: our simulator against runs of ARGoS3, the paper's simulator, on the same
 // starts. For each reference run it builds a mission from the data file (the run's t0 poses as a fixed
 // start, in our frame, on the reference's floor), simulates it with the same FSM on several seeds, and
 // prints per controller and time the statistics of the reference's README side by side with ARGoS's:

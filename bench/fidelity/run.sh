@@ -2,7 +2,7 @@
 # SPDX-FileCopyrightText: 2026 DTF Studio developers
 # SPDX-License-Identifier: GPL-3.0-or-later
 #
-# The fidelity check of issue 16: our simulator against ARGoS3's runs on the same starts
+# The fidelity check: our simulator against ARGoS3's runs on the same starts
 # (bench/fidelity/argos-reference.json), 30 seeds of ours per ARGoS start. Writes
 # bench/results/fidelity.txt; extra arguments go to dtf_bench_fidelity (e.g. --physics 10,10,0).
 set -euo pipefail

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The MPI back end's cost (issue 7). Alone: the throughput of mission AB's simulations (the manual
+// The MPI back end's cost. Alone: the throughput of mission AB's simulations (the manual
 // baseline, 120 s each) on 1 and 2 local threads. Under `mpirun -np N`: rank 0 first runs the same jobs
 // on N - 1 local threads, then hands them to the N - 1 worker ranks (1 thread each), in the same run, so
 // the two share the machine's state; it prints both throughputs, their ratio, and rank 0's own time per

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The MPI benchmark of issue 7 on this machine: 1 and 2 local threads, then 2 and 3 MPI ranks (each run
+# The MPI benchmark on this machine: 1 and 2 local threads, then 2 and 3 MPI ranks (each run
 # also measures the same jobs on local threads, for a ratio within one run). Writes bench/results/mpi.txt.
 #
 #   bash bench/mpi/run.sh [JOBS]

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The simulator benchmark (issue 2): simulations per second on one core, the cost of bare Box2D stepping
+// The simulator benchmark: simulations per second on one core, the cost of bare Box2D stepping
 // of the same bodies and the ratio, the split between physics, sensors and control, and the cost per
 // robot-step for 1 to 100 robots. Prints CPU time beside wall time; ratios are measured within one run.
 //

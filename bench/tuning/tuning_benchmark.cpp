@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The tuner's own cost per experiment run (issue 5): Iterated F-race on the peer space of
+// The tuner's own cost per experiment run: Iterated F-race on the peer space of
 // docs/iterated-frace.md with an in-process target of the peer formula, whose own time is measured and
 // subtracted, so what remains is sampling, racing, tests and bookkeeping; with and without the experiment
 // log. bench/tuning/run.sh measures irace the same way on this machine (bench/irace/own-time.R) and

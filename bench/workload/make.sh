@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Rebuilds design-workload.json: four seeded quick designs (DTF-MO of AB, CD and DE, DTF-2SO of AB; about
-# an hour on two cores with the simulator of issue 16), then 75 experiments sampled evenly from each one's
+# an hour on two cores with the simulator as it was when the workload was made), then 75 experiments sampled evenly from each one's
 # race logs. Only needed when the workload itself should change: the point of a fixed workload is that every
 # later change is measured on the same experiments.
 #

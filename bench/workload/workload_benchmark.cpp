@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// dtf_bench_workload: what the experiments of real designs cost (issue 18). The workload
+// dtf_bench_workload: what the experiments of real designs cost. The workload
 // (design-workload.json beside this file) is a fixed sample of the experiments that seeded quick designs
 // raced, taken from their race logs by `--extract`, so every later change is measured on the same work.
 //

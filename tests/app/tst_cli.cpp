@@ -135,7 +135,7 @@ private slots:
     void experimentSmokeOnOneMission();
     void figuresGroupByMissionNotName();
     // Declared whether or not MPI was found, so that a build without it reports them as skipped instead
-    // of passing with fewer tests (issue 21).
+    // of passing with fewer tests.
     void mpiDesignIsIdenticalToLocal_data();
     void mpiDesignIsIdenticalToLocal();
     void mpiWorkerKilledStopsTheRunAndItResumes();
@@ -761,7 +761,7 @@ void TestCli::tuneBadInput() {
 }
 
 void TestCli::tuneForbiddenInitialAndTesting() {
-    // Issue 22's scenario: a forbidden file, two initial configurations (one the optimum), test instances.
+    // A scenario with a forbidden file, two initial configurations (one the optimum), test instances.
     QTemporaryDir dir;
     const QString log = dir.filePath(QStringLiteral("full.log"));
     const Run r = runDtf({QStringLiteral("tune"), QStringLiteral("--scenario"), tuneData("scenario-full.txt"),

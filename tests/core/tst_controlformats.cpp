@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// AutoMoDe's FSM strings, the parameter spaces of the module sets and the controller file (issue 3).
+// AutoMoDe's FSM strings, the parameter spaces of the module sets and the controller file.
 #include "core/control/ControllerFile.h"
 #include "core/control/FsmExplanation.h"
 #include "core/control/FsmString.h"

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The feature map phi (issue 4), against hand-computed values, and on the shipped demonstrations.
+// The feature map phi, against hand-computed values, and on the shipped demonstrations.
 #include "core/evaluation/Evaluation.h"
 #include "core/features/FeatureMap.h"
 #include "core/mission/MissionFile.h"

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The max-margin step of apprenticeship learning (issue 6) on hand-made feature vectors.
+// The max-margin step of apprenticeship learning on hand-made feature vectors.
 #include "core/learning/ApprenticeshipLearning.h"
 #include "core/learning/MaxMarginStep.h"
 

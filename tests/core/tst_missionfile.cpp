@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The mission file format (issue 4): the shipped missions, round trips, malformed files, killed writers.
+// The mission file format: the shipped missions, round trips, malformed files, killed writers.
 #include "base/AtomicFile.h"
 #include "core/mission/MissionFile.h"
 #include "sim/robot/Epuck.h"

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The placement rules a demonstration editor enforces (groundwork of issue 8, Qt-free): a robot dropped
+// The placement rules a demonstration editor enforces (Qt-free): a robot dropped
 // onto another or outside the arena lands at the nearest allowed place and says why; a group drag stops as
 // a whole; mirror images and scattering in a drawn region keep every robot allowed.
 #include "core/mission/RobotPlacement.h"

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Learning works (issue 6): at the smoke protocol's budget on mission DE, every learned reward of DTF-MO and
+// Learning works: at the smoke protocol's budget on mission DE, every learned reward of DTF-MO and
 // DTF-2SO puts its largest weight, and most of its positive weight, on the left triangle's features for
 // sub-mission 1 (D) and on the right triangle's for sub-mission 2 (E), as the paper's Fig. 4 shows.
 // Some 25 s of designs: labelled "slow", so the sanitizer preset, which runs the same code in tst_design,

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The statistics of the race (issue 5) against values computed by hand and by R.
+// The statistics of the race against values computed by hand and by R.
 #include "core/tuning/Statistics.h"
 
 #include <QTest>

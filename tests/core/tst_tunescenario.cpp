@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The rest of irace's scenario (issue 22): every irace 3.5 option honoured or refused, forbidden
+// The rest of irace's scenario: every irace 3.5 option honoured or refused, forbidden
 // configurations, initial configurations, the testing phase, target runner retries; each malformed file
 // named by file, line and column.
 #include "core/tuning/EliteTesting.h"

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Iterated F-race (issue 5): parameter files, sampling, budget, tuning a synthetic target, determinism
+// Iterated F-race: parameter files, sampling, budget, tuning a synthetic target, determinism
 // across threads, and a killed run resumed.
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"

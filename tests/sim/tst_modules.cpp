@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The AutoMoDe modules and the PFSM (issue 3): each behaviour with hand-placed robots or known RM3 inputs,
+// The AutoMoDe modules and the PFSM: each behaviour with hand-placed robots or known RM3 inputs,
 // each condition's firing frequency, the PFSM's step semantics, the switched controller, and three
 // hand-written machines that must do measurably what they are for.
 #include "SimTestSupport.h"

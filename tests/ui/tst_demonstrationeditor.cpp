@@ -184,7 +184,7 @@ private slots:
     }
 
     void editingActsOnlyWhereTheDemonstrationIsShown() {
-        // Issue 20, item 5: on the Replay, Runs and Controller tabs the editing actions, the undo history
+        // on the Replay, Runs and Controller tabs the editing actions, the undo history
         // and the edit toolbar are out of reach, so nothing changes a demonstration one cannot see.
         Studio s;
         const ui::DemonstrationEditor::Actions& a = s.editor()->actions();
@@ -212,7 +212,7 @@ private slots:
     }
 
     void shortcutsUsersReachFor() {
-        // Issue 20, item 8: Ctrl+Y redoes as well as the platform's redo; Save as has Ctrl+Shift+S.
+        // Ctrl+Y redoes as well as the platform's redo; Save as has Ctrl+Shift+S.
         Studio s;
         auto* redo = s.window->findChild<QAction*>(QStringLiteral("redoAction"));
         auto* saveAs = s.window->findChild<QAction*>(QStringLiteral("saveAsAction"));
@@ -229,7 +229,7 @@ private slots:
     }
 
     void fileDialogsOpenInTheLastFolderUsed() {
-        // Issue 20, item 8: a file dialog opens where the user last chose a file, across dialogs and
+        // a file dialog opens where the user last chose a file, across dialogs and
         // sessions; the first time, in the bundled missions.
         Studio s;
         auto* open = s.window->findChild<QAction*>(QStringLiteral("openAction"));

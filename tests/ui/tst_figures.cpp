@@ -184,7 +184,7 @@ private slots:
             QFAIL("accepted a design without a score");
         } catch (const core::ResultsError& e) {
             QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("/designs/3")), e.what());
-            // Issue 20, item 8: the JSON library's internal code stays out of what users read.
+            // the JSON library's internal code stays out of what users read.
             QVERIFY2(!QString::fromUtf8(e.what()).contains(QStringLiteral("[json.exception")), e.what());
         }
         // A syntax error: the file, the position and the problem, no library code.
@@ -269,7 +269,7 @@ private slots:
     void convergencePlotFollowsIterations() {
         ui::ConvergencePlot plot;
         plot.reset(QStringLiteral("DTF-MO on DE"));
-        // Issue 20, item 8: empty, it shows a line saying so, and no ticks (no lone "0" axis).
+        // empty, it shows a line saying so, and no ticks (no lone "0" axis).
         QVERIFY(plot.showsPlaceholder());
         QVERIFY(!plot.xAxis->tickLabels() && !plot.yAxis->tickLabels() && !plot.xAxis->ticks());
         core::IterationRecord it;

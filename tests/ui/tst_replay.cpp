@@ -123,7 +123,7 @@ private slots:
         const QStringList files = view.exportFrames(dir.path(), 300, QSize(400, 360));
         QCOMPARE(files.size(), 5); // steps 0, 300, 600, 900, 1200
         QCOMPARE(QImage(files.last()).size(), QSize(400, 360));
-        // Issue 20, item 8: the button says Pause while playing and Play again once the replay has stopped
+        // the button says Pause while playing and Play again once the replay has stopped
         // by itself at its end.
         auto* button = view.findChild<QPushButton*>(QStringLiteral("playButton"));
         QVERIFY(button != nullptr);
@@ -137,7 +137,7 @@ private slots:
     }
 
     void aLongMessageDoesNotMoveTheLayout() {
-        // Issue 20, item 8: the message line has a fixed room; a long message does not shrink the arena.
+        // the message line has a fixed room; a long message does not shrink the arena.
         ui::ReplayView view;
         view.resize(900, 800);
         view.show();

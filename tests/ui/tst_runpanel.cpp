@@ -126,7 +126,7 @@ private slots:
         const double stall = probe.worstMs();
         QCOMPARE(finished[0][0].toString(), folder);
         QVERIFY(finished[0][1].toBool());
-        // The GUI thread never froze while the design ran. A generous bound (issue 21): a test must not
+        // The GUI thread never froze while the design ran. A generous bound: a test must not
         // fail because a shared or sanitized machine is slow; how long the stalls are is a measurement,
         // printed here and to be tracked by a benchmark, not asserted.
         QVERIFY2(stall < 1000.0, qPrintable(QString::number(stall)));
@@ -146,7 +146,7 @@ private slots:
         QVERIFY2(s.panel()->resultText().contains(QStringLiteral("Score on 2 fresh seeds: L2")),
                  qPrintable(s.panel()->resultText()));
         QVERIFY(s.panel()->resultText().contains(QStringLiteral("--nstates")));
-        // Issue 20, item 8: the settings as a readable list, not the file's JSON.
+        // the settings as a readable list, not the file's JSON.
         QVERIFY2(s.panel()->resultText().contains(QStringLiteral("Method: DTF-MO\n")) &&
                      s.panel()->resultText().contains(QStringLiteral("Seed: 3\n")) &&
                      s.panel()->resultText().contains(
@@ -410,7 +410,7 @@ private slots:
         QCOMPARE(s.panel()->start(), QString());
         QVERIFY2(s.panel()->message().contains(QStringLiteral("budget")), qPrintable(s.panel()->message()));
         QVERIFY(!s.panel()->isBusy());
-        // Issue 20, item 8: the message has a fixed room; the panel does not jump.
+        // the message has a fixed room; the panel does not jump.
         QApplication::processEvents();
         QCOMPARE(s.panel()->runList()->geometry(), list);
     }
@@ -457,7 +457,7 @@ private slots:
     }
 
     void figuresOfTheStudiosOwnRunsAndEditedMissionsMarked() {
-        // Issue 20, item 6: the Figures tab reads the runs folder the Runs tab uses; Export is disabled
+        // the Figures tab reads the runs folder the Runs tab uses; Export is disabled
         // while nothing is shown; runs of an edited mission are told from those of the bundled one.
         Studio s;
         ui::FigureBrowser* f = s.window->figureBrowser();

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The state diagram's layout (issue 20, item 1): Graphviz's dot places the transition labels, and no two
+// The state diagram's layout: Graphviz's dot places the transition labels, and no two
 // labels, and no label and state box, overlap, for the machines real designs raced (the design workload's
 // 276 controllers) and 100 random 4-state TuttiFrutti machines.
 #include "base/JsonFile.h"
