@@ -30,6 +30,7 @@ struct ExperimentOptions {
     bool report = false;
     std::string archive;
     std::string restore;
+    long long budget = 0;
 };
 
 /// The bundled missions: missions/ in the working folder (a checkout), else the source tree's.
@@ -94,6 +95,9 @@ int experiment(const ExperimentOptions& o) {
     preset->warmStart = o.warmStart;
     if (o.designs > 0) {
         preset->designs = o.designs;
+    }
+    if (o.budget > 0) { // another race budget at the protocol's shape: how the methods scale with budget
+        preset->budget.experimentsPerRace = o.budget;
     }
     if (!o.methods.empty()) {
         preset->methods.clear();
@@ -190,6 +194,9 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
     cmd->add_option("--missions", o->missions, "Missions to run, e.g. AB,CD,DE (default: all twelve)")
         ->delimiter(',');
     cmd->add_option("--designs", o->designs, "Designs per mission and method (default: the protocol's)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--budget", o->budget,
+                    "Experiments per race instead of the protocol's (the rest of its budget as it is)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--methods", o->methods, "Methods (default mo,2so,manual; also 2so-seq, mo-rank)")
         ->delimiter(',');
