@@ -147,7 +147,7 @@ Mission DemonstrationDesign::loopMission(int loop) const {
         // The loop before's controller runs its own sub-mission first; this loop's experiments start where
         // it leaves the swarm when the walls change, the poses the switch hands this loop's controller.
         const Mission before = mission_.alone(static_cast<std::size_t>(loop - 2));
-        m.leadIn = LeadIn{leadInController_, before.walls, before.start, before.duration};
+        m.leadIn = LeadIn{parseFsmString(leadInController_), before.walls, before.start, before.duration};
     }
     return m;
 }

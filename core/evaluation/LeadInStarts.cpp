@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/evaluation/LeadInStarts.h"
 
-#include "core/control/FsmString.h"
 #include "core/evaluation/Evaluation.h"
 #include "sim/Simulation.h"
 
@@ -16,11 +15,7 @@ constexpr int kLeadInStream = 0x1EAD; // runSeed(seed, this): the lead-in's seed
 
 LeadInStarts::LeadInStarts(const Mission& mission)
     : leadIn_(mission.leadInMission()), arena_(leadIn_.arena()) {
-    try {
-        controller_.first = parseFsmString(mission.leadIn->controller);
-    } catch (const std::exception& e) {
-        throw std::invalid_argument("mission " + mission.name + ": the lead-in's controller: " + e.what());
-    }
+    controller_.first = mission.leadIn->machine;
 }
 
 std::uint64_t LeadInStarts::leadInSeed(std::uint64_t seed) {

@@ -19,8 +19,7 @@ namespace dtf::core {
 /// so the poses are kept per seed: a design pays for one lead-in per instance, not one per experiment.
 class LeadInStarts {
 public:
-    /// The mission must have a lead-in; throws std::invalid_argument when its controller is not a valid
-    /// FSM string.
+    /// The mission must have a lead-in.
     explicit LeadInStarts(const Mission& mission);
 
     /// The lead-in's final poses for the mission run of `seed`. Safe to call from several threads.

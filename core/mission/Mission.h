@@ -4,6 +4,7 @@
 
 #include "sim/StartDistribution.h"
 #include "sim/arena/Arena.h"
+#include "sim/control/StateMachine.h"
 
 #include <optional>
 #include <string>
@@ -31,7 +32,7 @@ struct SubMission {
 /// robot keeps running that controller until its switch fires (its camera sees a blue block), and the
 /// mission's controller after. So the mission's controller is judged as the switch will hand it the swarm.
 struct LeadIn {
-    std::string controller;                      ///< the FSM string of the machine that runs it
+    sim::StateMachine machine;                   ///< what runs it (the file holds its FSM string)
     std::vector<sim::WallSchedule::Event> walls; ///< the wall colours during the lead-in
     sim::StartDistribution start;                ///< where the lead-in starts
     double duration = 0.0;                       ///< seconds

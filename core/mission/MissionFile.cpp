@@ -6,6 +6,7 @@
 #include "base/JsonFile.h"
 #include "base/ReadFile.h"
 #include "core/Version.h"
+#include "core/control/FsmString.h"
 #include "sim/robot/Epuck.h"
 
 #include <cmath>
@@ -265,11 +266,16 @@ Mission MissionFile::read(const json& j, const std::string& source) {
     if (root.has("start")) {
         m.start = startOf(root["start"], world);
     }
-    // A lead-in (written by DTF-2SO-seq for its second loop): its controller is checked where it is run.
+    // A lead-in (written by DTF-2SO-seq for its second loop).
     if (root.has("leadIn")) {
         const Field f = root["leadIn"];
         LeadIn in;
-        in.controller = f["controller"].string();
+        const Field c = f["controller"];
+        try {
+            in.machine = parseFsmString(c.string());
+        } catch (const FsmStringError& e) {
+            c.fail(e.what());
+        }
         in.duration = f["duration"].numberIn(0.1, 1e5, "[0.1, 100000] seconds");
         if (f.has("walls")) {
             in.walls = wallsOf(f["walls"]);
@@ -390,7 +396,7 @@ json MissionFile::toJson(const Mission& m) {
     j["start"] = startJson(m.start);
     j["duration"] = m.duration;
     if (m.leadIn) {
-        j["leadIn"] = {{"controller", m.leadIn->controller},
+        j["leadIn"] = {{"controller", formatFsmString(m.leadIn->machine)},
                        {"duration", m.leadIn->duration},
                        {"walls", wallsJson(m.leadIn->walls)},
                        {"start", startJson(m.leadIn->start)}};

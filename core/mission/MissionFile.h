@@ -33,8 +33,12 @@ public:
 ///      "start": {"kind": "uniform"} | {"kind": "region", "region": {a floor patch without colour}}
 ///               | {"kind": "fixed", "poses": [[x, y, heading], ... 20 of them]},
 ///      "duration": 120,
+///      "leadIn": {"controller": "--nstates 1 ...", "duration": 60, "walls": [...], "start": {...}},
 ///      "subMissions": [{"label": "A", "description": "...", "end": 60,
 ///                       "demonstrations": [{"robots": [[x, y], ... 20 of them], "note": "..."}, ...]}, ...]}
+///
+/// "leadIn" is optional (Mission::leadIn, written by DTF-2SO-seq for its second loop); its "controller" is
+/// the FSM string of its machine.
 ///
 /// Readers ignore fields they do not know and accept any 1.x version; a newer major version is refused (the
 /// rule of every versioned file, base/JsonFile.h).

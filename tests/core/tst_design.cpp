@@ -284,11 +284,11 @@ void TestDesign::leadInStartsWhereItsControllerLeavesTheSwarm() {
     const std::string second = "--nstates 1 --s0 1";          // stop
     core::Mission m = de.alone(1);
     const core::Mission before = de.alone(0);
-    m.leadIn = core::LeadIn{first, before.walls, before.start, before.duration};
+    m.leadIn = core::LeadIn{core::parseFsmString(first), before.walls, before.start, before.duration};
     // The mission file keeps it (it reaches MPI workers that way).
     const core::Mission back = core::MissionFile::parse(core::MissionFile::toJson(m).dump(), "test");
     QVERIFY(back.leadIn.has_value());
-    QCOMPARE(back.leadIn->controller, first);
+    QVERIFY(back.leadIn->machine == core::parseFsmString(first));
     QCOMPARE(back.leadIn->duration, before.duration);
     QCOMPARE(back.leadIn->walls.size(), before.walls.size());
     QCOMPARE(core::MissionFile::toJson(back).dump(), core::MissionFile::toJson(m).dump());

@@ -232,6 +232,11 @@ void TestMissionFile::malformed_data() {
         j["start"] = {{"kind", "anywhere"}};
     }) << "/start/kind"
                                    << "anywhere";
+    // The lead-in's machine is read with the mission, not first when it runs.
+    QTest::newRow("lead-in machine not an FSM") << edit([](json& j) {
+        j["leadIn"] = {{"controller", "--nstates 1 --s0 0"}, {"duration", 60}};
+    }) << "/leadIn/controller"
+                                                << "--rwm0";
 }
 
 void TestMissionFile::malformed() {
