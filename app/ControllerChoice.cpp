@@ -2,10 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/ControllerChoice.h"
 
-#include "core/control/ControllerFile.h"
 #include "core/control/FsmString.h"
 #include "core/design/ManualBaseline.h"
-#include "sim/control/StateMachineController.h"
 
 #include <stdexcept>
 
@@ -21,31 +19,34 @@ std::string ControllerChoice::describe() const {
     return baseline ? "the manual baseline" : "the random-walk test controller";
 }
 
-sim::ControllerFactory ControllerChoice::factory(const core::Mission* mission,
-                                                 const std::string& missionPath) const {
+core::ControllerDescription ControllerChoice::description(const core::Mission* mission,
+                                                          const std::string& missionPath) const {
+    core::ControllerDescription d;
     if (!fsm.empty()) {
         try {
-            return sim::StateMachineController::factory(core::parseFsmString(fsm));
+            d.first = core::parseFsmString(fsm);
         } catch (const core::FsmStringError& e) {
             throw std::invalid_argument(std::string("--fsm: ") + e.what());
         }
-    }
-    if (!controllerFile.empty()) {
+    } else if (!controllerFile.empty()) {
         try {
-            return core::ControllerDescription::load(controllerFile).factory();
+            d = core::ControllerDescription::load(controllerFile);
         } catch (const core::ControllerFileError& e) {
             throw std::invalid_argument(std::string("--controller ") + e.what());
         }
-    }
-    if (!baseline || mission == nullptr) {
+    } else if (!baseline || mission == nullptr) {
         throw std::invalid_argument("no controller given: use --fsm, --controller or --baseline");
+    } else {
+        // missions/AB.json -> missions/baseline/A.json and B.json (else the bundled ones), joined by the
+        // switch.
+        try {
+            d = core::manualBaseline(*mission, core::baselineFolderFor(*mission, missionPath));
+        } catch (const core::ControllerFileError& e) {
+            throw std::invalid_argument(std::string("--baseline: ") + e.what());
+        }
     }
-    // missions/AB.json -> missions/baseline/A.json and B.json (else the bundled ones), joined by the switch.
-    try {
-        return core::manualBaseline(*mission, core::baselineFolderFor(*mission, missionPath)).factory();
-    } catch (const core::ControllerFileError& e) {
-        throw std::invalid_argument(std::string("--baseline: ") + e.what());
-    }
+    (void)d.factory(); // a machine that cannot run is refused here, before any simulation
+    return d;
 }
 
 } // namespace dtf::app

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/control/ControllerFile.h"
 #include "core/mission/Mission.h"
-#include "sim/control/RobotController.h"
 
 #include <string>
 
@@ -21,8 +21,9 @@ struct ControllerChoice {
     bool given() const { return !fsm.empty() || !controllerFile.empty() || baseline; }
     /// What runs, in words ("the FSM --nstates 1 ...", "controller file c.json", "the manual baseline").
     std::string describe() const;
-    /// missionPath is needed for --baseline only.
-    sim::ControllerFactory factory(const core::Mission* mission, const std::string& missionPath) const;
+    /// The machine or switched pair named, checked. missionPath is needed for --baseline only.
+    core::ControllerDescription description(const core::Mission* mission,
+                                            const std::string& missionPath) const;
 };
 
 } // namespace dtf::app

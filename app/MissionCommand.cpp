@@ -102,14 +102,14 @@ int evaluate(const EvaluateOptions& o) {
         std::cerr << "dtf evaluate: --mission " << e.what() << "\n";
         return 2;
     }
-    sim::ControllerFactory factory;
+    core::Evaluation e;
     try {
-        factory = o.controller.factory(&m, o.mission);
-    } catch (const std::invalid_argument& e) {
-        std::cerr << "dtf evaluate: " << e.what() << "\n";
+        // As every runner runs the mission: after its lead-in, when it has one.
+        e = core::evaluate(m, o.controller.description(&m, o.mission), o.settings);
+    } catch (const std::invalid_argument& bad) {
+        std::cerr << "dtf evaluate: " << bad.what() << "\n";
         return 2;
     }
-    const core::Evaluation e = core::evaluate(m, factory, o.settings);
     if (o.json) {
         nlohmann::json j;
         j["mission"] = o.mission;

@@ -4,6 +4,7 @@
 
 #include "app/ControllerChoice.h"
 #include "core/SimulationSummary.h"
+#include "core/evaluation/MissionRun.h"
 #include "core/mission/MissionFile.h"
 #include "sim/Recording.h"
 #include "sim/Simulation.h"
@@ -38,40 +39,42 @@ int runSimulate(const SimulateOptions& o) {
                   << o.duration << "\n";
         return 2;
     }
-    sim::SimulationSettings settings;
-    settings.seed = o.seed;
-    settings.robotCount = o.robots;
-    settings.steps = static_cast<int>(std::lround(o.duration / sim::Simulation::kControlStep));
-    if (o.noNoise) {
-        settings.noise = sim::NoiseModel::none();
-    }
     try {
         // A mission gives the arena, the start and (unless --duration is given) the length, and captures
-        // the poses at the end of each sub-mission.
+        // the poses at the end of each sub-mission: its run of this seed, as every runner runs it (after its
+        // lead-in, when it has one).
         std::optional<core::Mission> mission;
+        std::optional<core::MissionRun> run;
         if (!o.mission.empty()) {
             try {
                 mission = core::MissionFile::load(o.mission);
             } catch (const core::MissionFileError& e) {
                 throw std::invalid_argument(std::string("--mission ") + e.what());
             }
-            settings.start = mission->start;
-            settings.captureSteps = mission->endSteps();
-            if (!o.durationGiven) {
-                settings.steps = mission->steps();
-            }
+            run.emplace(*mission);
         }
-        const sim::ControllerFactory controllers =
-            o.controller.given() ? o.controller.factory(mission ? &*mission : nullptr, o.mission)
-                                 : sim::RandomWalkController::factory();
+        sim::ControllerFactory controllers = sim::RandomWalkController::factory();
+        if (o.controller.given()) {
+            const core::ControllerDescription designed =
+                o.controller.description(mission ? &*mission : nullptr, o.mission);
+            controllers = run ? run->controller(designed).factory() : designed.factory();
+        }
         // Open the recording first: a path that cannot be written fails before any work is done.
         std::optional<sim::RecordingWriter> recorder;
         if (!o.record.empty()) {
             recorder.emplace(o.record);
         }
+        sim::SimulationSettings settings = run ? run->settings(o.seed) : sim::SimulationSettings{};
+        settings.seed = o.seed;
+        settings.robotCount = o.robots;
+        if (!run || o.durationGiven) {
+            settings.steps = static_cast<int>(std::lround(o.duration / sim::Simulation::kControlStep));
+        }
+        if (o.noNoise) {
+            settings.noise = sim::NoiseModel::none();
+        }
         const auto start = std::chrono::steady_clock::now();
-        sim::Simulation simulation(mission ? mission->arena() : sim::Arena::paperHexagon(), settings,
-                                   controllers);
+        sim::Simulation simulation(run ? run->arena() : sim::Arena::paperHexagon(), settings, controllers);
         if (recorder) {
             simulation.setObserver(&*recorder);
         }

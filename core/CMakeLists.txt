@@ -16,7 +16,7 @@ add_library(dtf_core STATIC
   design/ManualBaseline.cpp
   design/RaceDesigner.cpp
   evaluation/Evaluation.cpp
-  evaluation/LeadInStarts.cpp
+  evaluation/MissionRun.cpp
   evaluation/RecordedRun.cpp
   evaluation/SimulationPool.cpp
   experiment/ExperimentProtocol.cpp

@@ -37,8 +37,9 @@ foreach(t tst_features tst_missionfile tst_evaluation tst_design tst_rewardlearn
   target_compile_definitions(${t} PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 endforeach()
 
-# The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim.
-dtf_add_test(tst_cli app/tst_cli.cpp dtf_sim)
+# The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim and runs
+# what the commands should match with dtf_core.
+dtf_add_test(tst_cli app/tst_cli.cpp dtf_core)
 target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>"
                                            DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                                            DTF_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")

@@ -3,13 +3,11 @@
 #include "core/evaluation/Evaluation.h"
 
 #include "base/ParallelFor.h"
-#include "core/evaluation/LeadInStarts.h"
+#include "core/evaluation/MissionRun.h"
 #include "core/features/FeatureMap.h"
-#include "sim/Simulation.h"
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -44,31 +42,9 @@ std::vector<double> demonstrationMean(const Mission& mission, const SubMission& 
     return mean;
 }
 
-std::vector<std::vector<double>> simulateFeatures(const Mission& mission, const sim::Arena& arena,
-                                                  const sim::ControllerFactory& controllers,
-                                                  std::uint64_t seed, LeadInStarts* leadIn) {
-    sim::SimulationSettings s;
-    s.robotCount = Mission::kRobots;
-    s.steps = mission.steps();
-    s.seed = seed;
-    s.start = startOf(mission, seed, leadIn);
-    s.captureSteps = mission.endSteps();
-    sim::Simulation simulation(arena, s, controllers);
-    simulation.run();
-    std::vector<std::vector<double>> out;
-    for (const int step : s.captureSteps) {
-        const auto it = std::find_if(simulation.captures().begin(), simulation.captures().end(),
-                                     [step](const sim::Capture& c) { return c.step == step; });
-        if (it == simulation.captures().end()) {
-            throw std::logic_error("no capture at step " + std::to_string(step));
-        }
-        std::vector<sim::Vec2> positions;
-        for (const sim::Pose& p : it->poses) {
-            positions.push_back(p.position);
-        }
-        out.push_back(FeatureMap::of(positions, mission.floor));
-    }
-    return out;
+RunFeatures simulateFeatures(const Mission& mission, const sim::Arena& arena,
+                             const sim::ControllerFactory& controllers, std::uint64_t seed) {
+    return MissionRun(mission, arena).features(controllers, seed);
 }
 
 namespace {
@@ -106,26 +82,36 @@ void score(const Mission& mission, Evaluation& e) {
     }
     e.l2 = std::sqrt(sum2);
 }
-} // namespace
 
-Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& controllers,
-                    const EvaluationSettings& settings) {
+/// simulate(seed) for each run on `settings.threads` threads, scored.
+template <typename Simulate>
+Evaluation evaluateOnThreads(const Mission& mission, const EvaluationSettings& settings,
+                             const Simulate& simulate) {
     Evaluation e;
     e.seeds = seedsOf(settings);
     const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
     e.threads = std::clamp(settings.threads > 0 ? settings.threads : cores, 1, settings.runs);
     e.runs.resize(e.seeds.size());
-    const sim::Arena arena = mission.arena(); // built once: its floor cache costs as much as a short run
-    std::optional<LeadInStarts> leadIn;
-    if (mission.leadIn) {
-        leadIn.emplace(mission);
-    }
     // Each run writes only its own slot.
-    base::parallelFor(e.seeds.size(), e.threads, [&](std::size_t k) {
-        e.runs[k] = simulateFeatures(mission, arena, controllers, e.seeds[k], leadIn ? &*leadIn : nullptr);
-    });
+    base::parallelFor(e.seeds.size(), e.threads, [&](std::size_t k) { e.runs[k] = simulate(e.seeds[k]); });
     score(mission, e);
     return e;
+}
+} // namespace
+
+Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& controllers,
+                    const EvaluationSettings& settings) {
+    MissionRun run(mission); // one arena (and lead-in cache) for every run
+    return evaluateOnThreads(mission, settings,
+                             [&](std::uint64_t seed) { return run.features(controllers, seed); });
+}
+
+Evaluation evaluate(const Mission& mission, const ControllerDescription& designed,
+                    const EvaluationSettings& settings) {
+    MissionRun run(mission);
+    (void)run.controller(designed); // one that cannot follow the lead-in fails here, not in every thread
+    return evaluateOnThreads(mission, settings,
+                             [&](std::uint64_t seed) { return run.features(designed, seed); });
 }
 
 Evaluation evaluate(SimulationPool& pool, int missionId, const Mission& mission,

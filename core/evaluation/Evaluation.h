@@ -45,22 +45,23 @@ std::vector<double> demonstrationMean(const Mission& mission, const SubMission& 
 /// The feature vector of one demonstration.
 std::vector<double> demonstrationFeatures(const Mission& mission, const Demonstration& d);
 
-class LeadInStarts;
-
-/// The feature vectors (one per sub-mission) of one simulation of the mission with the given controller.
-/// A mission with a lead-in starts where the lead-in leaves the robots (from `leadIn` when given); the
-/// controllers are used as given (controllerIn() makes the switched controller a lead-in asks for).
-std::vector<std::vector<double>> simulateFeatures(const Mission& mission, const sim::Arena& arena,
-                                                  const sim::ControllerFactory& controllers,
-                                                  std::uint64_t seed, LeadInStarts* leadIn = nullptr);
+/// The feature vectors (one per sub-mission) of one simulation of the mission (`arena` is its arena) with
+/// the given controllers, as MissionRun runs it. A mission with a lead-in is refused (std::invalid_argument):
+/// its runs hand over to a state machine, which a factory does not show (MissionRun::features).
+RunFeatures simulateFeatures(const Mission& mission, const sim::Arena& arena,
+                             const sim::ControllerFactory& controllers, std::uint64_t seed);
 
 /// Runs the controller `settings.runs` times on `settings.threads` threads and scores it. The same
-/// seed gives the same result, bit for bit, whatever the number of threads.
+/// seed gives the same result, bit for bit, whatever the number of threads. The controllers run as
+/// given, so a mission with a lead-in is refused (std::invalid_argument): use the next one.
 Evaluation evaluate(const Mission& mission, const sim::ControllerFactory& controllers,
                     const EvaluationSettings& settings);
+/// The same for a designed controller, run as MissionRun runs it: after the mission's lead-in, if any.
+Evaluation evaluate(const Mission& mission, const ControllerDescription& designed,
+                    const EvaluationSettings& settings);
 
-/// The same through a pool, for a controller given as dtf-controller JSON text and a mission the pool
-/// knows as `missionId` (settings.threads is the pool's business).
+/// The same through a pool, for a mission the pool knows as `missionId` (settings.threads is the pool's
+/// business; the pool runs each job as MissionRun does).
 Evaluation evaluate(SimulationPool& pool, int missionId, const Mission& mission,
                     const ControllerDescription& controller, const EvaluationSettings& settings);
 

@@ -4,8 +4,6 @@
 
 #include "base/ParallelFor.h"
 #include "core/control/ControllerFile.h"
-#include "core/evaluation/Evaluation.h"
-#include "core/evaluation/LeadInStarts.h"
 
 #include <stdexcept>
 #include <thread>
@@ -13,9 +11,8 @@
 namespace dtf::core {
 
 RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena,
-                        const ControllerDescription& controller, std::uint64_t seed, LeadInStarts* leadIn) {
-    return simulateFeatures(mission, arena, controllerIn(mission, controller, leadIn).factory(), seed,
-                            leadIn);
+                        const ControllerDescription& controller, std::uint64_t seed) {
+    return MissionRun(mission, arena).features(controller, seed);
 }
 
 LocalSimulationPool::LocalSimulationPool(int threads)
@@ -25,8 +22,7 @@ LocalSimulationPool::LocalSimulationPool(int threads)
 LocalSimulationPool::~LocalSimulationPool() = default;
 
 int LocalSimulationPool::addMission(const Mission& mission) {
-    missions_.push_back(
-        {mission, mission.arena(), mission.leadIn ? std::make_unique<LeadInStarts>(mission) : nullptr});
+    missions_.emplace_back(mission);
     return static_cast<int>(missions_.size()) - 1;
 }
 
@@ -42,8 +38,8 @@ std::vector<RunFeatures> LocalSimulationPool::run(const std::vector<SimulationJo
         if (stop.stop_requested()) {
             return;
         }
-        const Entry& e = missions_[static_cast<std::size_t>(jobs[i].mission)];
-        out[i] = simulateJob(e.mission, e.arena, jobs[i].controller, jobs[i].seed, e.leadIn.get());
+        out[i] =
+            missions_[static_cast<std::size_t>(jobs[i].mission)].features(jobs[i].controller, jobs[i].seed);
     });
     return out;
 }

@@ -3,28 +3,24 @@
 #pragma once
 
 #include "core/control/ControllerFile.h"
+#include "core/evaluation/MissionRun.h"
 #include "core/mission/Mission.h"
 
 #include <cstdint>
 #include <deque>
-#include <memory>
 #include <stop_token>
 #include <string>
 #include <vector>
 
 namespace dtf::core {
 
-class LeadInStarts;
-
-/// One simulation to run: a registered mission, a controller and a seed.
+/// One simulation to run: a registered mission, the designed controller and a seed (the mission's run of
+/// that seed, MissionRun).
 struct SimulationJob {
     int mission = 0;
     ControllerDescription controller;
     std::uint64_t seed = 0;
 };
-
-/// What one simulation yields: the feature vector at the end of each sub-mission.
-using RunFeatures = std::vector<std::vector<double>>;
 
 /// Where simulations run: threads of this process, or the worker ranks of an MPI job. Everything that
 /// simulates a batch (the race steps, the estimates of mu, the fresh-seed scoring) goes through one, and
@@ -43,10 +39,10 @@ public:
     virtual std::string describe() const = 0;
 };
 
-/// Runs one simulation of a job's controller on a mission (what every pool does in the end).
+/// Runs one simulation of a job's controller on a mission (`arena` is its arena), as every pool does in the
+/// end (MissionRun::features; a lead-in is simulated here each time, not kept).
 RunFeatures simulateJob(const Mission& mission, const sim::Arena& arena,
-                        const ControllerDescription& controller, std::uint64_t seed,
-                        LeadInStarts* leadIn = nullptr);
+                        const ControllerDescription& controller, std::uint64_t seed);
 
 /// The simulations on threads of this process.
 class LocalSimulationPool final : public SimulationPool {
@@ -60,13 +56,8 @@ public:
     int threads() const { return threads_; }
 
 private:
-    struct Entry {
-        Mission mission;
-        sim::Arena arena;                     // built once: its floor cache costs as much as a short run
-        std::unique_ptr<LeadInStarts> leadIn; // the mission's lead-in poses, kept per seed
-    };
     int threads_;
-    std::deque<Entry> missions_;
+    std::deque<MissionRun> missions_; // each with its arena and lead-in poses, built once
 };
 
 } // namespace dtf::core

@@ -31,6 +31,7 @@ struct SubMission {
 /// with the lead-in's walls, start and length) and the mission begins from the poses it leaves; there each
 /// robot keeps running that controller until its switch fires (its camera sees a blue block), and the
 /// mission's controller after. So the mission's controller is judged as the switch will hand it the swarm.
+/// core/evaluation/MissionRun runs it.
 struct LeadIn {
     sim::StateMachine machine;                   ///< what runs it (the file holds its FSM string)
     std::vector<sim::WallSchedule::Event> walls; ///< the wall colours during the lead-in

@@ -3,7 +3,14 @@
 // The `dtf simulate` command line, run as a real process: output, exit statuses, one-line errors, repeatable
 // runs, JSON and recordings.
 
+#include "core/control/FsmString.h"
+#include "core/evaluation/MissionRun.h"
+#include "core/evaluation/RecordedRun.h"
+#include "core/evaluation/SimulationPool.h"
+#include "core/features/FeatureMap.h"
+#include "core/mission/MissionFile.h"
 #include "sim/Recording.h"
+#include "tests/ShippedMissions.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -17,6 +24,7 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <csignal>
@@ -113,6 +121,7 @@ private slots:
     void missionCheck();
     void missionFeatures();
     void simulateMission();
+    void leadInMissionRunsAsInThePoolAndTheReplay();
     void tuneScenario();
     void tuneKilledAndResumed();
     void tuneBadInput_data();
@@ -583,6 +592,91 @@ void TestCli::simulateMission() {
     QVERIFY(captures.size() >= 2);
     QCOMPARE(captures[0].toObject().value(QStringLiteral("step")).toInt(), 600);
     QCOMPARE(captures[1].toObject().value(QStringLiteral("step")).toInt(), 1200);
+}
+
+void TestCli::leadInMissionRunsAsInThePoolAndTheReplay() {
+    // DTF-2SO-seq's second loop as a mission file: E of short DE after a lead-in of D run by an exploring
+    // machine. `dtf evaluate` and `dtf simulate` run it as the design's pool and the replay do, seed for
+    // seed: from where the lead-in leaves the swarm, the lead-in's machine until blue, then the designed one.
+    namespace sim = dtf::sim;
+    const dtf::core::Mission de = dtf::test::shortDE();
+    dtf::core::Mission m = de.alone(1);
+    const dtf::core::Mission before = de.alone(0);
+    m.leadIn = dtf::core::LeadIn{dtf::core::parseFsmString("--nstates 1 --s0 0 --rwm0 50 --cle0 4"),
+                                 before.walls, before.start, before.duration};
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("E-after-D.json"));
+    dtf::core::MissionFile::save(m, file.toStdString());
+    const char* const fsm = "--nstates 1 --s0 1"; // stop
+    dtf::core::ControllerDescription designed;
+    designed.first = dtf::core::parseFsmString(fsm);
+
+    const Run e = runDtf({QStringLiteral("evaluate"), QStringLiteral("--mission"), file,
+                          QStringLiteral("--fsm"), QString::fromLatin1(fsm), QStringLiteral("--runs"),
+                          QStringLiteral("3"), QStringLiteral("--seed"), QStringLiteral("4"),
+                          QStringLiteral("--threads"), QStringLiteral("2"), QStringLiteral("--json")});
+    QVERIFY2(e.exitCode == 0, qPrintable(describe(e)));
+    // nlohmann reads back the doubles dtf printed exactly.
+    const nlohmann::json j = nlohmann::json::parse(e.out.toStdString());
+    const std::vector<std::uint64_t> seeds = j["seeds"].get<std::vector<std::uint64_t>>();
+    QCOMPARE(seeds.size(), std::size_t{3});
+    dtf::core::LocalSimulationPool pool(2);
+    const int id = pool.addMission(dtf::core::MissionFile::load(file.toStdString()));
+    std::vector<dtf::core::SimulationJob> jobs;
+    for (const std::uint64_t seed : seeds) {
+        jobs.push_back({id, designed, seed});
+    }
+    const std::vector<dtf::core::RunFeatures> pooled = pool.run(jobs);
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+        QVERIFY2(j["subMissions"][0]["runs"][k]["features"].get<std::vector<double>>() == pooled[k][0],
+                 qPrintable(QStringLiteral("run %1").arg(k)));
+    }
+    // Without the switch (the designed machine alone from the lead-in's poses) the runs would differ.
+    dtf::core::MissionRun run(m);
+    sim::Simulation alone(m.arena(), run.settings(seeds[0]), designed.factory());
+    alone.run();
+    std::vector<sim::Vec2> at;
+    for (const sim::Pose& p : alone.poses()) {
+        at.push_back(p.position);
+    }
+    QVERIFY(dtf::core::FeatureMap::of(at, m.floor) != pooled[0][0]);
+
+    // One run of the first seed: `dtf simulate` ends where the pool's run and the replay end, and its
+    // recording is the replay's.
+    const QString seed = QString::number(seeds[0]);
+    const QString recording = dir.filePath(QStringLiteral("run.dtfrec"));
+    const Run r =
+        runDtf({QStringLiteral("simulate"), QStringLiteral("--mission"), file, QStringLiteral("--fsm"),
+                QString::fromLatin1(fsm), QStringLiteral("--seed"), seed, QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+    const nlohmann::json captures = nlohmann::json::parse(r.out.toStdString())["captures"];
+    QCOMPARE(captures.size(), std::size_t{1});
+    QCOMPARE(captures[0]["step"].get<int>(), 60);
+    std::vector<sim::Vec2> positions;
+    for (const nlohmann::json& p : captures[0]["poses"]) {
+        positions.push_back({p[0].get<double>(), p[1].get<double>()});
+    }
+    QVERIFY(dtf::core::FeatureMap::of(positions, m.floor) == pooled[0][0]);
+    const sim::Recording replay = dtf::core::recordRun(m, designed, seeds[0]);
+    const std::vector<sim::Pose> lead = run.leadInPoses(seeds[0]);
+    QCOMPARE(replay.frames.front().robots.size(), lead.size());
+    for (std::size_t i = 0; i < lead.size(); ++i) {
+        QCOMPARE(replay.frames.front().robots[i].x, static_cast<float>(lead[i].position.x));
+        QCOMPARE(replay.frames.back().robots[i].x, static_cast<float>(positions[i].x));
+        QCOMPARE(replay.frames.back().robots[i].y, static_cast<float>(positions[i].y));
+    }
+    const Run rec = runDtf({QStringLiteral("simulate"), QStringLiteral("--mission"), file,
+                            QStringLiteral("--fsm"), QString::fromLatin1(fsm), QStringLiteral("--seed"), seed,
+                            QStringLiteral("--record"), recording});
+    QVERIFY2(rec.exitCode == 0, qPrintable(describe(rec)));
+    const sim::Recording recorded = sim::Recording::load(recording.toStdString());
+    QCOMPARE(recorded.frames.size(), replay.frames.size());
+    for (std::size_t f = 0; f < replay.frames.size(); f += 10) {
+        for (std::size_t i = 0; i < lead.size(); ++i) {
+            QCOMPARE(recorded.frames[f].robots[i].x, replay.frames[f].robots[i].x);
+            QCOMPARE(recorded.frames[f].robots[i].state, replay.frames[f].robots[i].state);
+        }
+    }
 }
 
 namespace {

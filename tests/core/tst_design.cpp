@@ -14,7 +14,7 @@
 #include "core/design/ManualBaseline.h"
 #include "core/design/RaceDesigner.h"
 #include "core/evaluation/Evaluation.h"
-#include "core/evaluation/LeadInStarts.h"
+#include "core/evaluation/MissionRun.h"
 #include "core/evaluation/RecordedRun.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/mission/MissionFile.h"
@@ -87,7 +87,7 @@ nlohmann::json runIn(const std::string& folder, const DesignSettings& s, const c
 }
 
 /// Counts what is asked of the simulator: the simulations and their seconds, a lead-in mission's jobs
-/// with one lead-in per seed asked for (as LeadInStarts keeps them).
+/// with one lead-in per seed asked for (as MissionRun keeps them).
 class CountingPool final : public SimulationPool {
 public:
     int addMission(const Mission& m) override {
@@ -285,7 +285,7 @@ void TestDesign::leadInStartsWhereItsControllerLeavesTheSwarm() {
     core::Mission m = de.alone(1);
     const core::Mission before = de.alone(0);
     m.leadIn = core::LeadIn{core::parseFsmString(first), before.walls, before.start, before.duration};
-    // The mission file keeps it (it reaches MPI workers that way).
+    // The mission file keeps it.
     const core::Mission back = core::MissionFile::parse(core::MissionFile::toJson(m).dump(), "test");
     QVERIFY(back.leadIn.has_value());
     QVERIFY(back.leadIn->machine == core::parseFsmString(first));
@@ -293,18 +293,18 @@ void TestDesign::leadInStartsWhereItsControllerLeavesTheSwarm() {
     QCOMPARE(back.leadIn->walls.size(), before.walls.size());
     QCOMPARE(core::MissionFile::toJson(back).dump(), core::MissionFile::toJson(m).dump());
 
-    core::LeadInStarts starts(m);
+    core::MissionRun run(m);
     const std::uint64_t seed = 12345;
-    const std::vector<sim::Pose> poses = starts.poses(seed);
-    QCOMPARE(starts.poses(seed), poses);
-    QCOMPARE(starts.simulated(), 1LL);
+    const std::vector<sim::Pose> poses = run.leadInPoses(seed);
+    QCOMPARE(run.leadInPoses(seed), poses);
+    QCOMPARE(run.leadInsSimulated(), 1LL);
     {
         // The same as simulating the lead-in as a mission of its own.
         const core::Mission in = m.leadInMission();
         sim::SimulationSettings ss;
         ss.robotCount = core::Mission::kRobots;
         ss.steps = in.steps();
-        ss.seed = core::LeadInStarts::leadInSeed(seed);
+        ss.seed = core::MissionRun::leadInSeed(seed);
         ss.start = in.start;
         core::ControllerDescription c;
         c.first = core::parseFsmString(first);
@@ -318,13 +318,11 @@ void TestDesign::leadInStartsWhereItsControllerLeavesTheSwarm() {
     // The run: the lead-in's machine, switched to the designed one; the same features through a pool.
     core::ControllerDescription designed;
     designed.first = core::parseFsmString(second);
-    const core::ControllerDescription runs = core::controllerIn(m, designed, &starts);
+    const core::ControllerDescription runs = run.controller(designed);
     QVERIFY(runs.switched());
     QCOMPARE(core::formatFsmString(runs.first), core::formatFsmString(core::parseFsmString(first)));
     QCOMPARE(core::formatFsmString(*runs.second), core::formatFsmString(designed.first));
-    const sim::Arena arena = m.arena();
-    const core::RunFeatures direct = core::simulateFeatures(
-        m, arena, runs.factory(), seed, &starts); // start from the kept poses, switched controller
+    const core::RunFeatures direct = run.features(designed, seed); // from the kept poses, switched
     core::LocalSimulationPool pool(2);
     const int id = pool.addMission(m);
     const std::vector<core::RunFeatures> pooled = pool.run({{id, designed, seed}, {id, designed, seed + 1}});
@@ -340,7 +338,7 @@ void TestDesign::leadInStartsWhereItsControllerLeavesTheSwarm() {
     // A designed controller that is itself switched cannot follow a lead-in.
     core::ControllerDescription both = designed;
     both.second = designed.first;
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::controllerIn(m, both));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, run.controller(both));
 }
 
 void TestDesign::sequentialSecondLoopSeesTheFirstLoopsSwarm() {

@@ -1,10 +1,13 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Evaluation (issue 4): d1, d2 and L2 reproducible whatever the thread count; the manual baseline beats a
-// random walk on every sub-mission.
+// random walk on every sub-mission. MissionRun: a mission's runs as every runner runs them, with and
+// without a lead-in.
+#include "base/ParallelFor.h"
 #include "core/control/ControllerFile.h"
 #include "core/control/FsmString.h"
 #include "core/evaluation/Evaluation.h"
+#include "core/evaluation/MissionRun.h"
 #include "core/features/FeatureMap.h"
 #include "core/mission/MissionFile.h"
 #include "sim/control/StateMachineController.h"
@@ -22,6 +25,7 @@
 using namespace dtf;
 
 using dtf::test::shipped;
+using dtf::test::shortDE;
 
 namespace {
 
@@ -31,6 +35,60 @@ sim::StateMachine baseline(const std::string& label) {
 }
 
 const char* const kRandomWalk = "--nstates 1 --s0 0 --rwm0 50";
+
+// DTF-2SO-seq's second loop on short DE: E's 6 s after a lead-in of D's 6 s, run by an exploring machine
+// whose robots then stop when they see blue.
+const char* const kLeadInMachine = "--nstates 1 --s0 0 --rwm0 50 --cle0 4";
+const char* const kDesigned = "--nstates 1 --s0 1";
+
+core::Mission withLeadIn() {
+    const core::Mission de = shortDE();
+    core::Mission m = de.alone(1);
+    const core::Mission before = de.alone(0);
+    m.leadIn =
+        core::LeadIn{core::parseFsmString(kLeadInMachine), before.walls, before.start, before.duration};
+    return m;
+}
+
+core::ControllerDescription designed() {
+    core::ControllerDescription d;
+    d.first = core::parseFsmString(kDesigned);
+    d.modules = "chocolate";
+    return d;
+}
+
+/// The features of a simulation at the mission's sub-mission ends.
+core::RunFeatures featuresAtEnds(const core::Mission& m, const sim::Simulation& simulation) {
+    core::RunFeatures out;
+    for (const int step : m.endSteps()) {
+        for (const sim::Capture& c : simulation.captures()) {
+            if (c.step == step) {
+                std::vector<sim::Vec2> positions;
+                for (const sim::Pose& p : c.poses) {
+                    positions.push_back(p.position);
+                }
+                out.push_back(core::FeatureMap::of(positions, m.floor));
+            }
+        }
+    }
+    return out;
+}
+
+/// The lead-in's final poses for the mission run of `seed`, simulated by hand as docs/model.md defines it:
+/// the lead-in's machine on the mission's floor with the lead-in's walls, start and length, from its own
+/// seed.
+std::vector<sim::Pose> leadInByHand(const core::Mission& m, std::uint64_t seed) {
+    core::Mission in = m;
+    in.walls = m.leadIn->walls;
+    sim::SimulationSettings s;
+    s.robotCount = core::Mission::kRobots;
+    s.steps = core::stepsOf(m.leadIn->duration);
+    s.seed = core::MissionRun::leadInSeed(seed);
+    s.start = m.leadIn->start;
+    sim::Simulation simulation(in.arena(), s, sim::StateMachineController::factory(m.leadIn->machine));
+    simulation.run();
+    return simulation.poses();
+}
 } // namespace
 
 class TestEvaluation : public QObject {
@@ -44,6 +102,11 @@ private slots:
     void l2AgainstHandValues();
     void baselineBeatsRandomWalk();
     void baselineFilesAreChocolate();
+    void missionRunWithoutLeadIn();
+    void missionRunStartsAfterTheLeadIn();
+    void missionRunRefusesWhatCannotFollowTheLeadIn();
+    void missionRunSimulatesOneLeadInPerSeed();
+    void leadInEvaluationIsThePoolsOnAnyThreads();
 };
 
 void TestEvaluation::runSeedsAreDistinct() {
@@ -187,6 +250,138 @@ void TestEvaluation::baselineFilesAreChocolate() {
                 QVERIFY(static_cast<int>(t.condition.type) <= 5);
             }
         }
+    }
+}
+
+void TestEvaluation::missionRunWithoutLeadIn() {
+    // The mission's own start and length, its sub-missions' ends captured, the designed controller as it is.
+    const core::Mission m = shortDE();
+    core::MissionRun run(m);
+    const sim::SimulationSettings s = run.settings(77);
+    QCOMPARE(s.robotCount, 20);
+    QCOMPARE(s.steps, 120);
+    QCOMPARE(s.seed, std::uint64_t{77});
+    QCOMPARE(s.captureSteps, (std::vector<int>{60, 120}));
+    QVERIFY(!s.start.isFixed() && !s.start.isContinued() && !s.start.region());
+    QCOMPARE(s.noise.proximity, sim::SimulationSettings{}.noise.proximity);
+    const core::ControllerDescription c = run.controller(designed());
+    QVERIFY(!c.switched());
+    QVERIFY(c.first == designed().first);
+    // The same run however it is asked for: as a description, as a factory, as simulateFeatures and as a
+    // simulation built by hand from the settings.
+    const core::RunFeatures phi = run.features(designed(), 77);
+    QCOMPARE(phi.size(), std::size_t{2});
+    QVERIFY(run.features(designed().factory(), 77) == phi);
+    QVERIFY(core::simulateFeatures(m, m.arena(), designed().factory(), 77) == phi);
+    QVERIFY(core::simulateJob(m, m.arena(), designed(), 77) == phi);
+    sim::Simulation byHand(m.arena(), s, designed().factory());
+    byHand.run();
+    QVERIFY(featuresAtEnds(m, byHand) == phi);
+    QCOMPARE(run.leadInsSimulated(), 0LL);
+    QVERIFY_THROWS_EXCEPTION(std::logic_error, run.leadInPoses(77));
+}
+
+void TestEvaluation::missionRunStartsAfterTheLeadIn() {
+    // Each run starts where the lead-in's machine leaves the swarm after its 6 s, and each robot runs that
+    // machine until it sees blue, then the designed one: the definition, built by hand, to the bit.
+    const core::Mission m = withLeadIn();
+    core::MissionRun run(m);
+    for (const std::uint64_t seed : {std::uint64_t{3}, std::uint64_t{0xFFFFFFFFFFFFFFFFULL}}) {
+        const std::vector<sim::Pose> lead = leadInByHand(m, seed);
+        QVERIFY(run.leadInPoses(seed) == lead);
+        const sim::SimulationSettings s = run.settings(seed);
+        QVERIFY(s.start.isContinued());
+        QVERIFY(s.start.poses() == lead);
+        QCOMPARE(s.steps, 60);
+        QCOMPARE(s.seed, seed);
+        QCOMPARE(s.captureSteps, (std::vector<int>{60}));
+
+        sim::SimulationSettings byHand;
+        byHand.robotCount = 20;
+        byHand.steps = 60;
+        byHand.seed = seed;
+        byHand.start = sim::StartDistribution::continued(lead);
+        byHand.captureSteps = {60};
+        sim::Simulation simulation(
+            m.arena(), byHand,
+            sim::SwitchedController::factory(m.leadIn->machine, core::parseFsmString(kDesigned)));
+        simulation.run();
+        const core::RunFeatures phi = run.features(designed(), seed);
+        QVERIFY(featuresAtEnds(m, simulation) == phi);
+        QVERIFY(core::simulateJob(m, m.arena(), designed(), seed) == phi); // not kept: simulated again
+        // The lead-in moved the swarm: the run does not start from the lead-in's own start.
+        sim::Simulation still(m.arena(), byHand, designed().factory());
+        QVERIFY(still.poses() == lead);
+        QVERIFY(leadInByHand(m, seed + 1) != lead);
+    }
+    const core::ControllerDescription c = run.controller(designed());
+    QVERIFY(c.switched());
+    QVERIFY(c.first == m.leadIn->machine);
+    QVERIFY(*c.second == designed().first);
+    QCOMPARE(c.modules, std::string("chocolate"));
+    QCOMPARE(run.leadInsSimulated(), 2LL);
+}
+
+void TestEvaluation::missionRunRefusesWhatCannotFollowTheLeadIn() {
+    const core::Mission m = withLeadIn();
+    core::MissionRun run(m);
+    core::ControllerDescription both = designed();
+    both.second = designed().first;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, run.controller(both));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, run.features(both, 1));
+    // A factory cannot be switched to: refused, not run without the switch.
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, run.features(designed().factory(), 1));
+    core::EvaluationSettings s;
+    s.runs = 2;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::evaluate(m, designed().factory(), s));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::evaluate(m, both, s));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             core::simulateFeatures(m, m.arena(), designed().factory(), 1));
+    QCOMPARE(run.leadInsSimulated(), 0LL); // refused before any lead-in ran
+    // A lead-in machine that is not one.
+    core::Mission bad = m;
+    bad.leadIn->machine.states.clear();
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::MissionRun{bad});
+}
+
+void TestEvaluation::missionRunSimulatesOneLeadInPerSeed() {
+    // 24 runs of 3 seeds on 4 threads, the seeds asked for at once: each lead-in is simulated once, and
+    // every run of a seed gets the same start as a run alone.
+    const core::Mission m = withLeadIn();
+    core::MissionRun run(m);
+    const std::vector<std::uint64_t> seeds = {11, 12, 13};
+    std::vector<std::vector<sim::Pose>> starts(24);
+    base::parallelFor(starts.size(), 4,
+                      [&](std::size_t i) { starts[i] = run.settings(seeds[i % 3]).start.poses(); });
+    QCOMPARE(run.leadInsSimulated(), 3LL);
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+        QVERIFY(starts[i] == leadInByHand(m, seeds[i % 3]));
+    }
+    QVERIFY(starts[0] != starts[1]);
+    (void)run.features(designed(), 12);
+    QCOMPARE(run.leadInsSimulated(), 3LL);
+}
+
+void TestEvaluation::leadInEvaluationIsThePoolsOnAnyThreads() {
+    // A lead-in mission scored here on 1 or 3 threads and through a pool gives the same runs, to the bit.
+    const core::Mission m = withLeadIn();
+    core::EvaluationSettings s;
+    s.runs = 4;
+    s.seed = 5;
+    s.threads = 1;
+    const core::Evaluation one = core::evaluate(m, designed(), s);
+    s.threads = 3;
+    const core::Evaluation three = core::evaluate(m, designed(), s);
+    core::LocalSimulationPool pool(2);
+    const int id = pool.addMission(m);
+    const core::Evaluation pooled = core::evaluate(pool, id, m, designed(), s);
+    QCOMPARE(one.runs.size(), std::size_t{4});
+    QVERIFY(three.runs == one.runs);
+    QVERIFY(pooled.runs == one.runs);
+    QCOMPARE(std::bit_cast<std::uint64_t>(pooled.l2), std::bit_cast<std::uint64_t>(one.l2));
+    core::MissionRun run(m);
+    for (std::size_t k = 0; k < one.seeds.size(); ++k) {
+        QVERIFY(run.features(designed(), one.seeds[k]) == one.runs[k]);
     }
 }
 
