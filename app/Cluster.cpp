@@ -3,8 +3,11 @@
 #include "app/Cluster.h"
 
 #ifdef DTF_HAVE_MPI
+#include "core/mpi/MpiMessage.h"
 #include "core/mpi/MpiSimulationPool.h"
 #endif
+
+#include <stdexcept>
 
 namespace dtf::app {
 
@@ -17,6 +20,7 @@ struct Cluster::State {
     core::MpiSession session;
     std::unique_ptr<core::MpiSimulationPool> pool;
     std::function<bool()> interrupted;
+    bool refused = false; // the workers refused the greeting (or it them): they have been told to stop
     State(int& argc, char**& argv) : session(argc, argv) {}
 };
 
@@ -26,7 +30,7 @@ Cluster::Cluster(int& argc, char**& argv) : state_(std::make_unique<State>(argc,
 
 Cluster::~Cluster() {
     if (state_->session.active() && state_->session.rank() == 0 && state_->session.size() > 1 &&
-        !state_->pool) {
+        !state_->pool && !state_->refused) {
         pool(1); // the workers wait to be configured before they can be told to stop
     }
     state_->pool.reset();
@@ -45,8 +49,16 @@ core::SimulationPool* Cluster::pool(int threadsPerRank) {
     if (!state_->session.active() || state_->session.size() < 2 || state_->session.rank() != 0) {
         return nullptr;
     }
+    if (state_->refused) {
+        throw std::runtime_error("the MPI worker ranks were told to stop: they run another build of dtf");
+    }
     if (!state_->pool) {
-        state_->pool = std::make_unique<core::MpiSimulationPool>(state_->session, threadsPerRank);
+        try {
+            state_->pool = std::make_unique<core::MpiSimulationPool>(state_->session, threadsPerRank);
+        } catch (const core::MpiMessageError&) {
+            state_->refused = true;
+            throw;
+        }
     }
     state_->pool->setInterruption(state_->interrupted);
     return state_->pool.get();

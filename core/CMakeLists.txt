@@ -27,6 +27,7 @@ add_library(dtf_core STATIC
   mission/Mission.cpp
   mission/MissionFile.cpp
   mission/RobotPlacement.cpp
+  mpi/MpiMessage.cpp
   tuning/EliteTesting.cpp
   tuning/ExperimentLog.cpp
   tuning/Expression.cpp

@@ -227,8 +227,13 @@ json startJson(const sim::StartDistribution& start) {
 } // namespace
 
 Mission MissionFile::fromJson(const json& j, const std::string& source) {
+    return fromJson(j, source, nullptr);
+}
+
+Mission MissionFile::fromJson(const json& j, const std::string& source,
+                              const sim::StateMachine* leadInMachine) {
     try {
-        return read(j, source);
+        return read(j, source, leadInMachine);
     } catch (const base::JsonFileError& e) {
         throw MissionFileError(e.what());
     } catch (const json::exception& e) { // a type the checks did not foresee
@@ -236,7 +241,7 @@ Mission MissionFile::fromJson(const json& j, const std::string& source) {
     }
 }
 
-Mission MissionFile::read(const json& j, const std::string& source) {
+Mission MissionFile::read(const json& j, const std::string& source, const sim::StateMachine* apart) {
     const Field root(j, source);
     base::checkFormatVersion(root, "dtf-mission", kMajorVersion, base::VersionForm::Text);
     Mission m;
@@ -270,11 +275,15 @@ Mission MissionFile::read(const json& j, const std::string& source) {
     if (root.has("leadIn")) {
         const Field f = root["leadIn"];
         LeadIn in;
-        const Field c = f["controller"];
-        try {
-            in.machine = parseFsmString(c.string());
-        } catch (const FsmStringError& e) {
-            c.fail(e.what());
+        if (apart != nullptr) {
+            in.machine = *apart;
+        } else {
+            const Field c = f["controller"];
+            try {
+                in.machine = parseFsmString(c.string());
+            } catch (const FsmStringError& e) {
+                c.fail(e.what());
+            }
         }
         in.duration = f["duration"].numberIn(0.1, 1e5, "[0.1, 100000] seconds");
         if (f.has("walls")) {
@@ -373,7 +382,7 @@ Mission MissionFile::load(const std::string& path) {
     return parse(*text, path);
 }
 
-json MissionFile::toJson(const Mission& m) {
+json MissionFile::toJson(const Mission& m, LeadInMachine machine) {
     json j;
     j["format"] = "dtf-mission";
     j["version"] = std::to_string(kMajorVersion) + "." + std::to_string(kMinorVersion);
@@ -396,10 +405,12 @@ json MissionFile::toJson(const Mission& m) {
     j["start"] = startJson(m.start);
     j["duration"] = m.duration;
     if (m.leadIn) {
-        j["leadIn"] = {{"controller", formatFsmString(m.leadIn->machine)},
-                       {"duration", m.leadIn->duration},
+        j["leadIn"] = {{"duration", m.leadIn->duration},
                        {"walls", wallsJson(m.leadIn->walls)},
                        {"start", startJson(m.leadIn->start)}};
+        if (machine == LeadInMachine::InJson) {
+            j["leadIn"]["controller"] = formatFsmString(m.leadIn->machine);
+        }
     }
     json subs = json::array();
     for (const SubMission& s : m.subMissions) {

@@ -50,13 +50,22 @@ public:
     static constexpr int kMajorVersion = 1;
     static constexpr int kMinorVersion = 0;
 
+    /// Where the lead-in's machine goes: in the JSON (the file's FSM string), or apart, for a carrier with a
+    /// form of its own for machines (the MPI wire sends it as dtf-controller JSON, core/mpi/MpiMessage.h);
+    /// the "leadIn" object then has no "controller".
+    enum class LeadInMachine { InJson, Apart };
+
     /// `source` names the file in messages.
     static Mission fromJson(const nlohmann::json& j, const std::string& source);
+    /// The same for JSON written with LeadInMachine::Apart: `leadInMachine` becomes the lead-in's machine
+    /// (when the JSON has a lead-in; it must then not be null).
+    static Mission fromJson(const nlohmann::json& j, const std::string& source,
+                            const sim::StateMachine* leadInMachine);
     static Mission load(const std::string& path);
     /// Parses text (the fuzz target's entry): as load(), for a file named `source`.
     static Mission parse(const std::string& text, const std::string& source);
 
-    static nlohmann::json toJson(const Mission& m);
+    static nlohmann::json toJson(const Mission& m, LeadInMachine machine = LeadInMachine::InJson);
     /// Written atomically: a crash or kill mid-write leaves any previous file as it was.
     static void save(const Mission& m, const std::string& path);
 
@@ -65,7 +74,7 @@ public:
     static std::vector<std::string> warnings(const Mission& m);
 
 private:
-    static Mission read(const nlohmann::json& j, const std::string& source);
+    static Mission read(const nlohmann::json& j, const std::string& source, const sim::StateMachine* apart);
 };
 
 } // namespace dtf::core

@@ -2,10 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/mpi/MpiSimulationPool.h"
 
-#include "core/mission/MissionFile.h"
+#include "core/mpi/MpiMessage.h"
 
 #include <mpi.h>
-#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdlib>
@@ -16,7 +15,7 @@
 namespace dtf::core {
 
 namespace {
-enum Tag : int { kConfig = 1, kMission, kJobs, kResults, kError, kStop };
+using enum MpiMessage::Tag;
 
 double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -92,11 +91,20 @@ MpiSession::~MpiSession() {
 }
 
 int MpiSession::serve() {
-    MPI_Status status = waitFor(0, kConfig);
-    const nlohmann::json config = nlohmann::json::parse(receiveText(status));
-    LocalSimulationPool pool(config.value("threads", 0));
-    const int threads = pool.threads();
-    MPI_Send(&threads, 1, MPI_INT, 0, kConfig, MPI_COMM_WORLD);
+    MPI_Status status = waitFor(0, kGreeting);
+    int threads = 0;
+    try {
+        threads = MpiMessage::helloThreads(receiveText(status), "rank 0");
+    } catch (const MpiMessageError& e) {
+        // Rank 0 of another build: it is told why, and tells every rank to stop.
+        sendText(e.what(), 0, kError);
+        waitFor(0, kStop);
+        MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        return 2;
+    }
+    LocalSimulationPool pool(threads);
+    sendText(MpiMessage::ready(pool.threads()), 0, kGreeting);
+    int missions = 0;
     while (true) {
         status = waitFor(0, MPI_ANY_TAG);
         if (status.MPI_TAG == kStop) {
@@ -107,34 +115,27 @@ int MpiSession::serve() {
         const std::string text = receiveText(status);
         try {
             if (status.MPI_TAG == kMission) {
-                pool.addMission(MissionFile::parse(text, "the mission rank 0 sent"));
+                const auto [id, mission] = MpiMessage::missionOf(text, "rank 0");
+                if (id != missions) {
+                    throw std::runtime_error("mission " + std::to_string(id) + " arrived where mission " +
+                                             std::to_string(missions) + " was due");
+                }
+                pool.addMission(mission);
+                ++missions;
                 continue;
             }
-            // Jobs: [[index, mission, seed, controller], ...]; results: per job index, then per
-            // sub-mission its length and values.
-            const nlohmann::json j = nlohmann::json::parse(text);
+            std::vector<std::size_t> indices;
             std::vector<SimulationJob> jobs;
-            std::vector<double> indices;
-            for (const nlohmann::json& job : j) {
-                indices.push_back(job[0].get<double>());
-                jobs.push_back({job[1].get<int>(),
-                                ControllerDescription::fromJson(job[3], "the job rank 0 sent"),
-                                job[2].get<std::uint64_t>()});
+            for (auto& [index, job] : MpiMessage::jobsOf(text, "rank 0")) {
+                indices.push_back(index);
+                jobs.push_back(std::move(job));
             }
             const double unpacked = now();
             const std::vector<RunFeatures> features = pool.run(jobs);
             const double simulated = now();
-            std::vector<double> out;
-            for (std::size_t n = 0; n < jobs.size(); ++n) {
-                out.push_back(indices[n]);
-                out.push_back(static_cast<double>(features[n].size()));
-                for (const std::vector<double>& phi : features[n]) {
-                    out.push_back(static_cast<double>(phi.size()));
-                    out.insert(out.end(), phi.begin(), phi.end());
-                }
-            }
-            // Last, this rank's own time on the chunk outside the simulations (receive, unpack, pack).
-            out.push_back((unpacked - arrived) + (now() - simulated));
+            // With this rank's own time on the chunk outside the simulations (receive, unpack, pack).
+            std::vector<double> out = MpiMessage::results(indices, features, 0.0);
+            out.back() = (unpacked - arrived) + (now() - simulated);
             MPI_Send(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, 0, kResults, MPI_COMM_WORLD);
         } catch (const std::exception& e) {
             sendText(e.what(), 0, kError);
@@ -147,14 +148,34 @@ MpiSimulationPool::MpiSimulationPool(const MpiSession& session, int threadsPerRa
     if (session.rank() != 0 || workers_ < 1) {
         throw std::logic_error("an MPI pool lives on rank 0 of a job of two ranks or more");
     }
-    const std::string config = nlohmann::json{{"threads", threadsPerRank}}.dump();
-    int total = 0;
+    const std::string hello = MpiMessage::hello(threadsPerRank);
     for (int w = 1; w <= workers_; ++w) {
-        sendText(config, w, kConfig);
-        int threads = 0;
-        waitFor(w, kConfig);
-        MPI_Recv(&threads, 1, MPI_INT, w, kConfig, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        total += threads;
+        sendText(hello, w, kGreeting);
+    }
+    // Every rank answers before any is judged, so that all of them are waiting for the stop when one is
+    // of another build.
+    int total = 0;
+    std::string refused;
+    for (int w = 1; w <= workers_; ++w) {
+        const MPI_Status status = waitFor(w, MPI_ANY_TAG);
+        const std::string answer = receiveText(status);
+        const std::string from = "MPI rank " + std::to_string(w);
+        try {
+            if (status.MPI_TAG == kError) {
+                throw MpiMessageError(from + ": " + answer);
+            }
+            total += MpiMessage::readyThreads(answer, from);
+        } catch (const MpiMessageError& e) {
+            if (refused.empty()) {
+                refused = e.what();
+            }
+        }
+    }
+    if (!refused.empty()) {
+        for (int w = 1; w <= workers_; ++w) {
+            MPI_Send(nullptr, 0, MPI_CHAR, w, kStop, MPI_COMM_WORLD);
+        }
+        throw MpiMessageError(refused);
     }
     threadsPerRank_ = total / workers_;
 }
@@ -168,7 +189,7 @@ MpiSimulationPool::~MpiSimulationPool() {
 int MpiSimulationPool::addMission(const Mission& mission) {
     refuseWhenBroken();
     const double t0 = now();
-    const std::string text = MissionFile::toJson(mission).dump();
+    const std::string text = MpiMessage::mission(missions_, mission);
     for (int w = 1; w <= workers_; ++w) {
         sendText(text, w, kMission);
     }
@@ -209,13 +230,9 @@ std::vector<RunFeatures> MpiSimulationPool::runBatch(const std::vector<Simulatio
     std::vector<MPI_Request> requests;
     const auto send = [&](int w) {
         const double t0 = now();
-        nlohmann::json batch = nlohmann::json::array();
-        for (std::size_t n = 0; n < chunk && next < jobs.size(); ++n, ++next) {
-            const SimulationJob& j = jobs[next];
-            // Between processes the controller travels as its file's JSON.
-            batch.push_back({static_cast<double>(next), j.mission, j.seed, j.controller.json()});
-        }
-        texts.push_back(batch.dump());
+        const std::size_t count = std::min(chunk, jobs.size() - next);
+        texts.push_back(MpiMessage::jobs(jobs, next, count));
+        next += count;
         requests.emplace_back();
         MPI_Isend(texts.back().data(), static_cast<int>(texts.back().size()), MPI_CHAR, w, kJobs,
                   MPI_COMM_WORLD, &requests.back());
@@ -247,20 +264,15 @@ std::vector<RunFeatures> MpiSimulationPool::runBatch(const std::vector<Simulatio
         if (status.MPI_TAG != kResults) {
             throw std::logic_error("unexpected MPI message, tag " + std::to_string(status.MPI_TAG));
         }
-        std::vector<double> v = receiveNumbers(status);
-        workerOverhead_ += v.back();
-        v.pop_back();
-        for (std::size_t p = 0; p < v.size();) {
-            const auto index = static_cast<std::size_t>(v[p++]);
-            const auto subs = static_cast<std::size_t>(v[p++]);
-            RunFeatures f(subs);
-            for (std::vector<double>& phi : f) {
-                const auto len = static_cast<std::size_t>(v[p++]);
-                phi.assign(v.begin() + static_cast<std::ptrdiff_t>(p),
-                           v.begin() + static_cast<std::ptrdiff_t>(p + len));
-                p += len;
+        const std::string from = "MPI rank " + std::to_string(status.MPI_SOURCE);
+        MpiMessage::Results results = MpiMessage::resultsOf(receiveNumbers(status), from);
+        workerOverhead_ += results.overheadSeconds;
+        for (auto& [index, features] : results.runs) {
+            if (index >= jobs.size() || !out[index].empty()) {
+                throw std::runtime_error(from + " sent the results of job " + std::to_string(index) +
+                                         ", which it was not given");
             }
-            out[index] = std::move(f);
+            out[index] = std::move(features);
             ++done;
         }
         --inFlight[static_cast<std::size_t>(status.MPI_SOURCE)];

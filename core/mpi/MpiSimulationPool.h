@@ -23,7 +23,7 @@ public:
     int size() const { return size_; }
 
     /// What a rank other than 0 does: simulate the jobs rank 0 sends until it says stop. Returns the
-    /// process's exit status.
+    /// process's exit status: 2 when rank 0 runs another build (it is told so, MpiMessage).
     int serve();
 
 private:
@@ -34,7 +34,9 @@ private:
 
 /// Rank 0's pool: hands the jobs out to the worker ranks (ranks 1 ... N-1) a few at a time, each to the
 /// first rank that is free, and puts the results back in job order, so that a design is identical to a
-/// local one with the same seed. Each worker simulates on `threadsPerRank` threads (0: its cores).
+/// local one with the same seed. Each worker simulates on `threadsPerRank` threads (0: its cores). What
+/// the ranks send each other is MpiMessage's: the constructor greets every worker and throws MpiMessageError
+/// (after telling them all to stop) when one runs another build.
 ///
 /// A rank that dies ends the whole MPI job (mpirun names it); the run folder's checkpoint then resumes
 /// with or without MPI. After any error (a rank's, an interruption) the pool refuses further work: chunks

@@ -9,6 +9,7 @@
 #include "core/evaluation/SimulationPool.h"
 #include "core/features/FeatureMap.h"
 #include "core/mission/MissionFile.h"
+#include "core/mpi/MpiMessage.h"
 #include "sim/Recording.h"
 #include "tests/ShippedMissions.h"
 
@@ -142,6 +143,7 @@ private slots:
     void mpiDesignIsIdenticalToLocal();
     void mpiWorkerKilledStopsTheRunAndItResumes();
     void mpiPoolRefusesWorkAfterAnError();
+    void mpiRankOfAnotherBuildIsRefused();
 };
 
 void TestCli::simulatePrintsPoses() {
@@ -1298,9 +1300,9 @@ void TestCli::experimentSmokeOnOneMission() {
 
 #ifdef DTF_MPIRUN
 namespace {
-/// `mpirun -np N --oversubscribe dtf ...`. These machines and CI run as root, which OpenMPI refuses
+/// `mpirun -np N --oversubscribe program ...`. These machines and CI run as root, which OpenMPI refuses
 /// unless both of these say it is meant; --oversubscribe lets 3 ranks share 2 cores.
-QProcess* startMpi(int ranks, const QStringList& arguments) {
+QProcess* startMpiProgram(const QString& program, int ranks, const QStringList& arguments) {
     auto* p = new QProcess;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT"), QStringLiteral("1"));
@@ -1312,10 +1314,15 @@ QProcess* startMpi(int ranks, const QStringList& arguments) {
     p->setProcessEnvironment(env);
     p->setProgram(QStringLiteral(DTF_MPIRUN));
     p->setArguments(QStringList{QStringLiteral("-np"), QString::number(ranks),
-                                QStringLiteral("--oversubscribe"), QStringLiteral(DTF_EXECUTABLE)} +
+                                QStringLiteral("--oversubscribe"), program} +
                     arguments);
     p->start();
     return p;
+}
+
+/// `mpirun -np N --oversubscribe dtf ...`.
+QProcess* startMpi(int ranks, const QStringList& arguments) {
+    return startMpiProgram(QStringLiteral(DTF_EXECUTABLE), ranks, arguments);
 }
 
 /// The pid of MPI rank `rank` among the children of mpirun (they carry OMPI_COMM_WORLD_RANK).
@@ -1419,6 +1426,45 @@ void TestCli::mpiPoolRefusesWorkAfterAnError() {
         out.contains(QStringLiteral("second batch: the MPI pool takes no more work after an earlier error")),
         qPrintable(out));
 }
+
+void TestCli::mpiRankOfAnotherBuildIsRefused() {
+    // The wire's version is checked at the greeting, both ways: a worker of another build is refused by
+    // rank 0, and rank 0 of another build by the workers, with one line that names both builds.
+    const QString same = QStringLiteral("run the same build of dtf on every rank");
+    const QString newer =
+        QStringLiteral("dtf-mpi version %1 (dtf 9.9.9)").arg(dtf::core::MpiMessage::kVersion + 1);
+    std::unique_ptr<QProcess> worker(
+        startMpiProgram(QStringLiteral(DTF_MPI_OTHER_BUILD), 2, {QStringLiteral("foreign-worker")}));
+    QVERIFY(worker->waitForFinished(60000));
+    QString out = QString::fromUtf8(worker->readAllStandardOutput());
+    QVERIFY2(worker->exitCode() == 0, qPrintable(out + QString::fromUtf8(worker->readAllStandardError())));
+    QVERIFY2(
+        out.contains(QStringLiteral("refused: MPI rank 1 runs another build of dtf: it speaks ") + newer) &&
+            out.contains(same),
+        qPrintable(out));
+    std::unique_ptr<QProcess> rank0(
+        startMpiProgram(QStringLiteral(DTF_MPI_OTHER_BUILD), 2, {QStringLiteral("foreign-rank0")}));
+    QVERIFY(rank0->waitForFinished(60000));
+    out = QString::fromUtf8(rank0->readAllStandardOutput());
+    QVERIFY2(rank0->exitCode() == 0, qPrintable(out + QString::fromUtf8(rank0->readAllStandardError())));
+    QVERIFY2(
+        out.contains(QStringLiteral("rank 1 answered: rank 0 runs another build of dtf: it speaks ") + newer),
+        qPrintable(out));
+    QVERIFY2(out.contains(QStringLiteral("rank 1 stopped with status 2")), qPrintable(out));
+    // `dtf design` as rank 0 with a worker of another build: one line, a failure, no hang.
+    QTemporaryDir dir;
+    const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
+    writeShortDE(mission);
+    std::unique_ptr<QProcess> design(
+        startMpi(1, tinyDesign(mission, QStringLiteral("mo"), dir.filePath(QStringLiteral("run"))) +
+                        QStringList{QStringLiteral(":"), QStringLiteral("-np"), QStringLiteral("1"),
+                                    QStringLiteral(DTF_MPI_OTHER_BUILD), QStringLiteral("foreign-worker")}));
+    QVERIFY(design->waitForFinished(60000));
+    const QString err = QString::fromUtf8(design->readAllStandardError());
+    QVERIFY(design->exitCode() != 0);
+    QVERIFY2(err.contains(QStringLiteral("dtf: MPI rank 1 runs another build of dtf: it speaks ") + newer),
+             qPrintable(err));
+}
 #else
 void TestCli::mpiDesignIsIdenticalToLocal_data() {
     QTest::addColumn<QString>("method");
@@ -1431,6 +1477,9 @@ void TestCli::mpiWorkerKilledStopsTheRunAndItResumes() {
     QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
 }
 void TestCli::mpiPoolRefusesWorkAfterAnError() {
+    QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
+}
+void TestCli::mpiRankOfAnotherBuildIsRefused() {
     QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
 }
 #endif
