@@ -121,7 +121,8 @@ std::function<int()> addSimulateCommand(CLI::App& dtf) {
                     "Write every step (poses, LEDs, controller states, wall colours) to this recording file");
     cmd->add_flag("--json", options->json, "Print the result as JSON");
     cmd->add_option("--mission", options->mission,
-                    "Run in this mission's arena, from its start, for its duration (a dtf-mission file)");
+                    "Run in this mission's arena, from its start (after its lead-in, if it has one), for its "
+                    "duration (a dtf-mission file)");
     auto* fsm = cmd->add_option("--fsm", options->controller.fsm,
                                 "Run this AutoMoDe finite-state machine on every robot, e.g. "
                                 "\"--nstates 1 --s0 0 --rwm0 50 --cle0 4\" (quoted, one argument)");
