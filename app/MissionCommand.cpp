@@ -101,7 +101,7 @@ struct EvaluateOptions {
 
 int evaluate(EvaluateOptions o) {
     core::Mission m;
-    sim::ControllerFactory factory;
+    core::ControllerDescription controller;
     std::string described = o.controller.describe();
     std::optional<core::DesignResult> recorded;
     if (!o.run.empty()) {
@@ -118,7 +118,7 @@ int evaluate(EvaluateOptions o) {
             std::cerr << "dtf evaluate: --run " << e.what() << "\n";
             return 2;
         }
-        factory = recorded->controller.factory();
+        controller = recorded->controller;
         described = "the controller of run " + o.run;
         if (!o.seedGiven) {
             o.settings.seed = recorded->score.seed;
@@ -134,13 +134,20 @@ int evaluate(EvaluateOptions o) {
             return 2;
         }
         try {
-            factory = o.controller.factory(&m, o.mission);
-        } catch (const std::invalid_argument& e) {
-            std::cerr << "dtf evaluate: " << e.what() << "\n";
+            controller = o.controller.description(&m, o.mission);
+        } catch (const std::invalid_argument& bad) {
+            std::cerr << "dtf evaluate: " << bad.what() << "\n";
             return 2;
         }
     }
-    const core::Evaluation e = core::evaluate(m, factory, o.settings);
+    core::Evaluation e;
+    try {
+        // As every runner runs the mission: after its lead-in, when it has one.
+        e = core::evaluate(m, controller, o.settings);
+    } catch (const std::invalid_argument& bad) {
+        std::cerr << "dtf evaluate: " << bad.what() << "\n";
+        return 2;
+    }
     // The design's own score runs: the result must be the recorded one.
     const bool sameRuns = recorded && e.seeds == recorded->score.seeds;
     if (o.json) {

@@ -28,7 +28,7 @@ add_library(dtf_core STATIC
   design/RaceDesigner.cpp
   design/RunFolder.cpp
   evaluation/Evaluation.cpp
-  evaluation/LeadInStarts.cpp
+  evaluation/MissionRun.cpp
   evaluation/RecordedRun.cpp
   evaluation/SimulationPool.cpp
   experiment/ExperimentArchive.cpp
@@ -42,6 +42,7 @@ add_library(dtf_core STATIC
   mission/MissionFile.cpp
   mission/MissionIdentity.cpp
   mission/RobotPlacement.cpp
+  mpi/MpiMessage.cpp
   tuning/ConfigurationTable.cpp
   tuning/EliteTesting.cpp
   tuning/ExperimentLog.cpp

@@ -38,11 +38,13 @@ dtf_add_test(tst_design core/tst_design.cpp dtf_core)
 dtf_add_test(tst_placement core/tst_placement.cpp dtf_core)
 dtf_add_test(tst_rewardlearning core/tst_rewardlearning.cpp dtf_core)
 set_tests_properties(tst_rewardlearning PROPERTIES LABELS slow)
-foreach(t tst_features tst_missionfile tst_evaluation tst_design tst_rewardlearning)
+dtf_add_test(tst_mpimessage core/tst_mpimessage.cpp dtf_core)
+foreach(t tst_features tst_missionfile tst_evaluation tst_design tst_rewardlearning tst_mpimessage)
   target_compile_definitions(${t} PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 endforeach()
 
-# The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim.
+# The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim, and run
+# folders and what the commands should match with dtf_core.
 dtf_add_test(tst_cli app/tst_cli.cpp dtf_core)
 target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>"
                                            DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
@@ -59,6 +61,12 @@ if(TARGET dtf_mpi AND MPIEXEC_EXECUTABLE)
   dtf_configure_target(mpi_pool_after_error)
   target_compile_definitions(tst_cli PRIVATE DTF_MPI_POOL_HELPER="$<TARGET_FILE:mpi_pool_after_error>")
   add_dependencies(tst_cli mpi_pool_after_error)
+  # A rank that speaks the wire of another build, to be refused.
+  add_executable(mpi_other_build app/mpi_other_build.cpp)
+  target_link_libraries(mpi_other_build PRIVATE dtf_mpi)
+  dtf_configure_target(mpi_other_build)
+  target_compile_definitions(tst_cli PRIVATE DTF_MPI_OTHER_BUILD="$<TARGET_FILE:mpi_other_build>")
+  add_dependencies(tst_cli mpi_other_build)
 endif()
 
 dtf_add_test(tst_colourpalette ui/tst_colourpalette.cpp dtf_ui)
