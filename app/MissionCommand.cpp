@@ -9,6 +9,7 @@
 #include "core/mission/MissionFile.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,6 +20,8 @@ namespace {
 struct MissionOptions {
     std::string file;
     bool json = false;
+    std::string second; ///< compose: the second sub-mission's file
+    std::string out;
 };
 
 int check(const MissionOptions& o) {
@@ -87,6 +90,35 @@ int features(const MissionOptions& o) {
         }
     }
     return 0;
+}
+
+/// `dtf mission compose FIRST SECOND --out FILE`: a composite mission of two one-sub-mission files, as
+/// the desktop program's *New mission from a pair* makes it.
+int compose(const MissionOptions& o) {
+    core::Mission first, second;
+    try {
+        first = core::MissionFile::load(o.file);
+        second = core::MissionFile::load(o.second);
+    } catch (const core::MissionFileError& e) {
+        std::cerr << "dtf mission compose: " << e.what() << "\n";
+        return 2;
+    }
+    if (std::filesystem::exists(o.out)) {
+        std::cerr << "dtf mission compose: --out " << o.out << " exists: choose another file\n";
+        return 2;
+    }
+    try {
+        const core::Mission m = core::Mission::composite(first, second);
+        core::MissionFile::save(m, o.out);
+        std::cout << "wrote " << o.out << ": mission " << m.name << ", " << m.duration << " s\n";
+        return 0;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "dtf mission compose: " << e.what() << "\n";
+        return 2;
+    } catch (const std::runtime_error& e) {
+        std::cerr << "dtf mission compose: " << e.what() << "\n";
+        return 2;
+    }
 }
 
 struct EvaluateOptions {
@@ -213,8 +245,14 @@ std::function<int()> addMissionCommand(CLI::App& dtf) {
                                             "of each demonstration");
     feat->add_option("file", o->file, "Mission file (JSON)")->required();
     feat->add_flag("--json", o->json, "Print as JSON");
-    return
-        [o, chk, feat]() -> int { return chk->parsed() ? check(*o) : (feat->parsed() ? features(*o) : 2); };
+    CLI::App* comp = mission->add_subcommand(
+        "compose", "A composite mission of two one-sub-mission files, one after the other (A then D: AD)");
+    comp->add_option("first", o->file, "The first sub-mission's file, e.g. missions/A.json")->required();
+    comp->add_option("second", o->second, "The second sub-mission's file")->required();
+    comp->add_option("--out", o->out, "The composite mission's file (must not exist)")->required();
+    return [o, chk, feat, comp]() -> int {
+        return chk->parsed() ? check(*o) : feat->parsed() ? features(*o) : comp->parsed() ? compose(*o) : 2;
+    };
 }
 
 std::function<int()> addEvaluateCommand(CLI::App& dtf) {

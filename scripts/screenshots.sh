@@ -13,16 +13,19 @@ mkdir -p docs
 experiment=build/screenshots-experiment
 ./build/release/app/dtf experiment --protocol smoke --missions AB,DE --designs 3 --out "$experiment" --quiet
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs "$experiment"
-# docs/figures/ holds the figures of the twelve-mission experiment (scripts/twelve-missions.sh) when it
-# is here, else the smoke experiment's.
-twelve=${TWELVE:-build/twelve-missions}
+# docs/figures/ holds the figures of the twelve-mission experiment (its committed designs, which open as
+# they are), else the smoke experiment's.
+twelve=${TWELVE:-bench/results/twelve-missions}
 results=$experiment
 [[ -d "$twelve/runs" ]] && results=$twelve
 ./build/release/app/dtf figures --results "$results" --out docs/figures --format png,svg,pdf --png-size 1200x800
-# The state diagrams of the controllers kept in docs/controllers/, and the run list with a failed and an edited run, and the figures of the runs.
+# The state diagrams of the controllers kept in docs/controllers/, the run list with a failed and an edited
+# run, and the figures of the runs.
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --controllers
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --runs
-# The replays of EA and BA in the twelve-mission experiment, when it is here.
+# The replays of EA and BA in the twelve-mission experiment, its designs in the run list, and the question
+# about unsaved edits, when it is here.
 if [[ -d "$twelve/runs" ]]; then
     QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --replays "$twelve"
+    QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --committed "$twelve/runs"
 fi

@@ -5,7 +5,8 @@
 // opens the real window on the bundled mission AB, puts it in the states a user would (editing, a smoke
 // design mid-run, its replay at 60 s, its state diagram, the figures of the smoke experiment EXPERIMENT), and
 // saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
-// scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in the twelve-mission experiment.
+// scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in the twelve-mission
+// experiment.
 #include "core/control/ControllerFile.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/DesignMethod.h"
@@ -17,6 +18,7 @@
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
+#include "ui/editor/MoveRobots.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/replay/ReplayView.h"
@@ -35,6 +37,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -50,9 +53,9 @@ bool shoot(QWidget& w, const QString& path) {
     return ok;
 }
 
-/// The replays of the twelve-mission experiment's missions EA and BA: for each method the design of median L2 in EXPERIMENT,
-/// replayed on seed 1 in the replay view, at 60 s (the walls turn blue) and at 120 s; one image per
-/// mission, the methods side by side, each panel the screen's pixels of the replay view.
+/// The replays of the twelve-mission experiment's missions EA and BA: for each method the design of median L2
+/// in EXPERIMENT, replayed on seed 1 in the replay view, at 60 s (the walls turn blue) and at 120 s; one
+/// image per mission, the methods side by side, each panel the screen's pixels of the replay view.
 bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experiment) {
     bool ok = true;
     const QStringList methods{QStringLiteral("mo"), QStringLiteral("2so"), QStringLiteral("2so-seq"),
@@ -134,9 +137,10 @@ int main(int argc, char** argv) {
     QStandardPaths::setTestModeEnabled(true); // none of the user's settings or recovery files
     QSettings().clear();                      // and the same first start every time
     const bool replaysOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--replays");
-    if (argc != 2 && argc != 3 && !replaysOnly) {
+    const bool committedOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--committed");
+    if (argc != 2 && argc != 3 && !replaysOnly && !committedOnly) {
         std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs | "
-                             "--replays EXPERIMENT]\n");
+                             "--replays EXPERIMENT | --committed RUNS]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
@@ -156,6 +160,35 @@ int main(int argc, char** argv) {
     }
     if (replaysOnly) {
         return replays(window, out, QString::fromLocal8Bit(argv[3])) ? 0 : 1;
+    }
+    if (committedOnly) {
+        // The committed designs listed as they are (mission, state, score, seeds), and the question a
+        // design started with unsaved edits asks, as the program asks it (its own dialog).
+        bool ok = true;
+        dtf::ui::RunPanel* panel = window.runPanel();
+        const QDir runs(QString::fromLocal8Bit(argv[3]));
+        panel->setRunsRoot(runs.absolutePath());
+        window.showTab(1);
+        const QString folder = runs.absoluteFilePath(QStringLiteral("EA/2so-seq/design-1"));
+        panel->runList()->selectFolder(folder);
+        panel->openRun(folder);
+        ok = shoot(window, out.filePath(QStringLiteral("runs-committed.png"))) && ok;
+        dtf::ui::MissionDocument* doc = window.document();
+        std::vector<dtf::sim::Vec2> moved = doc->robots(0, 0);
+        moved[0].x += 0.05;
+        doc->undoStack()->push(new dtf::ui::MoveRobots(doc, 0, 0, moved, QStringLiteral("move")));
+        window.setPrompts({}, {}); // the program's own dialogs
+        QTimer::singleShot(300, [&] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+                ok = shoot(*box, out.filePath(QStringLiteral("unsaved-edits.png"))) && ok;
+                box->button(QMessageBox::Cancel)->click();
+            } else {
+                std::fprintf(stderr, "no question about unsaved edits\n");
+                ok = false;
+            }
+        });
+        ok = panel->start().isEmpty() && ok; // cancelled: nothing started
+        return ok ? 0 : 1;
     }
     // The state diagrams of the controllers kept in FOLDER/controllers/ (a 4-state DTF-MO machine, ...).
     bool ok = true;
