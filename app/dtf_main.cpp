@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
         return cluster.serve();
     }
     CLI::App dtf{"DTF Studio command line: design robot swarms from demonstrations", "dtf"};
-    dtf.set_version_flag("--version", std::string("dtf ") + std::string(dtf::core::programVersion()));
+    dtf.set_version_flag("--version", std::string("dtf ") + std::string(dtf::core::programVersion()) +
+                                          " (commit " + std::string(dtf::core::programCommit()) + ")");
     dtf.require_subcommand(1);
     const auto simulate = dtf::app::addSimulateCommand(dtf);
     const auto fsm = dtf::app::addFsmCommand(dtf);

@@ -152,8 +152,9 @@ private slots:
                 0.02);
         QVERIFY(s.window->windowTitle().startsWith(QStringLiteral("AB.json")));
         QVERIFY(!s.window->isWindowModified());
-        // The browser lists the twelve composite missions and the five sub-missions.
-        QCOMPARE(s.window->browser()->paths(QStringLiteral("composite")).size(), 12);
+        // The browser lists the bundled composite missions (the paper's twelve and three more) and the five
+        // sub-missions.
+        QCOMPARE(s.window->browser()->paths(QStringLiteral("composite")).size(), 15);
         QCOMPARE(s.window->browser()->paths(QStringLiteral("sub-missions")).size(), 5);
     }
 
