@@ -63,7 +63,7 @@ if [[ "${1:-}" == "--checkpoint" ]]; then
     exit 0
 fi
 stage=${1:-}
-experiments "$stage" >/dev/null || { sed -n '5,23s/^# \{0,1\}//p' "$0" >&2; exit 2; }
+experiments "$stage" >/dev/null || { sed -n '5,24s/^# \{0,1\}//p' "$0" >&2; exit 2; }
 while read -r archive out args; do
     # shellcheck disable=SC2086 # the arguments are words
     run "$archive" "$out" $args

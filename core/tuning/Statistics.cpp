@@ -132,7 +132,7 @@ double signedRankCdf(int n, double v) {
 }
 } // namespace
 
-WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double> y) {
+WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double> y, double confidence) {
     if (x.size() != y.size() || x.empty()) {
         throw std::invalid_argument("wilcoxon: needs two samples of the same, non-zero size");
     }
@@ -176,6 +176,30 @@ WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double>
     }
     const double ties = tieSum(magnitudes);
     out.exact = n < 50 && ties == 0.0 && !zeros;
+    // The interval of the shift: the qu-th smallest and the qu-th largest Walsh average (1-based), qu the
+    // lower alpha/2 quantile of the signed-rank distribution (R: qsignrank, at least 1).
+    {
+        const int pairs = static_cast<int>(all.size());
+        const int walshCount = static_cast<int>(m);
+        const double alpha = 1.0 - confidence;
+        int qu = 0;
+        if (out.exact) {
+            while (qu < walshCount && signedRankCdf(pairs, qu) < alpha / 2.0) {
+                ++qu;
+            }
+            out.confidence = 1.0 - 2.0 * signedRankCdf(pairs, std::max(qu, 1) - 1.0);
+        } else {
+            const boost::math::normal normal;
+            const double z = boost::math::quantile(boost::math::complement(normal, alpha / 2.0));
+            const double sd = std::sqrt(pairs * (pairs + 1.0) * (2.0 * pairs + 1.0) / 24.0);
+            qu = static_cast<int>(std::floor(pairs * (pairs + 1) / 4.0 - z * sd));
+            out.confidence = confidence;
+        }
+        qu = std::clamp(qu, 1, walshCount);
+        const int ql = walshCount - qu;
+        out.shiftLow = walsh[static_cast<std::size_t>(qu - 1)];
+        out.shiftHigh = walsh[static_cast<std::size_t>(std::max(ql, qu - 1))];
+    }
     if (out.exact) {
         const double v = out.statistic;
         const double p = v > n * (n + 1) / 4.0 ? 1.0 - signedRankCdf(n, v - 1.0) : signedRankCdf(n, v);
@@ -193,6 +217,22 @@ WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double>
     const double z = (z0 - correction) / sigma;
     const boost::math::normal normal;
     out.pValue = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(normal, std::abs(z))));
+    return out;
+}
+
+std::vector<double> holmAdjusted(std::span<const double> p) {
+    const std::size_t m = p.size();
+    std::vector<std::size_t> order(m);
+    for (std::size_t i = 0; i < m; ++i) {
+        order[i] = i;
+    }
+    std::stable_sort(order.begin(), order.end(), [&p](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+    std::vector<double> out(m);
+    double running = 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+        running = std::max(running, std::min(1.0, static_cast<double>(m - k) * p[order[k]]));
+        out[order[k]] = running;
+    }
     return out;
 }
 

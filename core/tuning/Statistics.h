@@ -40,11 +40,23 @@ FriedmanResult friedman(const BlockDesign& d, double confidence = 0.95);
 struct WilcoxonResult {
     double statistic = 0.0;    ///< V: sum of the ranks of the positive differences x - y
     double pValue = 1.0;       ///< two-sided
-    double pseudoMedian = 0.0; ///< Hodges-Lehmann estimate of the median of x - y
+    double pseudoMedian = 0.0; ///< Hodges-Lehmann estimate of the median of x - y (the shift of x from y)
     bool exact = false;        ///< exact distribution (no ties, no zeros, fewer than 50 pairs)
+    /// The confidence interval of the shift, from the Walsh averages of the differences as R's
+    /// wilcox.test(conf.int = TRUE) takes it: the order statistics the signed-rank distribution gives for
+    /// the confidence asked (with ties or zeros, from its normal approximation).
+    double shiftLow = 0.0;
+    double shiftHigh = 0.0;
+    double confidence = 0.0; ///< the confidence that interval achieves (at least the one asked, when exact)
 };
 
-/// The paired Wilcoxon signed-rank test of x against y, as R's wilcox.test(x, y, paired = TRUE).
-WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double> y);
+/// The paired Wilcoxon signed-rank test of x against y, as R's wilcox.test(x, y, paired = TRUE,
+/// conf.int = TRUE, conf.level = confidence).
+WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double> y, double confidence = 0.95);
+
+/// Holm's step-down adjustment of p-values for testing them all at once, as R's p.adjust(p, "holm"): the
+/// i-th smallest of m is multiplied by m - i + 1, and no adjusted p is below one of a smaller p. A result
+/// is significant at level alpha across the family when its adjusted p is below alpha.
+std::vector<double> holmAdjusted(std::span<const double> p);
 
 } // namespace dtf::core

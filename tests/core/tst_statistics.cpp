@@ -5,6 +5,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace dtf::core;
@@ -32,6 +33,8 @@ private slots:
     void allTiesDiscardNothing();
     void wilcoxonExact();
     void wilcoxonNormalApproximation();
+    void shiftInterval();
+    void holmAdjustment();
 };
 
 void TestStatistics::ranksWithTies() {
@@ -122,6 +125,63 @@ void TestStatistics::wilcoxonNormalApproximation() {
     const double twoSided = std::erfc((21.0 - 14.0 - 0.5) / std::sqrt(34.875) / std::sqrt(2.0));
     QVERIFY2(std::abs(r.pValue - twoSided) < 1e-12, qPrintable(QString::number(r.pValue, 'g', 12)));
     QVERIFY2(std::abs(r.pValue - 0.2710413) < 1e-7, qPrintable(QString::number(r.pValue, 'g', 12)));
+}
+
+void TestStatistics::shiftInterval() {
+    // The Hodges-Lehmann interval as R's wilcox.test(conf.int = TRUE) takes it in the exact case: with n
+    // pairs, qu = qsignrank(0.025, n) (at least 1) and the interval from the qu-th smallest to the qu-th
+    // largest Walsh average. n = 6, differences 1..6: P(V <= 0) = 1/64 < 0.025 <= P(V <= 1) = 2/64, so
+    // qu = 1: the whole range, at 1 - 2/64 confidence.
+    const std::vector<double> six{1, 2, 3, 4, 5, 6}, zero(6, 0.0);
+    const WilcoxonResult a = wilcoxonPaired(six, zero);
+    QCOMPARE(a.shiftLow, 1.0);
+    QCOMPARE(a.shiftHigh, 6.0);
+    QCOMPARE(a.confidence, 1.0 - 2.0 / 64.0);
+    QCOMPARE(a.pseudoMedian, 3.5);
+    // R's depression example, n = 9: P(V <= 5) = 10/512 < 0.025 <= P(V <= 6) = 14/512, so qu = 6 and the
+    // interval is the 6th and the 40th of the 45 Walsh averages, at 1 - 20/512 confidence.
+    const std::vector<double> x{1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
+    const std::vector<double> y{0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
+    std::vector<double> walsh;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        for (std::size_t j = i; j < x.size(); ++j) {
+            walsh.push_back(0.5 * ((x[i] - y[i]) + (x[j] - y[j])));
+        }
+    }
+    std::sort(walsh.begin(), walsh.end());
+    QCOMPARE(walsh.size(), std::size_t{45});
+    const WilcoxonResult w = wilcoxonPaired(x, y);
+    QCOMPARE(w.shiftLow, walsh[5]);
+    QCOMPARE(w.shiftHigh, walsh[39]);
+    QCOMPARE(w.confidence, 1.0 - 20.0 / 512.0);
+    QVERIFY(w.shiftLow < w.pseudoMedian && w.pseudoMedian < w.shiftHigh);
+    // The other way round, the interval of the opposite shift.
+    const WilcoxonResult back = wilcoxonPaired(y, x);
+    QCOMPARE(back.shiftLow, -w.shiftHigh);
+    QCOMPARE(back.shiftHigh, -w.shiftLow);
+    // Ten pairs, the protocol's designs: qu = 9 (P(V <= 8) = 25/1024 < 0.025 <= P(V <= 9) = 33/1024).
+    std::vector<double> ten(10), none(10, 0.0);
+    for (int i = 0; i < 10; ++i) {
+        ten[static_cast<std::size_t>(i)] = i + 1.0;
+    }
+    const WilcoxonResult t = wilcoxonPaired(ten, none);
+    QCOMPARE(t.shiftLow, 3.0);  // the 9th of the 55 Walsh averages (i + j) / 2 of 1..10
+    QCOMPARE(t.shiftHigh, 8.0); // the 47th
+    QCOMPARE(t.confidence, 1.0 - 50.0 / 1024.0);
+}
+
+void TestStatistics::holmAdjustment() {
+    // R: p.adjust(c(0.01, 0.04, 0.03, 0.005), "holm") is 0.03 0.06 0.06 0.02.
+    const std::vector<double> p{0.01, 0.04, 0.03, 0.005};
+    const std::vector<double> h = holmAdjusted(p);
+    const std::vector<double> expected{0.03, 0.06, 0.06, 0.02};
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        QVERIFY2(std::abs(h[i] - expected[i]) < 1e-12, qPrintable(QString::number(h[i])));
+    }
+    // Capped at 1, and one p alone is itself.
+    QCOMPARE(holmAdjusted(std::vector<double>{0.6, 0.7})[0], 1.0);
+    QCOMPARE(holmAdjusted(std::vector<double>{0.2})[0], 0.2);
+    QVERIFY(holmAdjusted(std::vector<double>{}).empty());
 }
 
 QTEST_GUILESS_MAIN(TestStatistics)
