@@ -9,6 +9,7 @@ add_executable(dtf
   FiguresCommand.cpp
   FsmCommand.cpp
   MissionCommand.cpp
+  ReportCommand.cpp
   SimulateCommand.cpp
   TerminalProgress.cpp
   TuneCommand.cpp

@@ -19,10 +19,12 @@ int main(int argc, char** argv) {
         "The figures of an experiment (dtf experiment): L2 box-plots, weight heat-maps, d1-d2 scatter plots "
         "and convergence, each with its data as CSV",
         "dtf figures"};
-    std::string results, out, formats = "pdf,svg,png", size = "1200x800";
+    std::vector<std::string> results;
+    std::string out, formats = "pdf,svg,png", size = "1200x800";
     std::string missions = std::filesystem::exists("missions/AB.json") ? "missions" : DTF_BUNDLED_MISSIONS;
     app.add_option("--results", results,
-                   "The experiment folder, any folder of run folders, or an experiment's results.json")
+                   "The experiment folder, any folder of run folders, or an experiment's results.json; "
+                   "several folders (the option again) make one table")
         ->required();
     app.add_option("--out", out, "The folder to write the figures into (created when missing)")->required();
     app.add_option("--format", formats, "Comma-separated: pdf, svg, png (the CSV data always)")

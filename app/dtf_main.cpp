@@ -7,6 +7,7 @@
 #include "app/FiguresCommand.h"
 #include "app/FsmCommand.h"
 #include "app/MissionCommand.h"
+#include "app/ReportCommand.h"
 #include "app/SimulateCommand.h"
 #include "app/TuneCommand.h"
 #include "core/Version.h"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     const auto design = dtf::app::addDesignCommand(dtf);
     const auto experiment = dtf::app::addExperimentCommand(dtf);
     const auto figures = dtf::app::addFiguresCommand(dtf, argc, argv);
+    const auto report = dtf::app::addReportCommand(dtf);
 
     const std::vector<std::string> arguments = dtf::app::protectFsmArguments(argc, argv);
     std::vector<char*> pointers;
@@ -79,6 +81,9 @@ int main(int argc, char** argv) {
         }
         if (dtf.got_subcommand("figures")) {
             return figures();
+        }
+        if (dtf.got_subcommand("report")) {
+            return report();
         }
     } catch (const std::exception& e) {
         std::cerr << "dtf: " << e.what() << "\n";

@@ -44,6 +44,10 @@ const std::vector<DesignMethod>& allMethods() {
     return all;
 }
 
+RecommendedMethod recommendedMethod() {
+    return {DesignMethod::TwoSoSeq, false};
+}
+
 bool designsPerSubMission(DesignMethod m) {
     return m == DesignMethod::TwoSo || m == DesignMethod::TwoSoSeq;
 }

@@ -27,6 +27,14 @@ std::string_view methodLabel(DesignMethod m);
 std::optional<DesignMethod> methodFromKey(std::string_view key);
 /// Every method, in the order tables list them.
 const std::vector<DesignMethod>& allMethods();
+/// The way of designing the program recommends: the default of `dtf design` and of the desktop program's
+/// method list, and the "ours" of the experiment's tables (README, "Results on the twelve missions").
+struct RecommendedMethod {
+    DesignMethod method;
+    bool warmStart;
+};
+RecommendedMethod recommendedMethod();
+
 /// Whether the method designs one controller per sub-mission, each in its own apprenticeship loop, and
 /// joins them with the switch (DTF-2SO and DTF-2SO-seq).
 bool designsPerSubMission(DesignMethod m);

@@ -12,108 +12,150 @@
 namespace dtf::core {
 
 namespace {
-std::string label(DesignMethod m) {
-    return std::string(methodLabel(m));
+using ByDesign = std::map<int, double>; // design number -> L2
+
+double median(const ByDesign& byDesign) {
+    std::vector<double> v;
+    for (const auto& [design, x] : byDesign) {
+        v.push_back(x);
+    }
+    return base::median(std::move(v));
+}
+
+/// The paired test over the design numbers both sides have (designs of one number share their seed).
+std::pair<std::size_t, WilcoxonResult> paired(const ByDesign& a, const ByDesign& b) {
+    std::vector<double> x, y;
+    for (const auto& [design, v] : a) {
+        if (const auto it = b.find(design); it != b.end()) {
+            x.push_back(v);
+            y.push_back(it->second);
+        }
+    }
+    return {x.size(), x.empty() ? WilcoxonResult{} : wilcoxonPaired(x, y)};
+}
+
+std::string format(const char* f, auto... args) {
+    char t[256];
+    std::snprintf(t, sizeof t, f, args...);
+    return t;
 }
 } // namespace
 
+ExperimentReport::ExperimentReport(const ResultsTable& results) : results_(results) {
+    for (const DesignRecord& d : results_.designs()) {
+        l2_[d.mission][d.variant()][d.design] = d.l2;
+    }
+}
+
+const ByDesign* ExperimentReport::of(const std::string& mission, const DesignVariant& v) const {
+    const auto m = l2_.find(mission);
+    if (m == l2_.end()) {
+        return nullptr;
+    }
+    const auto it = m->second.find(v);
+    return it == m->second.end() ? nullptr : &it->second;
+}
+
+std::optional<DesignVariant> ExperimentReport::ours() const {
+    const RecommendedMethod r = recommendedMethod();
+    std::optional<DesignVariant> found;
+    std::size_t most = 0;
+    for (const DesignVariant& v : results_.variants()) {
+        std::size_t n = 0;
+        for (const DesignRecord& d : results_.designs()) {
+            n += d.variant() == v ? 1 : 0;
+        }
+        if (v.method == r.method && v.warmStart == r.warmStart && n > most) { // its most-run budget
+            found = v;
+            most = n;
+        }
+    }
+    return found;
+}
+
 std::string ExperimentReport::medianTable() const {
     const std::vector<std::string> missions = results_.missions();
-    const std::vector<DesignMethod> present = results_.methods();
-    // mission -> method -> design number -> L2 (designs of one number share their seed across methods)
-    std::map<std::string, std::map<DesignMethod, std::map<int, double>>> l2;
-    for (const DesignRecord& d : results_.designs()) {
-        l2[d.mission][d.method][d.design] = d.l2;
-    }
-    const auto median = [](const std::map<int, double>& byDesign) {
-        std::vector<double> v;
-        for (const auto& [design, x] : byDesign) {
-            v.push_back(x);
-        }
-        return base::median(std::move(v));
-    };
-    // The paired Wilcoxon signed-rank test over the design numbers both methods have.
-    const auto paired = [](const std::map<int, double>& a, const std::map<int, double>& b) {
-        std::vector<double> x, y;
-        for (const auto& [design, v] : a) {
-            if (const auto it = b.find(design); it != b.end()) {
-                x.push_back(v);
-                y.push_back(it->second);
-            }
-        }
-        return std::pair{x.size(), x.empty() ? WilcoxonResult{} : wilcoxonPaired(x, y)};
-    };
+    const std::vector<DesignVariant> present = results_.variants();
     std::string s =
         "median L2 on fresh seeds (designs); lowest: the method of lowest median, and the paired "
-        "Wilcoxon signed-rank test against the runner-up over the designs of the same seed "
-        "(significant: p < 0.05; the exact p of n pairs cannot go below 2/2^n: 0.0625 with 5, 0.0313 "
-        "with 6)\nmission";
-    char t[200];
-    std::size_t width = 7;
+        "Wilcoxon signed-rank test against the runner-up over the designs of the same seed, its p "
+        "Holm-adjusted over the missions (significant: adjusted p < 0.05)\nmission";
+    std::size_t width = 7, column = 11;
     for (const std::string& m : missions) {
         width = std::max(width, m.size());
     }
-    s += std::string(width - 7, ' ');
-    for (DesignMethod m : present) {
-        std::snprintf(t, sizeof t, " %16s", label(m).c_str());
-        s += t;
+    for (const DesignVariant& v : present) {
+        column = std::max(column, results_.label(v).size());
     }
-    s += "   lowest       runner-up       p (pairs)\n";
+    s += std::string(width - 7, ' ');
+    for (const DesignVariant& v : present) {
+        s += format(" %*s", static_cast<int>(column + 5), results_.label(v).c_str());
+    }
+    s += format("   %-*s %-*s %-11s %s\n", static_cast<int>(column), "lowest", static_cast<int>(column),
+                "runner-up", "p (pairs)", "Holm p");
+    // The lowest and its runner-up of each mission, and their p, adjusted over the missions together.
+    std::vector<std::string> rows;
+    std::vector<double> ps;
+    std::vector<std::size_t> tested; // rows with a test, in the order of ps
     for (const std::string& m : missions) {
-        s += m + std::string(width - m.size(), ' ');
-        std::vector<std::pair<double, DesignMethod>> ranked;
-        for (DesignMethod method : present) {
-            const auto it = l2[m].find(method);
-            if (it == l2[m].end()) {
-                std::snprintf(t, sizeof t, " %16s", "-");
+        std::string row = m + std::string(width - m.size(), ' ');
+        std::vector<std::pair<double, DesignVariant>> ranked;
+        for (const DesignVariant& v : present) {
+            if (const ByDesign* d = of(m, v)) {
+                ranked.emplace_back(median(*d), v);
+                row += format(" %*.3f (%2zu)", static_cast<int>(column), median(*d), d->size());
             } else {
-                const double med = median(it->second);
-                ranked.emplace_back(med, method);
-                std::snprintf(t, sizeof t, " %11.3f (%2zu)", med, it->second.size());
+                row += format(" %*s", static_cast<int>(column + 5), "-");
             }
-            s += t;
         }
         std::stable_sort(ranked.begin(), ranked.end(),
                          [](const auto& a, const auto& b) { return a.first < b.first; });
         if (ranked.size() >= 2) {
-            const auto [n, w] = paired(l2[m][ranked[0].second], l2[m][ranked[1].second]);
-            std::snprintf(t, sizeof t, "   %-12s %-12s %6.4f (%zu)%s", label(ranked[0].second).c_str(),
-                          label(ranked[1].second).c_str(), w.pValue, n,
-                          w.pValue < 0.05 ? " significant" : "");
-            s += t;
+            const auto [n, w] = paired(*of(m, ranked[0].second), *of(m, ranked[1].second));
+            row += format("   %-*s %-*s %6.4f (%zu)", static_cast<int>(column),
+                          results_.label(ranked[0].second).c_str(), static_cast<int>(column),
+                          results_.label(ranked[1].second).c_str(), w.pValue, n);
+            tested.push_back(rows.size());
+            ps.push_back(w.pValue);
         }
-        s += "\n";
+        rows.push_back(row);
     }
-    // How often one method's median is below another's, over the missions that have both.
-    const auto count = [&](DesignMethod a, DesignMethod b) {
+    const std::vector<double> holm = holmAdjusted(ps);
+    for (std::size_t k = 0; k < tested.size(); ++k) {
+        rows[tested[k]] += format(" %6.4f%s", holm[k], holm[k] < 0.05 ? " significant" : "");
+    }
+    for (const std::string& r : rows) {
+        s += r + "\n";
+    }
+    // How often one method's median is below another's, over the missions that have both: every racing
+    // method against the manual baseline, and against each racing method listed before it.
+    const auto count = [&](const DesignVariant& a, const DesignVariant& b) {
         int wins = 0, both = 0;
         std::string which;
         for (const std::string& m : missions) {
-            const auto ia = l2[m].find(a), ib = l2[m].find(b);
-            if (ia == l2[m].end() || ib == l2[m].end()) {
+            const ByDesign *da = of(m, a), *db = of(m, b);
+            if (da == nullptr || db == nullptr) {
                 continue;
             }
             ++both;
-            if (median(ia->second) < median(ib->second)) {
+            if (median(*da) < median(*db)) {
                 ++wins;
                 which += (which.empty() ? "" : " ") + m;
             }
         }
         if (both > 0) {
-            std::snprintf(t, sizeof t, "%s below %s: %d of %d missions", label(a).c_str(), label(b).c_str(),
-                          wins, both);
-            s += std::string(t) + (which.empty() ? "" : " (" + which + ")") + "\n";
+            s += format("%s below %s: %d of %d missions", results_.label(a).c_str(),
+                        results_.label(b).c_str(), wins, both) +
+                 (which.empty() ? "" : " (" + which + ")") + "\n";
         }
     };
-    std::vector<DesignMethod> racing;
-    for (DesignMethod m : present) {
-        if (m != DesignMethod::Manual) {
-            racing.push_back(m);
-        }
+    std::vector<DesignVariant> racing, manual;
+    for (const DesignVariant& v : present) {
+        (v.method == DesignMethod::Manual ? manual : racing).push_back(v);
     }
-    if (std::find(present.begin(), present.end(), DesignMethod::Manual) != present.end()) {
-        for (DesignMethod a : racing) {
-            count(a, DesignMethod::Manual);
+    for (const DesignVariant& b : manual) {
+        for (const DesignVariant& a : racing) {
+            count(a, b);
         }
     }
     for (std::size_t i = 0; i < racing.size(); ++i) {
@@ -121,56 +163,123 @@ std::string ExperimentReport::medianTable() const {
             count(racing[i], racing[j]);
         }
     }
+    return s + comparisons();
+}
+
+std::string ExperimentReport::comparisons() const {
+    const std::optional<DesignVariant> mine = ours();
+    if (!mine) {
+        return {};
+    }
+    const std::vector<std::string> missions = results_.missions();
+    const std::string name = results_.label(*mine);
+    std::string s;
+    for (const DesignVariant& other : results_.variants()) {
+        if (other == *mine) {
+            continue;
+        }
+        struct Row {
+            std::string mission;
+            std::size_t pairs;
+            WilcoxonResult w;
+        };
+        std::vector<Row> rows;
+        std::vector<double> ps;
+        for (const std::string& m : missions) {
+            const ByDesign *a = of(m, *mine), *b = of(m, other);
+            if (a == nullptr || b == nullptr) {
+                continue;
+            }
+            const auto [n, w] = paired(*a, *b);
+            if (n == 0) {
+                continue;
+            }
+            rows.push_back({m, n, w});
+            ps.push_back(w.pValue);
+        }
+        if (rows.empty()) {
+            continue;
+        }
+        const std::vector<double> holm = holmAdjusted(ps);
+        s += "\n" + name + " against " + results_.label(other) +
+             ": shift = the Hodges-Lehmann estimate of its L2 minus the other's over the designs of the same "
+             "seed (negative: lower), with its 95 % interval; p: the paired Wilcoxon signed-rank test; Holm: "
+             "p "
+             "adjusted over these missions\n";
+        std::size_t width = 7;
+        for (const Row& r : rows) {
+            width = std::max(width, r.mission.size());
+        }
+        s += format("%-*s %5s %8s %20s %8s %8s\n", static_cast<int>(width), "mission", "pairs", "shift",
+                    "95 % interval", "p", "Holm p");
+        int lower = 0, higher = 0;
+        std::string lowerSig, higherSig;
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+            const Row& r = rows[k];
+            s += format("%-*s %5zu %8.3f   [%7.3f, %7.3f] %8.4f %8.4f%s\n", static_cast<int>(width),
+                        r.mission.c_str(), r.pairs, r.w.pseudoMedian, r.w.shiftLow, r.w.shiftHigh, r.w.pValue,
+                        holm[k], holm[k] < 0.05 ? (r.w.pseudoMedian < 0 ? " lower" : " higher") : "");
+            const double mine2 = median(*of(r.mission, *mine)), theirs = median(*of(r.mission, other));
+            lower += mine2 < theirs ? 1 : 0;
+            higher += mine2 > theirs ? 1 : 0;
+            if (holm[k] < 0.05) {
+                std::string& list = r.w.pseudoMedian < 0 ? lowerSig : higherSig;
+                list += (list.empty() ? "" : " ") + r.mission;
+            }
+        }
+        const auto count = [](const std::string& list) {
+            return list.empty() ? 0 : static_cast<int>(std::count(list.begin(), list.end(), ' ')) + 1;
+        };
+        s += format("median lower on %d of %zu missions, significantly (Holm p < 0.05) on %d", lower,
+                    rows.size(), count(lowerSig)) +
+             (lowerSig.empty() ? "" : " (" + lowerSig + ")") +
+             format("; median higher on %d, significantly on %d", higher, count(higherSig)) +
+             (higherSig.empty() ? "" : " (" + higherSig + ")") + "\n";
+    }
     return s;
 }
 
 std::string ExperimentReport::costTable() const {
-    std::map<DesignMethod, std::vector<DesignCost>> byMethod;
+    std::map<DesignVariant, std::vector<DesignCost>> byVariant;
     int unrecorded = 0;
     for (const DesignRecord& d : results_.designs()) {
         if (d.cost) {
-            byMethod[d.method].push_back(*d.cost);
+            byVariant[d.variant()].push_back(*d.cost);
         } else {
             ++unrecorded;
         }
     }
+    std::size_t column = 12;
+    for (const auto& [v, costs] : byVariant) {
+        column = std::max(column, results_.label(v).size());
+    }
     std::string s = "cost per design, median over the designs (simulated: seconds of the swarm's time, 20 "
                     "robots; a design run from start to end)\n";
-    char t[200];
-    std::snprintf(t, sizeof t, "%-12s %7s %11s %11s %11s %11s %10s %8s %9s\n", "method", "designs",
-                  "experiments", "simulations", "simulated", "races", "estimates", "score", "lead-ins");
-    s += t;
+    s += format("%-*s %7s %11s %11s %11s %11s %10s %8s %9s\n", static_cast<int>(column), "method", "designs",
+                "experiments", "simulations", "simulated", "races", "estimates", "score", "lead-ins");
     double all = 0.0;
-    for (DesignMethod m : allMethods()) {
-        const auto it = byMethod.find(m);
-        if (it == byMethod.end()) {
-            continue;
-        }
-        const std::vector<DesignCost>& costs = it->second;
+    for (const auto& [v, costs] : byVariant) {
         const auto med = [&](auto part) {
-            std::vector<double> v;
+            std::vector<double> values;
             for (const DesignCost& c : costs) {
-                v.push_back(part(c));
+                values.push_back(part(c));
             }
-            return base::median(std::move(v));
+            return base::median(std::move(values));
         };
         for (const DesignCost& c : costs) {
             all += c.simulatedSeconds();
         }
-        std::snprintf(t, sizeof t, "%-12s %7zu %11.0f %11.0f %11.0f %11.0f %10.0f %8.0f %9.0f\n",
-                      label(m).c_str(), costs.size(),
-                      med([](const DesignCost& c) { return static_cast<double>(c.experiments); }),
-                      med([](const DesignCost& c) { return static_cast<double>(c.simulations); }),
-                      med([](const DesignCost& c) { return c.simulatedSeconds(); }),
-                      med([](const DesignCost& c) { return c.raceSeconds; }),
-                      med([](const DesignCost& c) { return c.estimateSeconds; }),
-                      med([](const DesignCost& c) { return c.scoreSeconds; }),
-                      med([](const DesignCost& c) { return c.leadInSeconds; }));
-        s += t;
+        s += format("%-*s %7zu %11.0f %11.0f %11.0f %11.0f %10.0f %8.0f %9.0f\n", static_cast<int>(column),
+                    results_.label(v).c_str(), costs.size(),
+                    med([](const DesignCost& c) { return static_cast<double>(c.experiments); }),
+                    med([](const DesignCost& c) { return static_cast<double>(c.simulations); }),
+                    med([](const DesignCost& c) { return c.simulatedSeconds(); }),
+                    med([](const DesignCost& c) { return c.raceSeconds; }),
+                    med([](const DesignCost& c) { return c.estimateSeconds; }),
+                    med([](const DesignCost& c) { return c.scoreSeconds; }),
+                    med([](const DesignCost& c) { return c.leadInSeconds; }));
     }
-    std::snprintf(t, sizeof t, "all designs: %.0f simulated seconds (%.1f days of swarm time)\n", all,
-                  all / 86400.0);
-    s += t;
+    s += format("all designs: %.0f simulated seconds (%.1f days of swarm time)\n", all, all / 86400.0);
     if (unrecorded > 0) {
         s += std::to_string(unrecorded) + " design(s) left out: their folders hold no cost record\n";
     }

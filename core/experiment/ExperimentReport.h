@@ -4,26 +4,38 @@
 
 #include "core/experiment/ResultsTable.h"
 
+#include <map>
+#include <optional>
 #include <string>
 
 namespace dtf::core {
 
-/// The tables of an experiment's results, as `dtf experiment` prints them: the median fresh-seed L2 of
-/// each mission and method with the paired test of the lowest against the runner-up, how often one
-/// method's median is below another's, and what each method's designs cost. The comparisons follow from
-/// the methods present: every racing method against the manual baseline, and every racing method against
-/// each one listed before it.
+/// The tables of an experiment's results, as `dtf experiment` prints them, a column per variant
+/// (method, warm start, budget; ResultsTable): the median fresh-seed L2 of each mission with the paired
+/// test of the lowest against the runner-up, Holm-adjusted over the missions; how often one method's median
+/// is below another's; the recommended method (recommendedMethod()) against every other, mission by
+/// mission, with the Hodges-Lehmann shift, its 95 % interval, p and Holm-adjusted p; and what each
+/// method's designs cost. The comparisons follow from the methods present: every racing method against the
+/// manual baseline, and every racing method against each one listed before it.
 class ExperimentReport {
 public:
-    explicit ExperimentReport(const ResultsTable& results) : results_(results) {}
+    explicit ExperimentReport(const ResultsTable& results);
 
     std::string medianTable() const;
     /// The median per design of the experiments and the simulated seconds, part by part, and the sums;
     /// designs without a cost record are left out and counted.
     std::string costTable() const;
+    /// The recommended method's variant in the table (of its most-run budget), if it has one.
+    std::optional<DesignVariant> ours() const;
 
 private:
+    using ByDesign = std::map<int, double>;
+    const ByDesign* of(const std::string& mission, const DesignVariant& v) const;
+    /// The recommended method against every other, mission by mission.
+    std::string comparisons() const;
+
     const ResultsTable& results_;
+    std::map<std::string, std::map<DesignVariant, ByDesign>> l2_; ///< mission -> variant -> L2 by design
 };
 
 } // namespace dtf::core

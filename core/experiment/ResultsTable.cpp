@@ -16,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace dtf::core {
 
@@ -59,6 +60,26 @@ std::string sameDesignKey(const std::string& identity, const DesignSettings& s, 
     return key.dump();
 }
 } // namespace
+
+bool DesignVariant::operator<(const DesignVariant& o) const {
+    const auto rank = [](DesignMethod m) {
+        const auto& all = allMethods();
+        return std::find(all.begin(), all.end(), m) - all.begin();
+    };
+    const auto tie = [&rank](const DesignVariant& v) {
+        return std::tuple(rank(v.method), v.warmStart, v.budget.experimentsPerRace, v.budget.iterations,
+                          v.budget.raceIterations, v.budget.estimationRuns, v.budget.scoreRuns);
+    };
+    return tie(*this) < tie(o);
+}
+
+DesignVariant DesignRecord::variant() const {
+    DesignVariant v{method, warmStart, budget};
+    if (method == DesignMethod::Manual) { // it scores, nothing more
+        v.budget = DesignBudget{0, 0, 0, 0, budget.scoreRuns};
+    }
+    return v;
+}
 
 std::vector<std::vector<double>> DesignRecord::keptWeights() const {
     std::vector<std::vector<double>> out;
@@ -112,12 +133,23 @@ BoxStatistics BoxStatistics::of(std::vector<double> values) {
 
 ResultsTable ResultsTable::fromRuns(const std::string& root, const std::string& base,
                                     const std::string& bundledMissions) {
+    return fromRuns(std::vector<std::string>{root}, base, bundledMissions);
+}
+
+ResultsTable ResultsTable::fromRuns(const std::vector<std::string>& roots, const std::string& base,
+                                    const std::string& bundledMissions) {
     ResultsTable t;
     t.folder_ = fs::absolute(base).lexically_normal().string();
     std::map<std::string, std::string> seen;    // same-design key -> the folder counted
     std::map<std::string, std::size_t> groupOf; // identity -> group
     std::vector<std::size_t> groupOfDesign;
-    for (const RunFolder& f : RunFolder::under(root)) {
+    std::vector<RunFolder> folders;
+    for (const std::string& root : roots) {
+        for (RunFolder& f : RunFolder::under(root)) {
+            folders.push_back(std::move(f));
+        }
+    }
+    for (const RunFolder& f : folders) {
         if (!f.finished()) {
             continue;
         }
@@ -215,6 +247,25 @@ ResultsTable ResultsTable::load(const std::string& path, const std::string& bund
     }
     ResultsTable t = fromJson(j, path);
     t.folder_ = fs::absolute(path).parent_path().string();
+    return t;
+}
+
+ResultsTable ResultsTable::load(const std::vector<std::string>& paths, const std::string& bundledMissions) {
+    if (paths.size() == 1) {
+        return load(paths[0], bundledMissions);
+    }
+    std::vector<std::string> roots;
+    for (const std::string& path : paths) {
+        if (!fs::is_directory(path)) {
+            throw ResultsError(path + ": not a folder (several results are read from their run folders)");
+        }
+        const fs::path runs = fs::path(path) / "runs";
+        roots.push_back(fs::is_directory(runs) ? runs.string() : path);
+    }
+    ResultsTable t = fromRuns(roots, ".", bundledMissions);
+    if (t.designs_.empty()) {
+        throw ResultsError("none of the folders holds a finished design");
+    }
     return t;
 }
 
@@ -405,22 +456,67 @@ const MissionGroup* ResultsTable::group(const std::string& label) const {
     return nullptr;
 }
 
-std::vector<DesignMethod> ResultsTable::methods() const {
-    std::vector<DesignMethod> out;
-    for (DesignMethod m : allMethods()) {
-        if (std::any_of(designs_.begin(), designs_.end(),
-                        [m](const DesignRecord& d) { return d.method == m; })) {
-            out.push_back(m);
+std::vector<DesignVariant> ResultsTable::variants() const {
+    std::set<DesignVariant> seen;
+    for (const DesignRecord& d : designs_) {
+        seen.insert(d.variant());
+    }
+    return {seen.begin(), seen.end()};
+}
+
+bool ResultsTable::severalBudgets() const {
+    std::set<std::pair<int, long long>> budgets; // of the racing designs
+    for (const DesignRecord& d : designs_) {
+        if (d.method != DesignMethod::Manual) {
+            budgets.emplace(d.budget.iterations, d.budget.experimentsPerRace);
         }
     }
-    return out;
+    return budgets.size() > 1;
+}
+
+std::string ResultsTable::label(const DesignVariant& v) const {
+    std::string s(methodLabel(v.method));
+    if (v.warmStart) {
+        s += " (warm)";
+    }
+    if (v.method != DesignMethod::Manual && severalBudgets()) {
+        // 25000 as 25,000 (built digit by digit: GCC 12 warns falsely on std::string::insert here).
+        const std::string digits = std::to_string(v.budget.experimentsPerRace);
+        std::string n;
+        for (std::size_t i = 0; i < digits.size(); ++i) {
+            if (i > 0 && (digits.size() - i) % 3 == 0) {
+                n += ',';
+            }
+            n += digits[i];
+        }
+        s += " (";
+        s += std::to_string(v.budget.iterations);
+        s += " x ";
+        s += n;
+        s += ')';
+    }
+    return s;
+}
+
+std::string ResultsTable::key(const DesignVariant& v) const {
+    std::string k(methodKey(v.method));
+    if (v.warmStart) {
+        k += "+warm";
+    }
+    if (v.method != DesignMethod::Manual && severalBudgets()) {
+        k += '+';
+        k += std::to_string(v.budget.iterations);
+        k += 'x';
+        k += std::to_string(v.budget.experimentsPerRace);
+    }
+    return k;
 }
 
 std::vector<const DesignRecord*> ResultsTable::designs(const std::string& mission,
-                                                       DesignMethod method) const {
+                                                       const DesignVariant& v) const {
     std::vector<const DesignRecord*> out;
     for (const DesignRecord& d : designs_) {
-        if (d.mission == mission && d.method == method) {
+        if (d.mission == mission && d.variant() == v) {
             out.push_back(&d);
         }
     }
@@ -428,9 +524,9 @@ std::vector<const DesignRecord*> ResultsTable::designs(const std::string& missio
     return out;
 }
 
-std::vector<double> ResultsTable::l2(const std::string& mission, DesignMethod method) const {
+std::vector<double> ResultsTable::l2(const std::string& mission, const DesignVariant& v) const {
     std::vector<double> out;
-    for (const DesignRecord* d : designs(mission, method)) {
+    for (const DesignRecord* d : designs(mission, v)) {
         out.push_back(d->l2);
     }
     return out;

@@ -32,6 +32,17 @@ struct MissionGroup {
     std::vector<std::string> featureLabels; ///< the 80 features on this mission's floor
 };
 
+/// What a column of a table is: designs of one method, warm-started or not, at one budget. Designs of two
+/// variants are never pooled, so a box or a median always describes one way of designing.
+struct DesignVariant {
+    DesignMethod method = DesignMethod::Mo;
+    bool warmStart = false;
+    DesignBudget budget; ///< the racing part left out for the manual baseline, which races nothing
+
+    bool operator==(const DesignVariant&) const = default;
+    bool operator<(const DesignVariant& o) const;
+};
+
 /// One finished design: its fresh-seed score, its iterations and what it cost.
 struct DesignRecord {
     std::string mission; ///< its group's label (MissionGroup::label)
@@ -48,6 +59,7 @@ struct DesignRecord {
     std::optional<DesignCost> cost;
     std::optional<DesignTiming> timing;
 
+    DesignVariant variant() const;
     /// The learned rewards of the controller kept, one w per sub-mission of the mission: the weights its
     /// race used, or, when a loop kept its initial random controller (no weights), that loop's last
     /// weights. Empty for the manual baseline.
@@ -81,9 +93,15 @@ public:
     /// takes the plain name as its label.
     static ResultsTable fromRuns(const std::string& root, const std::string& base,
                                  const std::string& bundledMissions = {});
+    /// The same over several folders: a design found in two of them counts once.
+    static ResultsTable fromRuns(const std::vector<std::string>& roots, const std::string& base,
+                                 const std::string& bundledMissions = {});
     /// An experiment folder (its runs/), a folder of run folders (the desktop program's runs), or a
     /// results.json file.
     static ResultsTable load(const std::string& path, const std::string& bundledMissions = {});
+    /// Several experiment folders or folders of run folders in one table (their designs' folders named as
+    /// the paths given name them), or one path as above.
+    static ResultsTable load(const std::vector<std::string>& paths, const std::string& bundledMissions = {});
     /// `source` names the file in messages. Reads this version and the first (no format: missions by
     /// name only).
     static ResultsTable fromJson(const nlohmann::json& j, const std::string& source);
@@ -100,14 +118,24 @@ public:
     std::vector<std::string> missions() const;
     /// The group of a label (nullptr for none).
     const MissionGroup* group(const std::string& label) const;
-    /// Methods in DesignMethod order.
-    std::vector<DesignMethod> methods() const;
-    std::vector<const DesignRecord*> designs(const std::string& mission, DesignMethod method) const;
-    std::vector<double> l2(const std::string& mission, DesignMethod method) const;
+    /// The variants of the designs, in the order tables list them: by method (allMethods()), cold before
+    /// warm, smaller budgets first.
+    std::vector<DesignVariant> variants() const;
+    /// "DTF-2SO-seq", "DTF-2SO-seq (warm)", and the budget ("DTF-2SO (4 x 10,000)") when the table holds
+    /// racing designs of more than one budget.
+    std::string label(const DesignVariant& v) const;
+    /// The same for CSV columns: "2so-seq", "2so-seq+warm", "2so+4x10000".
+    std::string key(const DesignVariant& v) const;
+    /// The designs of a mission and variant, by design number.
+    std::vector<const DesignRecord*> designs(const std::string& mission, const DesignVariant& v) const;
+    std::vector<double> l2(const std::string& mission, const DesignVariant& v) const;
     /// The folder the designs' folders are relative to (empty when read from JSON alone).
     const std::string& folder() const { return folder_; }
 
 private:
+    /// Whether the racing designs are of more than one budget (then labels name it).
+    bool severalBudgets() const;
+
     std::vector<DesignRecord> designs_;
     std::vector<MissionGroup> groups_;
     std::vector<std::string> warnings_;

@@ -686,9 +686,10 @@ void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {
 }
 
 void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
-    // Six designs per method on two missions. On XY DTF-2SO-seq is below DTF-2SO in every pair: the exact
-    // two-sided p of 6 pairs all one way is 2 / 2^6. On YX its median is lower too, but the pairs differ
-    // by alternating signs: not significant.
+    // Ten designs per method on two missions. On XY DTF-2SO-seq is below DTF-2SO in every pair: the exact
+    // two-sided p of 10 pairs all one way is 2 / 2^10, 0.0039 once Holm-adjusted over the two missions. On
+    // YX its median is lower too, but the pairs differ by alternating signs: not significant. Six designs
+    // all one way (2 / 2^6 = 0.031) would not be significant over two missions: 0.0625.
     nlohmann::json r;
     r["designs"] = nlohmann::json::array();
     const auto add = [&](const std::string& mission, const std::string& method, int design, double l2) {
@@ -697,12 +698,12 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
                                 {"design", design},
                                 {"score", {{"l2", l2}, {"distances", {l2, 0.0}}}}});
     };
-    for (int n = 1; n <= 6; ++n) {
+    for (int n = 1; n <= 10; ++n) {
         add("XY", "2so", n, 1.0 + 0.1 * n);
         add("XY", "2so-seq", n, 0.4 + 0.11 * n); // below by 0.6 - 0.01 n: no ties
         add("XY", "manual", n, 2.0);
         add("YX", "2so", n, 1.0);
-        add("YX", "2so-seq", n, 1.0 + (n % 2 ? 0.01 * n : -0.01 * n));
+        add("YX", "2so-seq", n, 1.0 + (n % 2 ? 0.01 * n : -0.011 * n));
         add("YX", "manual", n, 3.0);
     }
     const ResultsTable results = ResultsTable::fromJson(r, "results.json");
@@ -712,17 +713,30 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
         return at == std::string::npos ? std::string()
                                        : table.substr(at + 1, table.find('\n', at + 1) - at - 1);
     };
-    const std::string xy = line("XY"), yx = line("YX");
-    QVERIFY2(xy.find("DTF-2SO-seq  DTF-2SO") != std::string::npos, table.c_str());
-    QVERIFY2(xy.find(" 0.031") != std::string::npos && xy.find("(6) significant") != std::string::npos,
-             table.c_str());
-    QVERIFY2(yx.find("DTF-2SO-seq  DTF-2SO") != std::string::npos &&
+    const std::string xy = line("XY  "), yx = line("YX  ");
+    QVERIFY2(xy.find("DTF-2SO-seq DTF-2SO") != std::string::npos, table.c_str());
+    QVERIFY2(xy.find(" 0.0020 (10) 0.0039 significant") != std::string::npos, table.c_str());
+    QVERIFY2(yx.find("DTF-2SO-seq DTF-2SO") != std::string::npos &&
                  yx.find("significant") == std::string::npos,
              table.c_str());
     QVERIFY2(table.find("DTF-2SO-seq below DTF-2SO: 2 of 2 missions (XY YX)") != std::string::npos,
              table.c_str());
     QVERIFY2(table.find("DTF-2SO below manual: 2 of 2 missions (XY YX)") != std::string::npos, table.c_str());
     QVERIFY2(table.find("DTF-MO below") == std::string::npos, table.c_str()); // no DTF-MO designs
+    // The recommended method against each other one: the differences of XY are -0.6 + 0.01 n, their
+    // Hodges-Lehmann shift -0.545, its interval [-0.570, -0.520]; significant over the two missions, and
+    // lower.
+    const std::size_t against = table.find("DTF-2SO-seq against DTF-2SO: shift");
+    QVERIFY2(against != std::string::npos, table.c_str());
+    const std::size_t row = table.find("\nXY ", against);
+    const std::string shift = table.substr(row + 1, table.find('\n', row + 1) - row - 1);
+    QVERIFY2(shift.find("-0.545   [ -0.570,  -0.520]   0.0020   0.0039 lower") != std::string::npos,
+             shift.c_str());
+    QVERIFY2(
+        table.find("median lower on 2 of 2 missions, significantly (Holm p < 0.05) on 1 (XY); median higher "
+                   "on 0, significantly on 0") != std::string::npos,
+        table.c_str());
+    QVERIFY2(table.find("DTF-2SO-seq against manual") != std::string::npos, table.c_str());
 }
 
 void TestDesign::costIsWhatTheDesignSimulated_data() {

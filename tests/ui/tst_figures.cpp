@@ -96,6 +96,16 @@ nlohmann::json syntheticResults() {
     return {{"protocol", {{"protocol", "synthetic"}}}, {"designs", designs}};
 }
 
+/// The table's variant of a method (a table of old results has one per method).
+core::DesignVariant variantOf(const ResultsTable& r, core::DesignMethod m) {
+    for (const core::DesignVariant& v : r.variants()) {
+        if (v.method == m) {
+            return v;
+        }
+    }
+    return {m, false, {}};
+}
+
 /// A PDF whose header, trailer and cross-reference offset are where the format puts them.
 bool pdfParses(const QString& path) {
     QFile f(path);
@@ -159,13 +169,13 @@ private slots:
         const ResultsTable r = ResultsTable::fromJson(syntheticResults(), "results.json");
         QCOMPARE(r.designs().size(), std::size_t{30});
         QCOMPARE(r.missions(), (std::vector<std::string>{"AB", "DE"})); // the paper's order
-        QCOMPARE(r.methods().size(), std::size_t{3});
-        QCOMPARE(r.l2("DE", core::DesignMethod::TwoSo).size(), std::size_t{5});
+        QCOMPARE(r.variants().size(), std::size_t{3});
+        QCOMPARE(r.l2("DE", variantOf(r, core::DesignMethod::TwoSo)).size(), std::size_t{5});
         // DTF-2SO's second loop kept its initial random controller: its last learned weights stand for it.
-        const auto kept = r.designs("DE", core::DesignMethod::TwoSo)[0]->keptWeights();
+        const auto kept = r.designs("DE", variantOf(r, core::DesignMethod::TwoSo))[0]->keptWeights();
         QCOMPARE(kept.size(), std::size_t{2});
         QCOMPARE(kept[1][24], 0.9);
-        QVERIFY(r.designs("DE", core::DesignMethod::Manual)[0]->keptWeights().empty());
+        QVERIFY(r.designs("DE", variantOf(r, core::DesignMethod::Manual))[0]->keptWeights().empty());
 
         nlohmann::json bad = syntheticResults();
         bad["designs"][7]["method"] = "nope";
@@ -212,7 +222,7 @@ private slots:
         QVERIFY(mo != nullptr);
         QCOMPARE(mo->data()->size(), 2); // AB and DE
         const double key = mo->data()->at(0)->key;
-        const BoxStatistics s = BoxStatistics::of(r.l2("AB", core::DesignMethod::Mo));
+        const BoxStatistics s = BoxStatistics::of(r.l2("AB", variantOf(r, core::DesignMethod::Mo)));
         QCOMPARE(mo->data()->at(0)->median, s.median);
         QCOMPARE(mo->notch(key).first, s.notchLow);
         QCOMPARE(mo->notch(key).second, s.notchHigh);

@@ -12,17 +12,17 @@ DistanceScatter::DistanceScatter(const core::ResultsTable& results, const std::s
     csv_ = QStringLiteral("mission,method,design,d1,d2,l2\n");
     double top = 0.0;
     QStringList subs;
-    for (core::DesignMethod m : results.methods()) {
+    for (const core::DesignVariant& m : results.variants()) {
         const auto designs = results.designs(mission, m);
         if (designs.empty()) {
             continue;
         }
         QCPGraph* g = addGraph();
-        g->setName(methodName(m));
+        g->setName(QString::fromStdString(results.label(m)));
         g->setLineStyle(QCPGraph::lsNone);
-        const QColor c = methodColour(m);
+        const QColor c = variantColour(m);
         g->setScatterStyle(
-            QCPScatterStyle(methodMarker(m), c.darker(130), QColor(c.red(), c.green(), c.blue(), 120), 9));
+            QCPScatterStyle(variantMarker(m), c.darker(130), QColor(c.red(), c.green(), c.blue(), 120), 9));
         for (const core::DesignRecord* d : designs) {
             if (d->distances.size() < 2) {
                 continue;
@@ -30,7 +30,7 @@ DistanceScatter::DistanceScatter(const core::ResultsTable& results, const std::s
             g->addData(d->distances[0], d->distances[1]);
             top = std::max({top, d->distances[0], d->distances[1]});
             csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6\n")
-                        .arg(QString::fromStdString(mission), QString::fromUtf8(core::methodKey(m).data()))
+                        .arg(QString::fromStdString(mission), QString::fromStdString(results.key(m)))
                         .arg(d->design)
                         .arg(d->distances[0], 0, 'g', 10)
                         .arg(d->distances[1], 0, 'g', 10)

@@ -47,7 +47,7 @@ public:
     MissionConvergence(const core::ResultsTable& results, const std::string& mission) {
         setTitle(QObject::tr("Convergence of each design, mission %1").arg(QString::fromStdString(mission)));
         csv_ = QStringLiteral("mission,method,design,step,loop,iteration,l2\n");
-        for (core::DesignMethod m : results.methods()) {
+        for (const core::DesignVariant& m : results.variants()) {
             bool named = false;
             for (const core::DesignRecord* d : results.designs(mission, m)) {
                 if (d->iterations.empty()) {
@@ -58,10 +58,10 @@ public:
                 int loop = 0;
                 const auto line = [&] {
                     g = addGraph();
-                    const QColor c = methodColour(m);
+                    const QColor c = variantColour(m);
                     g->setPen(QPen(c, 1.5));
-                    g->setScatterStyle(QCPScatterStyle(methodMarker(m), c, 5));
-                    g->setName(methodName(m));
+                    g->setScatterStyle(QCPScatterStyle(variantMarker(m), c, 5));
+                    g->setName(QString::fromStdString(results.label(m)));
                     if (named) {
                         g->removeFromLegend();
                     }
@@ -74,8 +74,7 @@ public:
                     }
                     g->addData(static_cast<double>(i), d->iterations[i].l2);
                     csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n")
-                                .arg(QString::fromStdString(mission),
-                                     QString::fromUtf8(core::methodKey(m).data()))
+                                .arg(QString::fromStdString(mission), QString::fromStdString(results.key(m)))
                                 .arg(d->design)
                                 .arg(i)
                                 .arg(d->iterations[i].loop)

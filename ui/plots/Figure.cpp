@@ -50,6 +50,19 @@ QCPScatterStyle::ScatterShape methodMarker(DesignMethod m) {
     return QCPScatterStyle::ssDisc;
 }
 
+QColor variantColour(const core::DesignVariant& v) {
+    const QColor c = methodColour(v.method);
+    if (!v.warmStart) {
+        return c;
+    }
+    // Another hue, as saturated: a warm start is another way of designing, not a shade of the cold one.
+    return QColor::fromHsv((c.hsvHue() + 300) % 360, c.hsvSaturation(), std::min(255, c.value() + 20));
+}
+
+QCPScatterStyle::ScatterShape variantMarker(const core::DesignVariant& v) {
+    return v.warmStart ? QCPScatterStyle::ssCrossCircle : methodMarker(v.method);
+}
+
 QString methodName(DesignMethod m) {
     return QString::fromUtf8(core::methodLabel(m).data(),
                              static_cast<qsizetype>(core::methodLabel(m).size()));

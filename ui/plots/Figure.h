@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/design/DesignMethod.h"
+#include "core/experiment/ResultsTable.h"
 
 #include <QString>
 #include <qcustomplot.h>
@@ -28,10 +29,13 @@ private:
     QString title_;
 };
 
-/// One colour and one marker per design method, the same in every figure.
+/// One colour and one marker per design method, the same in every figure; a warm-started variant of a
+/// method has a colour and marker of its own.
 QColor methodColour(core::DesignMethod m);
 QCPScatterStyle::ScatterShape methodMarker(core::DesignMethod m);
 QString methodName(core::DesignMethod m);
+QColor variantColour(const core::DesignVariant& v);
+QCPScatterStyle::ScatterShape variantMarker(const core::DesignVariant& v);
 
 /// Quotes a CSV field when it needs it.
 QString csvField(const QString& s);

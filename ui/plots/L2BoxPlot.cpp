@@ -11,7 +11,7 @@ using core::BoxStatistics;
 L2BoxPlot::L2BoxPlot(const core::ResultsTable& results, QWidget* parent) : Figure(parent) {
     setTitle(tr("L2 distance to the demonstrations (lower is better)"));
     const std::vector<std::string> missions = results.missions();
-    const auto methods = results.methods();
+    const auto methods = results.variants();
     const double slot = 0.8 / std::max<std::size_t>(1, methods.size());
     csv_ = QStringLiteral(
         "mission,method,n,lower_whisker,q1,median,q3,upper_whisker,notch_low,notch_high,values\n");
@@ -19,14 +19,14 @@ L2BoxPlot::L2BoxPlot(const core::ResultsTable& results, QWidget* parent) : Figur
     double top = 0.0;
     for (std::size_t mi = 0; mi < methods.size(); ++mi) {
         auto* box = new NotchedBoxPlot(xAxis, yAxis);
-        box->setName(methodName(methods[mi]));
-        const QColor c = methodColour(methods[mi]);
+        box->setName(QString::fromStdString(results.label(methods[mi])));
+        const QColor c = variantColour(methods[mi]);
         box->setPen(QPen(c.darker(150), 1.2));
         box->setBrush(QColor(c.red(), c.green(), c.blue(), 110));
         box->setMedianPen(QPen(Qt::black, 2.0));
         box->setWhiskerPen(QPen(c.darker(150), 1.0));
         box->setWidth(slot * 0.8);
-        box->setOutlierStyle(QCPScatterStyle(methodMarker(methods[mi]), c.darker(150), 6));
+        box->setOutlierStyle(QCPScatterStyle(variantMarker(methods[mi]), c.darker(150), 6));
         for (std::size_t k = 0; k < missions.size(); ++k) {
             const std::vector<double> values = results.l2(missions[k], methods[mi]);
             if (values.empty()) {
@@ -44,7 +44,7 @@ L2BoxPlot::L2BoxPlot(const core::ResultsTable& results, QWidget* parent) : Figur
             }
             csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10,%11\n")
                         .arg(QString::fromStdString(missions[k]),
-                             QString::fromUtf8(core::methodKey(methods[mi]).data()))
+                             QString::fromStdString(results.key(methods[mi])))
                         .arg(s.n)
                         .arg(s.lowerWhisker, 0, 'g', 10)
                         .arg(s.q1, 0, 'g', 10)
@@ -82,9 +82,18 @@ QString L2BoxPlot::csv() const {
     return csv_;
 }
 
+NotchedBoxPlot* L2BoxPlot::boxes(const core::DesignVariant& v) const {
+    for (const auto& [variant, box] : boxes_) {
+        if (variant == v) {
+            return box;
+        }
+    }
+    return nullptr;
+}
+
 NotchedBoxPlot* L2BoxPlot::boxes(core::DesignMethod m) const {
-    for (const auto& [method, box] : boxes_) {
-        if (method == m) {
+    for (const auto& [variant, box] : boxes_) {
+        if (variant.method == m) {
             return box;
         }
     }

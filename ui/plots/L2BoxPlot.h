@@ -16,10 +16,12 @@ class L2BoxPlot : public Figure {
 public:
     explicit L2BoxPlot(const core::ResultsTable& results, QWidget* parent = nullptr);
     QString csv() const override;
+    /// The boxes of a variant, or of a method's first variant.
+    NotchedBoxPlot* boxes(const core::DesignVariant& v) const;
     NotchedBoxPlot* boxes(core::DesignMethod m) const;
 
 private:
-    std::vector<std::pair<core::DesignMethod, NotchedBoxPlot*>> boxes_;
+    std::vector<std::pair<core::DesignVariant, NotchedBoxPlot*>> boxes_;
     QString csv_;
 };
 

@@ -14,8 +14,8 @@ WeightHeatMap::WeightHeatMap(const core::ResultsTable& results, const std::strin
     setTitle(tr("Learned weights, mission %1").arg(mission_));
     // Rows top to bottom as in the paper: each method's w1 then w2 (drawn bottom-up, so built reversed).
     std::vector<std::pair<QString, std::vector<double>>> top;
-    for (DesignMethod m : results.methods()) {
-        if (m == DesignMethod::Manual) {
+    for (const core::DesignVariant& m : results.variants()) {
+        if (m.method == DesignMethod::Manual) {
             continue;
         }
         std::vector<std::vector<double>> sum;
@@ -43,7 +43,11 @@ WeightHeatMap::WeightHeatMap(const core::ResultsTable& results, const std::strin
                 v /= n;
             }
             const QString sub = s < subs.size() ? QString::fromStdString(subs[s]) : QString::number(s + 1);
-            top.emplace_back(QStringLiteral("%1  w%2 (%3)").arg(methodName(m)).arg(s + 1).arg(sub), sum[s]);
+            top.emplace_back(QStringLiteral("%1  w%2 (%3)")
+                                 .arg(QString::fromStdString(results.label(m)))
+                                 .arg(s + 1)
+                                 .arg(sub),
+                             sum[s]);
         }
     }
     rows_.assign(top.rbegin(), top.rend());

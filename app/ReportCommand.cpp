@@ -1,0 +1,57 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/ReportCommand.h"
+
+#include "core/experiment/ExperimentReport.h"
+#include "core/experiment/ResultsTable.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dtf::app {
+
+namespace {
+struct ReportOptions {
+    std::vector<std::string> folders;
+    std::string missionsDir;
+};
+} // namespace
+
+std::function<int()> addReportCommand(CLI::App& dtf) {
+    auto o = std::make_shared<ReportOptions>();
+    CLI::App* cmd = dtf.add_subcommand(
+        "report",
+        "The tables of the finished designs under one or more folders, in one: median L2 per mission "
+        "and method with the paired tests, the recommended method against each other, the cost");
+    cmd->add_option("folders", o->folders,
+                    "Experiment folders, their archives, or any folders of run folders")
+        ->required();
+    cmd->add_option("--missions-dir", o->missionsDir,
+                    "The bundled missions: another mission of a bundled name is labelled \"NAME (edited k)\" "
+                    "(default: the bundled missions)");
+    return [o]() -> int {
+        const std::string missions = !o->missionsDir.empty()                       ? o->missionsDir
+                                     : std::filesystem::exists("missions/AB.json") ? std::string("missions")
+                                                                                   : DTF_BUNDLED_MISSIONS;
+        core::ResultsTable table;
+        try {
+            table = core::ResultsTable::load(o->folders, missions);
+        } catch (const core::ResultsError& e) {
+            std::cerr << "dtf report: " << e.what() << "\n";
+            return 2;
+        }
+        for (const std::string& w : table.warnings()) {
+            std::cerr << "dtf report: warning: " << w << "\n";
+        }
+        const core::ExperimentReport report(table);
+        std::cout << report.medianTable() << "\n" << report.costTable();
+        std::cout << "# " << table.designs().size() << " designs of " << table.missions().size()
+                  << " missions\n";
+        return 0;
+    };
+}
+
+} // namespace dtf::app
