@@ -79,10 +79,11 @@ set_tests_properties(tst_runpanel PROPERTIES TIMEOUT 400)
 dtf_add_test(tst_statediagram ui/tst_statediagram.cpp dtf_ui)
 target_compile_definitions(tst_statediagram PRIVATE
                            DTF_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/bench/workload/design-workload.json")
-# The tests that lay out state diagrams: under the sanitizers, full stacks for allocations, so that the
-# suppression of Graphviz 2.43's own leak (tests/lsan.supp) can tell it from any of ours (Graphviz is built
-# without frame pointers: a fast unwind stops in its allocator).
-set_property(TEST tst_statediagram APPEND PROPERTY ENVIRONMENT
+# The tests that lay out state diagrams (the run panel's too, opening committed designs in the Controller
+# tab): under the sanitizers, full stacks for allocations, so that the suppression of Graphviz 2.43's own
+# leak (tests/lsan.supp) can tell it from any of ours (Graphviz is built without frame pointers: a fast
+# unwind stops in its allocator).
+set_property(TEST tst_statediagram tst_runpanel APPEND PROPERTY ENVIRONMENT
              "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
 dtf_add_test(tst_replay ui/tst_replay.cpp dtf_ui)
 target_compile_definitions(tst_replay PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"

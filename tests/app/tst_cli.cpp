@@ -126,6 +126,8 @@ private slots:
     void evaluateBadInput();
     void missionCheck();
     void missionFeatures();
+    void missionCompose();
+    void reportJoinsFolders();
     void simulateMission();
     void leadInMissionRunsAsInThePoolAndTheReplay();
     void tuneScenario();
@@ -603,6 +605,47 @@ void TestCli::evaluateBadInput() {
     QVERIFY(r.out.isEmpty());
     QCOMPARE(r.err.count(QLatin1Char('\n')), 1);
     QVERIFY2(r.err.contains(named), qPrintable(r.err));
+}
+
+void TestCli::missionCompose() {
+    // A composite of two sub-mission files: both sub-missions in order, 60 s each, the walls turning blue
+    // at 60 s; an existing file is never overwritten; a composite given as a part is refused.
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("AD.json"));
+    const Run r = runDtf({QStringLiteral("mission"), QStringLiteral("compose"), mission("A"), mission("D"),
+                          QStringLiteral("--out"), out});
+    QVERIFY2(r.exitCode == 0 && r.out.contains(QStringLiteral("mission AD, 120 s")), qPrintable(describe(r)));
+    const dtf::core::Mission m = dtf::core::MissionFile::load(out.toStdString());
+    QCOMPARE(m.subMissions.size(), std::size_t{2});
+    QCOMPARE(m.subMissions[0].label, std::string("A"));
+    QCOMPARE(m.subMissions[1].end, 120.0);
+    const Run again = runDtf({QStringLiteral("mission"), QStringLiteral("compose"), mission("A"),
+                              mission("D"), QStringLiteral("--out"), out});
+    QVERIFY2(again.exitCode == 2 && again.err.contains(QStringLiteral("exists")),
+             qPrintable(describe(again)));
+    const Run pair = runDtf({QStringLiteral("mission"), QStringLiteral("compose"), mission("AB"),
+                             mission("D"), QStringLiteral("--out"), dir.filePath(QStringLiteral("x.json"))});
+    QVERIFY2(pair.exitCode == 2 && pair.err.contains(QStringLiteral("two single sub-missions")),
+             qPrintable(describe(pair)));
+    // The bundled missions beyond the paper's twelve are such composites.
+    QCOMPARE(dtf::core::MissionFile::load(mission("AD").toStdString()).name, std::string("AD"));
+}
+
+void TestCli::reportJoinsFolders() {
+    // The committed twelve-mission designs and the warm-started ones in one table: a column each for the
+    // cold and the warm DTF-2SO-seq, the designs of both counted, nothing written.
+    const QString results = QStringLiteral(DTF_TESTS_DIR "/../bench/results");
+    const Run r = runDtf({QStringLiteral("report"), results + QStringLiteral("/twelve-missions"),
+                          results + QStringLiteral("/warm-start")});
+    QVERIFY2(r.exitCode == 0 && r.err.isEmpty(), qPrintable(describe(r)));
+    QVERIFY2(r.out.contains(QStringLiteral("DTF-2SO-seq (warm)")) &&
+                 r.out.contains(QStringLiteral("DTF-2SO-seq against DTF-2SO: shift")) &&
+                 r.out.contains(QStringLiteral("Holm p")),
+             qPrintable(r.out));
+    QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("# \\d+ designs of \\d+ missions"))),
+             qPrintable(r.out));
+    const Run none = runDtf({QStringLiteral("report"), QStringLiteral(DTF_TESTS_DIR "/data")});
+    QCOMPARE(none.exitCode, 2);
 }
 
 void TestCli::missionCheck() {
