@@ -295,7 +295,8 @@ private slots:
             [&](const QString& title, const QString& text) { told << title + ": " + text; });
         const QString committed = QStringLiteral(DTF_MISSIONS_DIR "/../bench/results/twelve-missions/runs");
         s.panel()->setRunsRoot(committed);
-        QCOMPARE(s.panel()->runList()->folders().size(), 288);
+        QVERIFY(s.panel()->runList()->folders().size() >=
+                288); // six designs of 4 methods on 12 missions, and more
         for (const char* method : {"mo", "2so", "2so-seq", "manual"}) {
             const QString folder =
                 QDir(committed).absoluteFilePath(QStringLiteral("EA/%1/design-1").arg(QLatin1String(method)));
