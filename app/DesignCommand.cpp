@@ -23,6 +23,7 @@ struct DesignOptions {
     int threads = 0;
     std::string baselineFolder;
     bool warmStart = false;
+    bool warmGiven = false; ///< --warm-start or --no-warm-start given; else the method's default
     std::string out;
     std::string resume;
     bool quiet = false;
@@ -55,20 +56,20 @@ int design(const DesignOptions& o) {
     std::unique_ptr<DemonstrationDesign> run;
     try {
         if (!o.resume.empty()) {
-            if (!o.out.empty() || !o.mission.empty() || !o.method.empty() || o.warmStart) {
+            if (!o.out.empty() || !o.mission.empty() || !o.method.empty() || o.warmGiven) {
                 std::cerr << "dtf design: --resume DIR takes its settings from the run in DIR: give no "
                              "--mission, --method, --warm-start or --out with it\n";
                 return 2;
             }
             run = std::make_unique<DemonstrationDesign>(DemonstrationDesign::open(o.resume));
         } else {
-            if (o.mission.empty() || o.method.empty() || o.out.empty()) {
-                std::cerr << "dtf design: needs --mission FILE, --method mo|2so|2so-seq|mo-rank|manual and "
-                             "--out DIR "
-                             "(or --resume DIR)\n";
+            if (o.mission.empty() || o.out.empty()) {
+                std::cerr << "dtf design: needs --mission FILE and --out DIR (or --resume DIR)\n";
                 return 2;
             }
-            const auto method = methodFromKey(o.method);
+            const RecommendedMethod recommended = recommendedMethod();
+            const auto method =
+                o.method.empty() ? std::optional(recommended.method) : methodFromKey(o.method);
             if (!method) {
                 std::cerr << "dtf design: --method: unknown method \"" << o.method
                           << "\" (known: mo, 2so, 2so-seq, mo-rank, manual)\n";
@@ -81,7 +82,9 @@ int design(const DesignOptions& o) {
             s.budget = o.budget;
             s.seed = static_cast<std::uint64_t>(o.seed);
             s.baselineFolder = o.baselineFolder;
-            s.warmStart = o.warmStart;
+            // Unless told, the recommended method as recommended, and the paper's methods as the paper ran
+            // them.
+            s.warmStart = o.warmGiven ? o.warmStart : *method == recommended.method && recommended.warmStart;
             run = std::make_unique<DemonstrationDesign>(DemonstrationDesign::create(o.out, s, mission));
         }
     } catch (const core::MissionFileError& e) {
@@ -144,7 +147,9 @@ std::function<int()> addDesignCommand(CLI::App& dtf) {
     cmd->add_option("--mission", o->mission, "The mission file (dtf-mission JSON)");
     cmd->add_option(
         "--method", o->method,
-        "mo (DTF-MO), 2so (DTF-2SO), 2so-seq (DTF-2SO-seq, ours), mo-rank (DTF-MO-rank) or manual");
+        "mo (DTF-MO), 2so (DTF-2SO), 2so-seq (DTF-2SO-seq, ours), mo-rank (DTF-MO-rank) or manual "
+        "(default: " +
+            std::string(core::methodKey(core::recommendedMethod().method)) + ", the recommended one)");
     cmd->add_option("--iterations", o->budget.iterations, "Apprenticeship-learning iterations (default 15)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--budget", o->budget.experimentsPerRace,
@@ -165,8 +170,13 @@ std::function<int()> addDesignCommand(CLI::App& dtf) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--baseline-folder", o->baselineFolder,
                     "manual: the hand-made machines (default: baseline/ beside the mission file)");
-    cmd->add_flag("--warm-start", o->warmStart,
-                  "Each race after a loop's first starts from the elites of the race before it");
+    cmd->add_flag("--warm-start,!--no-warm-start", o->warmStart,
+                  std::string("Each race after a loop's first starts from the elites of the race before it "
+                              "(default: ") +
+                      (core::recommendedMethod().warmStart
+                           ? "on for the recommended method, off for the others)"
+                           : "off)"))
+        ->each([o](const std::string&) { o->warmGiven = true; });
     cmd->add_option("--out", o->out, "The run folder to create (must not exist or be empty)");
     cmd->add_option("--resume", o->resume, "Continue the run in this folder (after a kill or a stop)");
     cmd->add_flag("--quiet", o->quiet, "No progress line on standard error");

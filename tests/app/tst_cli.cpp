@@ -1234,6 +1234,26 @@ void TestCli::warmStartIsWrittenAndKept() {
     QCOMPARE(c.exitCode, 2);
     QVERIFY2(c.err.contains(QStringLiteral("--warm-start needs a method that races")),
              qPrintable(describe(c)));
+    // Without --method, the recommended method as it is recommended; --no-warm-start says otherwise.
+    const dtf::core::RecommendedMethod recommended = dtf::core::recommendedMethod();
+    QStringList plain = tinyDesign(mission, QString(), dir.filePath(QStringLiteral("plain")));
+    plain.removeAt(plain.indexOf(QStringLiteral("--method")) + 1);
+    plain.removeAll(QStringLiteral("--method"));
+    const Run p = runDtf(plain);
+    QVERIFY2(p.exitCode == 0, qPrintable(describe(p)));
+    const dtf::core::DesignSettings chosen =
+        dtf::core::RunFolder(dir.filePath(QStringLiteral("plain")).toStdString()).settings();
+    QCOMPARE(chosen.method, recommended.method);
+    QCOMPARE(chosen.warmStart, recommended.warmStart);
+    const QString key = QString::fromUtf8(dtf::core::methodKey(recommended.method).data());
+    const Run cold = runDtf(tinyDesign(mission, key, dir.filePath(QStringLiteral("cold")))
+                            << QStringLiteral("--no-warm-start"));
+    QVERIFY2(cold.exitCode == 0, qPrintable(describe(cold)));
+    QVERIFY(!dtf::core::RunFolder(dir.filePath(QStringLiteral("cold")).toStdString()).settings().warmStart);
+    const Run paper =
+        runDtf(tinyDesign(mission, QStringLiteral("2so"), dir.filePath(QStringLiteral("paper"))));
+    QVERIFY2(paper.exitCode == 0, qPrintable(describe(paper)));
+    QVERIFY(!dtf::core::RunFolder(dir.filePath(QStringLiteral("paper")).toStdString()).settings().warmStart);
     QDir().mkpath(dir.filePath(QStringLiteral("missions/baseline")));
     writeShortDE(dir.filePath(QStringLiteral("missions/DE.json")));
     for (const char* label : {"D", "E"}) {

@@ -28,6 +28,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QProgressBar>
@@ -381,6 +382,15 @@ private slots:
         ui::DesignSettingsForm form;
         auto* box = form.findChild<QCheckBox*>();
         QVERIFY(box != nullptr);
+        // The recommended method first and chosen, started as recommended; the paper's one click away.
+        const core::RecommendedMethod recommended = core::recommendedMethod();
+        QCOMPARE(form.settings().method, recommended.method);
+        QCOMPARE(form.settings().warmStart, recommended.warmStart);
+        auto* list = form.findChild<QComboBox*>();
+        QVERIFY(list != nullptr && list->itemText(0).endsWith(QStringLiteral("(recommended)")));
+        QCOMPARE(list->findData(static_cast<int>(DesignMethod::Mo)), 1);
+        list->setCurrentIndex(list->findData(static_cast<int>(DesignMethod::TwoSo)));
+        QVERIFY(!form.settings().warmStart); // the paper's methods race as the paper's irace did
         DesignSettings s;
         s.method = DesignMethod::TwoSoSeq;
         s.warmStart = true;

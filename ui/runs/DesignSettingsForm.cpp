@@ -31,8 +31,15 @@ QSpinBox* spin(int lo, int hi, int value, const QString& tip) {
 } // namespace
 
 DesignSettingsForm::DesignSettingsForm(QWidget* parent) : QWidget(parent), method_(new QComboBox) {
+    // The recommended method first and chosen; the paper's and the others one click away.
+    const core::RecommendedMethod recommended = core::recommendedMethod();
+    method_->addItem(
+        tr("%1 (recommended)").arg(QString::fromUtf8(core::methodLabel(recommended.method).data())),
+        static_cast<int>(recommended.method));
     for (DesignMethod m : core::allMethods()) {
-        method_->addItem(QString::fromUtf8(core::methodLabel(m).data()), static_cast<int>(m));
+        if (m != recommended.method) {
+            method_->addItem(QString::fromUtf8(core::methodLabel(m).data()), static_cast<int>(m));
+        }
     }
     iterations_ = spin(1, 100, 15, tr("Apprenticeship-learning iterations, each one Iterated F-race"));
     budget_ = spin(1, 100'000'000, 100'000, tr("Experiments (simulations) per race"));
@@ -45,10 +52,12 @@ DesignSettingsForm::DesignSettingsForm(QWidget* parent) : QWidget(parent), metho
     scoreRuns_ = spin(1, 1000, 10, tr("Fresh-seed simulations that score the final controller"));
     warmStart_ = new QCheckBox(tr("Warm start"));
     warmStart_->setToolTip(tr("Each race after a loop's first starts from the elites of the race before it"));
-    // The manual baseline races nothing.
-    const auto racing = [this] {
-        warmStart_->setEnabled(static_cast<DesignMethod>(method_->currentData().toInt()) !=
-                               DesignMethod::Manual);
+    // The manual baseline races nothing; each racing method starts as the program recommends it (the
+    // paper's methods race as the paper's irace did), and the box says otherwise when ticked.
+    const auto racing = [this, recommended] {
+        const auto m = static_cast<DesignMethod>(method_->currentData().toInt());
+        warmStart_->setEnabled(m != DesignMethod::Manual);
+        warmStart_->setChecked(m == recommended.method && recommended.warmStart);
     };
     connect(method_, &QComboBox::currentIndexChanged, this, racing);
     racing();
