@@ -22,6 +22,7 @@ add_library(dtf_ui STATIC
   editor/NewMissionDialog.cpp
   editor/ReorderDemonstration.cpp
   editor/ShortcutsDialog.cpp
+  plots/BudgetCurve.cpp
   plots/ConvergencePlot.cpp
   plots/DistanceScatter.cpp
   plots/ExperimentFigures.cpp

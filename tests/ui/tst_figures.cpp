@@ -6,6 +6,7 @@
 #include "core/experiment/ResultsTable.h"
 #include "core/features/FeatureMap.h"
 #include "core/mission/Mission.h"
+#include "ui/plots/BudgetCurve.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/DistanceScatter.h"
 #include "ui/plots/ExperimentFigures.h"
@@ -213,6 +214,55 @@ private slots:
                          !what.contains(QStringLiteral("[json.exception")),
                      e.what());
         }
+    }
+
+    void budgetsAreVariantsAndDrawTheirCurve() {
+        // Designs of one method at two race budgets are two variants, never one box; the mission gets a
+        // budget curve: the median at each budget, its quartiles as a bar.
+        nlohmann::json designs = nlohmann::json::array();
+        for (const auto& [budget, base] : {std::pair{2500LL, 2.0}, std::pair{10000LL, 1.5}}) {
+            for (int n = 1; n <= 4; ++n) {
+                nlohmann::json b = nlohmann::json::object();
+                core::DesignBudget{4, budget, 0, 10, 10}.writeTo(b);
+                designs.push_back({{"mission", "EA"},
+                                   {"method", "2so"},
+                                   {"design", n},
+                                   {"warmStart", false},
+                                   {"budget", b},
+                                   {"folder", ""},
+                                   {"score", {{"distances", {base, 0.1 * n}}, {"l2", base + 0.1 * n}}},
+                                   {"best", nlohmann::json::array()},
+                                   {"iterations", nlohmann::json::array()},
+                                   {"cost", nullptr}});
+            }
+        }
+        const nlohmann::json j = {{"format", "dtf-experiment-results"},
+                                  {"version", 2},
+                                  {"missions",
+                                   {{{"label", "EA"},
+                                     {"name", "EA"},
+                                     {"identity", "x"},
+                                     {"featureLabels", nlohmann::json::array()}}}},
+                                  {"warnings", nlohmann::json::array()},
+                                  {"designs", designs}};
+        const ResultsTable r = ResultsTable::fromJson(j, "results.json");
+        QCOMPARE(r.variants().size(), std::size_t{2});
+        QCOMPARE(r.label(r.variants()[1]), std::string("DTF-2SO (4 x 10,000)"));
+        QCOMPARE(r.key(r.variants()[0]), std::string("2so+4x2500"));
+        QVERIFY(ui::BudgetCurve::applies(r, "EA"));
+        ui::BudgetCurve curve(r, "EA");
+        QCOMPARE(curve.graphCount(), 1);
+        QCOMPARE(curve.graph(0)->data()->size(), 2);
+        QCOMPARE(curve.graph(0)->data()->at(0)->key, 2500.0);
+        QCOMPARE(curve.graph(0)->data()->at(1)->value, BoxStatistics::of(r.l2("EA", r.variants()[1])).median);
+        QCOMPARE(curve.csv().count('\n'), 1 + 2);
+        bool listed = false;
+        for (const auto& item : ui::ExperimentFigures::build(r)) {
+            listed = listed || item.name == QStringLiteral("budget-EA");
+        }
+        QVERIFY(listed);
+        ui::L2BoxPlot plot(r);
+        QVERIFY(plot.boxes(r.variants()[0]) != plot.boxes(r.variants()[1]));
     }
 
     void boxPlotDrawsANotchedBoxPerMissionAndMethod() {

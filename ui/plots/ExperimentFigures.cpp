@@ -4,6 +4,7 @@
 
 #include "core/features/FeatureMap.h"
 #include "core/mission/Mission.h"
+#include "ui/plots/BudgetCurve.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/DistanceScatter.h"
 #include "ui/plots/FigureExport.h"
@@ -108,6 +109,9 @@ std::vector<ExperimentFigures::Item> ExperimentFigures::build(const core::Result
         out.push_back({QStringLiteral("scatter-") + name, std::make_unique<DistanceScatter>(results, m)});
         out.push_back(
             {QStringLiteral("convergence-") + name, std::make_unique<MissionConvergence>(results, m)});
+        if (BudgetCurve::applies(results, m)) {
+            out.push_back({QStringLiteral("budget-") + name, std::make_unique<BudgetCurve>(results, m)});
+        }
     }
     return out;
 }
