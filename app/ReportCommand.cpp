@@ -17,6 +17,7 @@ namespace {
 struct ReportOptions {
     std::vector<std::string> folders;
     std::string missionsDir;
+    std::vector<std::string> missions;
 };
 } // namespace
 
@@ -29,6 +30,8 @@ std::function<int()> addReportCommand(CLI::App& dtf) {
     cmd->add_option("folders", o->folders,
                     "Experiment folders, their archives, or any folders of run folders")
         ->required();
+    cmd->add_option("--missions", o->missions, "Only these missions, e.g. EA,BA (by their labels)")
+        ->delimiter(',');
     cmd->add_option("--missions-dir", o->missionsDir,
                     "The bundled missions: another mission of a bundled name is labelled \"NAME (edited k)\" "
                     "(default: the bundled missions)");
@@ -39,6 +42,9 @@ std::function<int()> addReportCommand(CLI::App& dtf) {
         core::ResultsTable table;
         try {
             table = core::ResultsTable::load(o->folders, missions);
+            if (!o->missions.empty()) {
+                table = table.only(o->missions);
+            }
         } catch (const core::ResultsError& e) {
             std::cerr << "dtf report: " << e.what() << "\n";
             return 2;

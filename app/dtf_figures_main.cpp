@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
     app.add_option("--format", formats, "Comma-separated: pdf, svg, png (the CSV data always)")
         ->capture_default_str();
     app.add_option("--png-size", size, "Pixel size of the PNG figures, WIDTHxHEIGHT")->capture_default_str();
+    std::vector<std::string> only;
+    app.add_option("--missions", only, "Only these missions, e.g. EA,BA (by their labels)")->delimiter(',');
     app.add_option("--missions-dir", missions,
                    "The bundled missions: a design of another mission of a bundled name is labelled "
                    "\"NAME (edited k)\" (default: the bundled missions)");
@@ -58,6 +60,9 @@ int main(int argc, char** argv) {
     dtf::core::ResultsTable table;
     try {
         table = dtf::core::ResultsTable::load(results, missions);
+        if (!only.empty()) {
+            table = table.only(only);
+        }
     } catch (const std::exception& e) {
         std::cerr << "dtf figures: " << e.what() << "\n";
         return 2;

@@ -19,6 +19,9 @@
 #
 #   bash scripts/ten-designs.sh STAGE             run (or go on with) a stage, at nice 10
 #   bash scripts/ten-designs.sh --checkpoint      keep every stage's finished designs under bench/results/
+#   bash scripts/ten-designs.sh --collect         the tables (bench/results/ten-designs/) and the figures
+#                                                 (docs/figures/) of what bench/results/ holds, with the
+#                                                 current build (build/release) and the data as committed
 #
 # Each stage works in build/ten-designs/STAGE[-warm] and starts from what bench/results/ holds, so a new
 # machine goes on where the last one stopped: restore, run, checkpoint, commit.
@@ -52,6 +55,30 @@ run() { # archive, work folder, arguments
     nice -n 10 "$dtf" experiment --protocol quick "$@" --missions-dir missions --out "$out" --quiet </dev/null
 }
 
+if [[ "${1:-}" == "--collect" ]]; then
+    tables=bench/results/ten-designs
+    mkdir -p "$tables"
+    r=bench/results
+    build/release/app/dtf report "$r/twelve-missions" "$r/warm-start" $([[ -d $r/beyond-twelve ]] && echo "$r/beyond-twelve") \
+        >"$tables/median-table.txt"
+    budgets=()
+    for b in 4x 10x; do
+        [[ -d "$r/budget-$b" ]] && budgets+=("$r/budget-$b")
+        [[ -d "$r/budget-$b-warm" ]] && budgets+=("$r/budget-$b-warm")
+    done
+    if [[ ${#budgets[@]} -gt 0 ]]; then
+        build/release/app/dtf report "$r/twelve-missions" "$r/warm-start" "${budgets[@]}" --missions EA,BA \
+            >"$tables/budget.txt"
+        results=()
+        for f in "$r/twelve-missions" "$r/warm-start" "${budgets[@]}"; do results+=(--results "$f"); done
+        build/release/app/dtf figures "${results[@]}" --missions EA,BA --out docs/figures/budget \
+            --format png,svg,pdf --png-size 1200x800
+    fi
+    build/release/app/dtf figures --results "$r/twelve-missions" --results "$r/warm-start" \
+        $([[ -d $r/beyond-twelve ]] && echo "--results $r/beyond-twelve") --out docs/figures --format png,svg,pdf \
+        --png-size 1200x800
+    exit 0
+fi
 if [[ "${1:-}" == "--checkpoint" ]]; then
     for stage in twelve warm beyond budget budget10; do
         while read -r archive out _; do
@@ -63,7 +90,7 @@ if [[ "${1:-}" == "--checkpoint" ]]; then
     exit 0
 fi
 stage=${1:-}
-experiments "$stage" >/dev/null || { sed -n '5,24s/^# \{0,1\}//p' "$0" >&2; exit 2; }
+experiments "$stage" >/dev/null || { sed -n '5,27s/^# \{0,1\}//p' "$0" >&2; exit 2; }
 while read -r archive out args; do
     # shellcheck disable=SC2086 # the arguments are words
     run "$archive" "$out" $args

@@ -378,6 +378,26 @@ nlohmann::json ResultsTable::json() const {
             {"designs", designs}};
 }
 
+ResultsTable ResultsTable::only(const std::vector<std::string>& missions) const {
+    ResultsTable t;
+    t.folder_ = folder_;
+    t.warnings_ = warnings_;
+    const auto wanted = [&missions](const std::string& label) {
+        return std::find(missions.begin(), missions.end(), label) != missions.end();
+    };
+    for (const MissionGroup& g : groups_) {
+        if (wanted(g.label)) {
+            t.groups_.push_back(g);
+        }
+    }
+    for (const DesignRecord& d : designs_) {
+        if (wanted(d.mission)) {
+            t.designs_.push_back(d);
+        }
+    }
+    return t;
+}
+
 std::string ResultsTable::csv() const {
     constexpr int kFeatures = 80;
     std::string s = "mission,method,design,row,loop,iteration,d1,d2,l2,t1,t2";

@@ -106,6 +106,8 @@ public:
     /// name only).
     static ResultsTable fromJson(const nlohmann::json& j, const std::string& source);
     nlohmann::json json() const;
+    /// The same table with the designs of these missions only (by label).
+    ResultsTable only(const std::vector<std::string>& missions) const;
     /// One row per design ("final": the fresh-seed score) and per apprenticeship iteration ("iteration":
     /// what the design saw); DTF-2SO's loop 1 fills the sub-mission-1 columns, loop 2 those of 2.
     std::string csv() const;
