@@ -11,6 +11,7 @@ add_executable(dtf
   MissionCommand.cpp
   ReportCommand.cpp
   SimulateCommand.cpp
+  SlotReport.cpp
   TerminalProgress.cpp
   TuneCommand.cpp
 )

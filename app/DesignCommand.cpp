@@ -3,6 +3,7 @@
 #include "app/DesignCommand.h"
 
 #include "app/Cluster.h"
+#include "app/SlotReport.h"
 #include "app/TerminalProgress.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/mission/MissionFile.h"
@@ -110,6 +111,7 @@ int design(const DesignOptions& o) {
     StopOnSignal stop(Cluster::current());
     run->setStopToken(stop.token());
     const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = processCpuSeconds();
     std::optional<DesignResult> result;
     try {
         result = run->run();
@@ -135,6 +137,9 @@ int design(const DesignOptions& o) {
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << summary(*result, folder, seconds) << "\n";
+    if (run->usage().slotCount > 0) { // a finished run opened again has no sitting to report
+        std::cout << slotReport(run->usage(), processCpuSeconds() - cpuStart, seconds) << "\n";
+    }
     return 0;
 }
 } // namespace

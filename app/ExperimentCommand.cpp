@@ -3,6 +3,7 @@
 #include "app/ExperimentCommand.h"
 
 #include "app/Cluster.h"
+#include "app/SlotReport.h"
 #include "app/TerminalProgress.h"
 #include "core/experiment/ExperimentArchive.h"
 #include "core/experiment/ExperimentProtocol.h"
@@ -24,6 +25,7 @@ struct ExperimentOptions {
     std::vector<std::string> methods;
     std::string missionsDir;
     int threads = 0;
+    int maxDesigns = 0;
     std::string out;
     bool warmStart = false;
     bool quiet = false;
@@ -127,6 +129,7 @@ int experiment(const ExperimentOptions& o) {
         return 0;
     }
     protocol->setThreads(o.threads);
+    protocol->setMaxDesigns(o.maxDesigns);
     if (Cluster* c = Cluster::current()) {
         protocol->setPool(c->pool(o.threads));
     }
@@ -149,6 +152,7 @@ int experiment(const ExperimentOptions& o) {
     StopOnSignal stop(Cluster::current());
     protocol->setStopToken(stop.token());
     const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = processCpuSeconds();
     bool complete = false;
     try {
         complete = protocol->run();
@@ -175,6 +179,9 @@ int experiment(const ExperimentOptions& o) {
     std::cout << "# " << results.designs().size() << " of " << protocol->entries().size() << " designs done ("
               << base::formatDuration(seconds) << " this run); results in " << o.out << "/results.json and "
               << o.out << "/results.csv\n";
+    if (protocol->usage().slotCount > 0 && protocol->usage().wallSeconds > 0.0) {
+        std::cout << slotReport(protocol->usage(), processCpuSeconds() - cpuStart, seconds) << "\n";
+    }
     if (!complete) {
         std::cerr << "dtf experiment: stopped; the same command continues it\n";
         return 130;
@@ -205,6 +212,10 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
     cmd->add_option("--threads", o->threads,
                     "Simulations at a time (default: every core); under mpirun, per worker rank")
         ->check(CLI::Range(1, 4096));
+    cmd->add_option("--max-designs", o->maxDesigns,
+                    "Designs open at once, side by side over the simulation slots (default: one more than "
+                    "the slots, so that none is idle)")
+        ->check(CLI::Range(1, 1 << 20));
     cmd->add_option("--out", o->out, "The experiment folder (created; rerun to continue)")->required();
     cmd->add_flag("--warm-start", o->warmStart,
                   "Every racing method's designs warm-started (dtf design --warm-start)");

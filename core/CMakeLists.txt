@@ -32,6 +32,7 @@ add_library(dtf_core STATIC
   evaluation/RecordedRun.cpp
   evaluation/SimulationPool.cpp
   experiment/ExperimentArchive.cpp
+  experiment/DesignScheduler.cpp
   experiment/ExperimentProtocol.cpp
   experiment/ExperimentReport.cpp
   experiment/ResultsTable.cpp

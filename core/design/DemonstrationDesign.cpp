@@ -20,9 +20,12 @@ namespace {
 /// How often a running design rewrites its timing, so that a killed sitting still counts.
 constexpr double kTimingEvery = 10.0; // seconds
 
-/// CPU seconds of this process, all its threads (the simulations of a local pool run here).
-double cpuSeconds() {
-    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+/// CPU seconds of the calling thread: the design's own work (its simulations are counted by its pool,
+/// so that designs that share a process count only their own).
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double seconds() {
@@ -90,14 +93,24 @@ void DemonstrationDesign::record(int loop, const LearningIteration& it) {
 DesignTiming DemonstrationDesign::timingNow() const {
     DesignTiming t = before_;
     t.seconds += seconds() - start_;
-    t.cpuSeconds += cpuSeconds() - startCpu_;
+    t.cpuSeconds += threadCpuSeconds() - startCpu_;
+    if (using_ == nullptr) {
+        return t;
+    }
+    t.cpuSeconds += using_->ownCpuSeconds() - startPoolCpu_;
     t.experimentsRun += runHere_;
     t.sittings += 1;
     t.threads = threads_;
+    const SlotUsage u = using_->usage().since(startUsage_);
+    t.slotSeconds += u.slotSeconds();
+    t.busySlotSeconds += u.busySeconds;
     return t;
 }
 
 void DemonstrationDesign::saveTiming(bool durable) {
+    if (using_ != nullptr) {
+        usage_ = using_->usage().since(startUsage_);
+    }
     folder_.writeTiming(timingNow(), durable);
     lastTimingSave_ = seconds();
 }
@@ -259,14 +272,18 @@ std::optional<DesignResult> DemonstrationDesign::run() {
 
 std::optional<DesignResult> DemonstrationDesign::runLocked() {
     start_ = seconds();
-    startCpu_ = cpuSeconds();
+    startCpu_ = threadCpuSeconds();
     lastTimingSave_ = start_;
     before_ = folder_.timing().value_or(DesignTiming{});
-    std::unique_ptr<LocalSimulationPool> local;
+    // Kept until the next sitting, so that a failure's timing (run()) can still read the pool.
+    using_ = nullptr;
+    local_.reset();
     if (pool_ == nullptr) {
-        local = std::make_unique<LocalSimulationPool>(threads_);
+        local_ = std::make_unique<LocalSimulationPool>(threads_);
     }
-    using_ = pool_ != nullptr ? pool_ : local.get();
+    using_ = pool_ != nullptr ? pool_ : local_.get();
+    startPoolCpu_ = using_->ownCpuSeconds();
+    startUsage_ = using_->usage();
     missionId_ = using_->addMission(mission_);
     lines_.clear();
     used_ = 0;

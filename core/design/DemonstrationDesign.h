@@ -12,6 +12,7 @@
 #include "core/tuning/IteratedRace.h"
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <set>
 #include <stop_token>
@@ -64,6 +65,8 @@ public:
     /// Runs (or continues) the design; returns its result, or nothing when stopped by the stop token (the
     /// folder then resumes). Returns at once with the result of a finished run.
     std::optional<DesignResult> run();
+    /// How busy the pool's slots were during the last run() (its share is in timing.json too).
+    const SlotUsage& usage() const { return usage_; }
 
 private:
     DemonstrationDesign(RunFolder folder, DesignSettings settings, Mission mission);
@@ -82,8 +85,9 @@ private:
     Mission mission_;
     int threads_ = 0;
     SimulationPool* pool_ = nullptr;
-    SimulationPool* using_ = nullptr; ///< pool_, or a local pool while run() runs
-    int missionId_ = 0;               ///< mission_ in using_
+    SimulationPool* using_ = nullptr;            ///< pool_, or local_, once run() has begun
+    std::shared_ptr<LocalSimulationPool> local_; ///< shared: a design is copied out of create() and open()
+    int missionId_ = 0;                          ///< mission_ in using_
     std::function<void(const DesignProgress&)> progress_;
     std::function<void(int, const LearningIteration&)> iteration_;
     std::stop_token stop_;
@@ -94,7 +98,10 @@ private:
     DesignCost cost_;     ///< counted as the design runs
     long long used_ = 0;
     double start_ = 0.0;
-    double startCpu_ = 0.0;       ///< this process's CPU seconds (all threads) when the sitting began
+    double startCpu_ = 0.0;       ///< this thread's CPU seconds when the sitting began
+    double startPoolCpu_ = 0.0;   ///< the CPU seconds of its simulations then
+    SlotUsage startUsage_;        ///< the pool's then
+    SlotUsage usage_;             ///< the pool's during this sitting, as last saved
     double lastTimingSave_ = 0.0; ///< when timing.json was last rewritten
     long long runHere_ = 0;       ///< experiments run by this process (not replayed), for the time estimate
     sim::StateMachine leadIn_;    ///< DTF-2SO-seq: the best machine of the loop before

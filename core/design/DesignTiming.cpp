@@ -20,7 +20,9 @@ nlohmann::json DesignTiming::json() const {
             {"cpuSeconds", cpuSeconds},
             {"experimentsRun", experimentsRun},
             {"sittings", sittings},
-            {"threads", threads}};
+            {"threads", threads},
+            {"slotSeconds", slotSeconds},
+            {"busySlotSeconds", busySlotSeconds}};
 }
 
 DesignTiming DesignTiming::fromJson(const nlohmann::json& j, const std::string& source) {
@@ -36,12 +38,16 @@ DesignTiming DesignTiming::fromJson(const nlohmann::json& j, const std::string& 
             t.sittings = 1;
             return t;
         }
-        base::checkFormatVersion(root, kFormat, kVersion);
+        const base::FormatVersion v = base::checkFormatVersion(root, kFormat, kVersion);
         t.seconds = root["seconds"].number();
         t.cpuSeconds = root["cpuSeconds"].number();
         t.experimentsRun = root["experimentsRun"].integer(0, kMost);
         t.sittings = root["sittings"].integerIn(0, 1 << 20);
         t.threads = root["threads"].integerIn(0, 1 << 20);
+        if (v.major >= 2) {
+            t.slotSeconds = root["slotSeconds"].number();
+            t.busySlotSeconds = root["busySlotSeconds"].number();
+        }
         return t;
     } catch (const base::JsonFileError& e) {
         throw RunFolderError(e.what());

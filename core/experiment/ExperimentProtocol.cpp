@@ -7,12 +7,15 @@
 #include "base/JsonFile.h"
 #include "core/design/ManualBaseline.h"
 #include "core/design/RunFolder.h"
+#include "core/experiment/DesignScheduler.h"
 #include "core/mission/MissionFile.h"
 
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 namespace dtf::core {
@@ -153,35 +156,61 @@ bool ExperimentProtocol::run() {
         base::AtomicFile::writeAll((fs::path(out_) / "protocol.json").string(),
                                    protocolJson().dump(2) + "\n");
     }
-    int index = 0;
+    std::vector<const ExperimentEntry*> todo;
     for (const ExperimentEntry& e : entries_) {
-        ++index;
-        const RunFolder folder(e.folder);
-        if (folder.finished()) {
-            continue;
+        if (!RunFolder(e.folder).finished()) {
+            todo.push_back(&e);
         }
-        if (start_) {
-            start_(e, index, static_cast<int>(entries_.size()));
-        }
-        std::optional<DemonstrationDesign> d;
-        if (folder.holdsRun()) {
-            d.emplace(DemonstrationDesign::open(e.folder));
-        } else {
-            d.emplace(DemonstrationDesign::create(e.folder, settingsFor(e), loaded_.at(e.mission)));
-        }
-        d->setThreads(threads_);
-        d->setPool(pool_);
-        d->setStopToken(stop_);
-        if (progress_) {
-            d->onProgress(progress_);
-        }
-        if (!d->run()) {
-            return false;
-        }
-        writeResults(out_, missions_);
     }
+    std::unique_ptr<LocalSimulationPool> local;
+    if (pool_ == nullptr) {
+        local = std::make_unique<LocalSimulationPool>(threads_);
+    }
+    SimulationPool& pool = pool_ != nullptr ? *pool_ : *local;
+    const SlotUsage before = pool.usage();
+    DesignScheduler scheduler(pool, maxDesigns_);
+    // The callbacks hear one design at a time; the progress heard is the first open design's.
+    std::mutex callbacks;
+    std::set<std::size_t> open;
+    std::vector<DesignScheduler::Task> tasks;
+    for (std::size_t n = 0; n < todo.size(); ++n) {
+        tasks.push_back([&, n](SimulationPool& view, std::stop_token stop) {
+            const ExperimentEntry& e = *todo[n];
+            const int index = static_cast<int>(&e - entries_.data()) + 1;
+            {
+                const std::lock_guard one(callbacks);
+                open.insert(n);
+                if (start_) {
+                    start_(e, index, static_cast<int>(entries_.size()));
+                }
+            }
+            std::optional<DemonstrationDesign> d;
+            if (RunFolder(e.folder).holdsRun()) {
+                d.emplace(DemonstrationDesign::open(e.folder));
+            } else {
+                d.emplace(DemonstrationDesign::create(e.folder, settingsFor(e), loaded_.at(e.mission)));
+            }
+            d->setThreads(threads_);
+            d->setPool(&view);
+            d->setStopToken(stop);
+            if (progress_) {
+                d->onProgress([&, n](const DesignProgress& p) {
+                    const std::lock_guard one(callbacks);
+                    if (!open.empty() && *open.begin() == n) {
+                        progress_(p);
+                    }
+                });
+            }
+            const bool done = d->run().has_value();
+            const std::lock_guard one(callbacks);
+            open.erase(n);
+            return done;
+        });
+    }
+    const bool complete = scheduler.run(tasks, stop_, [&](std::size_t) { writeResults(out_, missions_); });
+    usage_ = pool.usage().since(before);
     writeResults(out_, missions_);
-    return true;
+    return complete;
 }
 
 ResultsTable ExperimentProtocol::results(const std::string& out, const std::string& bundledMissions) {

@@ -43,8 +43,9 @@ struct ExperimentEntry {
 
 /// The experimental protocol of the paper on the command line: every mission x method x design in its
 /// own run folder under `out`/runs/, skipped when finished and resumed when begun, so rerunning the same
-/// command after a kill continues where it stopped; after each design the results are written again to
-/// `out`/results.json and `out`/results.csv (ResultsTable). The tables are ExperimentReport's.
+/// command after a kill continues where it stopped (every design that was open); after each design the
+/// results are written again to `out`/results.json and `out`/results.csv (ResultsTable). The designs run
+/// side by side over one pool, each exactly as it would alone. The tables are ExperimentReport's.
 class ExperimentProtocol {
 public:
     /// Checks everything and writes nothing: throws std::invalid_argument when `out` holds an experiment
@@ -56,15 +57,22 @@ public:
     void setThreads(int t) { threads_ = t; }
     /// Where the designs' simulations run (default: threads here). Not owned.
     void setPool(SimulationPool* pool) { pool_ = pool; }
+    /// How many designs run side by side over the pool at most (DesignScheduler; 0: enough to keep
+    /// every slot busy, DesignScheduler::defaultOpen).
+    void setMaxDesigns(int n) { maxDesigns_ = n; }
+    /// Called as each design begins (from its own thread, one call at a time).
     void onDesignStart(std::function<void(const ExperimentEntry&, int index, int count)> f) {
         start_ = std::move(f);
     }
+    /// The progress of the first design still open (one call at a time).
     void onProgress(std::function<void(const DesignProgress&)> f) { progress_ = std::move(f); }
     void setStopToken(std::stop_token t) { stop_ = std::move(t); }
 
-    /// Creates the experiment folder (its protocol.json) when new, and runs what is not done yet; false
-    /// when stopped by the stop token.
+    /// Creates the experiment folder (its protocol.json) when new, and runs what is not done yet, several
+    /// designs at once (DesignScheduler); false when stopped by the stop token.
     bool run();
+    /// How busy the pool's slots were during the last run().
+    const SlotUsage& usage() const { return usage_; }
 
     /// The finished designs of the experiment in `out` (none when there is none yet).
     static ResultsTable results(const std::string& out, const std::string& bundledMissions = {});
@@ -84,7 +92,9 @@ private:
     std::vector<ExperimentEntry> entries_;
     std::map<std::string, Mission> loaded_; ///< the missions, read (and checked) by the constructor
     int threads_ = 0;
+    int maxDesigns_ = 0;
     SimulationPool* pool_ = nullptr;
+    SlotUsage usage_;
     std::function<void(const ExperimentEntry&, int, int)> start_;
     std::function<void(const DesignProgress&)> progress_;
     std::stop_token stop_;

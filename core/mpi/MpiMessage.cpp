@@ -87,14 +87,23 @@ std::string MpiMessage::mission(int id, const Mission& mission) {
     return text("mission", std::move(body));
 }
 
-std::string MpiMessage::jobs(const std::vector<SimulationJob>& batch, std::size_t first, std::size_t count) {
+std::string MpiMessage::jobs(const std::vector<std::pair<std::size_t, const SimulationJob*>>& numbered) {
     json jobs = json::array();
-    for (std::size_t i = first; i < first + count && i < batch.size(); ++i) {
-        const SimulationJob& j = batch[i];
-        jobs.push_back(
-            {{"index", i}, {"mission", j.mission}, {"seed", j.seed}, {"controller", j.controller.json()}});
+    for (const auto& [number, j] : numbered) {
+        jobs.push_back({{"index", number},
+                        {"mission", j->mission},
+                        {"seed", j->seed},
+                        {"controller", j->controller.json()}});
     }
     return text("jobs", {{"jobs", jobs}});
+}
+
+std::string MpiMessage::jobs(const std::vector<SimulationJob>& batch, std::size_t first, std::size_t count) {
+    std::vector<std::pair<std::size_t, const SimulationJob*>> numbered;
+    for (std::size_t i = first; i < first + count && i < batch.size(); ++i) {
+        numbered.emplace_back(i, &batch[i]);
+    }
+    return jobs(numbered);
 }
 
 int MpiMessage::helloThreads(const std::string& text, const std::string& from) {
@@ -140,7 +149,8 @@ std::vector<std::pair<std::size_t, SimulationJob>> MpiMessage::jobsOf(const std:
 }
 
 std::vector<double> MpiMessage::results(const std::vector<std::size_t>& indices,
-                                        const std::vector<RunFeatures>& features, double overheadSeconds) {
+                                        const std::vector<RunFeatures>& features, double overheadSeconds,
+                                        double simulatingSeconds) {
     std::vector<double> out;
     for (std::size_t n = 0; n < indices.size(); ++n) {
         out.push_back(static_cast<double>(indices[n]));
@@ -151,6 +161,7 @@ std::vector<double> MpiMessage::results(const std::vector<std::size_t>& indices,
         }
     }
     out.push_back(overheadSeconds);
+    out.push_back(simulatingSeconds);
     return out;
 }
 
@@ -159,12 +170,13 @@ MpiMessage::Results MpiMessage::resultsOf(const std::vector<double>& v, const st
         return MpiMessageError(from + " sent results that do not add up: it runs another build of dtf? (" +
                                std::string(kSameBuild) + ")");
     };
-    if (v.empty()) {
+    if (v.size() < 2) {
         throw bad();
     }
     Results r;
-    r.overheadSeconds = v.back();
-    const std::size_t end = v.size() - 1;
+    r.overheadSeconds = v[v.size() - 2];
+    r.simulatingSeconds = v.back();
+    const std::size_t end = v.size() - 2;
     // Each number is checked before use, so that a malformed message cannot read past its end; a count
     // cannot exceed what is left.
     const auto number = [&](std::size_t& p, double most) {

@@ -24,7 +24,7 @@ public:
 ///
 /// Each message is one JSON object (MPI_CHAR) with a header that its receiver checks:
 ///
-///     {"format": "dtf-mpi", "version": 1, "dtf": "0.3.0", "kind": "hello", ...}
+///     {"format": "dtf-mpi", "version": 2, "dtf": "0.3.0", "kind": "hello", ...}
 ///
 /// "version" must be this build's kVersion exactly, older or newer: the two ends of a message run one
 /// format, so a rank of another build is refused at the greeting, before any simulation, with an error
@@ -40,7 +40,8 @@ public:
 /// jobs' controllers, and a mission's lead-in machine, which goes apart from its dtf-mission JSON (whose
 /// "leadIn" then has no "controller", MissionFile::LeadInMachine::Apart; "leadInMachine" only with a
 /// lead-in). A mission's id K is its place among the missions sent, as MpiSimulationPool numbers them; job
-/// index I is the job's place in its batch.
+/// index I is the job's number among all the jobs rank 0 has sent (several batches share the ranks, and a
+/// chunk may hold jobs of more than one).
 ///
 /// Three messages are not JSON: a worker's results (MPI_DOUBLE, results(); they only ever answer a checked
 /// "jobs" message), an error (its text, which any build can read) and the stop (empty). Each kind goes with
@@ -48,7 +49,7 @@ public:
 class MpiMessage {
 public:
     static constexpr std::string_view kFormat = "dtf-mpi";
-    static constexpr int kVersion = 1;
+    static constexpr int kVersion = 2;
 
     /// The greeting goes both ways ("hello", "ready"); then missions and jobs go out, results or an
     /// error come back; last, the stop.
@@ -57,7 +58,9 @@ public:
     static std::string hello(int threads);
     static std::string ready(int threads);
     static std::string mission(int id, const Mission& mission);
-    /// Jobs [first, first + count) of a batch.
+    /// Jobs with their numbers.
+    static std::string jobs(const std::vector<std::pair<std::size_t, const SimulationJob*>>& numbered);
+    /// Jobs [first, first + count) of a batch, numbered by their place in it.
     static std::string jobs(const std::vector<SimulationJob>& batch, std::size_t first, std::size_t count);
 
     /// Readers, each for one kind. `from` names the sender in errors ("rank 0", "MPI rank 2"); a message
@@ -69,12 +72,15 @@ public:
                                                                      const std::string& from);
 
     /// A worker's results: per job its index, its number of sub-missions and each feature vector's
-    /// length and values; last, the worker's own time on the chunk outside the simulations (seconds).
+    /// length and values; then the worker's own time on the chunk outside the simulations and, last, the
+    /// thread-seconds its simulations took (seconds both).
     static std::vector<double> results(const std::vector<std::size_t>& indices,
-                                       const std::vector<RunFeatures>& features, double overheadSeconds);
+                                       const std::vector<RunFeatures>& features, double overheadSeconds,
+                                       double simulatingSeconds);
     struct Results {
         std::vector<std::pair<std::size_t, RunFeatures>> runs; ///< job index, features
         double overheadSeconds = 0.0;
+        double simulatingSeconds = 0.0;
     };
     static Results resultsOf(const std::vector<double>& numbers, const std::string& from);
 };

@@ -6,9 +6,11 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
-#include <deque>
+#include <list>
 #include <stdexcept>
 #include <thread>
 
@@ -104,15 +106,49 @@ int MpiSession::serve() {
     }
     LocalSimulationPool pool(threads);
     sendText(MpiMessage::ready(pool.threads()), 0, kGreeting);
+    // Rank 0 keeps two chunks out per rank: each runs on a thread of its own over the pool, so the pool's
+    // threads go on with the second while the first's last job ends. Every MPI call holds `mpi`.
+    std::mutex mpi;
+    double reported = 0.0; // the pool's busy seconds already reported (under mpi)
+    struct Running {
+        std::thread thread;
+        std::atomic<bool> done{false};
+    };
+    std::list<Running> chunks;
+    const auto reap = [&chunks](bool all) {
+        for (auto it = chunks.begin(); it != chunks.end();) {
+            if (all || it->done) {
+                it->thread.join();
+                it = chunks.erase(it);
+            } else {
+                ++it;
+            }
+        }
+    };
     int missions = 0;
     while (true) {
-        status = waitFor(0, MPI_ANY_TAG);
+        int flag = 0;
+        while (!flag) {
+            {
+                const std::lock_guard lock(mpi);
+                MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+            }
+            if (!flag) {
+                reap(false);
+                std::this_thread::sleep_for(std::chrono::microseconds(100));
+            }
+        }
         if (status.MPI_TAG == kStop) {
+            reap(true);
             MPI_Recv(nullptr, 0, MPI_CHAR, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
             return 0;
         }
         const double arrived = now();
-        const std::string text = receiveText(status);
+        std::string text;
+        {
+            const std::lock_guard lock(mpi);
+            text = receiveText(status);
+        }
         try {
             if (status.MPI_TAG == kMission) {
                 const auto [id, mission] = MpiMessage::missionOf(text, "rank 0");
@@ -131,20 +167,62 @@ int MpiSession::serve() {
                 jobs.push_back(std::move(job));
             }
             const double unpacked = now();
-            const std::vector<RunFeatures> features = pool.run(jobs);
-            const double simulated = now();
-            // With this rank's own time on the chunk outside the simulations (receive, unpack, pack).
-            std::vector<double> out = MpiMessage::results(indices, features, 0.0);
-            out.back() = (unpacked - arrived) + (now() - simulated);
-            MPI_Send(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, 0, kResults, MPI_COMM_WORLD);
+            Running& r = chunks.emplace_back();
+            r.thread = std::thread([&, &done = r.done, indices = std::move(indices), jobs = std::move(jobs),
+                                    before = unpacked - arrived] {
+                std::string error;
+                std::vector<double> out;
+                try {
+                    const std::vector<RunFeatures> features = pool.run(jobs);
+                    const double simulated = now();
+                    // With this rank's own time on the chunk outside the simulations (receive, unpack,
+                    // pack), and the pool's simulating time since the last report.
+                    out = MpiMessage::results(indices, features, 0.0, 0.0);
+                    out[out.size() - 2] = before + (now() - simulated);
+                } catch (const std::exception& e) {
+                    error = e.what();
+                }
+                {
+                    const std::lock_guard lock(mpi);
+                    if (error.empty()) {
+                        const double busy = pool.usage().busySeconds;
+                        out.back() = busy - reported;
+                        reported = busy;
+                        MPI_Send(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, 0, kResults,
+                                 MPI_COMM_WORLD);
+                    } else {
+                        sendText(error, 0, kError);
+                    }
+                }
+                done = true;
+            });
         } catch (const std::exception& e) {
+            const std::lock_guard lock(mpi);
             sendText(e.what(), 0, kError);
         }
     }
 }
 
+/// A caller's batch while it waits for its results.
+struct MpiSimulationPool::Batch {
+    const std::vector<SimulationJob>* jobs = nullptr;
+    std::vector<RunFeatures>* out = nullptr;
+    int rank = 0;
+    std::uint64_t order = 0;
+    std::size_t next = 0; ///< the next job to send
+    std::size_t done = 0; ///< results in
+    std::string failure;
+    std::condition_variable finished;
+};
+
+/// A chunk sent without blocking: its text lives until the send completes.
+struct MpiSimulationPool::Chunk {
+    std::string text;
+    MPI_Request request{};
+};
+
 MpiSimulationPool::MpiSimulationPool(const MpiSession& session, int threadsPerRank)
-    : workers_(session.size() - 1), threadsPerRank_(threadsPerRank) {
+    : workers_(session.size() - 1), threadsPerRank_(threadsPerRank), born_(now()) {
     if (session.rank() != 0 || workers_ < 1) {
         throw std::logic_error("an MPI pool lives on rank 0 of a job of two ranks or more");
     }
@@ -178,35 +256,211 @@ MpiSimulationPool::MpiSimulationPool(const MpiSession& session, int threadsPerRa
         throw MpiMessageError(refused);
     }
     threadsPerRank_ = total / workers_;
+    born_ = now();
+    dispatcher_ = std::thread([this] { dispatch(); });
 }
 
 MpiSimulationPool::~MpiSimulationPool() {
+    {
+        const std::lock_guard lock(mutex_);
+        closing_ = true;
+    }
+    wake_.notify_all();
+    dispatcher_.join();
     for (int w = 1; w <= workers_; ++w) {
         MPI_Send(nullptr, 0, MPI_CHAR, w, kStop, MPI_COMM_WORLD);
     }
 }
 
 int MpiSimulationPool::addMission(const Mission& mission) {
+    const std::lock_guard lock(mutex_);
     refuseWhenBroken();
-    const double t0 = now();
-    const std::string text = MpiMessage::mission(missions_, mission);
-    for (int w = 1; w <= workers_; ++w) {
-        sendText(text, w, kMission);
-    }
-    overhead_ += now() - t0;
+    // Numbered under the lock, and sent before any job queued after it (dispatch sends missions first).
+    missionTexts_.push_back(MpiMessage::mission(missions_, mission));
+    wake_.notify_all();
     return missions_++;
 }
 
 std::vector<RunFeatures> MpiSimulationPool::run(const std::vector<SimulationJob>& jobs,
                                                 std::stop_token stop) {
+    return runRanked(jobs, 0, std::move(stop));
+}
+
+std::vector<RunFeatures> MpiSimulationPool::runRanked(const std::vector<SimulationJob>& jobs, int rank,
+                                                      std::stop_token) {
+    std::vector<RunFeatures> out(jobs.size());
+    if (jobs.empty()) {
+        return out;
+    }
+    Batch b;
+    b.jobs = &jobs;
+    b.out = &out;
+    b.rank = rank;
+    std::unique_lock lock(mutex_);
     refuseWhenBroken();
-    try {
-        return runBatch(jobs, stop);
-    } catch (const std::exception& e) {
-        // Chunks of this batch may still be out on the ranks, and their results would arrive in a later
-        // batch's place: after an error the pool takes no more work.
-        broken_ = e.what();
-        throw;
+    b.order = batches_++;
+    const auto place = std::upper_bound(waiting_.begin(), waiting_.end(), &b, [](Batch* x, Batch* y) {
+        return x->rank != y->rank ? x->rank < y->rank : x->order < y->order;
+    });
+    waiting_.insert(place, &b);
+    open_.push_back(&b);
+    wake_.notify_all();
+    b.finished.wait(lock, [&] { return b.done == jobs.size() || !b.failure.empty(); });
+    open_.erase(std::find(open_.begin(), open_.end(), &b));
+    if (!b.failure.empty()) {
+        throw std::runtime_error(b.failure);
+    }
+    return out;
+}
+
+std::vector<std::pair<std::size_t, const SimulationJob*>> MpiSimulationPool::takeJobs(std::size_t count) {
+    std::vector<std::pair<std::size_t, const SimulationJob*>> taken;
+    while (taken.size() < count && !waiting_.empty()) {
+        Batch* b = waiting_.front();
+        const std::size_t i = b->next++;
+        out_[numbered_] = {b, i};
+        taken.emplace_back(numbered_++, &(*b->jobs)[i]);
+        if (b->next == b->jobs->size()) {
+            waiting_.erase(waiting_.begin());
+        }
+    }
+    return taken;
+}
+
+void MpiSimulationPool::breakDown(const std::string& why) {
+    if (broken_.empty()) {
+        broken_ = why;
+    }
+    for (Batch* b : open_) {
+        b->failure = why;
+        b->finished.notify_all();
+    }
+    waiting_.clear();
+    out_.clear();
+}
+
+void MpiSimulationPool::dispatch() {
+    std::vector<int> inFlight(static_cast<std::size_t>(workers_) + 1, 0);
+    std::list<Chunk> sending; // sent without blocking: a second chunk for a rank still busy with its
+                              // first would otherwise wait until that rank next calls MPI
+    const std::size_t chunk = static_cast<std::size_t>(std::max(1, threadsPerRank_));
+    std::unique_lock lock(mutex_);
+    while (true) {
+        const bool outstanding = !out_.empty();
+        if (closing_ && !outstanding && waiting_.empty()) {
+            break;
+        }
+        if (!outstanding && waiting_.empty() && missionTexts_.empty()) {
+            wake_.wait(lock);
+            continue;
+        }
+        // Missions first: a job queued after its mission's addMission then always follows it.
+        std::vector<std::string> missions = std::move(missionTexts_);
+        missionTexts_.clear();
+        std::vector<std::pair<int, std::vector<std::pair<std::size_t, const SimulationJob*>>>> chunks;
+        if (broken_.empty()) {
+            for (int round = 0; round < 2; ++round) {
+                for (int w = 1; w <= workers_ && !waiting_.empty(); ++w) {
+                    if (inFlight[static_cast<std::size_t>(w)] <= round) {
+                        chunks.emplace_back(w, takeJobs(chunk));
+                        ++inFlight[static_cast<std::size_t>(w)];
+                    }
+                }
+            }
+        }
+        lock.unlock();
+        const double t0 = now();
+        for (const std::string& m : missions) {
+            for (int w = 1; w <= workers_; ++w) {
+                sendText(m, w, kMission);
+            }
+        }
+        for (auto& [w, jobs] : chunks) {
+            Chunk& c = sending.emplace_back();
+            c.text = MpiMessage::jobs(jobs);
+            MPI_Isend(c.text.data(), static_cast<int>(c.text.size()), MPI_CHAR, w, kJobs, MPI_COMM_WORLD,
+                      &c.request);
+        }
+        for (auto it = sending.begin(); it != sending.end();) {
+            int complete = 0;
+            MPI_Test(&it->request, &complete, MPI_STATUS_IGNORE);
+            it = complete ? sending.erase(it) : std::next(it);
+        }
+        MPI_Status status{};
+        int flag = 0;
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+        double busy = now() - t0;
+        if (!flag) {
+            lock.lock();
+            overhead_ += busy;
+            std::function<bool()> interrupted = interrupted_;
+            lock.unlock();
+            if (outstanding && interrupted && interrupted()) {
+                lock.lock();
+                std::string ranks;
+                for (int w = 1; w <= workers_; ++w) {
+                    if (inFlight[static_cast<std::size_t>(w)] > 0) {
+                        ranks += (ranks.empty() ? "" : ", ") + std::to_string(w);
+                    }
+                }
+                breakDown("stopped while waiting for MPI rank(s) " + ranks +
+                          " (when mpirun stops a job, a rank has died: its message names it)");
+                continue;
+            }
+            if (chunks.empty() && missions.empty()) {
+                std::this_thread::sleep_for(std::chrono::microseconds(100));
+            }
+            lock.lock();
+            continue;
+        }
+        const double t1 = now();
+        const std::string from = "MPI rank " + std::to_string(status.MPI_SOURCE);
+        std::string error;
+        MpiMessage::Results results;
+        if (status.MPI_TAG == kError) {
+            error = from + ": " + receiveText(status);
+        } else if (status.MPI_TAG != kResults) {
+            error = "unexpected MPI message, tag " + std::to_string(status.MPI_TAG) + " from " + from;
+        } else {
+            try {
+                results = MpiMessage::resultsOf(receiveNumbers(status), from);
+            } catch (const MpiMessageError& e) {
+                error = e.what();
+            }
+        }
+        busy += now() - t1;
+        lock.lock();
+        overhead_ += busy;
+        --inFlight[static_cast<std::size_t>(status.MPI_SOURCE)];
+        if (!error.empty()) {
+            breakDown(error);
+            continue;
+        }
+        workerOverhead_ += results.overheadSeconds;
+        simulating_ += results.simulatingSeconds;
+        const double each =
+            results.simulatingSeconds / static_cast<double>(std::max<std::size_t>(1, results.runs.size()));
+        for (auto& [number, features] : results.runs) {
+            const auto it = out_.find(number);
+            if (it == out_.end()) {
+                breakDown(from + " sent the results of job " + std::to_string(number) +
+                          ", which it was not given");
+                break;
+            }
+            Batch* b = it->second.first;
+            (*b->out)[it->second.second] = std::move(features);
+            cpuSeconds_[b->rank] += each;
+            out_.erase(it);
+            ++jobs_;
+            if (++b->done == b->jobs->size()) {
+                b->finished.notify_all();
+            }
+        }
+    }
+    lock.unlock();
+    // Every chunk's results are in (or the pool broke down): what is still being sent is waited for.
+    for (Chunk& c : sending) {
+        MPI_Wait(&c.request, MPI_STATUS_IGNORE);
     }
 }
 
@@ -216,76 +470,35 @@ void MpiSimulationPool::refuseWhenBroken() const {
     }
 }
 
-std::vector<RunFeatures> MpiSimulationPool::runBatch(const std::vector<SimulationJob>& jobs,
-                                                     std::stop_token) {
-    std::vector<RunFeatures> out(jobs.size());
-    // Chunks of a rank's thread count, two in flight per rank so that none waits for the next.
-    const std::size_t chunk = static_cast<std::size_t>(std::max(1, threadsPerRank_));
-    std::size_t next = 0, done = 0;
-    std::vector<int> inFlight(static_cast<std::size_t>(workers_) + 1, 0);
-    double busy = 0.0; // time in MPI calls and (de)serialisation, not waiting
-    // Sent without blocking: a second chunk for a rank still busy with its first would otherwise wait
-    // until that rank next calls MPI (measured: up to a whole simulation). The texts live until the end.
-    std::deque<std::string> texts;
-    std::vector<MPI_Request> requests;
-    const auto send = [&](int w) {
-        const double t0 = now();
-        const std::size_t count = std::min(chunk, jobs.size() - next);
-        texts.push_back(MpiMessage::jobs(jobs, next, count));
-        next += count;
-        requests.emplace_back();
-        MPI_Isend(texts.back().data(), static_cast<int>(texts.back().size()), MPI_CHAR, w, kJobs,
-                  MPI_COMM_WORLD, &requests.back());
-        ++inFlight[static_cast<std::size_t>(w)];
-        busy += now() - t0;
-    };
-    for (int round = 0; round < 2; ++round) {
-        for (int w = 1; w <= workers_ && next < jobs.size(); ++w) {
-            send(w);
-        }
-    }
-    while (done < jobs.size()) {
-        const MPI_Status status = waitFor(MPI_ANY_SOURCE, MPI_ANY_TAG, interrupted_);
-        if (status.MPI_TAG == -1) {
-            std::string ranks;
-            for (int w = 1; w <= workers_; ++w) {
-                if (inFlight[static_cast<std::size_t>(w)] > 0) {
-                    ranks += (ranks.empty() ? "" : ", ") + std::to_string(w);
-                }
-            }
-            throw std::runtime_error("stopped while waiting for MPI rank(s) " + ranks +
-                                     " (when mpirun stops a job, a rank has died: its message names it)");
-        }
-        const double t0 = now();
-        if (status.MPI_TAG == kError) {
-            throw std::runtime_error("MPI rank " + std::to_string(status.MPI_SOURCE) + ": " +
-                                     receiveText(status));
-        }
-        if (status.MPI_TAG != kResults) {
-            throw std::logic_error("unexpected MPI message, tag " + std::to_string(status.MPI_TAG));
-        }
-        const std::string from = "MPI rank " + std::to_string(status.MPI_SOURCE);
-        MpiMessage::Results results = MpiMessage::resultsOf(receiveNumbers(status), from);
-        workerOverhead_ += results.overheadSeconds;
-        for (auto& [index, features] : results.runs) {
-            if (index >= jobs.size() || !out[index].empty()) {
-                throw std::runtime_error(from + " sent the results of job " + std::to_string(index) +
-                                         ", which it was not given");
-            }
-            out[index] = std::move(features);
-            ++done;
-        }
-        --inFlight[static_cast<std::size_t>(status.MPI_SOURCE)];
-        busy += now() - t0;
-        if (next < jobs.size()) {
-            send(status.MPI_SOURCE);
-        }
-    }
-    // Every chunk's results are in, so every send has been received: this returns at once.
-    MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-    overhead_ += busy;
-    jobs_ += static_cast<long long>(jobs.size());
-    return out;
+void MpiSimulationPool::setInterruption(std::function<bool()> f) {
+    const std::lock_guard lock(mutex_);
+    interrupted_ = std::move(f);
+}
+
+SlotUsage MpiSimulationPool::usage() const {
+    const std::lock_guard lock(mutex_);
+    return {workers_ * threadsPerRank_, now() - born_, simulating_};
+}
+
+double MpiSimulationPool::cpuSecondsOf(int rank) const {
+    const std::lock_guard lock(mutex_);
+    const auto it = cpuSeconds_.find(rank);
+    return it == cpuSeconds_.end() ? 0.0 : it->second;
+}
+
+double MpiSimulationPool::overheadSeconds() const {
+    const std::lock_guard lock(mutex_);
+    return overhead_;
+}
+
+double MpiSimulationPool::workerOverheadSeconds() const {
+    const std::lock_guard lock(mutex_);
+    return workerOverhead_;
+}
+
+long long MpiSimulationPool::jobsRun() const {
+    const std::lock_guard lock(mutex_);
+    return jobs_;
 }
 
 std::string MpiSimulationPool::describe() const {

@@ -4,8 +4,14 @@
 
 #include "core/evaluation/SimulationPool.h"
 
+#include <condition_variable>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 
 namespace dtf::core {
 
@@ -38,42 +44,74 @@ private:
 /// the ranks send each other is MpiMessage's: the constructor greets every worker and throws MpiMessageError
 /// (after telling them all to stop) when one runs another build.
 ///
+/// One thread of rank 0 (the dispatcher) makes every MPI call once the greeting is done, so any number of
+/// designs may call run() at once from their own threads: their jobs queue by rank (runRanked) and a chunk
+/// may mix batches. Callers only queue jobs and wait for their results.
+///
 /// A rank that dies ends the whole MPI job (mpirun names it); the run folder's checkpoint then resumes
-/// with or without MPI. After any error (a rank's, an interruption) the pool refuses further work: chunks
-/// of the failed batch may still be out, and their results must not be taken for a later batch's.
+/// with or without MPI. After any error (a rank's, an interruption) the pool refuses further work and every
+/// batch waiting fails with that error: chunks may still be out, and their results must not be taken for
+/// a later batch's.
 class MpiSimulationPool final : public SimulationPool {
 public:
     MpiSimulationPool(const MpiSession& session, int threadsPerRank);
     ~MpiSimulationPool() override; ///< tells the workers to stop
+    MpiSimulationPool(const MpiSimulationPool&) = delete;
+    MpiSimulationPool& operator=(const MpiSimulationPool&) = delete;
 
     int addMission(const Mission& mission) override;
     /// The batch runs to its end whatever `stop` says (its chunks are out on the ranks): under MPI a cancel
     /// takes effect at the next race step.
     std::vector<RunFeatures> run(const std::vector<SimulationJob>& jobs, std::stop_token stop = {}) override;
+    std::vector<RunFeatures> runRanked(const std::vector<SimulationJob>& jobs, int rank,
+                                       std::stop_token stop) override;
     std::string describe() const override;
+    int slotCount() const override { return workers_ * threadsPerRank_; }
+    /// From the worker ranks' own measure of their simulations.
+    SlotUsage usage() const override;
+    double cpuSecondsOf(int rank) const override;
 
-    /// Checked while waiting for results: when it returns true, run() gives up with a
-    /// std::runtime_error naming the ranks it was waiting for (mpirun signals rank 0 when a rank dies).
-    void setInterruption(std::function<bool()> f) { interrupted_ = std::move(f); }
+    /// Checked while waiting for results: when it returns true, the batches waiting fail with a
+    /// std::runtime_error naming the ranks results were due from (mpirun signals rank 0 when a rank dies).
+    void setInterruption(std::function<bool()> f);
 
     /// Rank 0's own time spent serialising, sending and receiving, in seconds, and the jobs run.
-    double overheadSeconds() const { return overhead_; }
+    double overheadSeconds() const;
     /// The worker ranks' time outside their simulations (receive, unpack, pack results), in seconds.
-    double workerOverheadSeconds() const { return workerOverhead_; }
-    long long jobsRun() const { return jobs_; }
+    double workerOverheadSeconds() const;
+    long long jobsRun() const;
 
 private:
-    std::vector<RunFeatures> runBatch(const std::vector<SimulationJob>& jobs, std::stop_token stop);
-    void refuseWhenBroken() const;
+    struct Batch;
+    struct Chunk;
+    void dispatch();
+    /// Takes up to `count` jobs off the waiting batches, lowest rank first. Under mutex_.
+    std::vector<std::pair<std::size_t, const SimulationJob*>> takeJobs(std::size_t count);
+    /// Fails every open batch with `why` and takes no more work. Under mutex_.
+    void breakDown(const std::string& why);
+    void refuseWhenBroken() const; ///< under mutex_
 
-    std::string broken_; ///< the first error, once there was one
     int workers_;
     int threadsPerRank_;
+    double born_;
+    mutable std::mutex mutex_;
+    std::condition_variable wake_; ///< the dispatcher, when work or the end comes
+    bool closing_ = false;
+    std::string broken_;                    ///< the first error, once there was one
+    std::vector<std::string> missionTexts_; ///< missions added, not yet sent
     int missions_ = 0;
+    std::vector<Batch*> waiting_; ///< batches with jobs not yet sent, by rank then age
+    std::vector<Batch*> open_;    ///< batches whose results are not all in
+    std::uint64_t batches_ = 0;
+    std::size_t numbered_ = 0;                                  ///< jobs sent so far
+    std::map<std::size_t, std::pair<Batch*, std::size_t>> out_; ///< sent jobs: batch and place in it
     double overhead_ = 0.0;
     double workerOverhead_ = 0.0;
+    double simulating_ = 0.0;
+    std::map<int, double> cpuSeconds_;
     long long jobs_ = 0;
     std::function<bool()> interrupted_;
+    std::thread dispatcher_;
 };
 
 } // namespace dtf::core

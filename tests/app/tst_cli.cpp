@@ -144,6 +144,7 @@ private slots:
     void designKilledInSecondIterationResumes();
     void warmStartIsWrittenAndKept();
     void experimentSmokeOnOneMission();
+    void experimentKilledWithTwoDesignsInFlightResumes();
     void figuresGroupByMissionNotName();
     // Declared whether or not MPI was found, so that a build without it reports them as skipped instead
     // of passing with fewer tests.
@@ -152,6 +153,7 @@ private slots:
     void mpiWorkerKilledStopsTheRunAndItResumes();
     void mpiPoolRefusesWorkAfterAnError();
     void mpiRankOfAnotherBuildIsRefused();
+    void mpiExperimentIsIdenticalToLocal();
 };
 
 void TestCli::simulatePrintsPoses() {
@@ -1280,6 +1282,72 @@ void TestCli::warmStartIsWrittenAndKept() {
                 .toBool());
 }
 
+namespace {
+/// A folder of missions holding a short DE, and the arguments of a small experiment on it with two designs
+/// open at once: DTF-MO and DTF-2SO, one design each.
+QStringList twoDesignExperiment(const QTemporaryDir& dir, const QString& out) {
+    QDir().mkpath(dir.filePath(QStringLiteral("missions")));
+    writeShortDE(dir.filePath(QStringLiteral("missions/DE.json")));
+    return {QStringLiteral("experiment"),
+            QStringLiteral("--protocol"),
+            QStringLiteral("smoke"),
+            QStringLiteral("--missions"),
+            QStringLiteral("DE"),
+            QStringLiteral("--methods"),
+            QStringLiteral("mo,2so"),
+            QStringLiteral("--designs"),
+            QStringLiteral("1"),
+            QStringLiteral("--budget"),
+            QStringLiteral("200"),
+            QStringLiteral("--threads"),
+            QStringLiteral("2"),
+            QStringLiteral("--max-designs"),
+            QStringLiteral("2"),
+            QStringLiteral("--missions-dir"),
+            dir.filePath(QStringLiteral("missions")),
+            QStringLiteral("--quiet"),
+            QStringLiteral("--out"),
+            out};
+}
+
+const char* const kTwoDesigns[] = {"/runs/DE/mo/design-1", "/runs/DE/2so/design-1"};
+} // namespace
+
+void TestCli::experimentKilledWithTwoDesignsInFlightResumes() {
+    QTemporaryDir dir;
+    const QString whole = dir.filePath(QStringLiteral("whole")), cut = dir.filePath(QStringLiteral("cut"));
+    const Run a = runDtf(twoDesignExperiment(dir, whole));
+    QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
+    QVERIFY2(a.out.contains(QStringLiteral("# slots busy ")) && a.out.contains(QStringLiteral("CPU / wall")),
+             qPrintable(a.out));
+    QProcess p;
+    p.setProgram(QStringLiteral(DTF_EXECUTABLE));
+    p.setArguments(twoDesignExperiment(dir, cut));
+    p.start();
+    QVERIFY(p.waitForStarted());
+    // Killed once both designs are racing.
+    const auto racing = [&cut](const char* design) {
+        return readAll(cut + QLatin1String(design) + QStringLiteral("/races/loop-1-iteration-1.jsonl"))
+                   .count(QLatin1Char('\n')) >= 2;
+    };
+    for (int i = 0; i < 6000 && !(racing(kTwoDesigns[0]) && racing(kTwoDesigns[1])); ++i) {
+        QTest::qWait(10);
+    }
+    p.kill(); // SIGKILL
+    p.waitForFinished();
+    for (const char* design : kTwoDesigns) {
+        QVERIFY2(racing(design), design);
+        QVERIFY2(!QFileInfo::exists(cut + QLatin1String(design) + QStringLiteral("/result.json")), design);
+    }
+    const Run b = runDtf(twoDesignExperiment(dir, cut));
+    QVERIFY2(b.exitCode == 0, qPrintable(describe(b)));
+    QCOMPARE(readAll(cut + QStringLiteral("/results.csv")), readAll(whole + QStringLiteral("/results.csv")));
+    for (const char* design : kTwoDesigns) {
+        QCOMPARE(readAll(cut + QLatin1String(design) + QStringLiteral("/result.json")),
+                 readAll(whole + QLatin1String(design) + QStringLiteral("/result.json")));
+    }
+}
+
 void TestCli::figuresGroupByMissionNotName() {
     // Two missions named AB (the bundled one and an edited copy) are two groups with labels of their own;
     // a run folder copied beside its original is the same design, counted once, with a warning naming both.
@@ -1629,6 +1697,27 @@ void TestCli::mpiRankOfAnotherBuildIsRefused() {
     QVERIFY2(err.contains(QStringLiteral("dtf: MPI rank 1 runs another build of dtf: it speaks ") + newer),
              qPrintable(err));
 }
+
+void TestCli::mpiExperimentIsIdenticalToLocal() {
+    // The two designs side by side over 2 worker ranks give the results of the local run.
+    QTemporaryDir dir;
+    const QString local = dir.filePath(QStringLiteral("local")),
+                  cluster = dir.filePath(QStringLiteral("mpi"));
+    const Run a = runDtf(twoDesignExperiment(dir, local));
+    QVERIFY2(a.exitCode == 0, qPrintable(describe(a)));
+    QStringList arguments = twoDesignExperiment(dir, cluster);
+    arguments[arguments.indexOf(QStringLiteral("--threads")) + 1] = QStringLiteral("1"); // per worker rank
+    std::unique_ptr<QProcess> p(startMpi(3, arguments));
+    QVERIFY(p->waitForFinished(180000));
+    QVERIFY2(p->exitCode() == 0, p->readAllStandardError().constData());
+    QVERIFY2(p->readAllStandardOutput().contains("# slots busy "), "no slot report");
+    QCOMPARE(readAll(cluster + QStringLiteral("/results.csv")),
+             readAll(local + QStringLiteral("/results.csv")));
+    for (const char* design : kTwoDesigns) {
+        QCOMPARE(readAll(cluster + QLatin1String(design) + QStringLiteral("/result.json")),
+                 readAll(local + QLatin1String(design) + QStringLiteral("/result.json")));
+    }
+}
 #else
 void TestCli::mpiDesignIsIdenticalToLocal_data() {
     QTest::addColumn<QString>("method");
@@ -1644,6 +1733,9 @@ void TestCli::mpiPoolRefusesWorkAfterAnError() {
     QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
 }
 void TestCli::mpiRankOfAnotherBuildIsRefused() {
+    QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
+}
+void TestCli::mpiExperimentIsIdenticalToLocal() {
     QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
 }
 #endif

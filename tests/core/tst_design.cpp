@@ -33,6 +33,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <stop_token>
 #include <unistd.h>
@@ -153,6 +154,8 @@ private slots:
     void leadInStartsWhereItsControllerLeavesTheSwarm();
     void sequentialSecondLoopSeesTheFirstLoopsSwarm();
     void protocolSkipsWhatIsDoneAndWritesResults();
+    void protocolSideBySideIsTheSameAsOneAtATime_data();
+    void protocolSideBySideIsTheSameAsOneAtATime();
     void medianTableNamesTheLowestAndItsSignificance();
     void costIsWhatTheDesignSimulated_data();
     void costIsWhatTheDesignSimulated();
@@ -683,6 +686,56 @@ void TestDesign::protocolSkipsWhatIsDoneAndWritesResults() {
     // Other settings in the same folder are refused.
     p.budget.experimentsPerRace = 80;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, core::ExperimentProtocol(p, missions, out));
+}
+
+void TestDesign::protocolSideBySideIsTheSameAsOneAtATime_data() {
+    QTest::addColumn<int>("threads");
+    QTest::newRow("1 thread") << 1;
+    QTest::newRow("2 threads") << 2;
+}
+
+void TestDesign::protocolSideBySideIsTheSameAsOneAtATime() {
+    // The designs of an experiment run side by side over one pool (several open at once) give the files
+    // that one design at a time gives, byte for byte: each design's seeds and results are its own.
+    QFETCH(int, threads);
+    QTemporaryDir tmp;
+    const std::string missions = tmp.path().toStdString() + "/missions";
+    fs::create_directories(missions);
+    core::MissionFile::save(shortDE(), missions + "/DE.json");
+    core::ProtocolPreset p;
+    p.name = "test";
+    p.missions = {"DE"};
+    p.designs = 2;
+    p.methods = {DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::TwoSoSeq};
+    p.budget = {2, 60, 1, 2, 2};
+    const std::string one = tmp.path().toStdString() + "/one", many = tmp.path().toStdString() + "/many";
+    core::ExperimentProtocol sequential(p, missions, one);
+    sequential.setThreads(threads);
+    sequential.setMaxDesigns(1);
+    QVERIFY(sequential.run());
+    core::ExperimentProtocol together(p, missions, many);
+    together.setThreads(threads);
+    std::mutex lock;
+    std::set<std::string> started;
+    together.onDesignStart([&](const core::ExperimentEntry& e, int, int) {
+        const std::lock_guard guard(lock);
+        started.insert(e.folder);
+    });
+    QVERIFY(together.run());
+    QCOMPARE(started.size(), std::size_t{6});
+    QCOMPARE(text(many + "/results.csv"), text(one + "/results.csv"));
+    for (const core::ExperimentEntry& e : sequential.entries()) {
+        const std::string twin = many + e.folder.substr(one.size());
+        for (const char* file : {"/result.json", "/iterations.jsonl", "/controller.json", "/cost.json"}) {
+            QVERIFY2(text(twin + file) == text(e.folder + file), (twin + file).c_str());
+        }
+    }
+    // The pool was measured: its slots busy for part of the run, never more than all of it.
+    const core::SlotUsage u = together.usage();
+    QCOMPARE(u.slotCount, threads);
+    QVERIFY(u.busyShare() > 0.0 && u.busyShare() <= 1.0);
+    const DesignTiming t = *RunFolder(many + "/runs/DE/mo/design-1").timing();
+    QVERIFY(t.slotSeconds > 0.0 && t.busySlotSeconds > 0.0 && t.busyShare() <= 1.0);
 }
 
 void TestDesign::medianTableNamesTheLowestAndItsSignificance() {

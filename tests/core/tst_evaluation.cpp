@@ -8,6 +8,7 @@
 #include "core/control/FsmString.h"
 #include "core/evaluation/Evaluation.h"
 #include "core/evaluation/MissionRun.h"
+#include "core/evaluation/SimulationPool.h"
 #include "core/features/FeatureMap.h"
 #include "core/mission/MissionFile.h"
 #include "sim/control/StateMachineController.h"
@@ -16,11 +17,14 @@
 
 #include <QTest>
 
+#include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <set>
+#include <thread>
 
 using namespace dtf;
 
@@ -107,6 +111,9 @@ private slots:
     void missionRunRefusesWhatCannotFollowTheLeadIn();
     void missionRunSimulatesOneLeadInPerSeed();
     void leadInEvaluationIsThePoolsOnAnyThreads();
+    void poolSharedByCallersGivesEachItsOwnResults();
+    void poolServesTheLowestRankFirst();
+    void poolFailureStaysWithItsBatch();
 };
 
 void TestEvaluation::runSeedsAreDistinct() {
@@ -383,6 +390,85 @@ void TestEvaluation::leadInEvaluationIsThePoolsOnAnyThreads() {
     for (std::size_t k = 0; k < one.seeds.size(); ++k) {
         QVERIFY(run.features(designed(), one.seeds[k]) == one.runs[k]);
     }
+}
+
+namespace {
+std::vector<core::SimulationJob> jobsOf(int mission, std::uint64_t firstSeed, int count) {
+    std::vector<core::SimulationJob> jobs;
+    for (int k = 0; k < count; ++k) {
+        jobs.push_back({mission, designed(), firstSeed + static_cast<std::uint64_t>(k)});
+    }
+    return jobs;
+}
+} // namespace
+
+void TestEvaluation::poolSharedByCallersGivesEachItsOwnResults() {
+    // Two callers at once on one pool, at two ranks: each gets what its batch gives alone, in job order.
+    const core::Mission m = shortDE();
+    core::LocalSimulationPool alone(1);
+    const int a = alone.addMission(m);
+    const std::vector<core::RunFeatures> first = alone.run(jobsOf(a, 1, 6));
+    const std::vector<core::RunFeatures> second = alone.run(jobsOf(a, 11, 6));
+    core::LocalSimulationPool shared(2);
+    const int s = shared.addMission(m);
+    std::vector<core::RunFeatures> x, y;
+    std::thread t([&] { x = shared.runRanked(jobsOf(s, 1, 6), 1, {}); });
+    y = shared.runRanked(jobsOf(s, 11, 6), 0, {});
+    t.join();
+    QVERIFY(x == first);
+    QVERIFY(y == second);
+    QVERIFY(first != second);
+    const core::SlotUsage u = shared.usage();
+    QCOMPARE(u.slotCount, 2);
+    QVERIFY(u.busySeconds > 0.0 && u.busySeconds <= u.slotSeconds());
+    QVERIFY(shared.cpuSecondsOf(0) > 0.0 && shared.cpuSecondsOf(1) > 0.0);
+    QCOMPARE(shared.cpuSecondsOf(7), 0.0);
+}
+
+void TestEvaluation::poolServesTheLowestRankFirst() {
+    // One slot, a long batch of rank 5 under way, then a short one of rank 0: the short one is served as
+    // soon as the slot is free, and ends long before the long one.
+    core::LocalSimulationPool pool(1);
+    const int id = pool.addMission(shortDE());
+    std::atomic<bool> begun{false};
+    std::atomic<int> order{0};
+    int longEnded = 0, shortEnded = 0;
+    std::thread t([&] {
+        begun = true;
+        pool.runRanked(jobsOf(id, 1, 200), 5, {});
+        longEnded = ++order;
+    });
+    while (!begun) {
+        std::this_thread::yield();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    pool.runRanked(jobsOf(id, 100, 2), 0, {});
+    shortEnded = ++order;
+    t.join();
+    QCOMPARE(shortEnded, 1);
+    QCOMPARE(longEnded, 2);
+}
+
+void TestEvaluation::poolFailureStaysWithItsBatch() {
+    // A job that cannot run (a switched controller after a lead-in) fails its own batch, with its error;
+    // another caller's batch on the same pool runs to its end.
+    core::LocalSimulationPool pool(2);
+    const int bad = pool.addMission(withLeadIn());
+    const int good = pool.addMission(shortDE());
+    core::ControllerDescription switched = designed();
+    switched.second = switched.first;
+    std::vector<core::SimulationJob> failing = jobsOf(bad, 1, 4);
+    failing[2].controller = switched;
+    std::vector<core::RunFeatures> fine;
+    std::thread t([&] { fine = pool.runRanked(jobsOf(good, 1, 6), 1, {}); });
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, pool.runRanked(failing, 0, {}));
+    t.join();
+    QCOMPARE(fine.size(), std::size_t{6});
+    for (const core::RunFeatures& f : fine) {
+        QCOMPARE(f.size(), std::size_t{2});
+    }
+    // And the pool goes on working.
+    QCOMPARE(pool.run(jobsOf(good, 1, 2)).size(), std::size_t{2});
 }
 
 QTEST_GUILESS_MAIN(TestEvaluation)

@@ -122,8 +122,9 @@ void TestMpiMessage::jobsReadBack() {
 void TestMpiMessage::resultsReadBack() {
     const std::vector<core::RunFeatures> features = {{{0.1, 0.2}, {1.0 / 3.0}}, {{}}};
     const core::MpiMessage::Results r =
-        core::MpiMessage::resultsOf(core::MpiMessage::results({7, 2}, features, 0.25), "MPI rank 1");
+        core::MpiMessage::resultsOf(core::MpiMessage::results({7, 2}, features, 0.25, 1.5), "MPI rank 1");
     QCOMPARE(r.overheadSeconds, 0.25);
+    QCOMPARE(r.simulatingSeconds, 1.5);
     QCOMPARE(r.runs.size(), std::size_t{2});
     QCOMPARE(r.runs[0].first, std::size_t{7});
     QVERIFY(r.runs[0].second == features[0]); // doubles as they are
@@ -169,7 +170,7 @@ void TestMpiMessage::otherKindIsRefused() {
 }
 
 void TestMpiMessage::malformedResultsAreRefused() {
-    std::vector<double> v = core::MpiMessage::results({0}, {{{1.0, 2.0}}}, 0.0);
+    std::vector<double> v = core::MpiMessage::results({0}, {{{1.0, 2.0}}}, 0.0, 0.0);
     v[2] = 50.0; // a length past the end
     QVERIFY_THROWS_EXCEPTION(core::MpiMessageError, core::MpiMessage::resultsOf(v, "MPI rank 1"));
     QVERIFY_THROWS_EXCEPTION(core::MpiMessageError, core::MpiMessage::resultsOf({}, "MPI rank 1"));
