@@ -52,6 +52,8 @@ target_compile_definitions(tst_cli PRIVATE DTF_EXECUTABLE="$<TARGET_FILE:dtf>"
 add_dependencies(tst_cli dtf)
 # Runs the real program many times (designs and tunings, under the sanitizers too): more than 2 minutes.
 set_tests_properties(tst_cli PROPERTIES TIMEOUT 400)
+# Many small designs, some side by side: minutes under the sanitizers on 2 shared cores.
+set_tests_properties(tst_design PROPERTIES TIMEOUT 400)
 if(TARGET dtf_mpi AND MPIEXEC_EXECUTABLE)
   # The MPI back end is built: run designs under mpirun as well.
   target_compile_definitions(tst_cli PRIVATE DTF_MPIRUN="${MPIEXEC_EXECUTABLE}")

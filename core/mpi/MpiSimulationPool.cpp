@@ -215,7 +215,7 @@ struct MpiSimulationPool::Batch {
     std::condition_variable finished;
 };
 
-/// A chunk sent without blocking: its text lives until the send completes.
+/// A message sent without blocking (a chunk of jobs, a mission): its text lives until the send completes.
 struct MpiSimulationPool::Chunk {
     std::string text;
     MPI_Request request{};
@@ -370,9 +370,14 @@ void MpiSimulationPool::dispatch() {
         }
         lock.unlock();
         const double t0 = now();
+        // Without blocking, as the chunks: a worker may be sending results at the same time, and would
+        // wait for this thread to receive them.
         for (const std::string& m : missions) {
             for (int w = 1; w <= workers_; ++w) {
-                sendText(m, w, kMission);
+                Chunk& c = sending.emplace_back();
+                c.text = m;
+                MPI_Isend(c.text.data(), static_cast<int>(c.text.size()), MPI_CHAR, w, kMission,
+                          MPI_COMM_WORLD, &c.request);
             }
         }
         for (auto& [w, jobs] : chunks) {

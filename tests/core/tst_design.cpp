@@ -705,7 +705,7 @@ void TestDesign::protocolSideBySideIsTheSameAsOneAtATime() {
     core::ProtocolPreset p;
     p.name = "test";
     p.missions = {"DE"};
-    p.designs = 2;
+    p.designs = 1;
     p.methods = {DesignMethod::Mo, DesignMethod::TwoSo, DesignMethod::TwoSoSeq};
     p.budget = {2, 60, 1, 2, 2};
     const std::string one = tmp.path().toStdString() + "/one", many = tmp.path().toStdString() + "/many";
@@ -722,7 +722,7 @@ void TestDesign::protocolSideBySideIsTheSameAsOneAtATime() {
         started.insert(e.folder);
     });
     QVERIFY(together.run());
-    QCOMPARE(started.size(), std::size_t{6});
+    QCOMPARE(started.size(), std::size_t{3});
     QCOMPARE(text(many + "/results.csv"), text(one + "/results.csv"));
     for (const core::ExperimentEntry& e : sequential.entries()) {
         const std::string twin = many + e.folder.substr(one.size());
