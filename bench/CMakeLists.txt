@@ -40,3 +40,7 @@ dtf_configure_target(dtf_bench_gui)
 add_executable(dtf_bench_paired design/paired_designs.cpp)
 target_link_libraries(dtf_bench_paired PRIVATE dtf_core)
 dtf_configure_target(dtf_bench_paired)
+
+add_executable(dtf_bench_scaling scaling/scaling_benchmark.cpp scaling/DesignTrace.cpp scaling/SlotModel.cpp)
+target_link_libraries(dtf_bench_scaling PRIVATE dtf_core CLI11::CLI11)
+dtf_configure_target(dtf_bench_scaling)
