@@ -45,3 +45,9 @@ target_link_libraries(dtf-figures PRIVATE dtf_ui CLI11::CLI11)
 target_compile_definitions(dtf-figures PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf-figures)
 add_dependencies(dtf dtf-figures)
+
+# The maintainer's tool that made missions/examples/WG.json with the editor alone (not installed).
+add_executable(dtf-make-example-mission tools/make_example_mission.cpp)
+target_link_libraries(dtf-make-example-mission PRIVATE dtf_ui)
+target_compile_definitions(dtf-make-example-mission PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
+dtf_configure_target(dtf-make-example-mission)

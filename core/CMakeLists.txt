@@ -41,7 +41,10 @@ add_library(dtf_core STATIC
   mission/Mission.cpp
   mission/MissionFile.cpp
   mission/MissionIdentity.cpp
+  mission/MissionRules.cpp
+  mission/PatchEdits.cpp
   mission/RobotPlacement.cpp
+  mission/WallPainting.cpp
   mpi/MpiMessage.cpp
   tuning/ConfigurationTable.cpp
   tuning/EliteTesting.cpp

@@ -56,6 +56,8 @@ public:
     std::vector<Pose> draw(const Arena& arena, int count, double robotRadius,
                            base::RandomGenerator& rng) const;
 
+    bool operator==(const StartDistribution&) const = default;
+
 private:
     bool fixed_ = false;
     bool continued_ = false;

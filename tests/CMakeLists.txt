@@ -36,12 +36,15 @@ dtf_add_test(tst_missionfile core/tst_missionfile.cpp dtf_core)
 dtf_add_test(tst_evaluation core/tst_evaluation.cpp dtf_core)
 dtf_add_test(tst_design core/tst_design.cpp dtf_core)
 dtf_add_test(tst_placement core/tst_placement.cpp dtf_core)
+dtf_add_test(tst_arenarules core/tst_arenarules.cpp dtf_core)
 dtf_add_test(tst_rewardlearning core/tst_rewardlearning.cpp dtf_core)
 set_tests_properties(tst_rewardlearning PROPERTIES LABELS slow)
 dtf_add_test(tst_mpimessage core/tst_mpimessage.cpp dtf_core)
-foreach(t tst_features tst_missionfile tst_evaluation tst_design tst_rewardlearning tst_mpimessage)
+foreach(t tst_features tst_missionfile tst_evaluation tst_design tst_rewardlearning tst_mpimessage tst_arenarules)
   target_compile_definitions(${t} PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 endforeach()
+# It reads the committed designs' missions, which must write back as they are.
+target_compile_definitions(tst_missionfile PRIVATE DTF_BENCH_RESULTS_DIR="${PROJECT_SOURCE_DIR}/bench/results")
 
 # The command-line test runs the real `dtf` executable; it reads recordings back with dtf_sim, and run
 # folders and what the commands should match with dtf_core.
@@ -72,6 +75,13 @@ endif()
 dtf_add_test(tst_colourpalette ui/tst_colourpalette.cpp dtf_ui)
 dtf_add_test(tst_demonstrationeditor ui/tst_demonstrationeditor.cpp dtf_ui)
 target_compile_definitions(tst_demonstrationeditor PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+dtf_add_test(tst_arenaeditor ui/tst_arenaeditor.cpp dtf_ui)
+target_compile_definitions(tst_arenaeditor PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
+                                                   DTF_EXECUTABLE="$<TARGET_FILE:dtf>"
+                                                   DTF_MAKE_EXAMPLE_MISSION="$<TARGET_FILE:dtf-make-example-mission>")
+add_dependencies(tst_arenaeditor dtf dtf-make-example-mission)
+# Three small designs of the example mission run from the run panel.
+set_tests_properties(tst_arenaeditor PROPERTIES TIMEOUT 600)
 dtf_add_test(tst_figures ui/tst_figures.cpp dtf_ui Qt6::Svg)
 dtf_add_test(tst_runpanel ui/tst_runpanel.cpp dtf_ui)
 target_compile_definitions(tst_runpanel PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")

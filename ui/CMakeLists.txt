@@ -5,7 +5,9 @@ add_library(dtf_ui STATIC
   MainWindow.cpp
   arena/ArenaItem.cpp
   arena/EpuckPainter.cpp
+  arena/PatchPath.cpp
   arena/RobotItem.cpp
+  arena/StartItem.cpp
   controller/ControllerView.cpp
   controller/StateDiagram.cpp
   controller/StateDiagramLayout.cpp
@@ -13,15 +15,23 @@ add_library(dtf_ui STATIC
   document/MissionDocument.cpp
   document/RecoveryFile.cpp
   editor/AddRemoveDemonstration.cpp
+  editor/ArenaPanel.cpp
   editor/ArenaScene.cpp
   editor/ArenaView.cpp
   editor/DemonstrationEditor.cpp
+  editor/EditFloor.cpp
+  editor/EditStart.cpp
+  editor/EditSubMissions.cpp
+  editor/EditWalls.cpp
   editor/FeaturePanel.cpp
   editor/MissionBrowser.cpp
   editor/MoveRobots.cpp
   editor/NewMissionDialog.cpp
+  editor/RenameMission.cpp
   editor/ReorderDemonstration.cpp
+  editor/ShapeHandles.cpp
   editor/ShortcutsDialog.cpp
+  editor/WallTimeline.cpp
   plots/BudgetCurve.cpp
   plots/ConvergencePlot.cpp
   plots/DistanceScatter.cpp

@@ -148,10 +148,14 @@ void MainWindow::setPrompts(Ask ask, Tell tell) {
 
 void MainWindow::createActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&New mission from a pair…"), QKeySequence::New, this, [this] {
+    QAction* blank = file->addAction(tr("New &mission"), this, [this] { newMission(); });
+    blank->setObjectName(QStringLiteral("newMissionAction"));
+    blank->setStatusTip(tr("A mission of your own: the paper's hexagon, an empty floor, two sub-missions"));
+    file->addAction(tr("&New mission from two sub-missions…"), QKeySequence::New, this, [this] {
         NewMissionDialog dialog(browser_->paths(QStringLiteral("sub-missions")), this);
         if (dialog.exec() == QDialog::Accepted) {
-            newFromPair(dialog.firstPath(), dialog.secondPath());
+            newFromPair(dialog.firstPath(), dialog.secondPath(), dialog.firstSubMission(),
+                        dialog.secondSubMission());
         }
     });
     QAction* openAction = file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
@@ -237,13 +241,16 @@ void MainWindow::createActions() {
     wallsAfter_->setCheckable(true);
     wallsAfter_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
     connect(wallsAfter_, &QAction::toggled, this, [this](bool on) {
+        if (editor_->arenaMode()) {
+            return; // there the timeline sets the time
+        }
         // From the end of the first sub-mission on (60 s in the paper's missions).
         const bool two = document_ && document_->subMissionCount() > 1;
         editor_->scene()->setTime(on ? (two ? document_->mission().subMissions[0].end : 60.0) : 0.0);
     });
     // Showing the second sub-mission's demonstrations shows its walls too.
     connect(editor_, &DemonstrationEditor::currentChanged, this, [this](int sub, int) {
-        if (document_ && sub < document_->subMissionCount()) {
+        if (document_ && sub < document_->subMissionCount() && !editor_->arenaMode()) {
             const double from =
                 sub == 0 ? 0.0 : document_->mission().subMissions[static_cast<std::size_t>(sub - 1)].end;
             // The walls as they are while this sub-mission runs (its start; 0 s for the first).
@@ -380,13 +387,24 @@ bool MainWindow::saveAs(const QString& path) {
     return true;
 }
 
-bool MainWindow::newFromPair(const QString& firstPath, const QString& secondPath) {
+bool MainWindow::newFromPair(const QString& firstPath, const QString& secondPath, int firstSub, int secondSub) {
     if (!maybeSave()) {
         return false;
     }
     try {
-        const core::Mission first = core::MissionFile::load(firstPath.toStdString());
-        const core::Mission second = core::MissionFile::load(secondPath.toStdString());
+        // One sub-mission of each file: a file of several gives the one asked for, as a mission of its own
+        // named by its label.
+        const auto single = [](const QString& path, int k) {
+            core::Mission m = core::MissionFile::load(path.toStdString());
+            if (m.subMissions.size() > 1) {
+                const std::string label = m.subMissions.at(static_cast<std::size_t>(k)).label;
+                m = m.alone(static_cast<std::size_t>(k));
+                m.name = label;
+            }
+            return m;
+        };
+        const core::Mission first = single(firstPath, firstSub);
+        const core::Mission second = single(secondPath, secondSub);
         auto doc = std::make_unique<MissionDocument>(core::Mission::composite(first, second));
         setDocument(std::move(doc));
         document_->markRestored(); // never saved: unsaved from the start
@@ -394,6 +412,19 @@ bool MainWindow::newFromPair(const QString& firstPath, const QString& secondPath
         tell_(tr("Cannot make the mission"), QString::fromUtf8(e.what()));
         return false;
     }
+    return true;
+}
+
+bool MainWindow::newMission() {
+    if (!maybeSave()) {
+        return false;
+    }
+    setDocument(std::make_unique<MissionDocument>(core::Mission::blank()));
+    document_->markRestored(); // never saved: unsaved from the start
+    editor_->setArenaMode(true);
+    statusBar()->showMessage(tr("A new mission: add floor patches, set the walls, the start and the sub-missions "
+                                "in Arena, then draw the demonstrations"),
+                             8000);
     return true;
 }
 

@@ -6,7 +6,8 @@
 // design mid-run, its replay at 60 s, its state diagram, the figures of the smoke experiment EXPERIMENT), and
 // saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
 // scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in the twelve-mission
-// experiment.
+// experiment. With --own-mission: the arena editor on missions/examples/WG.json, and the replay of a smoke
+// design made on it in the run panel.
 #include "core/control/ControllerFile.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/DesignMethod.h"
@@ -15,10 +16,12 @@
 #include "ui/MainWindow.h"
 #include "ui/controller/ControllerView.h"
 #include "ui/document/MissionDocument.h"
+#include "ui/editor/ArenaPanel.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
 #include "ui/editor/MoveRobots.h"
+#include "ui/editor/WallTimeline.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/replay/ReplayView.h"
@@ -128,6 +131,69 @@ bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experi
     }
     return ok;
 }
+/// A mission of one's own: the example made with the editor alone, in the arena mode (the stripe selected
+/// with its handles, the cue's blocks selected, the arena at 40 s); then a smoke design of DTF-2SO-seq on it
+/// from the run panel, replayed at 0 s (the start disc), 40 s (the cue) and 120 s.
+bool ownMission(dtf::ui::MainWindow& window, const QDir& out) {
+    bool ok = window.openFile(QStringLiteral(DTF_BUNDLED_MISSIONS "/examples/WG.json"));
+    window.showTab(0);
+    dtf::ui::DemonstrationEditor* editor = window.editor();
+    editor->setArenaMode(true);
+    editor->scene()->selectPatch(2);
+    editor->scene()->selectBlocks({8, 9, 10, 11, 12, 13, 14, 15});
+    editor->timeline()->setTime(40.0);
+    editor->view()->fitToWindow();
+    window.statusBar()->showMessage(QStringLiteral("patch 3 (black stripe): drag to move, the corners to resize, "
+                                                   "the knob to turn"));
+    ok = shoot(window, out.filePath(QStringLiteral("arena-editor.png"))) && ok;
+
+    QTemporaryDir runs;
+    dtf::ui::RunPanel* panel = window.runPanel();
+    panel->setRunsRoot(runs.path());
+    dtf::core::DesignSettings s = panel->settings();
+    s.method = dtf::core::DesignMethod::TwoSoSeq;
+    s.budget = {2, 300, 2, 2, 2};
+    s.seed = 1;
+    panel->setSettings(s);
+    window.showTab(1);
+    QSignalSpy finished(panel, &dtf::ui::RunPanel::runFinished);
+    const QString folder = panel->start();
+    ok = !folder.isEmpty() && QTest::qWaitFor([&] { return finished.count() > 0; }, 600000) && ok;
+    if (!ok || !window.openRunResult(folder, 1)) {
+        std::fprintf(stderr, "no finished design on the example mission\n");
+        return false;
+    }
+    window.showTab(2);
+    dtf::ui::ReplayView* replay = window.replayView();
+    replay->setTrails(true);
+    std::vector<QPixmap> panels;
+    const std::vector<int> steps = {0, 400, 1200};
+    for (int step : steps) {
+        replay->setFrame(replay->frameAtStep(step));
+        QTest::qWait(600);
+        const QPoint at = replay->mapToGlobal(QPoint(0, 0));
+        panels.push_back(replay->screen()->grabWindow(0, at.x(), at.y(), replay->width(), replay->height()));
+    }
+    constexpr int kWidth = 560, kText = 22;
+    const int h = panels[0].scaledToWidth(kWidth, Qt::SmoothTransformation).height();
+    QPixmap sheet(kWidth * static_cast<int>(panels.size()), h + kText);
+    sheet.fill(Qt::white);
+    QPainter p(&sheet);
+    const QStringList labels = {QStringLiteral("0 s: the start disc, faintly"),
+                                QStringLiteral("40 s: the left walls turn blue (the cue)"),
+                                QStringLiteral("120 s: the end, sub-mission G's demonstrations")};
+    for (std::size_t k = 0; k < panels.size(); ++k) {
+        const int x = static_cast<int>(k) * kWidth;
+        p.drawText(QRect(x + 6, 0, kWidth - 12, kText), Qt::AlignVCenter,
+                   QStringLiteral("DTF-2SO-seq on WG, smoke budget, replay seed 1 · ") + labels[static_cast<int>(k)]);
+        p.drawPixmap(x, kText, panels[k].scaledToWidth(kWidth, Qt::SmoothTransformation));
+    }
+    p.end();
+    const QString path = out.filePath(QStringLiteral("replay-own-mission.png"));
+    const bool saved = sheet.save(path, "PNG");
+    std::fprintf(stderr, saved ? "wrote %s\n" : "cannot write %s\n", qPrintable(path));
+    return saved && ok;
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -140,7 +206,7 @@ int main(int argc, char** argv) {
     const bool committedOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--committed");
     if (argc != 2 && argc != 3 && !replaysOnly && !committedOnly) {
         std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs | "
-                             "--replays EXPERIMENT | --committed RUNS]\n");
+                             "--own-mission | --replays EXPERIMENT | --committed RUNS]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
@@ -160,6 +226,9 @@ int main(int argc, char** argv) {
     }
     if (replaysOnly) {
         return replays(window, out, QString::fromLocal8Bit(argv[3])) ? 0 : 1;
+    }
+    if (argc == 3 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--own-mission")) {
+        return ownMission(window, out) ? 0 : 1;
     }
     if (committedOnly) {
         // The committed designs listed as they are (mission, state, score, seeds), and the question a

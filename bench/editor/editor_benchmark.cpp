@@ -11,6 +11,7 @@
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
 #include "ui/document/MissionDocument.h"
+#include "ui/editor/ArenaPanel.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
@@ -130,10 +131,30 @@ int main(int argc, char** argv) {
     const auto& one = window.document()->robots(0, 0);
     const Timing single = dragAround(editor->view(), one[0], 0.6, moves);
     report("drag of one robot", single);
-    std::printf("undo steps added: %d (one per drag)\n",
+    // A vertex of a pentagon on the floor, in the arena mode, around a circle that runs into the walls and
+    // across the pentagon's own edges.
+    editor->setArenaMode(true);
+    dtf::core::Region pentagon;
+    for (int k = 0; k < 5; ++k) {
+        const double a = 2.0 * M_PI * k / 5.0;
+        pentagon.polygon.push_back({-0.3 + 0.25 * std::cos(a), 0.2 + 0.25 * std::sin(a)});
+    }
+    if (!editor->arenaPanel()->addPatch(pentagon, dtf::ui::ArenaPanel::PatchKind::Polygon)) {
+        std::fprintf(stderr, "dtf_bench_editor: the pentagon was refused\n");
+        return 1;
+    }
+    const int patch = static_cast<int>(window.document()->mission().floor.size()) - 1;
+    editor->scene()->selectPatch(patch);
+    const dtf::sim::Vec2 vertex = window.document()->mission().floor[static_cast<std::size_t>(patch)].vertices()[0];
+    const Timing reshape = dragAround(editor->view(), vertex, 0.7, moves);
+    report("drag of a patch vertex", reshape);
+    std::printf("undo steps added: %d (one per drag, and one for the pentagon)\n",
                 window.document()->undoStack()->count() - stepsBefore);
-    const double worst = std::max(quantile(group.wall, 0.5), quantile(single.wall, 0.5));
+    const double worst = std::max({quantile(group.wall, 0.5), quantile(single.wall, 0.5), quantile(reshape.wall, 0.5)});
     std::printf("target: median under 8 ms per mouse-move event: %s (%.2f ms)\n",
                 worst < 8.0 ? "met" : "NOT met", worst);
+    const double vertexMedian = quantile(reshape.wall, 0.5), robotMedian = quantile(single.wall, 0.5);
+    std::printf("target: a patch vertex's median no slower than one robot's: %s (%.2f ms against %.2f ms)\n",
+                vertexMedian <= robotMedian ? "met" : "NOT met", vertexMedian, robotMedian);
     return 0;
 }

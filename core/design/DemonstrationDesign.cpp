@@ -43,11 +43,10 @@ DemonstrationDesign DemonstrationDesign::create(const std::string& folder, const
     DesignSettings s = settings;
     if (s.method == DesignMethod::Manual && s.baselineFolder.empty()) {
         // Found now, so that a mission without machines is refused before anything is written.
-        try {
-            s.baselineFolder = baselineFolderFor(mission, s.missionPath);
-        } catch (const ControllerFileError& e) {
-            throw DesignSettingsError(std::string("--method manual: ") + e.what());
+        if (const std::string problem = manualBaselineProblem(mission, s.missionPath); !problem.empty()) {
+            throw DesignSettingsError(problem);
         }
+        s.baselineFolder = baselineFolderFor(mission, s.missionPath);
     }
     return DemonstrationDesign(RunFolder::create(folder, s, mission), s, mission);
 }

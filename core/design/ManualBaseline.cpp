@@ -16,13 +16,18 @@ std::string baselineFolderFor(const Mission& mission, const std::string& mission
         places.push_back((std::filesystem::path(missionPath).parent_path() / "baseline").string());
     }
     places.push_back(bundledBaselineFolder());
-    std::string missing;
+    std::string missing, labels;
+    int without = 0;
     for (const std::string& folder : places) {
         missing.clear();
+        labels.clear();
+        without = 0;
         for (const SubMission& s : mission.subMissions) {
             const std::filesystem::path file = std::filesystem::path(folder) / (s.label + ".json");
             if (!std::filesystem::exists(file)) {
                 missing += (missing.empty() ? "" : ", ") + file.string();
+                labels += (labels.empty() ? "" : ", ") + s.label;
+                ++without;
             }
         }
         if (missing.empty()) {
@@ -33,9 +38,18 @@ std::string baselineFolderFor(const Mission& mission, const std::string& mission
     for (const std::string& p : places) {
         looked += (looked.empty() ? "" : " nor in ") + p + "/";
     }
-    throw ControllerFileError("mission " + mission.name +
-                              ": no manual baseline for its sub-missions, neither in " + looked +
+    throw ControllerFileError("mission " + mission.name + ": no manual baseline for sub-mission" +
+                              (without == 1 ? " " : "s ") + labels + ", neither in " + looked +
                               " (missing there: " + missing + "); give one with --baseline-folder");
+}
+
+std::string manualBaselineProblem(const Mission& mission, const std::string& missionPath) {
+    try {
+        baselineFolderFor(mission, missionPath);
+        return {};
+    } catch (const ControllerFileError& e) {
+        return std::string("--method manual: ") + e.what();
+    }
 }
 
 ControllerDescription manualBaseline(const Mission& mission, const std::string& folder) {

@@ -15,6 +15,10 @@ namespace dtf::core {
 /// edited mission) still has the paper's machines for A to E. Throws ControllerFileError naming the
 /// places looked in when neither holds them all. missionPath may be empty (a mission not saved yet).
 std::string baselineFolderFor(const Mission& mission, const std::string& missionPath);
+/// Why the manual baseline cannot play `mission` (saved at `missionPath`, which may be empty), in the words
+/// that `dtf design --method manual` refuses it with and the desktop program disables the method with; empty
+/// when baselineFolderFor finds its machines.
+std::string manualBaselineProblem(const Mission& mission, const std::string& missionPath);
 /// The bundled baseline folder.
 std::string bundledBaselineFolder();
 

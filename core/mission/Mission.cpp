@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/mission/Mission.h"
 
+#include "core/mission/RobotPlacement.h"
 #include "sim/Simulation.h"
 
 #include <algorithm>
@@ -69,6 +70,22 @@ Mission Mission::paperTemplate() {
     const sim::Arena paper = sim::Arena::paperHexagon();
     m.floor = paper.patches();
     m.walls = paper.schedule().events();
+    return m;
+}
+
+Mission Mission::blank() {
+    Mission m;
+    m.name = "new mission";
+    m.duration = 120.0;
+    m.walls = paperWalls(m.duration);
+    for (int k = 1; k <= 2; ++k) {
+        SubMission s;
+        s.label = std::to_string(k);
+        s.end = 60.0 * k;
+        s.demonstrations.push_back({centredGrid(kRobots), "drawn in DTF Studio"});
+        m.subMissions.push_back(std::move(s));
+    }
+    m.source = "made in DTF Studio";
     return m;
 }
 

@@ -73,11 +73,16 @@ struct Mission {
 
     /// The paper's arena and schedule, with no sub-missions yet (a template for the shipped missions).
     static Mission paperTemplate();
+    /// A mission to make one's own from: the paper's hexagon with an empty floor and the paper's walls, a
+    /// uniform start, two 60-s sub-missions labelled "1" and "2", each with one demonstration (the 20
+    /// robots in a grid at the centre, core/mission/RobotPlacement.h, centredGrid).
+    static Mission blank();
     /// The paper's wall schedule up to `end` seconds: the four blocks at the right vertex green, the others
     /// red, and blue from 60 s on when the mission lasts beyond it.
     static std::vector<sim::WallSchedule::Event> paperWalls(double end);
     /// A composite mission of two one-sub-mission missions, run one after the other ("A" then "B" gives
-    /// "AB"): the paper's floor and walls, each sub-mission with its demonstrations and its own length.
+    /// "AB"): the first one's floor and start, the paper's walls, each sub-mission with its demonstrations
+    /// and its own length.
     /// Throws std::invalid_argument when either does not hold exactly one sub-mission.
     static Mission composite(const Mission& first, const Mission& second);
 };

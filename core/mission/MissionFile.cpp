@@ -7,11 +7,11 @@
 #include "base/ReadFile.h"
 #include "core/Version.h"
 #include "core/control/FsmString.h"
+#include "core/mission/MissionRules.h"
 #include "sim/robot/Epuck.h"
 
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 namespace dtf::core {
@@ -75,6 +75,15 @@ FloorPatch patchOf(const Field& f, bool withColour) {
         }
         return FloorPatch::disc(name, c, r, grey);
     }
+    if (kind == "rectangle") { // format 1.1
+        const Vec2 c = pointOf(f["centre"]);
+        const Vec2 size = pointOf(f["size"]);
+        if (!(size.x > 0.0) || !(size.y > 0.0)) {
+            f["size"].fail("a rectangle's width and height must be positive");
+        }
+        const double angle = f.has("angle") ? f["angle"].number() : 0.0;
+        return FloorPatch::rectangle(name, c, size, angle, grey);
+    }
     if (kind == "polygon") {
         const Field v = f["vertices"];
         if (v.size() < 3) {
@@ -97,7 +106,7 @@ FloorPatch patchOf(const Field& f, bool withColour) {
         }
         return FloorPatch::halfPlane(name, n, f["offset"].number(), grey);
     }
-    f["kind"].fail("must be \"disc\", \"polygon\" or \"half-plane\", not \"" + kind + "\"");
+    f["kind"].fail("must be \"disc\", \"rectangle\", \"polygon\" or \"half-plane\", not \"" + kind + "\"");
 }
 
 json patchJson(const FloorPatch& p, bool withColour) {
@@ -107,6 +116,13 @@ json patchJson(const FloorPatch& p, bool withColour) {
         j = {{"kind", "disc"}, {"centre", {p.centre().x, p.centre().y}}, {"radius", p.radius()}};
         break;
     case FloorPatch::Kind::Polygon: {
+        if (p.isRectangle()) {
+            j = {{"kind", "rectangle"},
+                 {"centre", {p.centre().x, p.centre().y}},
+                 {"size", {p.size().x, p.size().y}},
+                 {"angle", p.angle()}};
+            break;
+        }
         json v = json::array();
         for (const Vec2& q : p.vertices()) {
             v.push_back({q.x, q.y});
@@ -224,6 +240,17 @@ json startJson(const sim::StartDistribution& start) {
     return {{"kind", "uniform"}};
 }
 
+/// Whether a mission needs format 1.1 to be written: a rectangle anywhere (the floor, a start region).
+bool needsRectangles(const Mission& m) {
+    const auto rectangle = [](const sim::StartDistribution& s) { return s.region() && s.region()->isRectangle(); };
+    for (const FloorPatch& p : m.floor) {
+        if (p.isRectangle()) {
+            return true;
+        }
+    }
+    return rectangle(m.start) || (m.leadIn && rectangle(m.leadIn->start));
+}
+
 } // namespace
 
 Mission MissionFile::fromJson(const json& j, const std::string& source) {
@@ -268,8 +295,17 @@ Mission MissionFile::read(const json& j, const std::string& source, const sim::S
     // Duration, then start (fixed poses are checked against the arena).
     m.duration = root["duration"].numberIn(0.1, 1e5, "[0.1, 100000] seconds");
     const sim::Arena world = m.arena();
+    // The rules the editor keeps too (core/mission/MissionRules.h), in the same words.
+    for (std::size_t i = 0; i < m.floor.size(); ++i) {
+        if (const auto breach = patchBreach(world, m.floor[i])) {
+            arena["floor"][i].fail(breach->problem);
+        }
+    }
     if (root.has("start")) {
         m.start = startOf(root["start"], world);
+        if (const auto breach = startBreach(world, m.start)) {
+            root["start"][breach->field].fail(breach->problem);
+        }
     }
     // A lead-in (written by DTF-2SO-seq for its second loop).
     if (root.has("leadIn")) {
@@ -293,6 +329,9 @@ Mission MissionFile::read(const json& j, const std::string& source, const sim::S
         leadInMission.walls = in.walls;
         if (f.has("start")) {
             in.start = startOf(f["start"], leadInMission.arena());
+            if (const auto breach = startBreach(world, in.start)) {
+                f["start"][breach->field].fail(breach->problem);
+            }
         }
         m.leadIn = std::move(in);
     }
@@ -302,32 +341,23 @@ Mission MissionFile::read(const json& j, const std::string& source, const sim::S
     if (subs.size() == 0) {
         subs.fail("a mission needs at least one sub-mission");
     }
-    std::set<std::string> labels;
-    double previousEnd = 0.0;
     for (std::size_t s = 0; s < subs.size(); ++s) {
         const Field f = subs[s];
         SubMission sub;
         sub.label = f["label"].string();
-        if (sub.label.empty()) {
-            f["label"].fail("must not be empty");
-        }
-        if (!labels.insert(sub.label).second) {
-            f["label"].fail("\"" + sub.label + "\" is the label of an earlier sub-mission");
-        }
         sub.description = f.optionalString("description");
         sub.end = f["end"].number();
-        if (sub.end <= previousEnd) {
-            f["end"].fail("must be later than " +
-                          (s == 0 ? std::string("0")
-                                  : "the previous sub-mission's end (" + Field::format(previousEnd) + " s)"));
+        // Label and end by the rules the editor keeps (the demonstrations are read below).
+        {
+            Mission sofar;
+            sofar.duration = m.duration;
+            sofar.subMissions = m.subMissions;
+            sofar.subMissions.push_back(sub);
+            sofar.subMissions.back().demonstrations.push_back({});
+            if (const auto breach = subMissionBreach(sofar, s)) {
+                f[breach->field].fail(breach->problem);
+            }
         }
-        if (sub.end > m.duration + 1e-9) {
-            f["end"].fail("is after the end of the mission (" + Field::format(m.duration) + " s)");
-        }
-        if (std::abs(sub.end / 0.1 - std::round(sub.end / 0.1)) > 1e-6) {
-            f["end"].fail("must be a whole number of 100-ms control steps");
-        }
-        previousEnd = sub.end;
         const Field demos = f["demonstrations"];
         if (demos.size() == 0) {
             demos.fail("a sub-mission needs at least one demonstration");
@@ -385,7 +415,9 @@ Mission MissionFile::load(const std::string& path) {
 json MissionFile::toJson(const Mission& m, LeadInMachine machine) {
     json j;
     j["format"] = "dtf-mission";
-    j["version"] = std::to_string(kMajorVersion) + "." + std::to_string(kMinorVersion);
+    // 1.0 unless the mission needs what 1.1 added, so that every older mission writes as it always did (its
+    // identity, a hash of this text, groups committed results).
+    j["version"] = std::to_string(kMajorVersion) + "." + std::to_string(needsRectangles(m) ? kMinorVersion : 0);
     j["generator"] = "dtf " + std::string(programVersion());
     if (!m.name.empty()) {
         j["name"] = m.name;

@@ -18,7 +18,7 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// The mission file format (JSON, "format": "dtf-mission", "version": "1.0"):
+/// The mission file format (JSON, "format": "dtf-mission", "version": "1.0" or "1.1"):
 ///
 ///     {"format": "dtf-mission", "version": "1.0", "generator": "dtf 0.3.0",
 ///      "name": "AB", "description": "...", "source": "...",
@@ -26,6 +26,8 @@ public:
 ///                "floor": [{"kind": "disc", "name": "white disc", "centre": [0, 0], "radius": 0.65,
 ///                           "colour": "white"},
 ///                          {"kind": "polygon", "name": "...", "vertices": [[x, y], ...], "colour": "black"},
+///                          {"kind": "rectangle", "name": "...", "centre": [x, y], "size": [w, h],
+///                           "angle": a, "colour": 0.25},
 ///                          {"kind": "half-plane", "name": "...", "normal": [x, y], "offset": c, "colour":
 ///                          0.5}],
 ///                "walls": [{"from": 0, "blocks": "all", "colour": "red"},
@@ -40,6 +42,13 @@ public:
 /// "leadIn" is optional (Mission::leadIn, written by DTF-2SO-seq for its second loop); its "controller" is
 /// the FSM string of its machine.
 ///
+/// Version 1.1 adds the "rectangle" patch (its width along `angle`, radians counter-clockwise from +x, and
+/// its height across it). The writer writes "1.1" only for a mission with a rectangle (as a floor patch or
+/// start region) and "1.0" for every other, so that a mission that uses nothing new is written byte for
+/// byte as before. Patches, start regions and sub-missions must keep the rules of
+/// core/mission/MissionRules.h (inside the arena, an area, a start region that holds the robots, ...), which
+/// the editor keeps, and a file that breaks one is refused in the same words.
+///
 /// Readers ignore fields they do not know and accept any 1.x version; a newer major version is refused (the
 /// rule of every versioned file, base/JsonFile.h).
 /// Floor colours are "black", "gray" or "white" or a grey level in [0, 1]; wall colours are the colour
@@ -48,7 +57,8 @@ public:
 class MissionFile {
 public:
     static constexpr int kMajorVersion = 1;
-    static constexpr int kMinorVersion = 0;
+    /// The newest minor version this program writes (for the missions that need it; see above).
+    static constexpr int kMinorVersion = 1;
 
     /// Where the lead-in's machine goes: in the JSON (the file's FSM string), or apart, for a carrier with a
     /// form of its own for machines (the MPI wire sends it as dtf-controller JSON, core/mpi/MpiMessage.h);

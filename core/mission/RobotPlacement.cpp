@@ -124,6 +124,15 @@ std::string placementProblem(const sim::Arena& arena, const std::vector<Vec2>& r
     return "";
 }
 
+std::vector<Vec2> centredGrid(int count) {
+    const int rows = (count + 4) / 5;
+    std::vector<Vec2> out;
+    for (int i = 0; i < count; ++i) {
+        out.push_back({0.1 * (i % 5 - 2), 0.1 * (0.5 * (rows - 1) - i / 5)});
+    }
+    return out;
+}
+
 std::vector<Vec2> mirrored(const std::vector<Vec2>& robots, MirrorAxis axis) {
     std::vector<Vec2> out = robots;
     for (Vec2& p : out) {

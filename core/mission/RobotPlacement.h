@@ -45,6 +45,10 @@ GroupMove moveRobots(const sim::Arena& arena, const std::vector<sim::Vec2>& robo
 std::string placementProblem(const sim::Arena& arena, const std::vector<sim::Vec2>& robots,
                              const PlacementRules& rules = {});
 
+/// `count` robots in a tidy block at the centre, 10 cm apart: rows of 5 from the top left, numbered row by
+/// row (a new demonstration, to drag from).
+std::vector<sim::Vec2> centredGrid(int count);
+
 /// Mirror images: left-right (x -> -x) and up-down (y -> -y). The paper's hexagon is symmetric under both,
 /// so allowed robots stay allowed; the floor patches swap sides (left and right triangle).
 enum class MirrorAxis { LeftRight, UpDown };

@@ -21,6 +21,7 @@ public:
         double time = 0.0; ///< Seconds from the start of the run.
         int block = kAllBlocks;
         Colour colour = Colour::Off;
+        bool operator==(const Event&) const = default;
     };
 
     WallSchedule() = default;

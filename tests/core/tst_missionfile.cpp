@@ -40,6 +40,7 @@ private slots:
     void shippedMissionsLoad();
     void compositeIsItsTwoSubMissions();
     void roundTrip();
+    void existingFilesWriteBackByteForByte();
     void unknownFieldsIgnored();
     void regionAndFixedStarts();
     void malformed_data();
@@ -98,6 +99,38 @@ void TestMissionFile::roundTrip() {
     QCOMPARE(core::MissionFile::toJson(back).dump(), core::MissionFile::toJson(m).dump());
     QCOMPARE(back.subMissions[1].demonstrations[4].robots[19].x,
              m.subMissions[1].demonstrations[4].robots[19].x);
+}
+
+void TestMissionFile::existingFilesWriteBackByteForByte() {
+    // What groups committed results is a hash of the writer's output: every file written before the
+    // arena editor (the bundled missions, the committed designs' own missions) must come out of the writer
+    // as it is on disk, but for the generator line (the program's version).
+    QStringList files;
+    for (const QString& f : QDir(DTF_MISSIONS_DIR).entryList({"*.json"}, QDir::Files, QDir::Name)) {
+        files << QStringLiteral(DTF_MISSIONS_DIR "/") + f;
+    }
+    const QString runs = QStringLiteral(DTF_BENCH_RESULTS_DIR "/twelve-missions/runs");
+    for (const QString& mission : QDir(runs).entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
+        for (const QString& method : QDir(runs + '/' + mission).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+            files << runs + '/' + mission + '/' + method + QStringLiteral("/design-1/mission.json");
+        }
+    }
+    QVERIFY(files.size() >= 20 + 12 * 4);
+    const auto withoutGenerator = [](std::string text) {
+        const std::size_t at = text.find("\n \"generator\": ");
+        if (at != std::string::npos) {
+            text.erase(at, text.find('\n', at + 1) - at);
+        }
+        return text;
+    };
+    for (const QString& f : files) {
+        std::ifstream in(f.toStdString(), std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string written =
+            core::MissionFile::toJson(core::MissionFile::load(f.toStdString())).dump(1) + "\n";
+        QVERIFY2(withoutGenerator(written) == withoutGenerator(text), qPrintable(f));
+        QVERIFY(core::MissionFile::toJson(core::MissionFile::load(f.toStdString()))["version"] == "1.0");
+    }
 }
 
 void TestMissionFile::unknownFieldsIgnored() {

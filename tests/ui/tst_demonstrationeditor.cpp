@@ -5,6 +5,7 @@
 // file, including after the program is killed.
 
 #include "core/mission/MissionFile.h"
+#include "core/mission/PatchEdits.h"
 #include "core/mission/RobotPlacement.h"
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
@@ -12,6 +13,7 @@
 #include "ui/document/FileDialogs.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/document/StudioSettings.h"
+#include "ui/editor/ArenaPanel.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/DemonstrationEditor.h"
@@ -655,6 +657,7 @@ private slots:
         QCOMPARE(window.document()->filePath(), file);
         QVERIFY(window.document()->isModified());
         QVERIFY(std::abs(window.document()->robots(0, 0)[0].y - 0.45) < 0.004);
+        QCOMPARE(window.document()->mission().floor[0].radius(), 0.5); // and the arena's edit
         // The saved file is as it was; the recovery file is now this program's own.
         QVERIFY(core::MissionFile::load(file.toStdString()).subMissions[0].demonstrations[0].robots[0].y !=
                 window.document()->robots(0, 0)[0].y);
@@ -669,8 +672,8 @@ private slots:
     }
 };
 
-/// The child of recoveryIsOfferedWhenTheProgramStartsAfterAKill: opens the mission, drags robot 1, and waits
-/// to be killed once the recovery file is written.
+/// The child of recoveryIsOfferedWhenTheProgramStartsAfterAKill: opens the mission, drags robot 1, resizes
+/// the white disc in the arena mode, and waits to be killed once the recovery file is written.
 static int editAndWaitToBeKilled(const QString& file) {
     MainWindow window(kMissions);
     window.resize(1280, 820);
@@ -682,6 +685,11 @@ static int editAndWaitToBeKilled(const QString& file) {
     window.editor()->view()->fitToWindow();
     const auto& robots = window.document()->robots(0, 0);
     drag(window.editor()->view(), robots[0], {0.0, 0.45});
+    window.editor()->setArenaMode(true);
+    if (!window.editor()->arenaPanel()->reshapePatch(
+            0, core::withRadius(window.document()->mission().floor[0], 0.5), QStringLiteral("Resize"))) {
+        return 1;
+    }
     if (!QTest::qWaitFor([&] { return window.recoveryFile().exists(); }, 10000)) {
         return 1;
     }

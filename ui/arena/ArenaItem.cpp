@@ -3,10 +3,14 @@
 #include "ui/arena/ArenaItem.h"
 
 #include "ui/ColourPalette.h"
+#include "ui/arena/PatchPath.h"
 
 #include <QPainter>
 #include <QPainterPath>
+#include <QPainterPathStroker>
 #include <QPolygonF>
+
+#include <algorithm>
 
 namespace dtf::ui {
 
@@ -31,6 +35,7 @@ ArenaItem::ArenaItem(const sim::Arena& arena) : arena_(arena) {
 }
 
 void ArenaItem::setTime(double seconds) {
+    time_ = seconds;
     colours_.assign(arena_.blocks().size(), sim::Colour::Off);
     arena_.schedule().coloursAt(seconds, colours_.data(), static_cast<int>(colours_.size()));
     update();
@@ -41,6 +46,47 @@ void ArenaItem::setColours(const std::vector<sim::Colour>& colours) {
         colours_ = colours;
         update();
     }
+}
+
+void ArenaItem::refresh() {
+    setTime(time_);
+}
+
+void ArenaItem::setSelectedBlocks(const std::set<int>& blocks) {
+    if (blocks != selected_) {
+        selected_ = blocks;
+        update();
+    }
+}
+
+std::pair<QPointF, QPointF> ArenaItem::blockSegment(std::size_t b) const {
+    const double half = 500.0 * sim::Arena::kBlockLength;
+    const sim::WallBlock& block = arena_.blocks()[b];
+    const sim::Wall& wall = arena_.walls()[static_cast<std::size_t>(block.wall)];
+    const sim::Vec2 along = (wall.b - wall.a) * (1.0 / (wall.b - wall.a).length());
+    const QPointF c = toScene(block.centre);
+    const QPointF outward(-wall.inwardNormal.x * kWallThickness / 2, wall.inwardNormal.y * kWallThickness / 2);
+    const QPointF dir(along.x * (half - 4.0), -along.y * (half - 4.0));
+    return {c + outward - dir, c + outward + dir};
+}
+
+QPointF ArenaItem::blockPoint(int block) const {
+    const auto [a, b] = blockSegment(static_cast<std::size_t>(block));
+    return (a + b) / 2.0;
+}
+
+int ArenaItem::blockAt(QPointF p) const {
+    // Within the drawn block's thickness (and a little more, so that a thin ring is easy to hit).
+    for (std::size_t b = 0; b < arena_.blocks().size(); ++b) {
+        const auto [a, e] = blockSegment(b);
+        const QPointF d = e - a;
+        const double t = std::clamp(QPointF::dotProduct(p - a, d) / QPointF::dotProduct(d, d), 0.0, 1.0);
+        const QPointF q = a + t * d - p;
+        if (QPointF::dotProduct(q, q) <= (kWallThickness * 0.9) * (kWallThickness * 0.9)) {
+            return static_cast<int>(b);
+        }
+    }
+    return -1;
 }
 
 QRectF ArenaItem::boundingRect() const {
@@ -57,48 +103,26 @@ void ArenaItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidge
     const QRectF all = boundingRect();
     for (const sim::FloorPatch& patch : arena_.patches()) {
         painter->setBrush(ColourPalette::floor(patch.grey()));
-        switch (patch.kind()) {
-        case sim::FloorPatch::Kind::Disc: {
-            const double r = 1000.0 * patch.radius();
-            painter->drawEllipse(toScene(patch.centre()), r, r);
-            break;
-        }
-        case sim::FloorPatch::Kind::Polygon: {
-            QPolygonF poly;
-            for (const sim::Vec2& v : patch.vertices()) {
-                poly << toScene(v);
-            }
-            painter->drawPolygon(poly);
-            break;
-        }
-        case sim::FloorPatch::Kind::HalfPlane: {
-            // normal . p >= offset: a large square on that side, clipped to the arena.
-            const sim::Vec2 n = patch.normal();
-            const sim::Vec2 foot = n * patch.offset();
-            const sim::Vec2 along{-n.y, n.x};
-            const double big = 10.0;
-            QPolygonF poly;
-            poly << toScene(foot + along * big) << toScene(foot + along * big + n * big)
-                 << toScene(foot - along * big + n * big) << toScene(foot - along * big);
-            painter->drawPolygon(poly);
-            break;
-        }
-        }
+        painter->drawPath(patchPath(patch));
     }
     painter->setClipRect(all);
     // The blocks: each a thick segment just outside its wall, with a thin gap between blocks.
-    const double half = 500.0 * sim::Arena::kBlockLength;
     for (std::size_t b = 0; b < arena_.blocks().size(); ++b) {
-        const sim::WallBlock& block = arena_.blocks()[b];
-        const sim::Wall& wall = arena_.walls()[static_cast<std::size_t>(block.wall)];
-        const sim::Vec2 along = (wall.b - wall.a) * (1.0 / (wall.b - wall.a).length());
-        const QPointF c = toScene(block.centre);
-        const QPointF outward(-wall.inwardNormal.x * kWallThickness / 2,
-                              wall.inwardNormal.y * kWallThickness / 2);
-        const QPointF dir(along.x * (half - 4.0), -along.y * (half - 4.0));
-        QPen pen(ColourPalette::led(colours_[b]), kWallThickness, Qt::SolidLine, Qt::FlatCap);
-        painter->setPen(pen);
-        painter->drawLine(c + outward - dir, c + outward + dir);
+        const auto [from, to] = blockSegment(b);
+        painter->setPen(QPen(ColourPalette::led(colours_[b]), kWallThickness, Qt::SolidLine, Qt::FlatCap));
+        painter->drawLine(from, to);
+    }
+    // The selected blocks: outlined, so that their colour still shows.
+    for (int b : selected_) {
+        const auto [from, to] = blockSegment(static_cast<std::size_t>(b));
+        QPainterPathStroker stroker;
+        stroker.setWidth(kWallThickness + 10.0);
+        stroker.setCapStyle(Qt::FlatCap);
+        QPainterPath line(from);
+        line.lineTo(to);
+        painter->setPen(QPen(QColor(0, 110, 230), 5.0));
+        painter->setBrush(Qt::NoBrush);
+        painter->drawPath(stroker.createStroke(line));
     }
     // The wall line itself.
     painter->setPen(QPen(QColor(40, 40, 40), 3.0));

@@ -6,6 +6,7 @@
 
 #include <QGraphicsItem>
 
+#include <set>
 #include <vector>
 
 namespace dtf::ui {
@@ -16,15 +17,24 @@ QPointF toScene(sim::Vec2 p);
 sim::Vec2 fromScene(QPointF p);
 
 /// The arena drawn to scale from its geometry: the floor (background grey, then each patch in order, clipped
-/// to the walls) and the wall blocks in their colours at a chosen time.
+/// to the walls) and the wall blocks in their colours at a chosen time, the selected ones outlined.
 class ArenaItem : public QGraphicsItem {
 public:
     explicit ArenaItem(const sim::Arena& arena);
 
     /// Wall colours as the schedule gives them at `seconds`.
     void setTime(double seconds);
+    double time() const { return time_; }
     /// Wall colours as given (a replay's frame), one per block.
     void setColours(const std::vector<sim::Colour>& colours);
+    /// Draws again after the arena it shows changed (its floor or schedule).
+    void refresh();
+    /// The blocks drawn outlined (selected in the editor).
+    void setSelectedBlocks(const std::set<int>& blocks);
+    /// The block drawn at this scene point, or -1.
+    int blockAt(QPointF scenePos) const;
+    /// Where block b is drawn (its middle, scene coordinates).
+    QPointF blockPoint(int block) const;
 
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
@@ -33,9 +43,14 @@ public:
     static constexpr double kWallThickness = 25.0;
 
 private:
+    /// The drawn block's two ends (scene coordinates).
+    std::pair<QPointF, QPointF> blockSegment(std::size_t b) const;
+
     const sim::Arena& arena_;
     QPainterPath floorOutline_;
     std::vector<sim::Colour> colours_;
+    std::set<int> selected_;
+    double time_ = 0.0;
 };
 
 } // namespace dtf::ui

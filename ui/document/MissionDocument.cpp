@@ -94,4 +94,38 @@ void MissionDocument::moveDemonstration(int sub, int from, int to) {
     emit contentChanged();
 }
 
+void MissionDocument::setFloor(std::vector<sim::FloorPatch> floor) {
+    mission_.floor = std::move(floor);
+    arena_ = mission_.arena(); // the floor cache is rebuilt: well under a millisecond for a few patches
+    emit floorChanged();
+    emit contentChanged();
+}
+
+void MissionDocument::setWalls(std::vector<sim::WallSchedule::Event> walls) {
+    mission_.walls = std::move(walls);
+    arena_.setSchedule(sim::WallSchedule(mission_.walls));
+    emit wallsChanged();
+    emit contentChanged();
+}
+
+void MissionDocument::setStart(sim::StartDistribution start) {
+    mission_.start = std::move(start);
+    emit startChanged();
+    emit contentChanged();
+}
+
+void MissionDocument::setSubMissions(std::vector<core::SubMission> subMissions, double duration) {
+    mission_.subMissions = std::move(subMissions);
+    mission_.duration = duration;
+    emit subMissionsChanged();
+    emit contentChanged();
+}
+
+void MissionDocument::setTitle(std::string name, std::string description) {
+    mission_.name = std::move(name);
+    mission_.description = std::move(description);
+    emit titleChanged();
+    emit contentChanged();
+}
+
 } // namespace dtf::ui

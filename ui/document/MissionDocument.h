@@ -50,12 +50,27 @@ public:
     void insertDemonstration(int sub, int index, core::Demonstration d);
     core::Demonstration takeDemonstration(int sub, int index);
     void moveDemonstration(int sub, int from, int to);
+    /// The arena's floor patches, wall schedule and start; the sub-missions (with their demonstrations) and
+    /// the mission's duration; its name and description.
+    void setFloor(std::vector<sim::FloorPatch> floor);
+    void setWalls(std::vector<sim::WallSchedule::Event> walls);
+    void setStart(sim::StartDistribution start);
+    void setSubMissions(std::vector<core::SubMission> subMissions, double duration);
+    void setTitle(std::string name, std::string description);
 
 signals:
     /// The robots of one demonstration moved.
     void robotsChanged(int sub, int demo);
     /// Demonstrations of a sub-mission were added, removed or reordered; `current` is the one to show.
     void demonstrationsChanged(int sub, int current);
+    /// The floor patches changed (so did the arena and every demonstration's features).
+    void floorChanged();
+    /// The wall schedule changed.
+    void wallsChanged();
+    void startChanged();
+    /// Sub-missions were added or removed, or their labels, descriptions or ends changed (and the duration).
+    void subMissionsChanged();
+    void titleChanged();
     void modifiedChanged(bool modified);
     void filePathChanged(const QString& path);
     /// After any change of the mission (for autosave).

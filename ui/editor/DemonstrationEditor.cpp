@@ -6,18 +6,22 @@
 #include "core/mission/Mission.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/editor/AddRemoveDemonstration.h"
+#include "ui/editor/ArenaPanel.h"
 #include "ui/editor/ArenaScene.h"
 #include "ui/editor/ArenaView.h"
 #include "ui/editor/FeaturePanel.h"
 #include "ui/editor/MoveRobots.h"
 #include "ui/editor/ReorderDemonstration.h"
+#include "ui/editor/WallTimeline.h"
 
 #include <QAction>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTabBar>
+#include <QTabWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -27,15 +31,13 @@ namespace dtf::ui {
 
 DemonstrationEditor::DemonstrationEditor(QWidget* parent)
     : QWidget(parent), scene_(new ArenaScene(this)), view_(new ArenaView(scene_)),
-      features_(new FeaturePanel), tabs_(new QTabBar), list_(new QListWidget) {
+      features_(new FeaturePanel), timeline_(new WallTimeline), arena_(new ArenaPanel(scene_, timeline_)),
+      modes_(new QTabWidget), tabs_(new QTabBar), list_(new QListWidget) {
     createActions();
 
     auto* side = new QWidget;
     auto* sideLayout = new QVBoxLayout(side);
-    sideLayout->setContentsMargins(0, 0, 0, 0);
-    auto* heading = new QLabel(tr("Demonstrations"));
-    heading->setStyleSheet(QStringLiteral("font-weight: bold"));
-    sideLayout->addWidget(heading);
+    sideLayout->setContentsMargins(4, 4, 4, 4);
     tabs_->setExpanding(false);
     sideLayout->addWidget(tabs_);
     list_->setMinimumWidth(190);
@@ -59,14 +61,33 @@ DemonstrationEditor::DemonstrationEditor(QWidget* parent)
     buttonRow({actions_.scatterDisc, actions_.scatterPolygon});
     buttonRow({actions_.showGhosts});
 
+    // The arena mode's page: long, so it scrolls.
+    auto* arenaScroll = new QScrollArea;
+    arenaScroll->setWidget(arena_);
+    arenaScroll->setWidgetResizable(true);
+    arenaScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    arenaScroll->setFrameShape(QFrame::NoFrame);
+    arenaScroll->setMinimumWidth(arena_->sizeHint().width() + 16);
+    modes_->addTab(side, tr("Demonstrations"));
+    modes_->addTab(arenaScroll, tr("Arena"));
+    modes_->setTabToolTip(1, tr("The arena: floor patches, walls over time, start, sub-missions"));
+    connect(modes_, &QTabWidget::currentChanged, this, [this](int page) { setArenaMode(page == 1); });
+
+    auto* arenaColumn = new QWidget;
+    auto* arenaColumnLayout = new QVBoxLayout(arenaColumn);
+    arenaColumnLayout->setContentsMargins(0, 0, 0, 0);
+    arenaColumnLayout->setSpacing(2);
+    arenaColumnLayout->addWidget(view_, 1);
+    arenaColumnLayout->addWidget(timeline_);
+    timeline_->hide();
     auto* right = new QSplitter(Qt::Vertical);
-    right->addWidget(view_);
+    right->addWidget(arenaColumn);
     right->addWidget(features_);
     right->setStretchFactor(0, 4);
     right->setStretchFactor(1, 1);
     right->setSizes({640, 200});
     auto* split = new QSplitter(Qt::Horizontal);
-    split->addWidget(side);
+    split->addWidget(modes_);
     split->addWidget(right);
     split->setStretchFactor(1, 1);
     auto* layout = new QHBoxLayout(this);
@@ -84,7 +105,11 @@ DemonstrationEditor::DemonstrationEditor(QWidget* parent)
         }
     });
     connect(scene_, &ArenaScene::statusMessage, this, [this](const QString& t) { emit statusMessage(t, 0); });
+    connect(arena_, &ArenaPanel::statusMessage, this, &DemonstrationEditor::statusMessage);
     connect(scene_, &ArenaScene::regionDrawn, this, [this](const core::Region& r) {
+        if (scene_->mode() != ArenaScene::Mode::Demonstrations) {
+            return; // a patch or start region of the arena mode
+        }
         scene_->setTool(ArenaScene::Tool::Select);
         actions_.scatterDisc->setChecked(false);
         actions_.scatterPolygon->setChecked(false);
@@ -165,9 +190,16 @@ void DemonstrationEditor::setDocument(MissionDocument* document) {
     document_ = document;
     scene_->setDocument(document);
     features_->setDocument(document);
+    arena_->setDocument(document);
+    scene_->setMode(arenaMode() ? ArenaScene::Mode::Arena : ArenaScene::Mode::Demonstrations);
     if (document_ != nullptr) {
         connect(document_, &MissionDocument::demonstrationsChanged, this,
                 [this](int sub, int current) { setCurrent(sub, current); });
+        connect(document_, &MissionDocument::subMissionsChanged, this, [this] {
+            rebuildTabs();
+            const int sub = std::min(sub_, document_->subMissionCount() - 1);
+            setCurrent(sub, demo_ >= 0 && demo_ < document_->demonstrationCount(sub) ? demo_ : 0);
+        });
         connect(document_, &QObject::destroyed, this, [this] {
             document_ = nullptr;
             rebuildTabs();
@@ -235,11 +267,38 @@ void DemonstrationEditor::setCurrent(int sub, int demo) {
 
 void DemonstrationEditor::setEditingActive(bool active) {
     active_ = active;
+    arena_->setEnabled(active && document_ != nullptr);
     updateActions();
 }
 
+void DemonstrationEditor::setArenaMode(bool on) {
+    if (modes_->currentIndex() != (on ? 1 : 0)) {
+        modes_->setCurrentIndex(on ? 1 : 0); // comes back here through currentChanged
+        return;
+    }
+    for (QAction* a : {actions_.scatterDisc, actions_.scatterPolygon}) {
+        a->setChecked(false);
+    }
+    scene_->setMode(on ? ArenaScene::Mode::Arena : ArenaScene::Mode::Demonstrations);
+    timeline_->setVisible(on);
+    updateActions();
+    if (on) {
+        scene_->setTime(timeline_->time());
+        emit statusMessage(tr("Arena: click a patch, the start region or a wall block; drag to move, the handles "
+                              "to shape; the timeline sets the time the walls are drawn at"),
+                           0);
+    } else {
+        emit currentChanged(sub_, demo_); // the walls of the sub-mission shown, as before
+    }
+}
+
+bool DemonstrationEditor::arenaMode() const {
+    return modes_->currentIndex() == 1;
+}
+
 void DemonstrationEditor::updateActions() {
-    const bool hasDoc = active_ && document_ != nullptr && document_->subMissionCount() > 0;
+    // The demonstrations' edits act in their own mode only: in the arena mode the mouse is the arena's.
+    const bool hasDoc = active_ && !arenaMode() && document_ != nullptr && document_->subMissionCount() > 0;
     const bool hasDemo = hasDoc && demo_ >= 0;
     const int n = hasDoc ? document_->demonstrationCount(sub_) : 0;
     for (QAction* a : {actions_.addEmpty, actions_.addRandom, actions_.showGhosts}) {
@@ -257,12 +316,7 @@ void DemonstrationEditor::addEmptyDemonstration() {
     if (document_ == nullptr) {
         return;
     }
-    // A tidy block at the centre, 10 cm apart: 5 columns by 4 rows, numbered row by row.
-    core::Demonstration d;
-    for (int i = 0; i < core::Mission::kRobots; ++i) {
-        d.robots.push_back({0.1 * (i % 5 - 2), 0.1 * (1.5 - i / 5)});
-    }
-    d.note = "drawn in DTF Studio";
+    core::Demonstration d{core::centredGrid(core::Mission::kRobots), "drawn in DTF Studio"};
     const int at = document_->demonstrationCount(sub_);
     document_->undoStack()->push(new AddDemonstration(document_, sub_, at, d, tr("New demonstration")));
 }

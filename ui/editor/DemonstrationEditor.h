@@ -11,18 +11,22 @@
 class QAction;
 class QListWidget;
 class QTabBar;
+class QTabWidget;
 
 namespace dtf::ui {
 
+class ArenaPanel;
 class ArenaScene;
 class ArenaView;
 class FeaturePanel;
 class MissionDocument;
+class WallTimeline;
 
-/// The editor of one mission's demonstrations: a tab per sub-mission with the list of its demonstrations,
-/// the arena with the robots of the selected one, and the feature panel. Every edit goes onto the document's
-/// undo stack as one command. Its actions (add, remove, reorder, mirror, scatter, ghosts) are exposed for
-/// the main window's menus and tool bars.
+/// The editor of one mission: in its demonstrations mode a tab per sub-mission with the list of its
+/// demonstrations, the arena with the robots of the selected one, and the feature panel; in its arena mode
+/// the arena itself (ArenaPanel: floor patches, walls with the timeline under the arena, start,
+/// sub-missions). Every edit goes onto the document's undo stack as one command. Its actions (add, remove,
+/// reorder, mirror, scatter, ghosts) are exposed for the main window's menus and tool bars.
 class DemonstrationEditor : public QWidget {
     Q_OBJECT
 public:
@@ -39,6 +43,13 @@ public:
     ArenaScene* scene() const { return scene_; }
     ArenaView* view() const { return view_; }
     FeaturePanel* featurePanel() const { return features_; }
+    ArenaPanel* arenaPanel() const { return arena_; }
+    WallTimeline* timeline() const { return timeline_; }
+
+    /// The arena mode (the "Arena" page beside "Demonstrations"): the mouse edits the arena, the timeline
+    /// shows under it and sets the time the walls are drawn at.
+    void setArenaMode(bool on);
+    bool arenaMode() const;
 
     // The edits, as the actions and tests call them.
     void addEmptyDemonstration();
@@ -82,6 +93,9 @@ private:
     ArenaScene* scene_;
     ArenaView* view_;
     FeaturePanel* features_;
+    WallTimeline* timeline_;
+    ArenaPanel* arena_;
+    QTabWidget* modes_;
     QTabBar* tabs_;
     QListWidget* list_;
     Actions actions_{};

@@ -58,6 +58,8 @@ void FeaturePanel::setDocument(MissionDocument* document) {
                 refresh();
             }
         });
+        // The patches are the features' landmarks: a patch moved, added, renamed or removed changes them.
+        connect(document_, &MissionDocument::floorChanged, this, [this] { refresh(); });
         connect(document_, &QObject::destroyed, this, [this] {
             document_ = nullptr;
             refresh();
@@ -72,6 +74,14 @@ void FeaturePanel::showDemonstration(int sub, int demo) {
     refresh();
 }
 
+QStringList FeaturePanel::groupNames() const {
+    QStringList out;
+    for (const QCPBars* b : bars_) {
+        out << b->name();
+    }
+    return out;
+}
+
 QString FeaturePanel::distanceText() const {
     return distanceLabel_->text();
 }
@@ -83,10 +93,11 @@ void FeaturePanel::refresh() {
                        demo_ >= 0 && demo_ < document_->demonstrationCount(sub_);
     const auto& patches = document_ != nullptr ? document_->mission().floor : std::vector<sim::FloorPatch>{};
     const std::size_t groups = patches.size() + 1;
-    if (bars_.size() != groups) {
+    const std::vector<std::string> labels = core::FeatureMap::labels(patches, 1);
+    if (bars_.size() != groups || labels != groupLabels_) {
         plot_->clearPlottables();
         bars_.clear();
-        const std::vector<std::string> labels = core::FeatureMap::labels(patches, 1);
+        groupLabels_ = labels;
         for (std::size_t g = 0; g < groups; ++g) {
             auto* bars = new QCPBars(plot_->xAxis, plot_->yAxis);
             bars->setWidth(0.8);

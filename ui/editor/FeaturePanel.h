@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QStringList>
 #include <QWidget>
 
+#include <string>
 #include <vector>
 
 class QCustomPlot;
@@ -26,8 +28,10 @@ public:
     void setDocument(MissionDocument* document);
     void showDemonstration(int sub, int demo);
 
-    /// What is shown, for tests: phi of the demonstration and its distance to each other demonstration.
+    /// What is shown, for tests: phi of the demonstration and its distance to each other demonstration, and
+    /// the names of the bars' groups (a patch each, then the nearest peers).
     const std::vector<double>& features() const { return features_; }
+    QStringList groupNames() const;
     const std::vector<double>& distances() const { return distances_; }
     QString distanceText() const;
 
@@ -38,6 +42,7 @@ private:
     int sub_ = 0, demo_ = -1;
     QCustomPlot* plot_;
     std::vector<QCPBars*> bars_;
+    std::vector<std::string> groupLabels_; // the bars' names, one per patch and the nearest peers
     QLabel* distanceLabel_;
     std::vector<double> features_, distances_;
 };

@@ -19,8 +19,9 @@ MissionBrowser::MissionBrowser(QWidget* parent) : QTreeWidget(parent) {
     setUniformRowHeights(true);
     composite_ = new QTreeWidgetItem(this, {tr("Composite missions")});
     subMissions_ = new QTreeWidgetItem(this, {tr("Sub-missions")});
+    examples_ = new QTreeWidgetItem(this, {tr("Examples")});
     opened_ = new QTreeWidgetItem(this, {tr("Opened files")});
-    for (QTreeWidgetItem* g : {composite_, subMissions_, opened_}) {
+    for (QTreeWidgetItem* g : {composite_, subMissions_, examples_, opened_}) {
         g->setFlags(Qt::ItemIsEnabled);
         g->setExpanded(true);
     }
@@ -33,15 +34,20 @@ MissionBrowser::MissionBrowser(QWidget* parent) : QTreeWidget(parent) {
 }
 
 void MissionBrowser::setMissionsFolder(const QString& folder) {
-    for (QTreeWidgetItem* g : {composite_, subMissions_}) {
+    for (QTreeWidgetItem* g : {composite_, subMissions_, examples_}) {
         qDeleteAll(g->takeChildren());
     }
     QStringList unreadable;
     const QDir dir(folder);
-    for (const QFileInfo& f : dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
+    QFileInfoList files = dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+    files += QDir(dir.filePath(QStringLiteral("examples")))
+                 .entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+    for (const QFileInfo& f : files) {
         try {
             const core::Mission m = core::MissionFile::load(f.absoluteFilePath().toStdString());
-            QTreeWidgetItem* group = m.subMissions.size() == 1 ? subMissions_ : composite_;
+            QTreeWidgetItem* group = f.dir() != dir                ? examples_
+                                     : m.subMissions.size() == 1 ? subMissions_
+                                                                 : composite_;
             QStringList what;
             for (const core::SubMission& s : m.subMissions) {
                 what << QString::fromStdString(s.label + ": " + s.description);
@@ -77,6 +83,7 @@ void MissionBrowser::addOpenedFile(const QString& path) {
 QStringList MissionBrowser::paths(const QString& group) const {
     const QTreeWidgetItem* g = group == QLatin1String("composite")      ? composite_
                                : group == QLatin1String("sub-missions") ? subMissions_
+                               : group == QLatin1String("examples")     ? examples_
                                                                         : opened_;
     QStringList out;
     for (int i = 0; i < g->childCount(); ++i) {

@@ -7,7 +7,8 @@
 namespace dtf::ui {
 
 /// The missions at hand: the composite missions and the sub-missions of a missions folder (by what each
-/// file holds, not by its name), and the files opened in this session. Activating one asks to open it.
+/// file holds, not by its name), the examples in its examples/ folder (missions made with the arena
+/// editor), and the files opened in this session. Activating one asks to open it.
 class MissionBrowser : public QTreeWidget {
     Q_OBJECT
 public:
@@ -17,7 +18,7 @@ public:
     void setMissionsFolder(const QString& folder);
     /// Adds a file to "Opened files" (once) and marks it as the current one.
     void addOpenedFile(const QString& path);
-    /// The paths listed under a group ("composite", "sub-missions", "opened").
+    /// The paths listed under a group ("composite", "sub-missions", "examples", "opened").
     QStringList paths(const QString& group) const;
 
 signals:
@@ -26,6 +27,7 @@ signals:
 private:
     QTreeWidgetItem* composite_;
     QTreeWidgetItem* subMissions_;
+    QTreeWidgetItem* examples_;
     QTreeWidgetItem* opened_;
 };
 

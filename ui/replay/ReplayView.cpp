@@ -4,6 +4,7 @@
 
 #include "core/evaluation/RecordedRun.h"
 #include "ui/arena/ArenaItem.h"
+#include "ui/arena/StartItem.h"
 #include "ui/arena/RobotItem.h"
 #include "ui/document/FileDialogs.h"
 #include "ui/replay/ReplayRobotItem.h"
@@ -191,6 +192,10 @@ void ReplayView::rebuildScene() {
     demos_.clear();
     arenaItem_ = new ArenaItem(arena_);
     scene_->addItem(arenaItem_);
+    // Where the robots start (a lead-in's runs start where it leaves them: nothing to draw).
+    startItem_ = new StartItem(mission_ && !mission_->leadIn ? mission_->start : sim::StartDistribution());
+    startItem_->setVisible(false);
+    scene_->addItem(startItem_);
     static_cast<FittedView*>(view_)->fitRect = arenaItem_->boundingRect();
     view_->fitInView(arenaItem_->boundingRect(), Qt::KeepAspectRatio);
     for (int i = 0; i < recording_.robotCount; ++i) {
@@ -274,6 +279,7 @@ void ReplayView::setFrame(int frame) {
             g->setVisible(static_cast<int>(k) == shown);
         }
     }
+    startItem_->setVisible(t <= 1.0 + 1e-9);
     QString sub;
     if (mission_) {
         for (const core::SubMission& s : mission_->subMissions) {
@@ -297,6 +303,11 @@ std::vector<sim::Vec2> ReplayView::shownPositions() const {
         out.push_back(fromScene(r->pos()));
     }
     return out;
+}
+
+bool ReplayView::startShown() const {
+    return startItem_ != nullptr && startItem_->isVisible() &&
+           (startItem_->start().isFixed() || startItem_->start().region().has_value());
 }
 
 bool ReplayView::demonstrationsShown() const {

@@ -27,12 +27,14 @@ namespace dtf::ui {
 class ArenaItem;
 class ReplayRobotItem;
 class RobotItem;
+class StartItem;
 
 /// Plays what a designed swarm does: a controller re-simulated in its mission on a chosen seed
 /// (core::recordRun, the run `dtf simulate` makes), or a recording file. Play, pause, step, scrub along the
 /// time line, 0.25x to 16x; the robots' LED colours and PFSM states, the walls' colours as they change,
-/// trails on demand, and the sub-mission's demonstrations faintly around the end of each sub-mission. Exports
-/// the replay as a numbered PNG sequence.
+/// trails on demand, the sub-mission's demonstrations faintly around the end of each sub-mission, and the
+/// mission's start region or poses faintly in the first second. Exports the replay as a numbered PNG
+/// sequence.
 class ReplayView : public QWidget {
     Q_OBJECT
 public:
@@ -56,6 +58,8 @@ public:
     /// Robot positions drawn now (metres).
     std::vector<sim::Vec2> shownPositions() const;
     bool demonstrationsShown() const;
+    /// Whether the start (region or fixed poses) is drawn now: in the first second of a mission that has one.
+    bool startShown() const;
 
     void play();
     void pause();
@@ -90,6 +94,7 @@ private:
     QGraphicsScene* scene_;
     QGraphicsView* view_;
     ArenaItem* arenaItem_ = nullptr;
+    StartItem* startItem_ = nullptr;
     std::vector<ReplayRobotItem*> robots_;
     std::vector<QGraphicsPathItem*> trails_items_;
     std::vector<std::vector<RobotItem*>> demos_; // per sub-mission

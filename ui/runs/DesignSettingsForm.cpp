@@ -10,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStandardItemModel>
 
 #include <algorithm>
 #include <thread>
@@ -113,6 +114,26 @@ int DesignSettingsForm::threads() const {
 
 void DesignSettingsForm::setThreads(int threads) {
     threads_->setValue(threads);
+}
+
+void DesignSettingsForm::setUnavailable(DesignMethod method, const QString& reason) {
+    const int row = method_->findData(static_cast<int>(method));
+    auto* model = qobject_cast<QStandardItemModel*>(method_->model());
+    if (row < 0 || model == nullptr) {
+        return;
+    }
+    QStandardItem* item = model->item(row);
+    item->setEnabled(reason.isEmpty());
+    item->setToolTip(reason);
+    item->setData(reason, Qt::UserRole + 1);
+    if (!reason.isEmpty() && method_->currentIndex() == row) {
+        method_->setCurrentIndex(0); // the recommended method, first in the list
+    }
+}
+
+QString DesignSettingsForm::unavailable(DesignMethod method) const {
+    const int row = method_->findData(static_cast<int>(method));
+    return row < 0 ? QString() : method_->itemData(row, Qt::UserRole + 1).toString();
 }
 
 void DesignSettingsForm::applyPreset(const QString& name) {

@@ -26,6 +26,13 @@ public:
     void setThreads(int threads);
     /// Shows one of core::DesignBudget::names()' budgets; unknown names are ignored.
     void applyPreset(const QString& name);
+    /// Disables a method that cannot design for the mission, with why in its tooltip (an empty reason enables
+    /// it again); when it was chosen, the recommended method is chosen instead.
+    void setUnavailable(core::DesignMethod method, const QString& reason);
+    /// Why a method is disabled; empty when it is not.
+    QString unavailable(core::DesignMethod method) const;
+    /// The method list, for tests.
+    QComboBox* methodBox() const { return method_; }
 
 private:
     QComboBox* method_;

@@ -4,6 +4,7 @@
 
 #include "base/Duration.h"
 #include "core/design/DemonstrationDesign.h"
+#include "core/design/ManualBaseline.h"
 #include "ui/document/FileDialogs.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/plots/ConvergencePlot.h"
@@ -148,8 +149,25 @@ RunPanel::~RunPanel() {
 }
 
 void RunPanel::setDocument(MissionDocument* document) {
+    if (document_ != nullptr) {
+        disconnect(document_, nullptr, this, nullptr);
+    }
     document_ = document;
     startButton_->setEnabled(document_ != nullptr);
+    if (document_ != nullptr) {
+        // A label renamed, a sub-mission added or the file saved elsewhere: the baseline may be there or not.
+        connect(document_, &MissionDocument::subMissionsChanged, this, [this] { updateMethods(); });
+        connect(document_, &MissionDocument::filePathChanged, this, [this] { updateMethods(); });
+        connect(document_, &QObject::destroyed, this, [this] { document_ = nullptr; });
+    }
+    updateMethods();
+}
+
+void RunPanel::updateMethods() {
+    const std::string problem =
+        document_ != nullptr ? core::manualBaselineProblem(document_->mission(), document_->filePath().toStdString())
+                             : std::string();
+    form_->setUnavailable(DesignMethod::Manual, QString::fromStdString(problem));
 }
 
 void RunPanel::setRunsRoot(const QString& folder) {
@@ -213,6 +231,12 @@ QString RunPanel::start() {
     } catch (const std::exception& e) {
         showMessage(QString::fromUtf8(e.what()), true);
         return {};
+    }
+    if (s.method == DesignMethod::Manual) { // refused here in the words dtf design refuses it with
+        if (const std::string p = core::manualBaselineProblem(document_->mission(), s.missionPath); !p.empty()) {
+            showMessage(QString::fromStdString(p), true);
+            return {};
+        }
     }
     const QString folder = queue_->freeFolder(runsRoot(), document_->mission().name, s.method, s.seed);
     auto job = std::make_unique<DesignJob>(folder, s, document_->mission(), form_->threads());

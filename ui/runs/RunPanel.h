@@ -70,6 +70,7 @@ public:
     void openRun(const QString& folder);
 
     RunList* runList() const { return list_; }
+    DesignSettingsForm* settingsForm() const { return form_; }
     ConvergencePlot* convergence() const { return convergence_; }
     QProgressBar* progressBar() const { return progress_; }
     QString progressText() const;
@@ -88,6 +89,8 @@ private:
     void jobFinished(const QString& folder, const QString& label, bool completed, const QString& message);
     void refreshList();
     void showMessage(const QString& text, bool error);
+    /// Which methods can design for the document's mission (the manual baseline needs a machine per label).
+    void updateMethods();
 
     MissionDocument* document_ = nullptr;
     std::function<UnsavedEdits()> askUnsaved_;
