@@ -242,7 +242,9 @@ json startJson(const sim::StartDistribution& start) {
 
 /// Whether a mission needs format 1.1 to be written: a rectangle anywhere (the floor, a start region).
 bool needsRectangles(const Mission& m) {
-    const auto rectangle = [](const sim::StartDistribution& s) { return s.region() && s.region()->isRectangle(); };
+    const auto rectangle = [](const sim::StartDistribution& s) {
+        return s.region() && s.region()->isRectangle();
+    };
     for (const FloorPatch& p : m.floor) {
         if (p.isRectangle()) {
             return true;
@@ -417,7 +419,8 @@ json MissionFile::toJson(const Mission& m, LeadInMachine machine) {
     j["format"] = "dtf-mission";
     // 1.0 unless the mission needs what 1.1 added, so that every older mission writes as it always did (its
     // identity, a hash of this text, groups committed results).
-    j["version"] = std::to_string(kMajorVersion) + "." + std::to_string(needsRectangles(m) ? kMinorVersion : 0);
+    j["version"] =
+        std::to_string(kMajorVersion) + "." + std::to_string(needsRectangles(m) ? kMinorVersion : 0);
     j["generator"] = "dtf " + std::string(programVersion());
     if (!m.name.empty()) {
         j["name"] = m.name;

@@ -64,9 +64,9 @@ std::optional<RuleBreach> polygonBreach(const sim::Arena& arena, const FloorPatc
         }
     }
     if (worst > kOutlineTolerance) {
-        return RuleBreach{"", "reaches outside the arena: " + std::string(corner) + std::to_string(worstAt + 1) +
-                                  " at " + point(v[worstAt]) + " is " + centimetres(worst) +
-                                  " beyond the wall"};
+        return RuleBreach{"", "reaches outside the arena: " + std::string(corner) +
+                                  std::to_string(worstAt + 1) + " at " + point(v[worstAt]) + " is " +
+                                  centimetres(worst) + " beyond the wall"};
     }
     for (std::size_t i = 0; i < n; ++i) {
         if ((v[(i + 1) % n] - v[i]).length() < 1e-6) {
@@ -192,14 +192,14 @@ std::optional<RuleBreach> subMissionBreach(const Mission& mission, std::size_t k
     }
     const double previous = k == 0 ? 0.0 : mission.subMissions[k - 1].end;
     if (sub.end <= previous) {
-        return RuleBreach{"end", "must be later than " +
-                                     (k == 0 ? std::string("0")
-                                             : "the previous sub-mission's end (" +
-                                                   base::JsonField::format(previous) + " s)")};
+        return RuleBreach{"end",
+                          "must be later than " + (k == 0 ? std::string("0")
+                                                          : "the previous sub-mission's end (" +
+                                                                base::JsonField::format(previous) + " s)")};
     }
     if (sub.end > mission.duration + 1e-9) {
-        return RuleBreach{"end",
-                          "is after the end of the mission (" + base::JsonField::format(mission.duration) + " s)"};
+        return RuleBreach{"end", "is after the end of the mission (" +
+                                     base::JsonField::format(mission.duration) + " s)"};
     }
     if (std::abs(sub.end / 0.1 - std::round(sub.end / 0.1)) > 1e-6) {
         return RuleBreach{"end", "must be a whole number of 100-ms control steps"};

@@ -5,6 +5,7 @@
 #include "core/mission/MissionRules.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace dtf::core {
@@ -99,13 +100,13 @@ FloorPatch withoutVertex(const FloorPatch& p, std::size_t i) {
 PatchEdit farthestAllowed(const sim::Arena& arena, const FloorPatch& before,
                           const std::function<FloorPatch(double)>& edit) {
     std::string reason;
-    constexpr int kSteps = 64;
-    for (int k = kSteps; k > 0; --k) {
+    // The edit at t, or nothing when it breaks a rule (the first reason kept for the message).
+    const auto allowed = [&](double t) -> std::optional<FloorPatch> {
         try {
-            FloorPatch p = edit(static_cast<double>(k) / kSteps);
+            FloorPatch p = edit(t);
             const auto breach = patchBreach(arena, p);
             if (!breach) {
-                return {std::move(p), std::move(reason)};
+                return p;
             }
             if (reason.empty()) {
                 reason = breach->problem;
@@ -115,8 +116,33 @@ PatchEdit farthestAllowed(const sim::Arena& arena, const FloorPatch& before,
                 reason = e.what();
             }
         }
+        return std::nullopt;
+    };
+    if (auto whole = allowed(1.0)) {
+        return {std::move(*whole), {}};
     }
-    return {before, reason};
+    // Coarse steps first (the allowed edits need not be one interval: a polygon may cross itself and
+    // uncross), then bisection between the last allowed step and the first refused one, so that a patch
+    // dragged into a wall stops within a fraction of a millimetre of it.
+    constexpr int kSteps = 64;
+    for (int k = kSteps - 1; k > 0; --k) {
+        std::optional<FloorPatch> p = allowed(static_cast<double>(k) / kSteps);
+        if (!p) {
+            continue;
+        }
+        double low = static_cast<double>(k) / kSteps, high = static_cast<double>(k + 1) / kSteps;
+        for (int i = 0; i < 24; ++i) {
+            const double mid = 0.5 * (low + high);
+            if (std::optional<FloorPatch> q = allowed(mid)) {
+                low = mid;
+                p = std::move(q);
+            } else {
+                high = mid;
+            }
+        }
+        return {std::move(*p), std::move(reason)};
+    }
+    return {before, std::move(reason)};
 }
 
 } // namespace dtf::core

@@ -29,8 +29,9 @@ sim::FloorPatch withVertexAfter(const sim::FloorPatch& polygon, std::size_t i, s
 sim::FloorPatch withoutVertex(const sim::FloorPatch& polygon, std::size_t i);
 
 /// An edit taken as far as the rules allow (core/mission/MissionRules.h, patchBreach): `edit(1)` when it is
-/// allowed; else `edit(t)` for the largest allowed t of 63/64, 62/64, ... (t = 0 is the patch as it was,
-/// taken to be allowed), and why it stopped short, so that a patch dragged into a wall stops at the wall.
+/// allowed; else the largest allowed step t of 63/64, 62/64, ..., pushed by bisection towards the first
+/// refused step (t = 0 is the patch as it was, taken to be allowed), and why it stopped short, so that a
+/// patch dragged into a wall stops at the wall.
 struct PatchEdit {
     sim::FloorPatch patch;
     std::string reason; ///< empty when edit(1) was allowed

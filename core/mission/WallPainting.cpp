@@ -3,6 +3,7 @@
 #include "core/mission/WallPainting.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace dtf::core {
@@ -15,6 +16,38 @@ std::vector<double> wallChangeTimes(const WallEvents& events) {
         times.insert(e.time);
     }
     return {times.begin(), times.end()};
+}
+
+WallEvents tidiedWalls(const WallEvents& events, int blockCount) {
+    const std::size_t n = static_cast<std::size_t>(blockCount);
+    std::vector<sim::Colour> previous(n, sim::Colour::Off); // before its first event a block is off
+    WallEvents out;
+    for (double t : wallChangeTimes(events)) {
+        const std::vector<sim::Colour> now = wallColoursAt(events, t, blockCount);
+        WallEvents changed;
+        for (std::size_t b = 0; b < n; ++b) {
+            if (now[b] != previous[b]) {
+                changed.push_back({t, static_cast<int>(b), now[b]});
+            }
+        }
+        // The other way to say it: every block in the most common colour, then the others.
+        std::map<sim::Colour, int> count;
+        for (sim::Colour c : now) {
+            ++count[c];
+        }
+        const auto common = std::max_element(
+            count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+        WallEvents whole = {{t, sim::WallSchedule::kAllBlocks, common->first}};
+        for (std::size_t b = 0; b < n; ++b) {
+            if (now[b] != common->first) {
+                whole.push_back({t, static_cast<int>(b), now[b]});
+            }
+        }
+        const WallEvents& shorter = whole.size() < changed.size() ? whole : changed;
+        out.insert(out.end(), shorter.begin(), shorter.end());
+        previous = now;
+    }
+    return out;
 }
 
 WallEvents paintedWalls(const WallEvents& events, const std::vector<int>& blocks, double from,
@@ -46,7 +79,7 @@ WallEvents paintedWalls(const WallEvents& events, const std::vector<int>& blocks
         }
     }
     kept.insert(at, added.begin(), added.end());
-    return kept;
+    return tidiedWalls(kept, blockCount);
 }
 
 WallEvents movedWallChange(const WallEvents& events, double from, double to) {

@@ -16,10 +16,15 @@ using WallEvents = std::vector<sim::WallSchedule::Event>;
 /// The distinct times at which any block changes colour, in order.
 std::vector<double> wallChangeTimes(const WallEvents& events);
 
+/// The same colours at every time in the fewest events: at each change, either the blocks that change, or
+/// every block in the most common colour and then the others, whichever is shorter (the paper's schedules
+/// are written the second way). Times with no change drop out.
+WallEvents tidiedWalls(const WallEvents& events, int blockCount);
+
 /// The schedule with `blocks` (indices of the arena's `blockCount` blocks) showing `colour` from `from`
 /// seconds to the end of the run: their own events from `from` on are dropped (one for every block becomes
 /// one for each block not painted), and the new ones follow the events up to `from`, so the schedule stays
-/// in time order. Every block painted gives one event for all blocks.
+/// in time order; the result is tidied (tidiedWalls).
 WallEvents paintedWalls(const WallEvents& events, const std::vector<int>& blocks, double from,
                         sim::Colour colour, int blockCount);
 

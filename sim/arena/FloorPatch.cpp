@@ -69,11 +69,13 @@ FloorPatch FloorPatch::halfPlane(std::string name, Vec2 normal, double offset, d
 
 FloorPatch FloorPatch::rectangle(std::string name, Vec2 centre, Vec2 size, double angle, double grey) {
     if (!(size.x > 0.0) || !(size.y > 0.0)) {
-        throw std::invalid_argument("floor patch '" + name + "': a rectangle needs a positive width and height");
+        throw std::invalid_argument("floor patch '" + name +
+                                    "': a rectangle needs a positive width and height");
     }
     const Vec2 u = Vec2{std::cos(angle), std::sin(angle)} * (0.5 * size.x);
     const Vec2 v = Vec2{-std::sin(angle), std::cos(angle)} * (0.5 * size.y);
-    FloorPatch p = polygon(std::move(name), {centre - u - v, centre + u - v, centre + u + v, centre - u + v}, grey);
+    FloorPatch p =
+        polygon(std::move(name), {centre - u - v, centre + u - v, centre + u + v, centre - u + v}, grey);
     p.rectangle_ = true;
     p.centre_ = centre;
     p.size_ = size;
