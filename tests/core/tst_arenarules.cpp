@@ -56,14 +56,15 @@ private slots:
         for (const FloorPatch& p : hexagon.patches()) {
             QVERIFY2(problemOf(p).empty(), problemOf(p).c_str());
         }
-        // A disc whose rim crosses the wall by 10 cm, a vertex 20 cm beyond it.
+        // A disc whose rim crosses the wall by 10 cm; a vertex 20 cm beyond the right vertex (1, 0) of the
+        // hexagon is 20 cos 30° = 17.3 cm beyond the two walls that meet there.
         const std::string rim = problemOf(FloorPatch::disc("d", {0.0, 0.0}, 0.866 + 0.1, 1.0));
         QVERIFY2(contains(rim, "reaches outside the arena") && contains(rim, "10.0 cm"), rim.c_str());
         const std::string vertex =
             problemOf(FloorPatch::polygon("p", {{0.0, 0.0}, {1.2, 0.0}, {0.0, 0.3}}, 0.0));
-        QVERIFY2(contains(vertex, "vertex 2 at (1.200, 0.000) m is 20.0 cm beyond the wall"), vertex.c_str());
-        const std::string corner = problemOf(FloorPatch::rectangle("r", {0.9, 0.0}, {0.3, 0.1}, 0.0, 0.0));
-        QVERIFY2(contains(corner, "corner 2"), corner.c_str());
+        QVERIFY2(contains(vertex, "vertex 2 at (1.200, 0.000) m is 17.3 cm beyond the wall"), vertex.c_str());
+        const std::string corner = problemOf(FloorPatch::rectangle("r", {0.8, -0.1}, {0.3, 0.1}, 0.0, 0.0));
+        QVERIFY2(contains(corner, "corner 2 at (0.950, -0.150) m is 3.2 cm beyond the wall"), corner.c_str());
         // Of next to no area: a disc of 5 mm, a flat triangle; a bow tie crosses itself.
         QVERIFY(contains(problemOf(FloorPatch::disc("d", {0.0, 0.0}, 0.005, 1.0)), "next to no area"));
         QVERIFY(contains(problemOf(FloorPatch::polygon("p", {{0, 0}, {0.5, 0}, {1e-5, 1e-5}}, 0.0)),
@@ -85,15 +86,16 @@ private slots:
         QVERIFY2(contains(said, "edited.json: /arena/floor/0: " + rule), said.c_str());
 
         json start = core::MissionFile::toJson(core::MissionFile::load(test::shipped("AB")));
-        start["start"] = {{"kind", "region"}, {"region", {{"kind", "disc"}, {"centre", {0, 0}}, {"radius", 0.1}}}};
+        start["start"] = {{"kind", "region"},
+                          {"region", {{"kind", "disc"}, {"centre", {0, 0}}, {"radius", 0.1}}}};
         const std::string small = readerSays(start);
         QVERIFY2(contains(small, "/start/region: cannot hold the 20 robots"), small.c_str());
         const auto breach = core::startBreach(
             paper(), sim::StartDistribution::uniformIn(FloorPatch::disc({}, {0, 0}, 0.1, 1.0)));
         QVERIFY(breach && contains(small, breach->problem));
         // A disc that holds them is fine.
-        QVERIFY(!core::startBreach(paper(),
-                                   sim::StartDistribution::uniformIn(FloorPatch::disc({}, {-0.3, -0.55}, 0.25, 1))));
+        QVERIFY(!core::startBreach(
+            paper(), sim::StartDistribution::uniformIn(FloorPatch::disc({}, {-0.3, -0.55}, 0.25, 1))));
     }
 
     void subMissionsKeepTheirOrder() {
@@ -101,9 +103,11 @@ private slots:
         QVERIFY(!core::subMissionsBreach(m));
         m.subMissions[0].end = 130.0;
         auto b = core::subMissionsBreach(m);
-        QVERIFY(b && b->first == 0 && b->second.field == "end" && contains(b->second.problem, "after the end"));
+        QVERIFY(b && b->first == 0 && b->second.field == "end" &&
+                contains(b->second.problem, "after the end"));
         m.subMissions[0].end = 60.0;
-        m.subMissions[0].label = "2";
+        m.subMissions[0].label =
+            m.subMissions[1].label; // a copy: GCC 12 warns (falsely) on assigning a literal here
         b = core::subMissionsBreach(m);
         QVERIFY(b && b->second.field == "label" && contains(b->second.problem, "a later sub-mission"));
         QCOMPARE(core::patchTitle(core::MissionFile::load(test::shipped("AB")).floor, 2),
@@ -126,21 +130,27 @@ private slots:
         QCOMPARE(core::withoutVertex(skew, 0).vertices().size(), std::size_t{3});
         // A disc dragged into the wall stops at it, and says why.
         const FloorPatch d = FloorPatch::disc("d", {0.0, 0.0}, 0.3, 1.0);
-        const core::PatchEdit e =
-            core::farthestAllowed(paper(), d, [&](double t) { return core::movedPatch(d, Vec2{2.0, 0.0} * t); });
+        const core::PatchEdit e = core::farthestAllowed(paper(), d, [&](double t) {
+            return core::movedPatch(d, Vec2{2.0, 0.0} * t);
+        });
         QVERIFY2(contains(e.reason, "reaches outside the arena"), e.reason.c_str());
-        QVERIFY(e.patch.centre().x > 0.4 && e.patch.centre().x < 0.6);
+        // It touches the wall from (1, 0) to (0.5, 0.866): 0.866 (1 - x) = 0.3 at x = 0.6536 m.
+        const double touching = 1.0 - 0.3 / (std::sqrt(3.0) / 2.0);
+        QVERIFY2(std::abs(e.patch.centre().x - touching) < 1e-4, std::to_string(e.patch.centre().x).c_str());
         QVERIFY(!core::patchBreach(paper(), e.patch));
         const core::PatchEdit small =
-            core::farthestAllowed(paper(), d, [&](double t) { return core::withRadius(d, 0.3 - 0.3 * t); });
+            core::farthestAllowed(paper(), d, [&](double t) { return core::withRadius(d, 0.3 - 0.299 * t); });
         QVERIFY2(contains(small.reason, "next to no area"), small.reason.c_str());
-        QVERIFY(small.patch.radius() > 0.0 && small.patch.radius() < 0.02);
+        // The least disc of 1 cm²: r = sqrt(1e-4 / pi) = 5.64 mm.
+        QVERIFY2(std::abs(small.patch.radius() - std::sqrt(1e-4 / M_PI)) < 1e-5,
+                 std::to_string(small.patch.radius()).c_str());
     }
 
     void wallsArePaintedFromATimeOn() {
         const core::WallEvents paper = core::Mission::paperWalls(120.0);
         QCOMPARE(core::wallChangeTimes(paper), (std::vector<double>{0.0, 60.0}));
-        // Blocks 9 to 16 blue from 40 s: blue at 40 and after, whatever came later for them; the rest as before.
+        // Blocks 9 to 16 blue from 40 s: blue at 40 and after, whatever came later for them; the rest as
+        // before.
         const core::WallEvents painted =
             core::paintedWalls(paper, {8, 9, 10, 11, 12, 13, 14, 15}, 40.0, sim::Colour::Blue, 24);
         for (double t : {0.0, 39.9, 40.0, 59.9, 60.0, 119.9}) {
@@ -151,6 +161,23 @@ private slots:
                 QCOMPARE(after[static_cast<std::size_t>(b)],
                          ours ? sim::Colour::Blue : before[static_cast<std::size_t>(b)]);
             }
+        }
+        // In the fewest events: the eight blocks at 40 s, and the paper's own schedule as it is.
+        QCOMPARE(std::count_if(painted.begin(), painted.end(), [](const auto& e) { return e.time == 40.0; }),
+                 8);
+        QVERIFY(core::tidiedWalls(paper, 24) == paper);
+        // Tidied, a schedule of one event per block says the same at every step.
+        core::WallEvents spelled;
+        for (int b = 0; b < 24; ++b) {
+            spelled.push_back({0.0, b, b < 3 ? sim::Colour::Green : sim::Colour::Red});
+        }
+        spelled.push_back({10.0, 5, sim::Colour::Red}); // no change
+        spelled.push_back({20.0, 5, sim::Colour::Blue});
+        const core::WallEvents tidy = core::tidiedWalls(spelled, 24);
+        QCOMPARE(tidy.size(), std::size_t{5}); // all red, three green at 0 s; block 6 blue at 20 s
+        QCOMPARE(core::wallChangeTimes(tidy), (std::vector<double>{0.0, 20.0}));
+        for (int step = 0; step < 300; ++step) {
+            QCOMPARE(core::wallColoursAt(tidy, 0.1 * step, 24), core::wallColoursAt(spelled, 0.1 * step, 24));
         }
         // In time order, so the file reads in order.
         QVERIFY(std::is_sorted(painted.begin(), painted.end(),
@@ -185,7 +212,8 @@ private slots:
         // A rectangle of no width is refused where it is.
         json bad = j;
         bad["arena"]["floor"][0]["size"] = {0.0, 0.1};
-        QVERIFY(contains(readerSays(bad), "/arena/floor/0/size: a rectangle's width and height must be positive"));
+        QVERIFY(contains(readerSays(bad),
+                         "/arena/floor/0/size: a rectangle's width and height must be positive"));
     }
 };
 

@@ -111,7 +111,8 @@ void TestMissionFile::existingFilesWriteBackByteForByte() {
     }
     const QString runs = QStringLiteral(DTF_BENCH_RESULTS_DIR "/twelve-missions/runs");
     for (const QString& mission : QDir(runs).entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
-        for (const QString& method : QDir(runs + '/' + mission).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        for (const QString& method :
+             QDir(runs + '/' + mission).entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
             files << runs + '/' + mission + '/' + method + QStringLiteral("/design-1/mission.json");
         }
     }
