@@ -387,7 +387,8 @@ bool MainWindow::saveAs(const QString& path) {
     return true;
 }
 
-bool MainWindow::newFromPair(const QString& firstPath, const QString& secondPath, int firstSub, int secondSub) {
+bool MainWindow::newFromPair(const QString& firstPath, const QString& secondPath, int firstSub,
+                             int secondSub) {
     if (!maybeSave()) {
         return false;
     }
@@ -422,9 +423,10 @@ bool MainWindow::newMission() {
     setDocument(std::make_unique<MissionDocument>(core::Mission::blank()));
     document_->markRestored(); // never saved: unsaved from the start
     editor_->setArenaMode(true);
-    statusBar()->showMessage(tr("A new mission: add floor patches, set the walls, the start and the sub-missions "
-                                "in Arena, then draw the demonstrations"),
-                             8000);
+    statusBar()->showMessage(
+        tr("A new mission: add floor patches, set the walls, the start and the sub-missions "
+           "in Arena, then draw the demonstrations"),
+        8000);
     return true;
 }
 

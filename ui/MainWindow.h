@@ -42,7 +42,8 @@ public:
     bool saveAs(const QString& path);
     /// Starts a composite mission from sub-mission `firstSub` of one mission file and `secondSub` of another
     /// (a file of one sub-mission: 0), unsaved until saved.
-    bool newFromPair(const QString& firstPath, const QString& secondPath, int firstSub = 0, int secondSub = 0);
+    bool newFromPair(const QString& firstPath, const QString& secondPath, int firstSub = 0,
+                     int secondSub = 0);
     /// Starts a mission of one's own from core::Mission::blank (unsaved until saved).
     bool newMission();
     /// Offers the recovery files left by a crash or kill; returns whether one was restored.

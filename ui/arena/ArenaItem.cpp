@@ -65,7 +65,8 @@ std::pair<QPointF, QPointF> ArenaItem::blockSegment(std::size_t b) const {
     const sim::Wall& wall = arena_.walls()[static_cast<std::size_t>(block.wall)];
     const sim::Vec2 along = (wall.b - wall.a) * (1.0 / (wall.b - wall.a).length());
     const QPointF c = toScene(block.centre);
-    const QPointF outward(-wall.inwardNormal.x * kWallThickness / 2, wall.inwardNormal.y * kWallThickness / 2);
+    const QPointF outward(-wall.inwardNormal.x * kWallThickness / 2,
+                          wall.inwardNormal.y * kWallThickness / 2);
     const QPointF dir(along.x * (half - 4.0), -along.y * (half - 4.0));
     return {c + outward - dir, c + outward + dir};
 }

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 namespace dtf::ui {
@@ -44,7 +45,10 @@ constexpr NamedGrey kGreys[] = {
 
 QString greyName(double g) {
     if (g == 1.0 || g == 0.75 || g == 0.25 || g == 0.0) {
-        return QString::fromLatin1(g == 1.0 ? "white" : g == 0.75 ? "light grey" : g == 0.25 ? "dark grey" : "black");
+        return QString::fromLatin1(g == 1.0    ? "white"
+                                   : g == 0.75 ? "light grey"
+                                   : g == 0.25 ? "dark grey"
+                                               : "black");
     }
     return g == 0.5 ? QStringLiteral("grey") : QStringLiteral("grey %1").arg(g, 0, 'f', 2);
 }
@@ -125,7 +129,8 @@ ArenaPanel::ArenaPanel(ArenaScene* scene, WallTimeline* timeline, QWidget* paren
         return b;
     };
     w_.addDisc = button(tr("Disc"), tr("Draw a new disc: press at its centre, drag its radius"));
-    w_.addRectangle = button(tr("Rectangle"), tr("Draw a new rectangle: press at a corner, drag to the other"));
+    w_.addRectangle =
+        button(tr("Rectangle"), tr("Draw a new rectangle: press at a corner, drag to the other"));
     w_.addPolygon = button(tr("Polygon"), tr("Draw a new polygon: click its corners, double-click to close"));
     w_.up = button(tr("Up"), tr("Earlier in the list: painted under the patches after it"));
     w_.down = button(tr("Down"), tr("Later in the list: painted over the patches before it"));
@@ -167,7 +172,8 @@ ArenaPanel::ArenaPanel(ArenaScene* scene, WallTimeline* timeline, QWidget* paren
     connect(w_.up, &QPushButton::clicked, this, [this] { movePatch(scene_->selectedPatch(), -1); });
     connect(w_.down, &QPushButton::clicked, this, [this] { movePatch(scene_->selectedPatch(), +1); });
     connect(w_.remove, &QPushButton::clicked, this, [this] { deletePatch(scene_->selectedPatch()); });
-    connect(scene_, &ArenaScene::deletePatchRequested, this, [this] { deletePatch(scene_->selectedPatch()); });
+    connect(scene_, &ArenaScene::deletePatchRequested, this,
+            [this] { deletePatch(scene_->selectedPatch()); });
     connect(w_.patches, &QListWidget::currentRowChanged, this, [this](int row) {
         if (!updating_) {
             scene_->selectPatch(row);
@@ -204,7 +210,8 @@ ArenaPanel::ArenaPanel(ArenaScene* scene, WallTimeline* timeline, QWidget* paren
     }
     w_.wallFrom = timeSpin();
     w_.wallFrom->setToolTip(tr("From this time on (the timeline's time)"));
-    w_.paint = button(tr("Set"), tr("The selected blocks show this colour from this time to the end of the run"));
+    w_.paint =
+        button(tr("Set"), tr("The selected blocks show this colour from this time to the end of the run"));
     w_.allBlocks = button(tr("All"), tr("Select every block"));
     paintRow->addWidget(w_.allBlocks);
     paintRow->addWidget(w_.wallColour, 1);
@@ -215,7 +222,8 @@ ArenaPanel::ArenaPanel(ArenaScene* scene, WallTimeline* timeline, QWidget* paren
     layout->addWidget(wallBox);
     connect(w_.allBlocks, &QPushButton::clicked, this, [this] {
         std::set<int> all;
-        for (int b = 0; document_ != nullptr && b < static_cast<int>(document_->arena().blocks().size()); ++b) {
+        for (int b = 0; document_ != nullptr && b < static_cast<int>(document_->arena().blocks().size());
+             ++b) {
             all.insert(b);
         }
         scene_->selectBlocks(all);
@@ -299,6 +307,12 @@ ArenaPanel::ArenaPanel(ArenaScene* scene, WallTimeline* timeline, QWidget* paren
         w_.patches->setCurrentRow(scene_->selectedPatch());
         refreshPatchProperties();
     });
+    connect(scene_, &ArenaScene::toolChanged, this, [this](ArenaScene::Tool tool) {
+        if (tool == ArenaScene::Tool::Select && drawing_ != Drawing::Nothing) {
+            drawing_ = Drawing::Nothing; // cancelled
+            refreshStart();
+        }
+    });
     connect(scene_, &ArenaScene::regionDrawn, this, [this](const core::Region& region) {
         if (scene_->mode() != ArenaScene::Mode::Arena) {
             return; // a scatter of the demonstrations' mode
@@ -308,9 +322,10 @@ ArenaPanel::ArenaPanel(ArenaScene* scene, WallTimeline* timeline, QWidget* paren
         if (what == Drawing::Patch) {
             addPatch(region, drawingKind_);
         } else if (what == Drawing::StartRegion) {
-            setStartRegion(region.polygon.empty()
-                               ? sim::FloorPatch::disc({}, region.centre, region.radius, sim::FloorPatch::kWhite)
-                               : sim::FloorPatch::polygon({}, region.polygon, sim::FloorPatch::kWhite));
+            setStartRegion(
+                region.polygon.empty()
+                    ? sim::FloorPatch::disc({}, region.centre, region.radius, sim::FloorPatch::kWhite)
+                    : sim::FloorPatch::polygon({}, region.polygon, sim::FloorPatch::kWhite));
         }
     });
     setDocument(nullptr);
@@ -362,8 +377,10 @@ void ArenaPanel::refreshPatches() {
 void ArenaPanel::refreshPatchProperties() {
     updating_ = true;
     const int i = scene_->selectedPatch();
-    const bool has = document_ != nullptr && i >= 0 && i < static_cast<int>(document_->mission().floor.size());
-    for (QWidget* w : std::initializer_list<QWidget*>{w_.patchName, w_.patchColour, w_.patchGrey, w_.remove}) {
+    const bool has =
+        document_ != nullptr && i >= 0 && i < static_cast<int>(document_->mission().floor.size());
+    for (QWidget* w :
+         std::initializer_list<QWidget*>{w_.patchName, w_.patchColour, w_.patchGrey, w_.remove}) {
         w->setEnabled(has);
     }
     w_.up->setEnabled(has && i > 0);
@@ -382,10 +399,10 @@ void ArenaPanel::refreshPatchProperties() {
 
 void ArenaPanel::refreshBlocks() {
     const std::set<int>& b = scene_->selectedBlocks();
-    w_.blocks->setText(b.empty() ? tr("No block selected: click one on the ring, Shift-click for a range, Ctrl-click "
-                                      "for one more, or drag a band over the ring.")
-                                 : tr("%n block(s) selected: %1", nullptr, static_cast<int>(b.size()))
-                                       .arg(blockList(b)));
+    w_.blocks->setText(
+        b.empty() ? tr("No block selected: click one on the ring, Shift-click for a range, Ctrl-click "
+                       "for one more, or drag a band over the ring.")
+                  : tr("%n block(s) selected: %1", nullptr, static_cast<int>(b.size())).arg(blockList(b)));
     w_.paint->setEnabled(!b.empty());
     timeline_->setSelectedBlocks(b);
 }
@@ -403,6 +420,13 @@ void ArenaPanel::refreshStart() {
             kind = s.region()->kind() == sim::FloorPatch::Kind::Disc ? StartKind::Disc : StartKind::Polygon;
             text = tr("Each robot at a random place in the region drawn faintly.");
         }
+    }
+    if (drawing_ == Drawing::StartRegion) {
+        // The region being drawn is shown as chosen, not the start it will replace.
+        kind = drawingStart_;
+        text = kind == StartKind::Disc
+                   ? tr("Draw the start disc: press at its centre, drag its radius.")
+                   : tr("Draw the start polygon: click its corners, double-click to close.");
     }
     w_.startKind->setCurrentIndex(w_.startKind->findData(static_cast<int>(kind)));
     w_.editStart->setEnabled(kind == StartKind::Disc || kind == StartKind::Polygon);
@@ -465,11 +489,11 @@ bool ArenaPanel::addPatch(const core::Region& region, PatchKind kind) {
                 lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
                 hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
             }
-            return addPatch(sim::FloorPatch::rectangle("rectangle " + std::to_string(n), (lo + hi) * 0.5, hi - lo,
-                                                       0.0, 0.75));
+            return addPatch(sim::FloorPatch::rectangle("rectangle " + std::to_string(n), (lo + hi) * 0.5,
+                                                       hi - lo, 0.0, 0.75));
         }
-        return addPatch(
-            sim::FloorPatch::polygon("polygon " + std::to_string(n), region.polygon, sim::FloorPatch::kBlack));
+        return addPatch(sim::FloorPatch::polygon("polygon " + std::to_string(n), region.polygon,
+                                                 sim::FloorPatch::kBlack));
     } catch (const std::invalid_argument& e) {
         refused(tr("Not added: %1").arg(QString::fromUtf8(e.what())));
         return false;
@@ -485,7 +509,8 @@ bool ArenaPanel::addPatch(sim::FloorPatch patch) {
     const std::size_t i = floor.size() - 1;
     if (const auto breach = core::patchBreach(document_->arena(), floor[i])) {
         refused(tr("Not added: %1 %2")
-                    .arg(QString::fromStdString(core::patchTitle(floor, i)), QString::fromStdString(breach->problem)));
+                    .arg(QString::fromStdString(core::patchTitle(floor, i)),
+                         QString::fromStdString(breach->problem)));
         return false;
     }
     const QString title = QString::fromStdString(core::patchTitle(floor, i));
@@ -530,7 +555,8 @@ void ArenaPanel::movePatch(int index, int by) {
     }
     std::vector<sim::FloorPatch> floor = document_->mission().floor;
     const int to = index + by;
-    if (index < 0 || index >= static_cast<int>(floor.size()) || to < 0 || to >= static_cast<int>(floor.size())) {
+    if (index < 0 || index >= static_cast<int>(floor.size()) || to < 0 ||
+        to >= static_cast<int>(floor.size())) {
         return;
     }
     const QString title = QString::fromStdString(core::patchTitle(floor, static_cast<std::size_t>(index)));
@@ -569,8 +595,8 @@ bool ArenaPanel::setPatchGrey(int index, double grey) {
     std::vector<sim::FloorPatch> floor = document_->mission().floor;
     const QString title = QString::fromStdString(core::patchTitle(floor, static_cast<std::size_t>(index)));
     floor[static_cast<std::size_t>(index)].setGrey(grey);
-    auto command =
-        std::make_unique<EditFloor>(document_, std::move(floor), tr("Colour %1 %2").arg(title, greyName(grey)));
+    auto command = std::make_unique<EditFloor>(document_, std::move(floor),
+                                               tr("Colour %1 %2").arg(title, greyName(grey)));
     if (command->changesAnything()) {
         document_->undoStack()->push(command.release());
     }
@@ -600,9 +626,10 @@ bool ArenaPanel::paintBlocks(const std::set<int>& blocks, double from, sim::Colo
     }
     from = std::round(from * 10.0) / 10.0; // whole control steps
     auto command = std::make_unique<EditWalls>(
-        document_, core::paintedWalls(document_->mission().walls, {blocks.begin(), blocks.end()}, from, colour, count),
-        tr("Blocks %1 %2 from %3 s").arg(blockList(blocks), QString::fromUtf8(sim::colourName(colour).data()),
-                                        seconds(from)));
+        document_,
+        core::paintedWalls(document_->mission().walls, {blocks.begin(), blocks.end()}, from, colour, count),
+        tr("Blocks %1 %2 from %3 s")
+            .arg(blockList(blocks), QString::fromUtf8(sim::colourName(colour).data()), seconds(from)));
     if (command->changesAnything()) {
         document_->undoStack()->push(command.release());
     }
@@ -627,23 +654,27 @@ bool ArenaPanel::moveWallChange(double from, double to, int gesture) {
     // after 0 s and within the run.
     const auto at = std::find(times.begin(), times.end(), from);
     const double lower = at == times.begin() ? 0.0 : *(at - 1);
-    const double upper = at + 1 == times.end() ? document_->mission().duration + 0.1 : *(at + 1);
+    // A change at the mission's end would never show: the last one may be at its last control step.
+    const double upper = at + 1 == times.end() ? document_->mission().duration : *(at + 1);
     const double wanted = std::round(to * 10.0) / 10.0;
     double allowed = std::clamp(wanted, lower + 0.1, upper - 0.1);
     allowed = std::round(allowed * 10.0) / 10.0;
     QString why;
     if (allowed != wanted) {
-        why = wanted <= lower ? (lower > 0.0 ? tr("the wall change at %1 s stops before the change at %2 s")
-                                                   .arg(seconds(from), seconds(lower))
-                                             : tr("the wall change at %1 s stays after 0 s").arg(seconds(from)))
-              : at + 1 == times.end() ? tr("the wall change at %1 s stops at the end of the mission (%2 s)")
-                                            .arg(seconds(from), seconds(document_->mission().duration))
-                                      : tr("the wall change at %1 s stops before the change at %2 s")
-                                            .arg(seconds(from), seconds(upper));
+        why = wanted <= lower
+                  ? (lower > 0.0 ? tr("the wall change at %1 s stops before the change at %2 s")
+                                       .arg(seconds(from), seconds(lower))
+                                 : tr("the wall change at %1 s stays after 0 s").arg(seconds(from)))
+              : at + 1 == times.end()
+                  ? tr("the wall change at %1 s stops at %2 s, the last step before the end of the mission "
+                       "(%3 s)")
+                        .arg(seconds(from), seconds(allowed), seconds(document_->mission().duration))
+                  : tr("the wall change at %1 s stops before the change at %2 s")
+                        .arg(seconds(from), seconds(upper));
     }
-    auto command = std::make_unique<EditWalls>(document_, core::movedWallChange(wallsAtDragStart_, from, allowed),
-                                               tr("Move the wall change at %1 s to %2 s").arg(seconds(from), seconds(allowed)),
-                                               gesture);
+    auto command = std::make_unique<EditWalls>(
+        document_, core::movedWallChange(wallsAtDragStart_, from, allowed),
+        tr("Move the wall change at %1 s to %2 s").arg(seconds(from), seconds(allowed)), gesture);
     if (command->changesAnything()) {
         document_->undoStack()->push(command.release());
     }
@@ -655,6 +686,13 @@ bool ArenaPanel::moveWallChange(double from, double to, int gesture) {
 void ArenaPanel::setStartKind(StartKind kind) {
     if (document_ == nullptr) {
         return;
+    }
+    if (kind == StartKind::Uniform || kind == StartKind::Fixed) {
+        // A region being drawn is no longer wanted.
+        drawing_ = Drawing::Nothing;
+        if (scene_->tool() != ArenaScene::Tool::Select) {
+            scene_->setTool(ArenaScene::Tool::Select);
+        }
     }
     switch (kind) {
     case StartKind::Uniform: {
@@ -680,6 +718,7 @@ void ArenaPanel::setStartKind(StartKind kind) {
     case StartKind::Disc:
     case StartKind::Polygon:
         drawing_ = Drawing::StartRegion;
+        drawingStart_ = kind;
         scene_->setTool(kind == StartKind::Disc ? ArenaScene::Tool::DrawDisc : ArenaScene::Tool::DrawPolygon);
         break;
     }
@@ -702,11 +741,22 @@ bool ArenaPanel::setStartRegion(const sim::FloorPatch& region) {
     return true;
 }
 
-bool ArenaPanel::editSubMissions(std::vector<core::SubMission> subs, double duration, const QString& text) {
+bool ArenaPanel::editSubMissions(std::vector<core::SubMission> subs, double duration, const QString& text,
+                                 int edited) {
     core::Mission candidate = document_->mission();
     candidate.subMissions = subs;
     candidate.duration = duration;
-    if (const auto breach = core::subMissionsBreach(candidate)) {
+    // The sub-mission just edited is named first: a label taken from the other one is this one's fault.
+    std::optional<std::pair<std::size_t, core::RuleBreach>> breach;
+    if (edited >= 0 && edited < static_cast<int>(subs.size())) {
+        if (auto b = core::subMissionBreach(candidate, static_cast<std::size_t>(edited))) {
+            breach = std::pair{static_cast<std::size_t>(edited), *b};
+        }
+    }
+    if (!breach) {
+        breach = core::subMissionsBreach(candidate);
+    }
+    if (breach) {
         const auto& [k, b] = *breach;
         refused(tr("sub-mission %1 (%2): %3 %4")
                     .arg(k + 1)
@@ -742,7 +792,8 @@ bool ArenaPanel::setSubMissionCount(int count) {
     core::SubMission next;
     for (int n = static_cast<int>(subs.size()) + 1;; ++n) { // a label no sub-mission has
         next.label = std::to_string(n);
-        if (std::none_of(subs.begin(), subs.end(), [&](const core::SubMission& s) { return s.label == next.label; })) {
+        if (std::none_of(subs.begin(), subs.end(),
+                         [&](const core::SubMission& s) { return s.label == next.label; })) {
             break;
         }
     }
@@ -770,13 +821,14 @@ bool ArenaPanel::setSubMission(int k, const QString& label, const QString& descr
     }
     // The mission lasts until its last sub-mission ends.
     const double duration = last ? s.end : document_->mission().duration;
-    const QString text = s.end != before.end ? tr("Sub-mission %1 ends at %2 s")
-                                                   .arg(QString::fromStdString(s.label), seconds(s.end))
-                         : s.label != before.label
-                             ? tr("Rename sub-mission %1 to %2")
-                                   .arg(QString::fromStdString(before.label), QString::fromStdString(s.label))
-                             : tr("Describe sub-mission %1").arg(QString::fromStdString(s.label));
-    return editSubMissions(subs, duration, text);
+    const QString text =
+        s.end != before.end
+            ? tr("Sub-mission %1 ends at %2 s").arg(QString::fromStdString(s.label), seconds(s.end))
+        : s.label != before.label
+            ? tr("Rename sub-mission %1 to %2")
+                  .arg(QString::fromStdString(before.label), QString::fromStdString(s.label))
+            : tr("Describe sub-mission %1").arg(QString::fromStdString(s.label));
+    return editSubMissions(subs, duration, text, k);
 }
 
 void ArenaPanel::renameMission(const QString& name, const QString& description) {

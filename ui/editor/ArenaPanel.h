@@ -50,7 +50,8 @@ public:
     /// polygon. Named "<kind> N", white, black or light grey by kind.
     bool addPatch(const core::Region& region, PatchKind kind);
     bool addPatch(sim::FloorPatch patch);
-    /// Patch `index` replaced by a reshaped one (what a drag of its handles ends with, core/mission/PatchEdits.h).
+    /// Patch `index` replaced by a reshaped one (what a drag of its handles ends with,
+    /// core/mission/PatchEdits.h).
     bool reshapePatch(int index, sim::FloorPatch patch, const QString& text);
     void deletePatch(int index);
     void movePatch(int index, int by);
@@ -103,8 +104,10 @@ private:
     void refreshStart();
     void refreshSubMissions();
     void refused(const QString& text);
-    /// Applies candidate sub-missions and duration when the rules accept them.
-    bool editSubMissions(std::vector<core::SubMission> subs, double duration, const QString& text);
+    /// Applies candidate sub-missions and duration when the rules accept them; a refusal names sub-mission
+    /// `edited` first when it breaks a rule.
+    bool editSubMissions(std::vector<core::SubMission> subs, double duration, const QString& text,
+                         int edited = -1);
 
     MissionDocument* document_ = nullptr;
     ArenaScene* scene_;
@@ -114,6 +117,7 @@ private:
     // What the next region drawn in the scene is for.
     enum class Drawing { Nothing, Patch, StartRegion } drawing_ = Drawing::Nothing;
     PatchKind drawingKind_ = PatchKind::Disc;
+    StartKind drawingStart_ = StartKind::Disc;
     // The wall change being dragged on the timeline: its drag's id and the schedule when it began.
     int wallGesture_ = 0;
     std::vector<sim::WallSchedule::Event> wallsAtDragStart_;

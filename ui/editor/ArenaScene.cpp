@@ -277,6 +277,7 @@ void ArenaScene::setTool(Tool tool) {
                        : tool == Tool::DrawPolygon ? tr("Click the corners of a polygon, double-click "
                                                         "or Enter to close it, Esc to cancel")
                                                    : QString());
+    emit toolChanged(tool);
 }
 
 std::vector<int> ArenaScene::selectedRobots() const {
@@ -607,7 +608,8 @@ void ArenaScene::arenaPress(QGraphicsSceneMouseEvent* event) {
     const auto& region = m.start.region();
     const double reach = 6.0 / pixelsPerUnit() / 1000.0;
     const auto nearOutline = [&](const sim::FloorPatch& p) {
-        return p.kind() != sim::FloorPatch::Kind::HalfPlane && !p.contains(where) && p.distance(where) <= reach;
+        return p.kind() != sim::FloorPatch::Kind::HalfPlane && !p.contains(where) &&
+               p.distance(where) <= reach;
     };
     int hit = -1;
     for (int i = static_cast<int>(m.floor.size()) - 1; i >= 0 && hit < 0; --i) {
@@ -624,7 +626,7 @@ void ArenaScene::arenaPress(QGraphicsSceneMouseEvent* event) {
         selectStartRegion(false);
         // A rubber band over the ring; Shift or Ctrl adds to the blocks selected.
         bandBefore_ = (event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)) ? selectedBlocks_
-                                                                                         : std::set<int>{};
+                                                                                       : std::set<int>{};
         arenaDrag_ = Drag::Band;
         setBand(at, at);
         return;
@@ -655,22 +657,23 @@ void ArenaScene::arenaMove(QGraphicsSceneMouseEvent* event) {
         if (command->changesAnything()) {
             document_->undoStack()->push(command.release());
         }
-        emit statusMessage(p.reason.empty() ? tr("start pose %1 at (%2, %3) m")
-                                                  .arg(dragPose_ + 1)
-                                                  .arg(p.position.x, 0, 'f', 3)
-                                                  .arg(p.position.y, 0, 'f', 3)
-                                            : tr("start pose %1 %2")
-                                                  .arg(dragPose_ + 1)
-                                                  .arg(QString::fromStdString(p.reason)));
+        emit statusMessage(
+            p.reason.empty()
+                ? tr("start pose %1 at (%2, %3) m")
+                      .arg(dragPose_ + 1)
+                      .arg(p.position.x, 0, 'f', 3)
+                      .arg(p.position.y, 0, 'f', 3)
+                : tr("start pose %1 %2").arg(dragPose_ + 1).arg(QString::fromStdString(p.reason)));
         return;
     }
     if (!shapeBefore_) {
         return;
     }
     const sim::FloorPatch before = *shapeBefore_;
-    const QString what = startSelected_ ? tr("start region")
-                                        : QString::fromStdString(core::patchTitle(
-                                              document_->mission().floor, static_cast<std::size_t>(selectedPatch_)));
+    const QString what =
+        startSelected_ ? tr("start region")
+                       : QString::fromStdString(core::patchTitle(document_->mission().floor,
+                                                                 static_cast<std::size_t>(selectedPatch_)));
     if (arenaDrag_ == Drag::Shape) {
         editShape([before, delta](double t) { return core::movedPatch(before, delta * t); },
                   tr("Move %1").arg(what), gesture_);
@@ -687,7 +690,8 @@ void ArenaScene::arenaMove(QGraphicsSceneMouseEvent* event) {
     }
     case ShapeHandles::Kind::Corner: {
         const sim::Vec2 from = before.vertices()[h.index];
-        editShape([before, h, from, delta](double t) { return core::withCorner(before, h.index, from + delta * t); },
+        editShape([before, h, from,
+                   delta](double t) { return core::withCorner(before, h.index, from + delta * t); },
                   tr("Resize %1").arg(what), gesture_);
         break;
     }
@@ -705,21 +709,24 @@ void ArenaScene::arenaMove(QGraphicsSceneMouseEvent* event) {
     }
     case ShapeHandles::Kind::Vertex: {
         const sim::Vec2 from = before.vertices()[h.index];
-        editShape([before, h, from, delta](double t) { return core::withVertex(before, h.index, from + delta * t); },
+        editShape([before, h, from,
+                   delta](double t) { return core::withVertex(before, h.index, from + delta * t); },
                   tr("Move vertex %1 of %2").arg(h.index + 1).arg(what), gesture_);
         break;
     }
     }
 }
 
-void ArenaScene::editShape(const std::function<sim::FloorPatch(double)>& edit, const QString& text, int gesture) {
+void ArenaScene::editShape(const std::function<sim::FloorPatch(double)>& edit, const QString& text,
+                           int gesture) {
     const core::Mission& m = document_->mission();
     const std::optional<sim::FloorPatch> before = selectedShape();
     if (!before) {
         return;
     }
     if (startSelected_) {
-        // All or nothing: whether a region holds the robots is a trial draw, too dear to search along the way.
+        // All or nothing: whether a region holds the robots is a trial draw, too dear to search along the
+        // way.
         try {
             const sim::StartDistribution start = sim::StartDistribution::uniformIn(edit(1.0));
             if (const auto breach = core::startBreach(document_->arena(), start)) {
@@ -759,9 +766,10 @@ void ArenaScene::arenaDoubleClick(QGraphicsSceneMouseEvent* event) {
     const QPointF at = event->scenePos();
     ++gesture_;
     arenaDrag_ = Drag::None; // the double-click's own press began a drag
-    const QString what = startSelected_ ? tr("start region")
-                                        : QString::fromStdString(core::patchTitle(
-                                              document_->mission().floor, static_cast<std::size_t>(selectedPatch_)));
+    const QString what =
+        startSelected_ ? tr("start region")
+                       : QString::fromStdString(core::patchTitle(document_->mission().floor,
+                                                                 static_cast<std::size_t>(selectedPatch_)));
     if (const auto h = handles_->handleAt(at, pixelsPerUnit()); h && h->kind == ShapeHandles::Kind::Vertex) {
         if (shape->vertices().size() <= 3) {
             emit statusMessage(tr("%1 keeps its three vertices: a polygon needs at least three").arg(what));
@@ -807,9 +815,10 @@ bool ArenaScene::arenaKey(QKeyEvent* event) {
     if (!shape) {
         return false;
     }
-    const QString what = startSelected_ ? tr("start region")
-                                        : QString::fromStdString(core::patchTitle(
-                                              document_->mission().floor, static_cast<std::size_t>(selectedPatch_)));
+    const QString what =
+        startSelected_ ? tr("start region")
+                       : QString::fromStdString(core::patchTitle(document_->mission().floor,
+                                                                 static_cast<std::size_t>(selectedPatch_)));
     const sim::FloorPatch before = *shape;
     editShape([before, d](double t) { return core::movedPatch(before, d * t); }, tr("Nudge %1").arg(what), 0);
     return true;

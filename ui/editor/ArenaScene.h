@@ -93,6 +93,8 @@ signals:
     /// The selection of the arena mode changed: a patch or the start region, or the blocks.
     void patchSelectionChanged(int patch);
     void blockSelectionChanged();
+    /// The tool was set (back to Select too: a drawing was finished or cancelled with Esc).
+    void toolChanged(Tool tool);
     /// Delete was pressed on a selected patch.
     void deletePatchRequested();
 

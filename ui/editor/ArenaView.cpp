@@ -66,8 +66,8 @@ void ArenaView::mousePressEvent(QMouseEvent* event) {
         event->accept();
         return;
     }
-    // The rubber band only where the selection tool is on: the region tools draw with the left button, and the
-    // arena mode draws its own band over the wall blocks.
+    // The rubber band only where the selection tool is on: the region tools draw with the left button, and
+    // the arena mode draws its own band over the wall blocks.
     setDragMode(arenaScene_->tool() == ArenaScene::Tool::Select &&
                         arenaScene_->mode() == ArenaScene::Mode::Demonstrations
                     ? RubberBandDrag

@@ -284,9 +284,10 @@ void DemonstrationEditor::setArenaMode(bool on) {
     updateActions();
     if (on) {
         scene_->setTime(timeline_->time());
-        emit statusMessage(tr("Arena: click a patch, the start region or a wall block; drag to move, the handles "
-                              "to shape; the timeline sets the time the walls are drawn at"),
-                           0);
+        emit statusMessage(
+            tr("Arena: click a patch, the start region or a wall block; drag to move, the handles "
+               "to shape; the timeline sets the time the walls are drawn at"),
+            0);
     } else {
         emit currentChanged(sub_, demo_); // the walls of the sub-mission shown, as before
     }

@@ -7,7 +7,8 @@
 
 namespace dtf::ui {
 
-EditFloor::EditFloor(MissionDocument* document, std::vector<sim::FloorPatch> after, const QString& text, int gesture)
+EditFloor::EditFloor(MissionDocument* document, std::vector<sim::FloorPatch> after, const QString& text,
+                     int gesture)
     : QUndoCommand(text), document_(document), before_(document->mission().floor), after_(std::move(after)),
       gesture_(gesture) {
 }

@@ -12,12 +12,14 @@ namespace dtf::ui {
 
 class MissionDocument;
 
-/// New floor patches for the arena: a patch added, moved, resized, turned, reshaped, renamed, recoloured, reordered or deleted. Holds the document and values, never view items. Commands with the same non-zero gesture id merge,
-/// so that a drag, pushed on every mouse move, is one undo step; a merge that ends where it began makes
-/// the command obsolete.
+/// New floor patches for the arena: a patch added, moved, resized, turned, reshaped, renamed, recoloured,
+/// reordered or deleted. Holds the document and values, never view items. Commands with the same non-zero
+/// gesture id merge, so that a drag, pushed on every mouse move, is one undo step; a merge that ends where it
+/// began makes the command obsolete.
 class EditFloor : public QUndoCommand {
 public:
-    EditFloor(MissionDocument* document, std::vector<sim::FloorPatch> after, const QString& text, int gesture = 0);
+    EditFloor(MissionDocument* document, std::vector<sim::FloorPatch> after, const QString& text,
+              int gesture = 0);
 
     void undo() override;
     void redo() override;

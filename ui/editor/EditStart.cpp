@@ -7,7 +7,8 @@
 
 namespace dtf::ui {
 
-EditStart::EditStart(MissionDocument* document, sim::StartDistribution after, const QString& text, int gesture)
+EditStart::EditStart(MissionDocument* document, sim::StartDistribution after, const QString& text,
+                     int gesture)
     : QUndoCommand(text), document_(document), before_(document->mission().start), after_(std::move(after)),
       gesture_(gesture) {
 }

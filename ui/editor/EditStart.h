@@ -12,9 +12,10 @@ namespace dtf::ui {
 
 class MissionDocument;
 
-/// A new start: uniform in the arena, in a region (drawn, moved or reshaped), or fixed poses (a pose dragged). Holds the document and values, never view items. Commands with the same non-zero gesture id merge,
-/// so that a drag, pushed on every mouse move, is one undo step; a merge that ends where it began makes
-/// the command obsolete.
+/// A new start: uniform in the arena, in a region (drawn, moved or reshaped), or fixed poses (a pose
+/// dragged). Holds the document and values, never view items. Commands with the same non-zero gesture id
+/// merge, so that a drag, pushed on every mouse move, is one undo step; a merge that ends where it began
+/// makes the command obsolete.
 class EditStart : public QUndoCommand {
 public:
     EditStart(MissionDocument* document, sim::StartDistribution after, const QString& text, int gesture = 0);

@@ -6,10 +6,10 @@
 
 namespace dtf::ui {
 
-EditSubMissions::EditSubMissions(MissionDocument* document, std::vector<core::SubMission> after, double duration,
-                                 const QString& text)
-    : QUndoCommand(text), document_(document), before_(document->mission().subMissions), after_(std::move(after)),
-      durationBefore_(document->mission().duration), durationAfter_(duration) {
+EditSubMissions::EditSubMissions(MissionDocument* document, std::vector<core::SubMission> after,
+                                 double duration, const QString& text)
+    : QUndoCommand(text), document_(document), before_(document->mission().subMissions),
+      after_(std::move(after)), durationBefore_(document->mission().duration), durationAfter_(duration) {
 }
 
 void EditSubMissions::undo() {

@@ -7,7 +7,8 @@
 
 namespace dtf::ui {
 
-EditWalls::EditWalls(MissionDocument* document, std::vector<sim::WallSchedule::Event> after, const QString& text, int gesture)
+EditWalls::EditWalls(MissionDocument* document, std::vector<sim::WallSchedule::Event> after,
+                     const QString& text, int gesture)
     : QUndoCommand(text), document_(document), before_(document->mission().walls), after_(std::move(after)),
       gesture_(gesture) {
 }

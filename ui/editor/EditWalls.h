@@ -12,12 +12,14 @@ namespace dtf::ui {
 
 class MissionDocument;
 
-/// A new wall schedule: blocks recoloured from a time on, or a change (the cue) moved along the timeline. Holds the document and values, never view items. Commands with the same non-zero gesture id merge,
-/// so that a drag, pushed on every mouse move, is one undo step; a merge that ends where it began makes
-/// the command obsolete.
+/// A new wall schedule: blocks recoloured from a time on, or a change (the cue) moved along the timeline.
+/// Holds the document and values, never view items. Commands with the same non-zero gesture id merge, so that
+/// a drag, pushed on every mouse move, is one undo step; a merge that ends where it began makes the command
+/// obsolete.
 class EditWalls : public QUndoCommand {
 public:
-    EditWalls(MissionDocument* document, std::vector<sim::WallSchedule::Event> after, const QString& text, int gesture = 0);
+    EditWalls(MissionDocument* document, std::vector<sim::WallSchedule::Event> after, const QString& text,
+              int gesture = 0);
 
     void undo() override;
     void redo() override;

@@ -45,7 +45,7 @@ void MissionBrowser::setMissionsFolder(const QString& folder) {
     for (const QFileInfo& f : files) {
         try {
             const core::Mission m = core::MissionFile::load(f.absoluteFilePath().toStdString());
-            QTreeWidgetItem* group = f.dir() != dir                ? examples_
+            QTreeWidgetItem* group = f.dir() != dir              ? examples_
                                      : m.subMissions.size() == 1 ? subMissions_
                                                                  : composite_;
             QStringList what;

@@ -33,7 +33,8 @@ NewMissionDialog::NewMissionDialog(const QStringList& subMissionPaths, QWidget* 
                 QMessageBox::warning(this, tr("Cannot read the mission"), p);
             }
         });
-        connect(files_[place], &QComboBox::currentIndexChanged, this, [this, place] { listSubMissions(place); });
+        connect(files_[place], &QComboBox::currentIndexChanged, this,
+                [this, place] { listSubMissions(place); });
         auto* row = new QHBoxLayout;
         row->addWidget(files_[place], 1);
         row->addWidget(subs_[place]);
@@ -69,7 +70,8 @@ bool NewMissionDialog::addFile(const QString& path, int place) {
 void NewMissionDialog::listSubMissions(int place) {
     subs_[place]->clear();
     try {
-        const core::Mission m = core::MissionFile::load(files_[place]->currentData().toString().toStdString());
+        const core::Mission m =
+            core::MissionFile::load(files_[place]->currentData().toString().toStdString());
         for (const core::SubMission& s : m.subMissions) {
             subs_[place]->addItem(QString::fromStdString(s.label));
         }

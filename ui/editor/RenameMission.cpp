@@ -7,8 +7,8 @@
 namespace dtf::ui {
 
 RenameMission::RenameMission(MissionDocument* document, std::string name, std::string description)
-    : QUndoCommand(QStringLiteral("Rename the mission %1").arg(QString::fromStdString(name))), document_(document),
-      nameBefore_(document->mission().name), nameAfter_(std::move(name)),
+    : QUndoCommand(QStringLiteral("Rename the mission %1").arg(QString::fromStdString(name))),
+      document_(document), nameBefore_(document->mission().name), nameAfter_(std::move(name)),
       descriptionBefore_(document->mission().description), descriptionAfter_(std::move(description)) {
 }
 

@@ -122,7 +122,8 @@ void WallTimeline::paintEvent(QPaintEvent*) {
         p.setPen(QColor(30, 30, 30));
         const QString text = tr("%1 ends").arg(QString::fromStdString(s.label));
         const double w = p.fontMetrics().horizontalAdvance(text);
-        p.drawText(QRectF(std::clamp(x - w - 3, 0.0, width() - w), 0, w + 2, kTop - 2), Qt::AlignBottom, text);
+        p.drawText(QRectF(std::clamp(x - w - 3, 0.0, width() - w), 0, w + 2, kTop - 2), Qt::AlignBottom,
+                   text);
     }
     // The changes' markers: triangles under the strip; the one at 0 s (the first colours) does not move.
     for (double t : changes) {

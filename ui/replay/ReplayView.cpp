@@ -4,8 +4,8 @@
 
 #include "core/evaluation/RecordedRun.h"
 #include "ui/arena/ArenaItem.h"
-#include "ui/arena/StartItem.h"
 #include "ui/arena/RobotItem.h"
+#include "ui/arena/StartItem.h"
 #include "ui/document/FileDialogs.h"
 #include "ui/replay/ReplayRobotItem.h"
 

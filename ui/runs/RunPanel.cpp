@@ -165,8 +165,9 @@ void RunPanel::setDocument(MissionDocument* document) {
 
 void RunPanel::updateMethods() {
     const std::string problem =
-        document_ != nullptr ? core::manualBaselineProblem(document_->mission(), document_->filePath().toStdString())
-                             : std::string();
+        document_ != nullptr
+            ? core::manualBaselineProblem(document_->mission(), document_->filePath().toStdString())
+            : std::string();
     form_->setUnavailable(DesignMethod::Manual, QString::fromStdString(problem));
 }
 
@@ -205,6 +206,16 @@ QString RunPanel::start() {
         showMessage(tr("Open a mission first."), true);
         return {};
     }
+    // A method that cannot play the mission is refused before any question about saving: it would be refused
+    // after it too (beside the file is one more place for the baseline, never one less).
+    if (settings().method == DesignMethod::Manual) {
+        if (const std::string p =
+                core::manualBaselineProblem(document_->mission(), document_->filePath().toStdString());
+            !p.empty()) {
+            showMessage(QString::fromStdString(p), true);
+            return {};
+        }
+    }
     bool edited = document_->isModified();
     if (edited && askUnsaved_) {
         switch (askUnsaved_()) {
@@ -233,7 +244,8 @@ QString RunPanel::start() {
         return {};
     }
     if (s.method == DesignMethod::Manual) { // refused here in the words dtf design refuses it with
-        if (const std::string p = core::manualBaselineProblem(document_->mission(), s.missionPath); !p.empty()) {
+        if (const std::string p = core::manualBaselineProblem(document_->mission(), s.missionPath);
+            !p.empty()) {
             showMessage(QString::fromStdString(p), true);
             return {};
         }
