@@ -1,11 +1,11 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The editor's arena mode, driven through its real widgets with synthetic mouse and key events (offscreen):
-// floor patches added, moved, resized, turned, reshaped and deleted, with undo and redo; wall blocks recoloured
-// from a time on and the cue dragged on the timeline; a start disc drawn and fixed poses dragged; refusals that
-// name the patch, block or sub-mission; save and reopen; the features following the patches; new missions;
-// the recovery file; the manual baseline refused for labels without machines; the example mission made with
-// the editor alone, and designs of each racing method on it from the run panel.
+// floor patches added, moved, resized, turned, reshaped and deleted, with undo and redo; wall blocks
+// recoloured from a time on and the cue dragged on the timeline; a start disc drawn and fixed poses dragged;
+// refusals that name the patch, block or sub-mission; save and reopen; the features following the patches;
+// new missions; the recovery file; the manual baseline refused for labels without machines; the example
+// mission made with the editor alone, and designs of each racing method on it from the run panel.
 
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/ManualBaseline.h"
@@ -53,6 +53,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <array>
 #include <fstream>
 #include <memory>
 
@@ -72,7 +73,8 @@ void mouse(ui::ArenaView* view, QEvent::Type type, sim::Vec2 at, Qt::MouseButton
     QApplication::sendEvent(view->viewport(), &e);
 }
 
-void drag(ui::ArenaView* view, sim::Vec2 from, sim::Vec2 to, int moves = 8, Qt::KeyboardModifiers modifiers = {}) {
+void drag(ui::ArenaView* view, sim::Vec2 from, sim::Vec2 to, int moves = 8,
+          Qt::KeyboardModifiers modifiers = {}) {
     mouse(view, QEvent::MouseButtonPress, from, Qt::LeftButton, modifiers);
     for (int i = 1; i <= moves; ++i) {
         mouse(view, QEvent::MouseMove, from + (to - from) * (static_cast<double>(i) / moves), Qt::LeftButton,
@@ -110,12 +112,13 @@ void type(QWidget* w, const QString& text) {
 }
 
 /// Chooses an entry of a combo box with the keyboard, as a user may (it emits activated).
+/// A box that snaps back (a refused choice) ends the keys after as many as it has entries.
 void choose(QComboBox* box, int index) {
     box->setFocus();
-    while (box->currentIndex() < index) {
+    for (int k = 0; k < box->count() && box->currentIndex() < index; ++k) {
         QTest::keyClick(box, Qt::Key_Down);
     }
-    while (box->currentIndex() > index) {
+    for (int k = 0; k < box->count() && box->currentIndex() > index; ++k) {
         QTest::keyClick(box, Qt::Key_Up);
     }
 }
@@ -260,9 +263,11 @@ private slots:
         const int before = s.steps();
         const sim::Vec2 knob = ui::fromScene(s.scene()->handles()->handles().back().at);
         const sim::Vec2 c = r.centre();
-        drag(s.view(), knob, c + sim::Vec2{-0.3, 0.3}, 8); // the knob up-left of the centre: a quarter turn less
+        drag(s.view(), knob, c + sim::Vec2{-0.3, 0.3},
+             8); // the knob up-left of the centre: a quarter turn less
         QCOMPARE(s.steps(), before + 1);
-        QVERIFY2(std::abs(s.floor()[3].angle() - M_PI / 4.0) < 0.02, qPrintable(QString::number(s.floor()[3].angle())));
+        QVERIFY2(std::abs(s.floor()[3].angle() - M_PI / 4.0) < 0.02,
+                 qPrintable(QString::number(s.floor()[3].angle())));
         QVERIFY((s.floor()[3].centre() - c).length() < 1e-12);
         // A polygon clicked corner by corner and closed with a double-click; a vertex dragged; a vertex added
         // by a double-click on an edge, one removed by a double-click on it.
@@ -294,7 +299,8 @@ private slots:
         QCOMPARE(s.floor().size(), std::size_t{6});
         drag(s.view(), {0.2, 0.4}, {0.7, 0.25}, 10);
         QVERIFY(!core::patchBreach(s.doc()->arena(), s.floor()[5]));
-        QVERIFY2(s.status().contains(QStringLiteral("patch 6 (polygon 6) crosses itself")), qPrintable(s.status()));
+        QVERIFY2(s.status().contains(QStringLiteral("patch 6 (polygon 6) crosses itself")),
+                 qPrintable(s.status()));
         QVERIFY(s.floor()[4].vertices() == v);
     }
 
@@ -320,8 +326,9 @@ private slots:
         for (double t : {0.0, 39.9, 40.0, 60.0, 119.9}) {
             const auto was = core::wallColoursAt(before, t, 24), now = core::wallColoursAt(after, t, 24);
             for (int b = 0; b < 24; ++b) {
-                QCOMPARE(now[static_cast<std::size_t>(b)],
-                         b >= 8 && b <= 15 && t >= 40.0 ? sim::Colour::Blue : was[static_cast<std::size_t>(b)]);
+                QCOMPARE(now[static_cast<std::size_t>(b)], b >= 8 && b <= 15 && t >= 40.0
+                                                               ? sim::Colour::Blue
+                                                               : was[static_cast<std::size_t>(b)]);
             }
         }
         // The arena is drawn as it is at the timeline's time.
@@ -359,8 +366,12 @@ private slots:
         // Beyond the end of the run: it stops there, and says why.
         const double cue = times[1];
         dragWidget(t, QPoint(static_cast<int>(std::lround(t->xOf(cue))), y), QPoint(t->width() + 50, y), 4);
-        QCOMPARE(core::wallChangeTimes(s.doc()->mission().walls)[1], 120.0);
-        QVERIFY2(s.status().contains(QStringLiteral("stops at the end of the mission")), qPrintable(s.status()));
+        // A change at 120 s would never show in a 120-s run: the last control step is 119.9 s.
+        QCOMPARE(core::wallChangeTimes(s.doc()->mission().walls)[1], 119.9);
+        QVERIFY2(s.status().contains(
+                     QStringLiteral("stops at 119.9 s, the last step before the end of the mission "
+                                    "(120 s)")),
+                 qPrintable(s.status()));
         // A click on the strip shows the arena at that time.
         QTest::mouseClick(t, Qt::LeftButton, {}, QPoint(static_cast<int>(std::lround(t->xOf(90.0))), 30));
         QVERIFY(std::abs(s.scene()->time() - 90.0) < 0.6);
@@ -393,7 +404,8 @@ private slots:
         s.w().editStart->click();
         QVERIFY(s.scene()->startRegionSelected());
         const sim::FloorPatch region = *s.doc()->mission().start.region();
-        drag(s.view(), region.centre() + sim::Vec2{region.radius(), 0.0}, region.centre() + sim::Vec2{0.05, 0.0}, 6);
+        drag(s.view(), region.centre() + sim::Vec2{region.radius(), 0.0},
+             region.centre() + sim::Vec2{0.05, 0.0}, 6);
         QVERIFY(s.doc()->mission().start.region()->radius() > 0.1);
         QVERIFY2(s.status().contains(QStringLiteral("start region cannot hold the 20 robots")),
                  qPrintable(s.status()));
@@ -434,7 +446,8 @@ private slots:
         s.editor()->setCurrent(0, 0);
         ui::FeaturePanel* panel = s.editor()->featurePanel();
         QCOMPARE(panel->features().size(), std::size_t{80});
-        QCOMPARE(panel->groupNames(), (QStringList{"white disc", "right triangle", "left triangle", "nearest peer"}));
+        QCOMPARE(panel->groupNames(),
+                 (QStringList{"white disc", "right triangle", "left triangle", "nearest peer"}));
         QTest::mouseClick(s.w().addDisc, Qt::LeftButton);
         drag(s.view(), {0.2, 0.45}, {0.2, 0.6}, 4);
         QCOMPARE(panel->features().size(), std::size_t{100});
@@ -449,8 +462,9 @@ private slots:
         QCOMPARE(panel->groupNames().value(2), QStringLiteral("top disc"));
         QVERIFY(std::equal(phi.begin() + 60, phi.begin() + 80, panel->features().begin() + 40));
         // Every demonstration's features follow: the same as the core computes for the new floor.
-        QVERIFY(panel->features() == core::demonstrationFeatures(s.doc()->mission(),
-                                                                 s.doc()->mission().subMissions[0].demonstrations[0]));
+        QVERIFY(panel->features() ==
+                core::demonstrationFeatures(s.doc()->mission(),
+                                            s.doc()->mission().subMissions[0].demonstrations[0]));
         // Coloured.
         choose(s.w().patchColour, 4); // black
         QCOMPARE(s.floor()[2].grey(), 0.0);
@@ -463,15 +477,17 @@ private slots:
         Studio s;
         QCOMPARE(s.w().subMissionCount->value(), 2);
         type(s.w().label[1], QStringLiteral("A"));
-        QVERIFY2(s.status().contains(QStringLiteral("sub-mission 2 (A): label \"A\" is the label of an earlier "
-                                                    "sub-mission")),
-                 qPrintable(s.status()));
+        QVERIFY2(
+            s.status().contains(QStringLiteral("sub-mission 2 (A): label \"A\" is the label of an earlier "
+                                               "sub-mission")),
+            qPrintable(s.status()));
         QCOMPARE(s.doc()->mission().subMissions[1].label, std::string("B"));
         QCOMPARE(s.w().label[1]->text(), QStringLiteral("B"));
         type(s.w().label[1], QStringLiteral("Q"));
         QCOMPARE(s.doc()->mission().subMissions[1].label, std::string("Q"));
         type(s.w().end[0], QStringLiteral("130"));
-        QVERIFY2(s.status().contains(QStringLiteral("sub-mission 1 (A): end is after the end of the mission (120 s)")),
+        QVERIFY2(s.status().contains(
+                     QStringLiteral("sub-mission 1 (A): end is after the end of the mission (120 s)")),
                  qPrintable(s.status()));
         QCOMPARE(s.w().end[0]->value(), 60.0);
         type(s.w().end[0], QStringLiteral("45"));
@@ -497,16 +513,18 @@ private slots:
         blank->trigger();
         QVERIFY(s.doc()->mission().floor.empty());
         QCOMPARE(s.doc()->subMissionCount(), 2);
-        QCOMPARE(s.editor()->featurePanel()->features().size(), std::size_t{0}); // no demonstration shown
-        s.editor()->setArenaMode(false);
-        s.editor()->setCurrent(0, 0);
-        QCOMPARE(s.editor()->featurePanel()->features().size(), std::size_t{20}); // the nearest peers only
+        // Its one demonstration (the grid at the centre) on an empty floor: the 20 nearest-peer values only.
+        QCOMPARE(s.editor()->featurePanel()->features().size(), std::size_t{20});
+        QCOMPARE(s.editor()->featurePanel()->groupNames(), QStringList{QStringLiteral("nearest peer")});
+        s.editor()->arenaPanel()->addPatch(sim::FloorPatch::disc("spot", {0.0, 0.0}, 0.3, 1.0));
+        QCOMPARE(s.editor()->featurePanel()->features().size(), std::size_t{40});
         QVERIFY(s.window->isWindowModified());
         // Sub-mission B of AB then C of CD: any mission file, either of its sub-missions.
-        QVERIFY(s.window->newFromPair(kMissions + QStringLiteral("/AB.json"), kMissions + QStringLiteral("/CD.json"),
-                                      1, 0));
+        QVERIFY(s.window->newFromPair(kMissions + QStringLiteral("/AB.json"),
+                                      kMissions + QStringLiteral("/CD.json"), 1, 0));
         QCOMPARE(s.doc()->mission().name, std::string("BC"));
-        const core::Mission bc = core::MissionFile::load((kMissions + QStringLiteral("/BC.json")).toStdString());
+        const core::Mission bc =
+            core::MissionFile::load((kMissions + QStringLiteral("/BC.json")).toStdString());
         QVERIFY(core::MissionFile::toJson(s.doc()->mission()).at("subMissions") ==
                 core::MissionFile::toJson(bc).at("subMissions"));
         // The examples are listed apart from the paper's missions.
@@ -530,7 +548,8 @@ private slots:
         s.window->newMission();
         ui::DesignSettingsForm* form = s.window->runPanel()->settingsForm();
         const std::string problem = core::manualBaselineProblem(s.doc()->mission(), "");
-        QVERIFY2(problem.find("no manual baseline for sub-missions 1, 2") != std::string::npos, problem.c_str());
+        QVERIFY2(problem.find("no manual baseline for sub-missions 1, 2") != std::string::npos,
+                 problem.c_str());
         QCOMPARE(form->unavailable(core::DesignMethod::Manual), QString::fromStdString(problem));
         // The same words as dtf design refuses it with.
         QTemporaryDir runs;
@@ -571,7 +590,8 @@ private slots:
         QCOMPARE(std::count(at40.begin(), at40.end(), sim::Colour::Blue), 8);
         QVERIFY(m.start.region() && m.start.region()->kind() == sim::FloorPatch::Kind::Disc);
         QProcess check;
-        check.start(QStringLiteral(DTF_EXECUTABLE), {QStringLiteral("mission"), QStringLiteral("check"), committed});
+        check.start(QStringLiteral(DTF_EXECUTABLE),
+                    {QStringLiteral("mission"), QStringLiteral("check"), committed});
         QVERIFY(check.waitForFinished(30000));
         QVERIFY2(check.exitCode() == 0, check.readAllStandardError().constData());
         QVERIFY(check.readAllStandardOutput().contains("a valid mission WG"));
@@ -586,21 +606,32 @@ private slots:
         s.window->showTab(1);
         QVERIFY(!panel->settingsForm()->unavailable(core::DesignMethod::Manual).isEmpty());
         QSignalSpy finished(panel, &ui::RunPanel::runFinished);
+        // As a user does it: the method from the list, the smoke preset, Start design.
+        QPushButton* smoke = nullptr;
+        QPushButton* startButton = nullptr;
+        for (QPushButton* b : panel->findChildren<QPushButton*>()) {
+            smoke = b->text() == QStringLiteral("smoke") ? b : smoke;
+            startButton = b->text() == QStringLiteral("Start design") ? b : startButton;
+        }
+        QVERIFY(smoke != nullptr && startButton != nullptr);
+        QComboBox* methods = panel->settingsForm()->methodBox();
         QStringList folders;
         for (core::DesignMethod method :
              {core::DesignMethod::Mo, core::DesignMethod::TwoSo, core::DesignMethod::TwoSoSeq}) {
-            core::DesignSettings d;
-            d.method = method;
-            d.budget = {2, 300, 2, 2, 2}; // dtf design's smoke: --iterations 2 --budget 300 --race-iterations 2 ...
-            d.seed = 1;
-            panel->setSettings(d);
-            const QString folder = panel->start();
-            QVERIFY2(!folder.isEmpty(), qPrintable(panel->message()));
-            folders << folder;
+            choose(methods, methods->findData(static_cast<int>(method)));
+            QCOMPARE(panel->settings().method, method);
+            QTest::mouseClick(smoke, Qt::LeftButton);
+            QVERIFY(panel->settings().budget == core::DesignBudget::smoke());
+            QTest::mouseClick(startButton, Qt::LeftButton);
+            QVERIFY2(panel->message().startsWith(QStringLiteral("Queued")), qPrintable(panel->message()));
         }
-        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 3, 360000);
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 3, 540000);
         for (int i = 0; i < 3; ++i) {
             QVERIFY2(finished[i][1].toBool(), qPrintable(panel->message()));
+            folders << finished[i][0].toString();
+            QCOMPARE(core::RunFolder(folders[i].toStdString()).settings().method,
+                     (std::array{core::DesignMethod::Mo, core::DesignMethod::TwoSo,
+                                 core::DesignMethod::TwoSoSeq})[i]);
             QCOMPARE(panel->runList()->state(folders[i]), QStringLiteral("finished"));
             const core::RunFolder run(folders[i].toStdString());
             QVERIFY(run.mission().name == "WG");
