@@ -83,25 +83,29 @@ int main(int argc, char** argv) {
     ui::ArenaPanel* arena = editor->arenaPanel();
     ui::MissionDocument* doc = window.document();
     bool ok = true;
-    arena->renameMission(QStringLiteral("WG"),
-                         QStringLiteral("A mission of one's own: aggregate on the small white disc; when the two "
-                                        "left walls turn blue at 40 s, aggregate on the dark grey patch"));
+    arena->renameMission(
+        QStringLiteral("WG"),
+        QStringLiteral("A mission of one's own: aggregate on the small white disc; when the two "
+                       "left walls turn blue at 40 s, aggregate on the dark grey patch"));
     // The floor: four patches, drawn and then named, coloured and turned.
     using Kind = ui::ArenaPanel::PatchKind;
     ok = arena->addPatch(disc({-0.45, 0.1}, 0.3), Kind::Disc) && ok;
     ok = arena->renamePatch(0, QStringLiteral("white disc")) && ok;
-    ok = arena->addPatch(polygon({{0.0, -0.65}, {0.55, -0.65}, {0.55, -0.27}, {0.0, -0.27}}), Kind::Rectangle) &&
+    ok = arena->addPatch(polygon({{0.0, -0.65}, {0.55, -0.65}, {0.55, -0.27}, {0.0, -0.27}}),
+                         Kind::Rectangle) &&
          ok;
     ok = arena->renamePatch(1, QStringLiteral("grey patch")) && arena->setPatchGrey(1, 0.25) && ok;
-    ok = arena->addPatch(polygon({{-0.25, 0.46}, {0.55, 0.46}, {0.55, 0.54}, {-0.25, 0.54}}), Kind::Rectangle) &&
+    ok = arena->addPatch(polygon({{-0.25, 0.46}, {0.55, 0.46}, {0.55, 0.54}, {-0.25, 0.54}}),
+                         Kind::Rectangle) &&
          ok;
     ok = arena->renamePatch(2, QStringLiteral("black stripe")) && arena->setPatchGrey(2, 0.0) && ok;
-    ok = arena->reshapePatch(2, core::withAngle(doc->mission().floor[2], -0.2), QStringLiteral("Turn patch 3")) &&
+    ok = arena->reshapePatch(2, core::withAngle(doc->mission().floor[2], -0.2),
+                             QStringLiteral("Turn patch 3")) &&
          ok;
     ok = arena->addPatch(polygon({{0.55, -0.1}, {0.85, 0.05}, {0.6, 0.25}}), Kind::Polygon) && ok;
     ok = arena->renamePatch(3, QStringLiteral("black triangle")) && ok;
-    // The walls: the cue dragged from 60 s to 40 s, then every block but those of the two left walls (9 to 16)
-    // and the green corner kept red at the cue; the corner green from 0 s to the end.
+    // The walls: the cue dragged from 60 s to 40 s, then every block but those of the two left walls (9 to
+    // 16) and the green corner kept red at the cue; the corner green from 0 s to the end.
     ok = arena->moveWallChange(60.0, 40.0, 1) && ok;
     std::set<int> red, green = {0, 1, 22, 23};
     for (int b = 0; b < 24; ++b) {
@@ -116,9 +120,11 @@ int main(int argc, char** argv) {
     // The start: a disc drawn in the lower-left corner.
     ok = arena->setStartRegion(sim::FloorPatch::disc({}, {-0.3, -0.55}, 0.25, sim::FloorPatch::kWhite)) && ok;
     // The sub-missions.
-    ok = arena->setSubMission(0, QStringLiteral("W"), QStringLiteral("aggregate on the small white disc"), 40.0) &&
+    ok = arena->setSubMission(0, QStringLiteral("W"), QStringLiteral("aggregate on the small white disc"),
+                              40.0) &&
          ok;
-    ok = arena->setSubMission(1, QStringLiteral("G"), QStringLiteral("aggregate on the dark grey patch"), 120.0) &&
+    ok = arena->setSubMission(1, QStringLiteral("G"), QStringLiteral("aggregate on the dark grey patch"),
+                              120.0) &&
          ok;
     // The demonstrations, in the demonstrations' mode: scattered on each sub-mission's patch.
     editor->setArenaMode(false);

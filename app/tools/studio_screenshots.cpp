@@ -143,8 +143,9 @@ bool ownMission(dtf::ui::MainWindow& window, const QDir& out) {
     editor->scene()->selectBlocks({8, 9, 10, 11, 12, 13, 14, 15});
     editor->timeline()->setTime(40.0);
     editor->view()->fitToWindow();
-    window.statusBar()->showMessage(QStringLiteral("patch 3 (black stripe): drag to move, the corners to resize, "
-                                                   "the knob to turn"));
+    window.statusBar()->showMessage(
+        QStringLiteral("patch 3 (black stripe): drag to move, the corners to resize, "
+                       "the knob to turn"));
     ok = shoot(window, out.filePath(QStringLiteral("arena-editor.png"))) && ok;
 
     QTemporaryDir runs;
@@ -185,7 +186,8 @@ bool ownMission(dtf::ui::MainWindow& window, const QDir& out) {
     for (std::size_t k = 0; k < panels.size(); ++k) {
         const int x = static_cast<int>(k) * kWidth;
         p.drawText(QRect(x + 6, 0, kWidth - 12, kText), Qt::AlignVCenter,
-                   QStringLiteral("DTF-2SO-seq on WG, smoke budget, replay seed 1 · ") + labels[static_cast<int>(k)]);
+                   QStringLiteral("DTF-2SO-seq on WG, smoke budget, replay seed 1 · ") +
+                       labels[static_cast<int>(k)]);
         p.drawPixmap(x, kText, panels[k].scaledToWidth(kWidth, Qt::SmoothTransformation));
     }
     p.end();

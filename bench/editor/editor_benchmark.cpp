@@ -6,7 +6,9 @@
 // the arena by synthetic mouse moves, part of the way against the walls (where a group drag searches for how
 // far it may go). Each mouse-move event is timed from its dispatch through the undo command, the document,
 // the scene, the feature chart and a synchronous repaint of the arena view, in wall and thread CPU time.
-// Target: under 8 ms per mouse-move event.
+// Then, in the arena mode, a vertex of a pentagon added to the floor is dragged the same way (each move a new
+// floor: the rules checked, the arena and every feature recomputed), and its median is set against the
+// single robot's of the same run. Targets: under 8 ms per mouse-move event; a vertex no slower than a robot.
 #include "bench/ThreadCpuTime.h"
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
@@ -145,16 +147,21 @@ int main(int argc, char** argv) {
     }
     const int patch = static_cast<int>(window.document()->mission().floor.size()) - 1;
     editor->scene()->selectPatch(patch);
-    const dtf::sim::Vec2 vertex = window.document()->mission().floor[static_cast<std::size_t>(patch)].vertices()[0];
+    const dtf::sim::Vec2 vertex =
+        window.document()->mission().floor[static_cast<std::size_t>(patch)].vertices()[0];
     const Timing reshape = dragAround(editor->view(), vertex, 0.7, moves);
     report("drag of a patch vertex", reshape);
     std::printf("undo steps added: %d (one per drag, and one for the pentagon)\n",
                 window.document()->undoStack()->count() - stepsBefore);
-    const double worst = std::max({quantile(group.wall, 0.5), quantile(single.wall, 0.5), quantile(reshape.wall, 0.5)});
+    const double worst =
+        std::max({quantile(group.wall, 0.5), quantile(single.wall, 0.5), quantile(reshape.wall, 0.5)});
     std::printf("target: median under 8 ms per mouse-move event: %s (%.2f ms)\n",
                 worst < 8.0 ? "met" : "NOT met", worst);
     const double vertexMedian = quantile(reshape.wall, 0.5), robotMedian = quantile(single.wall, 0.5);
-    std::printf("target: a patch vertex's median no slower than one robot's: %s (%.2f ms against %.2f ms)\n",
-                vertexMedian <= robotMedian ? "met" : "NOT met", vertexMedian, robotMedian);
+    std::printf("patch vertex / robot, median wall time per mouse move: %.2f\n", vertexMedian / robotMedian);
+    std::printf("target: a patch vertex's median no slower than one robot's: %s (%.2f ms against %.2f ms, ratio "
+                "%.2f)\n",
+                vertexMedian <= robotMedian ? "met" : "NOT met", vertexMedian, robotMedian,
+                vertexMedian / robotMedian);
     return 0;
 }
