@@ -4,6 +4,7 @@
 // runs, JSON and recordings.
 
 #include "core/control/FsmString.h"
+#include "core/design/ManualBaseline.h"
 #include "core/design/RunFolder.h"
 #include "core/evaluation/MissionRun.h"
 #include "core/evaluation/RecordedRun.h"
@@ -49,14 +50,15 @@ struct Run {
     QString err;
 };
 
-Run runProgram(const QString& program, const QStringList& arguments, const QString& workingDirectory = {}) {
+Run runProgram(const QString& program, const QStringList& arguments, const QString& workingDirectory = {},
+               int timeoutMs = 60000) {
     QProcess p;
     p.setProgram(program);
     p.setArguments(arguments);
     p.setWorkingDirectory(workingDirectory);
     p.start();
     Run r;
-    if (!p.waitForStarted(10000) || !p.waitForFinished(60000)) {
+    if (!p.waitForStarted(10000) || !p.waitForFinished(timeoutMs)) {
         p.kill();
         p.waitForFinished();
         return r;
@@ -144,6 +146,7 @@ private slots:
     void designKilledInSecondIterationResumes();
     void warmStartIsWrittenAndKept();
     void experimentSmokeOnOneMission();
+    void designsOfEachRacingMethodOnTheExampleMission();
     void figuresGroupByMissionNotName();
     // Declared whether or not MPI was found, so that a build without it reports them as skipped instead
     // of passing with fewer tests.
@@ -1318,6 +1321,47 @@ void TestCli::figuresGroupByMissionNotName() {
     QVERIFY2(boxes.contains(QStringLiteral("\nAB,manual,1,")) &&
                  boxes.contains(QStringLiteral("\nAB (edited 1),manual,1,")),
              qPrintable(boxes));
+}
+
+void TestCli::designsOfEachRacingMethodOnTheExampleMission() {
+    // The mission made in the editor (missions/examples/WG.json: four patches, the cue at 40 s on eight
+    // blocks, a start disc) passes the check and designs by each racing method, at a budget small enough
+    // for the sanitizer build.
+    const QString wg = QStringLiteral(DTF_MISSIONS_DIR "/examples/WG.json");
+    const Run check = runDtf({QStringLiteral("mission"), QStringLiteral("check"), wg});
+    QVERIFY2(check.exitCode == 0 &&
+                 check.out.contains(QStringLiteral("a valid mission WG, 120 s, 2 sub-missions")),
+             qPrintable(describe(check)));
+    QTemporaryDir dir;
+    for (const char* method : {"mo", "2so", "2so-seq"}) {
+        const QString out = dir.filePath(QString::fromLatin1(method));
+        const Run r = runProgram(
+            QStringLiteral(DTF_EXECUTABLE),
+            {QStringLiteral("design"), QStringLiteral("--mission"), wg, QStringLiteral("--method"),
+             QString::fromLatin1(method), QStringLiteral("--iterations"), QStringLiteral("2"),
+             QStringLiteral("--budget"), QStringLiteral("100"), QStringLiteral("--race-iterations"),
+             QStringLiteral("1"), QStringLiteral("--estimation-runs"), QStringLiteral("2"),
+             QStringLiteral("--score-runs"), QStringLiteral("2"), QStringLiteral("--quiet"),
+             QStringLiteral("--out"), out},
+            {}, 600000);
+        QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
+        const dtf::core::RunFolder run(out.toStdString());
+        QVERIFY(run.state() == dtf::core::RunState::Finished);
+        QVERIFY(run.mission().name == "WG" && run.mission().floor.size() == 4);
+        QVERIFY(std::isfinite(run.result().score.l2) && run.result().score.l2 > 0.0);
+    }
+    // The manual baseline has no machines for labels W and G: refused in the words the desktop program
+    // disables it with (core::manualBaselineProblem), and nothing is written.
+    const QString manual = dir.filePath(QStringLiteral("manual"));
+    const Run r =
+        runDtf({QStringLiteral("design"), QStringLiteral("--mission"), wg, QStringLiteral("--method"),
+                QStringLiteral("manual"), QStringLiteral("--out"), manual});
+    QCOMPARE(r.exitCode, 2);
+    const std::string problem =
+        dtf::core::manualBaselineProblem(dtf::core::MissionFile::load(wg.toStdString()), wg.toStdString());
+    QVERIFY2(r.err.trimmed() == QStringLiteral("dtf design: ") + QString::fromStdString(problem),
+             qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(manual + QStringLiteral("/settings.json")));
 }
 
 void TestCli::experimentSmokeOnOneMission() {
