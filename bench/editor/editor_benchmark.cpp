@@ -8,7 +8,9 @@
 // the scene, the feature chart and a synchronous repaint of the arena view, in wall and thread CPU time.
 // Then, in the arena mode, a vertex of a pentagon added to the floor is dragged the same way (each move a new
 // floor: the rules checked, the arena and every feature recomputed), and its median is set against the
-// single robot's of the same run. Targets: under 8 ms per mouse-move event; a vertex no slower than a robot.
+// single robot's of the same run. Targets: under 8 ms per mouse-move event; a vertex no slower than a robot
+// in the same run, and no slower than a robot was before the arena editor (kRobotBefore, the committed
+// result of 2026-12-17; the distance line's relayout, throttled since, was most of that).
 #include "bench/ThreadCpuTime.h"
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
@@ -31,6 +33,10 @@
 #include <vector>
 
 namespace {
+
+/// One robot's median per mouse move before the arena editor, ms (bench/results/editor.txt of 2026-12-17,
+/// offscreen and xcb).
+constexpr double kRobotBeforeOffscreen = 4.86, kRobotBeforeXcb = 4.70;
 
 double threadCpuMs() {
     return 1e3 * dtf::bench::threadCpuSeconds();
@@ -159,9 +165,16 @@ int main(int argc, char** argv) {
                 worst < 8.0 ? "met" : "NOT met", worst);
     const double vertexMedian = quantile(reshape.wall, 0.5), robotMedian = quantile(single.wall, 0.5);
     std::printf("patch vertex / robot, median wall time per mouse move: %.2f\n", vertexMedian / robotMedian);
-    std::printf("target: a patch vertex's median no slower than one robot's: %s (%.2f ms against %.2f ms, ratio "
-                "%.2f)\n",
-                vertexMedian <= robotMedian ? "met" : "NOT met", vertexMedian, robotMedian,
-                vertexMedian / robotMedian);
+    std::printf(
+        "target: a patch vertex's median no slower than one robot's: %s (%.2f ms against %.2f ms, ratio "
+        "%.2f)\n",
+        vertexMedian <= robotMedian ? "met" : "NOT met", vertexMedian, robotMedian,
+        vertexMedian / robotMedian);
+    const bool xcb = QGuiApplication::platformName() == QLatin1String("xcb");
+    const double before = xcb ? kRobotBeforeXcb : kRobotBeforeOffscreen;
+    std::printf(
+        "target: a patch vertex's median no slower than one robot's before the arena editor: %s (%.2f ms "
+        "against %.2f ms)\n",
+        vertexMedian <= before ? "met" : "NOT met", vertexMedian, before);
     return 0;
 }

@@ -101,6 +101,11 @@ Arena::Arena(std::vector<Vec2> vertices, int blocksPerWall, std::vector<FloorPat
     floorGrid_ = FloorGrid(patches_, backgroundGrey_, lower_, upper_);
 }
 
+void Arena::setPatches(std::vector<FloorPatch> patches, bool cacheFloor) {
+    patches_ = std::move(patches);
+    floorGrid_ = cacheFloor ? FloorGrid(patches_, backgroundGrey_, lower_, upper_) : FloorGrid();
+}
+
 double Arena::area() const {
     double twice = 0.0;
     for (std::size_t i = 0; i < vertices_.size(); ++i) {

@@ -88,6 +88,10 @@ public:
     const std::vector<FloorPatch>& patches() const { return patches_; }
     const WallSchedule& schedule() const { return schedule_; }
     void setSchedule(WallSchedule s) { schedule_ = std::move(s); }
+    /// New floor patches. With `cacheFloor` the floor grid is built again (what a simulation reads the ground
+    /// through); without, there is none and floorGrey() asks the patches, with the same answers: for an
+    /// editor that changes the floor at every mouse move and never reads the ground.
+    void setPatches(std::vector<FloorPatch> patches, bool cacheFloor = true);
     double backgroundGrey() const { return backgroundGrey_; }
 
     /// Area inside the centre line, square metres (the paper's 2.60 m^2).

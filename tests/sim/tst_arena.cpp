@@ -39,6 +39,7 @@ private slots:
     void floorColours_data();
     void floorColours();
     void laterPatchesPaintOverEarlierOnes();
+    void newPatchesWithAndWithoutTheFloorCache();
     void discPatch();
     void polygonPatch_data();
     void polygonPatch();
@@ -226,6 +227,29 @@ void TestArena::laterPatchesPaintOverEarlierOnes() {
     QCOMPARE(arena.floorGrey({0.8, 0.8}), 0.25);
     QCOMPARE(arena.blocks().size(), std::size_t{8});
     DTF_VERIFY_NEAR(arena.area(), 4.0, 1e-12);
+}
+
+void TestArena::newPatchesWithAndWithoutTheFloorCache() {
+    // The paper's floor replaced by a grey stripe and a disc: with the grid built again or without one, the
+    // floor reads as the patches say, at every point of a fine lattice (edges included).
+    Arena cached = Arena::paperHexagon();
+    Arena bare = Arena::paperHexagon();
+    const std::vector<FloorPatch> floor = {
+        FloorPatch::polygon("stripe", {{-0.6, 0.1}, {0.6, 0.1}, {0.6, 0.17}, {-0.6, 0.17}}, 0.3),
+        FloorPatch::disc("disc", {0.31, -0.2}, 0.27, FloorPatch::kWhite)};
+    cached.setPatches(floor);
+    bare.setPatches(floor, false);
+    QCOMPARE(cached.patches().size(), std::size_t{2});
+    int onStripe = 0;
+    for (double x = -0.99; x < 1.0; x += 0.0117) {
+        for (double y = -0.86; y < 0.87; y += 0.0113) {
+            const double exact = cached.floorGreyExact({x, y});
+            QCOMPARE(cached.floorGrey({x, y}), exact);
+            QCOMPARE(bare.floorGrey({x, y}), exact);
+            onStripe += exact == 0.3;
+        }
+    }
+    QVERIFY2(onStripe > 500, qPrintable(QString::number(onStripe))); // 1.2 m x 7 cm of 1.3 cm² cells
 }
 
 void TestArena::discPatch() {

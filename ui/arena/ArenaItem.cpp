@@ -36,6 +36,7 @@ ArenaItem::ArenaItem(const sim::Arena& arena) : arena_(arena) {
 
 void ArenaItem::setTime(double seconds) {
     time_ = seconds;
+    drawnPatches_ = arena_.patches();
     colours_.assign(arena_.blocks().size(), sim::Colour::Off);
     arena_.schedule().coloursAt(seconds, colours_.data(), static_cast<int>(colours_.size()));
     update();
@@ -49,7 +50,35 @@ void ArenaItem::setColours(const std::vector<sim::Colour>& colours) {
 }
 
 void ArenaItem::refresh() {
-    setTime(time_);
+    // Only what changed is drawn again: a patch dragged repaints the places it left and reached, not the
+    // whole floor and every robot over it (each mouse move of a drag comes here).
+    std::vector<sim::Colour> colours(arena_.blocks().size(), sim::Colour::Off);
+    arena_.schedule().coloursAt(time_, colours.data(), static_cast<int>(colours.size()));
+    const std::vector<sim::FloorPatch>& patches = arena_.patches();
+    if (colours != colours_) {
+        colours_ = std::move(colours);
+        drawnPatches_ = patches;
+        update();
+        return;
+    }
+    QRectF dirty;
+    for (std::size_t i = 0; i < std::max(patches.size(), drawnPatches_.size()); ++i) {
+        const bool had = i < drawnPatches_.size(), has = i < patches.size();
+        if (had && has && drawnPatches_[i] == patches[i]) {
+            continue;
+        }
+        // A patch changed grey or order repaints where it lies too: its pixels there change.
+        if (had) {
+            dirty |= patchPath(drawnPatches_[i]).boundingRect();
+        }
+        if (has) {
+            dirty |= patchPath(patches[i]).boundingRect();
+        }
+    }
+    drawnPatches_ = patches;
+    if (!dirty.isEmpty()) {
+        update(dirty.adjusted(-4.0, -4.0, 4.0, 4.0) & boundingRect()); // antialiased edges
+    }
 }
 
 void ArenaItem::setSelectedBlocks(const std::set<int>& blocks) {

@@ -27,7 +27,8 @@ public:
     double time() const { return time_; }
     /// Wall colours as given (a replay's frame), one per block.
     void setColours(const std::vector<sim::Colour>& colours);
-    /// Draws again after the arena it shows changed (its floor or schedule).
+    /// Draws again after the arena it shows changed (its floor or schedule): the whole item when the walls'
+    /// colours changed, else only where a patch was or now is.
     void refresh();
     /// The blocks drawn outlined (selected in the editor).
     void setSelectedBlocks(const std::set<int>& blocks);
@@ -50,6 +51,7 @@ private:
     QPainterPath floorOutline_;
     std::vector<sim::Colour> colours_;
     std::set<int> selected_;
+    std::vector<sim::FloorPatch> drawnPatches_; // as last drawn, so that refresh() repaints what changed
     double time_ = 0.0;
 };
 

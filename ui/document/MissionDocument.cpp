@@ -96,7 +96,8 @@ void MissionDocument::moveDemonstration(int sub, int from, int to) {
 
 void MissionDocument::setFloor(std::vector<sim::FloorPatch> floor) {
     mission_.floor = std::move(floor);
-    arena_ = mission_.arena(); // the floor cache is rebuilt: well under a millisecond for a few patches
+    // Without the floor cache: the editor never reads the ground, and building it was most of a drag's step.
+    arena_.setPatches(mission_.floor, false);
     emit floorChanged();
     emit contentChanged();
 }

@@ -360,17 +360,28 @@ void ArenaPanel::refused(const QString& text) {
 
 void ArenaPanel::refreshPatches() {
     const QSignalBlocker block(w_.patches);
-    w_.patches->clear();
-    if (document_ != nullptr) {
-        const auto& floor = document_->mission().floor;
-        for (std::size_t i = 0; i < floor.size(); ++i) {
-            w_.patches->addItem(QStringLiteral("%1  %2 — %3, %4")
-                                    .arg(i + 1)
-                                    .arg(QString::fromStdString(floor[i].name()), kindName(floor[i]),
-                                         greyName(floor[i].grey())));
+    // Rows changed in place: a list cleared and filled again on every mouse move of a drag would lay the
+    // whole panel out again each time.
+    const auto& floor = document_ != nullptr ? document_->mission().floor : std::vector<sim::FloorPatch>{};
+    while (w_.patches->count() > static_cast<int>(floor.size())) {
+        delete w_.patches->takeItem(w_.patches->count() - 1);
+    }
+    for (std::size_t i = 0; i < floor.size(); ++i) {
+        const QString text =
+            QStringLiteral("%1  %2 — %3, %4")
+                .arg(i + 1)
+                .arg(QString::fromStdString(floor[i].name()), kindName(floor[i]), greyName(floor[i].grey()));
+        if (static_cast<int>(i) < w_.patches->count()) {
+            if (QListWidgetItem* item = w_.patches->item(static_cast<int>(i)); item->text() != text) {
+                item->setText(text);
+            }
+        } else {
+            w_.patches->addItem(text);
         }
     }
-    w_.patches->setCurrentRow(scene_->selectedPatch());
+    if (w_.patches->currentRow() != scene_->selectedPatch()) {
+        w_.patches->setCurrentRow(scene_->selectedPatch());
+    }
     refreshPatchProperties();
 }
 
@@ -387,10 +398,14 @@ void ArenaPanel::refreshPatchProperties() {
     w_.down->setEnabled(has && i + 1 < static_cast<int>(document_->mission().floor.size()));
     if (has) {
         const sim::FloorPatch& p = document_->mission().floor[static_cast<std::size_t>(i)];
-        w_.patchName->setText(QString::fromStdString(p.name()));
+        if (const QString name = QString::fromStdString(p.name()); w_.patchName->text() != name) {
+            w_.patchName->setText(name);
+        }
         const int named = w_.patchColour->findData(p.grey());
         w_.patchColour->setCurrentIndex(named >= 0 ? named : w_.patchColour->count() - 1);
-        w_.patchGrey->setValue(p.grey());
+        if (w_.patchGrey->value() != p.grey()) { // a spin box set to its own value still repaints
+            w_.patchGrey->setValue(p.grey());
+        }
     } else {
         w_.patchName->clear();
     }

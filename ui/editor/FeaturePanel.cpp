@@ -6,6 +6,7 @@
 #include "ui/document/MissionDocument.h"
 
 #include <QLabel>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -21,7 +22,16 @@ QColor groupColour(std::size_t group, std::size_t groups) {
 } // namespace
 
 FeaturePanel::FeaturePanel(QWidget* parent)
-    : QWidget(parent), plot_(new QCustomPlot(this)), distanceLabel_(new QLabel(this)) {
+    : QWidget(parent), plot_(new QCustomPlot(this)), distanceLabel_(new QLabel(this)),
+      distanceTimer_(new QTimer(this)) {
+    distanceTimer_->setSingleShot(true);
+    distanceTimer_->setInterval(kDistanceLineMs);
+    connect(distanceTimer_, &QTimer::timeout, this, [this] {
+        if (distanceLabel_->text() != distanceText_) {
+            distanceLabel_->setText(distanceText_);
+            distanceTimer_->start();
+        }
+    });
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     plot_->setMinimumHeight(150);
@@ -83,7 +93,17 @@ QStringList FeaturePanel::groupNames() const {
 }
 
 QString FeaturePanel::distanceText() const {
-    return distanceLabel_->text();
+    return distanceText_;
+}
+
+void FeaturePanel::showDistanceLine(const QString& text) {
+    distanceText_ = text;
+    if (!distanceTimer_->isActive()) {
+        if (distanceLabel_->text() != text) {
+            distanceLabel_->setText(text);
+        }
+        distanceTimer_->start();
+    }
 }
 
 void FeaturePanel::refresh() {
@@ -113,7 +133,7 @@ void FeaturePanel::refresh() {
         for (QCPBars* b : bars_) {
             b->data()->clear();
         }
-        distanceLabel_->setText(tr("No demonstration selected."));
+        showDistanceLine(tr("No demonstration selected."));
         plot_->replot();
         return;
     }
@@ -161,8 +181,7 @@ void FeaturePanel::refresh() {
         }
     }
     if (distances_.empty()) {
-        distanceLabel_->setText(
-            tr("Distance in feature space: this is the only demonstration of the sub-mission."));
+        showDistanceLine(tr("Distance in feature space: this is the only demonstration of the sub-mission."));
     } else {
         const double mean = sum / static_cast<double>(distances_.size());
         QString text = tr("Distance in feature space to the other demonstrations: %1; mean %2")
@@ -174,7 +193,7 @@ void FeaturePanel::refresh() {
                         .arg(typical, 0, 'f', 2)
                         .arg(mean > 1.5 * typical ? tr(": this one disagrees with them") : QString());
         }
-        distanceLabel_->setText(text);
+        showDistanceLine(text);
     }
     plot_->replot(QCustomPlot::rpQueuedReplot); // once per event loop turn, however many edits
 }

@@ -11,6 +11,7 @@
 class QCustomPlot;
 class QCPBars;
 class QLabel;
+class QTimer;
 
 namespace dtf::ui {
 
@@ -37,6 +38,12 @@ public:
 
 private:
     void refresh();
+    /// Shows the distance line: at once, and then at most every kDistanceLineMs while it keeps changing, the
+    /// last one always shown. A word-wrapped label's size follows its text, and each new text lays the whole
+    /// window out and paints it again; at every mouse move of a drag that was most of the move's cost
+    /// (bench/editor).
+    void showDistanceLine(const QString& text);
+    static constexpr int kDistanceLineMs = 100;
 
     MissionDocument* document_ = nullptr;
     int sub_ = 0, demo_ = -1;
@@ -44,6 +51,8 @@ private:
     std::vector<QCPBars*> bars_;
     std::vector<std::string> groupLabels_; // the bars' names, one per patch and the nearest peers
     QLabel* distanceLabel_;
+    QTimer* distanceTimer_;
+    QString distanceText_; // the newest, shown or about to be
     std::vector<double> features_, distances_;
 };
 
