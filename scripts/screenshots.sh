@@ -23,6 +23,8 @@ results=$experiment
 # run, and the figures of the runs.
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --controllers
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --runs
+# A mission of one's own: the arena editor on missions/examples/WG.json, and the replay of a smoke design on it.
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --own-mission
 # The replays of EA and BA in the twelve-mission experiment, its designs in the run list, and the question
 # about unsaved edits, when it is here.
 if [[ -d "$twelve/runs" ]]; then
