@@ -168,7 +168,7 @@ bool ownMission(dtf::ui::MainWindow& window, const QDir& out) {
     dtf::ui::ReplayView* replay = window.replayView();
     replay->setTrails(true);
     std::vector<QPixmap> panels;
-    const std::vector<int> steps = {0, 400, 1200};
+    const std::vector<int> steps = {0, 410, 1200}; // the colours of 40 s show from the step after it
     for (int step : steps) {
         replay->setFrame(replay->frameAtStep(step));
         QTest::qWait(600);
@@ -176,19 +176,24 @@ bool ownMission(dtf::ui::MainWindow& window, const QDir& out) {
         panels.push_back(replay->screen()->grabWindow(0, at.x(), at.y(), replay->width(), replay->height()));
     }
     constexpr int kWidth = 560, kText = 22;
-    const int h = panels[0].scaledToWidth(kWidth, Qt::SmoothTransformation).height();
+    // Each panel whole, in a box of one size (the replay's width may change with its status line).
+    int h = 0;
+    for (const QPixmap& shot : panels) {
+        h = std::max(h, shot.scaledToWidth(kWidth, Qt::SmoothTransformation).height());
+    }
     QPixmap sheet(kWidth * static_cast<int>(panels.size()), h + kText);
     sheet.fill(Qt::white);
     QPainter p(&sheet);
     const QStringList labels = {QStringLiteral("0 s: the start disc, faintly"),
-                                QStringLiteral("40 s: the left walls turn blue (the cue)"),
-                                QStringLiteral("120 s: the end, sub-mission G's demonstrations")};
+                                QStringLiteral("41 s: the left walls blue (the cue)"),
+                                QStringLiteral("120 s: G's demonstrations")};
     for (std::size_t k = 0; k < panels.size(); ++k) {
         const int x = static_cast<int>(k) * kWidth;
         p.drawText(QRect(x + 6, 0, kWidth - 12, kText), Qt::AlignVCenter,
                    QStringLiteral("DTF-2SO-seq on WG, smoke budget, replay seed 1 · ") +
                        labels[static_cast<int>(k)]);
-        p.drawPixmap(x, kText, panels[k].scaledToWidth(kWidth, Qt::SmoothTransformation));
+        const QPixmap fitted = panels[k].scaled(kWidth, h, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+        p.drawPixmap(x + (kWidth - fitted.width()) / 2, kText, fitted);
     }
     p.end();
     const QString path = out.filePath(QStringLiteral("replay-own-mission.png"));

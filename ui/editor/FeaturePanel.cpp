@@ -49,6 +49,9 @@ FeaturePanel::FeaturePanel(QWidget* parent)
     distanceLabel_->setWordWrap(true);
     distanceLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(distanceLabel_);
+    // Room for the chart and three lines of distances: a splitter squeezing it further drew them over each
+    // other.
+    setMinimumHeight(plot_->minimumHeight() + 3 * fontMetrics().lineSpacing() + 16);
 }
 
 void FeaturePanel::setDocument(MissionDocument* document) {

@@ -52,7 +52,7 @@ ReplayView::ReplayView(QWidget* parent)
       view_(new FittedView(scene_)), slider_(new QSlider(Qt::Horizontal)), time_(new QLabel),
       title_(new QLabel), message_(new QLabel), seed_(new QSpinBox), speedBox_(new QComboBox),
       trailsBox_(new QCheckBox(tr("Trails"))),
-      demosBox_(new QCheckBox(tr("Demonstrations at 60 s and 120 s"))) {
+      demosBox_(new QCheckBox(tr("Demonstrations at the sub-missions' ends"))) {
     view_->setRenderHint(QPainter::Antialiasing);
     view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     view_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
