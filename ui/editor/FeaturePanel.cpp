@@ -6,6 +6,7 @@
 #include "ui/document/MissionDocument.h"
 
 #include <QLabel>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -21,7 +22,16 @@ QColor groupColour(std::size_t group, std::size_t groups) {
 } // namespace
 
 FeaturePanel::FeaturePanel(QWidget* parent)
-    : QWidget(parent), plot_(new QCustomPlot(this)), distanceLabel_(new QLabel(this)) {
+    : QWidget(parent), plot_(new QCustomPlot(this)), distanceLabel_(new QLabel(this)),
+      distanceTimer_(new QTimer(this)) {
+    distanceTimer_->setSingleShot(true);
+    distanceTimer_->setInterval(kDistanceLineMs);
+    connect(distanceTimer_, &QTimer::timeout, this, [this] {
+        if (distanceLabel_->text() != distanceText_) {
+            distanceLabel_->setText(distanceText_);
+            distanceTimer_->start();
+        }
+    });
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     plot_->setMinimumHeight(150);
@@ -39,6 +49,9 @@ FeaturePanel::FeaturePanel(QWidget* parent)
     distanceLabel_->setWordWrap(true);
     distanceLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(distanceLabel_);
+    // Room for the chart and three lines of distances: a splitter squeezing it further drew them over each
+    // other.
+    setMinimumHeight(plot_->minimumHeight() + 3 * fontMetrics().lineSpacing() + 16);
 }
 
 void FeaturePanel::setDocument(MissionDocument* document) {
@@ -58,6 +71,8 @@ void FeaturePanel::setDocument(MissionDocument* document) {
                 refresh();
             }
         });
+        // The patches are the features' landmarks: a patch moved, added, renamed or removed changes them.
+        connect(document_, &MissionDocument::floorChanged, this, [this] { refresh(); });
         connect(document_, &QObject::destroyed, this, [this] {
             document_ = nullptr;
             refresh();
@@ -72,8 +87,26 @@ void FeaturePanel::showDemonstration(int sub, int demo) {
     refresh();
 }
 
+QStringList FeaturePanel::groupNames() const {
+    QStringList out;
+    for (const QCPBars* b : bars_) {
+        out << b->name();
+    }
+    return out;
+}
+
 QString FeaturePanel::distanceText() const {
-    return distanceLabel_->text();
+    return distanceText_;
+}
+
+void FeaturePanel::showDistanceLine(const QString& text) {
+    distanceText_ = text;
+    if (!distanceTimer_->isActive()) {
+        if (distanceLabel_->text() != text) {
+            distanceLabel_->setText(text);
+        }
+        distanceTimer_->start();
+    }
 }
 
 void FeaturePanel::refresh() {
@@ -83,10 +116,11 @@ void FeaturePanel::refresh() {
                        demo_ >= 0 && demo_ < document_->demonstrationCount(sub_);
     const auto& patches = document_ != nullptr ? document_->mission().floor : std::vector<sim::FloorPatch>{};
     const std::size_t groups = patches.size() + 1;
-    if (bars_.size() != groups) {
+    const std::vector<std::string> labels = core::FeatureMap::labels(patches, 1);
+    if (bars_.size() != groups || labels != groupLabels_) {
         plot_->clearPlottables();
         bars_.clear();
-        const std::vector<std::string> labels = core::FeatureMap::labels(patches, 1);
+        groupLabels_ = labels;
         for (std::size_t g = 0; g < groups; ++g) {
             auto* bars = new QCPBars(plot_->xAxis, plot_->yAxis);
             bars->setWidth(0.8);
@@ -102,7 +136,7 @@ void FeaturePanel::refresh() {
         for (QCPBars* b : bars_) {
             b->data()->clear();
         }
-        distanceLabel_->setText(tr("No demonstration selected."));
+        showDistanceLine(tr("No demonstration selected."));
         plot_->replot();
         return;
     }
@@ -150,8 +184,7 @@ void FeaturePanel::refresh() {
         }
     }
     if (distances_.empty()) {
-        distanceLabel_->setText(
-            tr("Distance in feature space: this is the only demonstration of the sub-mission."));
+        showDistanceLine(tr("Distance in feature space: this is the only demonstration of the sub-mission."));
     } else {
         const double mean = sum / static_cast<double>(distances_.size());
         QString text = tr("Distance in feature space to the other demonstrations: %1; mean %2")
@@ -163,7 +196,7 @@ void FeaturePanel::refresh() {
                         .arg(typical, 0, 'f', 2)
                         .arg(mean > 1.5 * typical ? tr(": this one disagrees with them") : QString());
         }
-        distanceLabel_->setText(text);
+        showDistanceLine(text);
     }
     plot_->replot(QCustomPlot::rpQueuedReplot); // once per event loop turn, however many edits
 }
