@@ -135,7 +135,9 @@ int MpiSession::serve() {
             }
             if (!flag) {
                 reap(false);
-                std::this_thread::sleep_for(std::chrono::microseconds(100));
+                // While a chunk runs, the next one is not needed at once (rank 0 keeps two out): probing
+                // less often leaves the core to the simulations (mpirun binds a rank to one core).
+                std::this_thread::sleep_for(std::chrono::microseconds(chunks.empty() ? 100 : 1000));
             }
         }
         if (status.MPI_TAG == kStop) {
@@ -386,6 +388,9 @@ void MpiSimulationPool::dispatch() {
             MPI_Isend(c.text.data(), static_cast<int>(c.text.size()), MPI_CHAR, w, kJobs, MPI_COMM_WORLD,
                       &c.request);
         }
+        // Rank 0's own work is what it sends and receives; waiting (the tests and probes, which an
+        // oversubscribed OpenMPI turns into yields of the core) is not counted.
+        double busy = now() - t0;
         for (auto it = sending.begin(); it != sending.end();) {
             int complete = 0;
             MPI_Test(&it->request, &complete, MPI_STATUS_IGNORE);
@@ -394,7 +399,6 @@ void MpiSimulationPool::dispatch() {
         MPI_Status status{};
         int flag = 0;
         MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-        double busy = now() - t0;
         if (!flag) {
             lock.lock();
             overhead_ += busy;
