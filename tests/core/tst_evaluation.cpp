@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Evaluation (issue 4): d1, d2 and L2 reproducible whatever the thread count; the manual baseline beats a
+// Evaluation: d1, d2 and L2 reproducible whatever the thread count; the manual baseline beats a
 // random walk on every sub-mission. MissionRun: a mission's runs as every runner runs them, with and
 // without a lead-in.
 #include "base/ParallelFor.h"
