@@ -5,15 +5,8 @@
 #include "base/Duration.h"
 
 #include <cstdio>
-#include <ctime>
 
 namespace dtf::app {
-
-double processCpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 std::string slotReport(const core::SlotUsage& usage, double cpuSeconds, double wallSeconds) {
     char text[160];

@@ -2,14 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "base/CpuTime.h"
 #include "core/evaluation/SlotUsage.h"
 
 #include <string>
 
 namespace dtf::app {
 
-/// The CPU seconds of this process so far, all its threads, as the OS counts them.
-double processCpuSeconds();
+using base::processCpuSeconds;
 
 /// The closing line of a run on how busy it kept the machine: the share of the pool's slot time spent
 /// simulating (measured in the process), and CPU over wall time of this process (the OS's count):

@@ -192,16 +192,18 @@ int project(const ProjectOptions& o) {
     const bench::DesignTrace mos = paperDesign(one, o.iterations, 1, 1.0, "paper-mo");
     const bench::DesignTrace twos = paperDesign(one, o.iterations, 2, twoSo, "paper-2so");
     const bench::DesignTrace seqs = paperDesign(one, o.iterations, 2, seq, "paper-2so-seq");
-    const double overhead = 1e-6 * o.overheadUs, dispatch = 1e-6 * o.dispatchUs;
+    const auto modelOn = [&o](int slots) { // the slots with MPI's costs per job
+        bench::SlotModel m;
+        m.slots = slots;
+        m.jobOverhead = 1e-6 * o.overheadUs;
+        m.dispatchSeconds = 1e-6 * o.dispatchUs;
+        return m;
+    };
     std::printf("\none paper-budget DTF-MO design (%lld simulations, %.1f h of simulation):\n",
                 mos.jobCount(), mos.jobSeconds() / 3600.0);
     std::vector<const bench::DesignTrace*> alone{&mos};
     for (const int slots : {2, 16, 64, 256}) {
-        bench::SlotModel m;
-        m.slots = slots;
-        m.jobOverhead = overhead;
-        m.dispatchSeconds = dispatch;
-        const auto r = m.run(alone);
+        const auto r = modelOn(slots).run(alone);
         std::printf("  %4d slots: %8s wall, %5.1f %% efficiency\n", slots,
                     base::formatDuration(r.wallSeconds).c_str(), 100.0 * r.efficiency(slots));
     }
@@ -233,11 +235,7 @@ int project(const ProjectOptions& o) {
         "%.0f h of simulation), side by side:\n",
         o.missions, o.designs, protocol.size(), total / 3600.0);
     for (const int slots : {16, 64, 256, 1024}) {
-        bench::SlotModel m;
-        m.slots = slots;
-        m.jobOverhead = overhead;
-        m.dispatchSeconds = dispatch;
-        const auto r = m.run(protocol);
+        const auto r = modelOn(slots).run(protocol);
         std::printf("  %4d slots: %8s wall, %5.1f %% efficiency, rank 0's dispatcher %3.0f %% busy\n", slots,
                     base::formatDuration(r.wallSeconds).c_str(), 100.0 * r.efficiency(slots),
                     100.0 * r.dispatcherSeconds / r.wallSeconds);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/design/DemonstrationDesign.h"
 
+#include "base/CpuTime.h"
 #include "core/control/FsmString.h"
 #include "core/control/ParameterSpace.h"
 #include "core/design/DesignSeeds.h"
@@ -11,7 +12,6 @@
 #include "core/tuning/SamplingModel.h"
 
 #include <chrono>
-#include <ctime>
 #include <memory>
 
 namespace dtf::core {
@@ -19,14 +19,6 @@ namespace dtf::core {
 namespace {
 /// How often a running design rewrites its timing, so that a killed sitting still counts.
 constexpr double kTimingEvery = 10.0; // seconds
-
-/// CPU seconds of the calling thread: the design's own work (its simulations are counted by its pool,
-/// so that designs that share a process count only their own).
-double threadCpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 double seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -92,7 +84,9 @@ void DemonstrationDesign::record(int loop, const LearningIteration& it) {
 DesignTiming DemonstrationDesign::timingNow() const {
     DesignTiming t = before_;
     t.seconds += seconds() - start_;
-    t.cpuSeconds += threadCpuSeconds() - startCpu_;
+    // Its own thread's and its simulations' (counted by its pool): designs sharing a process count only
+    // theirs.
+    t.cpuSeconds += base::threadCpuSeconds() - startCpu_;
     if (using_ == nullptr) {
         return t;
     }
@@ -271,7 +265,7 @@ std::optional<DesignResult> DemonstrationDesign::run() {
 
 std::optional<DesignResult> DemonstrationDesign::runLocked() {
     start_ = seconds();
-    startCpu_ = threadCpuSeconds();
+    startCpu_ = base::threadCpuSeconds();
     lastTimingSave_ = start_;
     before_ = folder_.timing().value_or(DesignTiming{});
     // Kept until the next sitting, so that a failure's timing (run()) can still read the pool.

@@ -2,11 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/evaluation/SimulationPool.h"
 
+#include "base/CpuTime.h"
 #include "core/control/ControllerFile.h"
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <exception>
 #include <stdexcept>
 
@@ -15,13 +15,6 @@ namespace dtf::core {
 namespace {
 double seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-/// CPU seconds of the calling thread.
-double threadCpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 } // namespace
 
@@ -137,14 +130,14 @@ void LocalSimulationPool::work() {
         }
         lock.unlock();
         const double t0 = seconds();
-        const double cpu0 = threadCpuSeconds();
+        const double cpu0 = base::threadCpuSeconds();
         std::exception_ptr failure;
         try {
             (*b->out)[i] = b->runs[i]->features((*b->jobs)[i].controller, (*b->jobs)[i].seed);
         } catch (...) {
             failure = std::current_exception();
         }
-        const double cpu = threadCpuSeconds() - cpu0;
+        const double cpu = base::threadCpuSeconds() - cpu0;
         const double wall = seconds() - t0;
         lock.lock();
         busySeconds_ += wall;
