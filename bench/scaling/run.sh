@@ -60,7 +60,7 @@ def model(slots, mpi):
 errors = [abs(model(1, False) - t1) / t1, abs(model(2, False) - t2) / t2,
           abs(model(1, True) - m2) / m2, abs(model(2, True) - m3) / m3]
 worst = 100 * max(errors)
-print("target: the model within 10 % of every measured run: %s (worst %.1f %%)" % ("met" if worst <= 10 else "NOT met", worst))
+print("target: the model within 10 %% of every measured run: %s (worst %.1f %%)" % ("met" if worst <= 10 else "NOT met", worst))
 PY
   echo "## one race iteration of the paper's budget (DTF-MO on AB, design 1), recorded (2 threads)"
   if [[ ! -f "$work/paper/AB-mo-1.json" ]]; then
