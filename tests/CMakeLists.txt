@@ -77,7 +77,15 @@ endif()
 dtf_add_test(tst_colourpalette ui/tst_colourpalette.cpp dtf_ui)
 dtf_add_test(tst_demonstrationeditor ui/tst_demonstrationeditor.cpp dtf_ui)
 target_compile_definitions(tst_demonstrationeditor PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+# A screen the window's 1280 x 820 fits in (the window keeps itself inside its screen).
+set_tests_properties(tst_demonstrationeditor PROPERTIES ENVIRONMENT
+  "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screen-1600x1000.json")
 dtf_add_test(tst_arenaeditor ui/tst_arenaeditor.cpp dtf_ui)
+# On a laptop's screen, 1280 x 800: the offscreen platform's own is 800 x 600.
+dtf_add_test(tst_windowlayout ui/tst_windowlayout.cpp dtf_ui)
+target_compile_definitions(tst_windowlayout PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+set_tests_properties(tst_windowlayout PROPERTIES ENVIRONMENT
+  "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/ui/screen-1280x800.json")
 target_compile_definitions(tst_arenaeditor PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                                                    DTF_EXECUTABLE="$<TARGET_FILE:dtf>"
                                                    DTF_MAKE_EXAMPLE_MISSION="$<TARGET_FILE:dtf-make-example-mission>")

@@ -32,6 +32,7 @@ add_library(dtf_ui STATIC
   editor/ShapeHandles.cpp
   editor/ShortcutsDialog.cpp
   editor/WallTimeline.cpp
+  help/UserGuide.cpp
   plots/BudgetCurve.cpp
   plots/ConvergencePlot.cpp
   plots/DistanceScatter.cpp
@@ -62,3 +63,18 @@ pkg_get_variable(GRAPHVIZ_LIBDIR libgvc libdir)
 find_library(GRAPHVIZ_DOT_PLUGIN gvplugin_dot_layout PATHS "${GRAPHVIZ_LIBDIR}/graphviz" NO_DEFAULT_PATH REQUIRED)
 target_link_libraries(dtf_ui PRIVATE PkgConfig::GRAPHVIZ ${GRAPHVIZ_DOT_PLUGIN})
 dtf_configure_target(dtf_ui)
+
+# Help > User guide: README.md and the screenshots it shows, built in (offline, and always the build's own
+# guide). The pictures are the ones README.md links, read from it, so a new screenshot needs no edit here.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+file(READ ${PROJECT_SOURCE_DIR}/README.md readme)
+# (Matched from the parenthesis on: a list element with an unbalanced bracket would not split.)
+string(REGEX MATCHALL "\\((docs/[^)]+\\.png)\\)" guide_links "${readme}")
+set(guide_files ${PROJECT_SOURCE_DIR}/README.md)
+foreach(link IN LISTS guide_links)
+  string(REGEX REPLACE "^\\((.*)\\)$" "\\1" picture "${link}")
+  list(APPEND guide_files ${PROJECT_SOURCE_DIR}/${picture})
+endforeach()
+list(REMOVE_DUPLICATES guide_files)
+qt_add_resources(dtf_ui user_guide PREFIX /guide BASE ${PROJECT_SOURCE_DIR} FILES
+  ${guide_files})

@@ -15,6 +15,7 @@
 #include "ui/editor/MissionBrowser.h"
 #include "ui/editor/NewMissionDialog.h"
 #include "ui/editor/ShortcutsDialog.h"
+#include "ui/help/UserGuide.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/replay/ReplayView.h"
 #include "ui/runs/RunList.h"
@@ -31,12 +32,15 @@
 #include <QLocale>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QScreen>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
 #include <QUndoGroup>
 #include <QUndoView>
+
+#include <algorithm>
 
 namespace dtf::ui {
 
@@ -64,6 +68,9 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
     connect(replay_, &ReplayView::statusMessage, this,
             [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
     tabs_->setDocumentMode(true);
+    // A fixed floor for the tabs: left to their pages' own, the first visit of a tab with a wider minimum
+    // (a long runs folder path, say) would squeeze the docks, and they would stay narrow.
+    tabs_->setMinimumSize(640, 480);
     setCentralWidget(tabs_);
     // Editing acts only where the demonstration is shown: off the editor's tab its actions, the undo
     // history and the edit toolbar are out of reach.
@@ -119,8 +126,11 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
 
     statusBar()->showMessage(tr("Open a mission from the list on the left, or drop a mission file here"));
     resize(1280, 820);
+    // Wide enough for the mission list's names and what they ask for; a saved layout overrides it.
+    resizeDocks({browserDock, historyDock}, {300, 200}, Qt::Horizontal);
     restoreGeometry(settings::mainWindowGeometry.get());
     restoreState(settings::mainWindowState.get());
+    fitOnScreen();
     editor_->actions().showGhosts->setChecked(settings::showOtherSubMission.get());
     editor_->scene()->setGhostsVisible(settings::showOtherSubMission.get());
     updateTitle();
@@ -261,6 +271,8 @@ void MainWindow::createActions() {
     });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&User guide"), this, [this] { showUserGuide(); })
+        ->setObjectName(QStringLiteral("userGuideAction"));
     help->addAction(tr("&Keyboard and mouse…"), QKeySequence::HelpContents, this, [this] {
         QList<QAction*> all;
         for (QMenu* m : menuBar()->findChildren<QMenu*>()) {
@@ -277,8 +289,24 @@ void MainWindow::createActions() {
     QToolBar* tools = addToolBar(tr("Edit"));
     editTools_ = tools;
     tools->setObjectName(QStringLiteral("editToolBar"));
-    tools->addAction(undo);
-    tools->addAction(redo);
+    // The toolbar's Undo and Redo keep one-word labels, so that the buttons after them stay where they are
+    // while the menu's items grow to name the step ("Undo Move robot 3"); the tooltip names it.
+    const auto steady = [this, tools](const QString& label, const QString& name, auto trigger,
+                                      auto canChanged, auto textChanged, bool can) {
+        QAction* step = tools->addAction(label, undoGroup_, trigger);
+        step->setObjectName(name);
+        step->setEnabled(can);
+        step->setToolTip(label);
+        connect(undoGroup_, canChanged, step, &QAction::setEnabled);
+        connect(undoGroup_, textChanged, step, [step, label](const QString& text) {
+            step->setToolTip(text.isEmpty() ? label : label + QStringLiteral(" ") + text);
+        });
+        return step;
+    };
+    steady(tr("Undo"), QStringLiteral("toolUndoAction"), &QUndoGroup::undo, &QUndoGroup::canUndoChanged,
+           &QUndoGroup::undoTextChanged, undoGroup_->canUndo());
+    steady(tr("Redo"), QStringLiteral("toolRedoAction"), &QUndoGroup::redo, &QUndoGroup::canRedoChanged,
+           &QUndoGroup::redoTextChanged, undoGroup_->canRedo());
     tools->addSeparator();
     tools->addActions({a.mirrorLeftRight, a.mirrorUpDown, a.scatterDisc, a.scatterPolygon, a.showGhosts});
 }
@@ -309,7 +337,8 @@ void MainWindow::updateEditing() {
     editor_->setEditingActive(shown);
     undoGroup_->setActiveStack(shown && document_ ? document_->undoStack() : nullptr);
     if (editTools_ != nullptr) {
-        editTools_->setVisible(shown);
+        // Disabled rather than hidden: a toolbar that comes and goes moves every tab's content up and down.
+        editTools_->setEnabled(shown);
     }
 }
 
@@ -328,6 +357,41 @@ bool MainWindow::openRunResult(const QString& folder, std::uint64_t seed) {
     } catch (const std::exception& e) {
         tell_(tr("Cannot open the run"), QString::fromUtf8(e.what()));
         return false;
+    }
+}
+
+UserGuide* MainWindow::showUserGuide() {
+    if (guide_ == nullptr) {
+        guide_ = new UserGuide(this);
+        guide_->setAttribute(Qt::WA_DeleteOnClose, false);
+    }
+    guide_->show();
+    guide_->raise();
+    guide_->activateWindow();
+    guide_->showSection(UserGuide::startSection());
+    return guide_;
+}
+
+void MainWindow::fitOnScreen() {
+    const QScreen* s = screen();
+    if (s == nullptr) {
+        return;
+    }
+    const QRect room = s->availableGeometry();
+    // The frame is known only once the window is shown; before that, room for a window manager's borders
+    // and title bar is kept free.
+    const QSize shownFrame = frameGeometry().size() - size();
+    const QSize frame = isVisible() && !shownFrame.isEmpty() ? shownFrame : QSize(16, 48);
+    const QSize most = room.size() - frame;
+    if (width() > most.width() || height() > most.height()) {
+        resize(size().boundedTo(most));
+    }
+    // The title bar within reach: the frame's top-left kept inside the room.
+    const QSize outer = size() + frame;
+    const QPoint at(std::clamp(x(), room.left(), std::max(room.left(), room.right() + 1 - outer.width())),
+                    std::clamp(y(), room.top(), std::max(room.top(), room.bottom() + 1 - outer.height())));
+    if (at != pos()) {
+        move(at);
     }
 }
 

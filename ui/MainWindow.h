@@ -26,6 +26,7 @@ class ReplayView;
 class MissionBrowser;
 class MissionDocument;
 class RunPanel;
+class UserGuide;
 
 /// The desktop program's window: the mission browser, the demonstration editor and the undo history around
 /// one open mission document; files (new from a pair, open, save, save as, recent, drag and drop), the
@@ -64,6 +65,9 @@ public:
     /// Shows the tab: 0 demonstrations, 1 runs, 2 replay, 3 controller, 4 figures.
     void showTab(int index);
     const RecoveryFile& recoveryFile() const { return recovery_; }
+    /// Help > User guide: the README's walk-through, built into the program; opened at the desktop
+    /// program's section, and raised when already open.
+    UserGuide* showUserGuide();
 
     /// How the window asks and tells (message boxes by default; tests answer them without a dialog).
     using Ask = std::function<QMessageBox::StandardButton(const QString& title, const QString& text,
@@ -86,6 +90,9 @@ private:
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void writeRecovery();
+    /// Shrinks and moves the window into its screen's available area: a layout saved on a larger screen
+    /// would otherwise open with its edges and title bar out of reach.
+    void fitOnScreen();
 
     QString missionsFolder_;
     std::unique_ptr<MissionDocument> document_;
@@ -101,6 +108,7 @@ private:
     QUndoView* history_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* wallsAfter_ = nullptr;
+    UserGuide* guide_ = nullptr;
     QTimer autosave_;
     RecoveryFile recovery_;
     Ask ask_;

@@ -218,7 +218,7 @@ sim::StartDistribution startOf(const Field& start, const sim::Arena& world) {
         }
         for (std::size_t k = 0; k < list.size(); ++k) {
             if ((list[k].position - pose.position).length() < 2.0 * sim::epuck::kBodyRadius) {
-                p.fail("overlaps the robot of pose " + std::to_string(k));
+                p.fail("overlaps the robot of pose " + std::to_string(k + 1));
             }
         }
         list.push_back(pose);
@@ -376,13 +376,13 @@ Mission MissionFile::read(const json& j, const std::string& source, const sim::S
             for (std::size_t r = 0; r < robots.size(); ++r) {
                 const Vec2 p = pointOf(robots[r]);
                 if (world.signedDistanceToOutline(p) < 0.0) {
-                    robots[r].fail("robot " + std::to_string(r) + " at (" + Field::format(p.x) + ", " +
+                    robots[r].fail("robot " + std::to_string(r + 1) + " at (" + Field::format(p.x) + ", " +
                                    Field::format(p.y) + ") is outside the arena");
                 }
                 for (std::size_t k = 0; k < out.robots.size(); ++k) {
                     if ((out.robots[k] - p).length() < sim::epuck::kBodyRadius) {
-                        robots[r].fail("robot " + std::to_string(r) + " lies on top of robot " +
-                                       std::to_string(k) + " (centres " +
+                        robots[r].fail("robot " + std::to_string(r + 1) + " lies on top of robot " +
+                                       std::to_string(k + 1) + " (centres " +
                                        Field::format((out.robots[k] - p).length()) +
                                        " m apart, less than a body radius)");
                     }
@@ -486,7 +486,7 @@ std::vector<std::string> MissionFile::warnings(const Mission& m) {
                 }
             }
             const std::string where =
-                "sub-mission " + s.label + ", demonstration " + std::to_string(d) + ": ";
+                "sub-mission " + s.label + ", demonstration " + std::to_string(d + 1) + ": ";
             if (overlapping > 0) {
                 out.push_back(where + std::to_string(overlapping) +
                               " pairs of robots closer than a body diameter");

@@ -97,16 +97,28 @@ GroupMove moveRobots(const sim::Arena& arena, const std::vector<Vec2>& robots, c
         }
         return out;
     };
+    // Along the way, not only at its end: the group stops at the first wall or robot it meets instead of
+    // jumping over a robot to a free place beyond it, and the reason names what it met. Steps of at most a
+    // centimetre, far less than a robot's width, so that nothing is stepped over.
+    const int steps = std::max(64, static_cast<int>(std::ceil(delta.length() / 0.01)));
     std::string why;
-    if (auto all = tryFraction(1.0, &why); !all.empty()) {
-        return {all, ""};
+    int free = 0;
+    while (free < steps && !tryFraction(static_cast<double>(free + 1) / steps, &why).empty()) {
+        ++free;
     }
-    for (int k = 63; k > 0; --k) {
-        if (auto part = tryFraction(k / 64.0, nullptr); !part.empty()) {
-            return {part, "stopped: " + why};
-        }
+    if (free == steps) {
+        return {tryFraction(1.0, nullptr), ""};
     }
-    return {robots, "cannot move: " + why};
+    // Between the last free step and the first blocked one, to a thousandth of a step.
+    double lo = static_cast<double>(free) / steps, hi = static_cast<double>(free + 1) / steps;
+    for (int k = 0; k < 10; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (tryFraction(mid, nullptr).empty() ? hi : lo) = mid;
+    }
+    if (lo == 0.0) {
+        return {robots, "cannot move: " + why};
+    }
+    return {tryFraction(lo, nullptr), "stopped: " + why};
 }
 
 std::string placementProblem(const sim::Arena& arena, const std::vector<Vec2>& robots,

@@ -206,7 +206,7 @@ void TestMissionFile::malformed_data() {
         auto& r = j["subMissions"][0]["demonstrations"][2]["robots"];
         r[9] = r[4];
     }) << QString::fromStdString(robot + "/9")
-                                            << "on top of robot 4";
+                                            << "robot 10 lies on top of robot 5";
     QTest::newRow("NaN coordinate") << edit([&](json& j) {
         j["subMissions"][0]["demonstrations"][2]["robots"][3][0] = "NaN";
     }) << QString::fromStdString(robot + "/3/0")

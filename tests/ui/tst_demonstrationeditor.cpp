@@ -188,7 +188,7 @@ private slots:
 
     void editingActsOnlyWhereTheDemonstrationIsShown() {
         // on the Replay, Runs and Controller tabs the editing actions, the undo history
-        // and the edit toolbar are out of reach, so nothing changes a demonstration one cannot see.
+        // and the edit toolbar's buttons are out of reach, so nothing changes a demonstration one cannot see.
         Studio s;
         const ui::DemonstrationEditor::Actions& a = s.editor()->actions();
         auto* toolbar = s.window->findChild<QToolBar*>(QStringLiteral("editToolBar"));
@@ -203,13 +203,17 @@ private slots:
                          !a.remove->isEnabled() && !a.addRandom->isEnabled() && !a.selectAll->isEnabled(),
                      qPrintable(QString::number(tab)));
             QVERIFY(!undo->isEnabled());
-            QVERIFY(!toolbar->isVisible());
+            // Still there (a toolbar that comes and goes moves the tabs), but it does nothing.
+            QVERIFY(toolbar->isVisible() && !toolbar->isEnabled());
+            QAction* toolUndo = s.window->findChild<QAction*>(QStringLiteral("toolUndoAction"));
+            QTest::mouseClick(toolbar->widgetForAction(toolUndo), Qt::LeftButton);
             a.mirrorUpDown->trigger(); // a disabled action does nothing
             QTest::keyClick(s.window.get(), Qt::Key_Z, Qt::ControlModifier);
             QCOMPARE(s.robots(), mirrored);
         }
         s.window->showTab(0);
-        QVERIFY(a.mirrorLeftRight->isEnabled() && undo->isEnabled() && toolbar->isVisible());
+        QVERIFY(a.mirrorLeftRight->isEnabled() && undo->isEnabled() && toolbar->isVisible() &&
+                toolbar->isEnabled());
         undo->trigger();
         QVERIFY(s.robots() != mirrored);
     }
@@ -321,6 +325,34 @@ private slots:
             QVERIFY(std::abs(after[i].y - before[i].y - dy) < 1e-9); // all by the same amount
         }
         QVERIFY(s.window->statusBar()->currentMessage().contains(QStringLiteral("outside the arena")));
+    }
+
+    void aGroupStoppedByARobotSaysSo() {
+        Studio s(QStringLiteral("CD.json"));
+        s.editor()->addEmptyDemonstration(); // rows at y = 0.15, 0.05, -0.05, -0.15, 10 cm apart
+        const std::vector<sim::Vec2> before = s.robots();
+        drag(s.view(), {-0.32, -0.1}, {0.32, -0.22}, 6); // a rubber band around the bottom row
+        QCOMPARE(s.editor()->scene()->selectedRobots(), (std::vector<int>{15, 16, 17, 18, 19}));
+        // Dragged far up: the row above stops the group long before the wall would.
+        drag(s.view(), before[17], before[17] + sim::Vec2{0.0, 1.5}, 10);
+        const QString said = s.window->statusBar()->currentMessage();
+        QVERIFY2(said.contains(QStringLiteral("onto robot")), qPrintable(said));
+        QVERIFY2(!said.contains(QStringLiteral("outside the arena")), qPrintable(said));
+        QVERIFY(s.robots()[17].y - before[17].y < 0.03);
+    }
+
+    void fileErrorsCountRobotsAsTheEditorDoes() {
+        Studio s;
+        nlohmann::json bad = core::MissionFile::toJson(s.doc()->mission());
+        bad["subMissions"][0]["demonstrations"][1]["robots"][4] = {3.0, 3.0}; // the editor's robot 5
+        const QString path = s.dir.filePath(QStringLiteral("robot-outside.json"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QByteArray::fromStdString(bad.dump()));
+        f.close();
+        QVERIFY(!s.window->openFile(path));
+        QCOMPARE(s.told.size(), 1);
+        QVERIFY2(s.told[0].contains(QStringLiteral("robot 5 at")), qPrintable(s.told[0]));
     }
 
     void mirrorAndScatterKeepTwentyValidRobots() {
@@ -701,7 +733,9 @@ static int editAndWaitToBeKilled(const QString& file) {
 }
 
 int main(int argc, char** argv) {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) { // ctest gives it a screen of a given size
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("dtf-studio"));
     QApplication::setApplicationName(QStringLiteral("DTF Studio tests"));

@@ -6,17 +6,47 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QHeaderView>
+#include <QStyledItemDelegate>
 
 namespace dtf::ui {
 
 namespace {
 constexpr int kPathRole = Qt::UserRole + 1;
-}
+
+/// Rows as tall as their description wrapped at its column's width: a tree view asks its delegate for a row's
+/// height without saying how wide the column is, so by itself it keeps one line and cuts the rest off.
+class WrappingDelegate : public QStyledItemDelegate {
+public:
+    explicit WrappingDelegate(QTreeView* view) : QStyledItemDelegate(view), view_(view) {}
+
+    QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override {
+        if (index.column() == 0) { // sized to its names: wrapping it at its own width would never widen it
+            return QStyledItemDelegate::sizeHint(option, index);
+        }
+        QStyleOptionViewItem o = option;
+        initStyleOption(&o, index);
+        o.rect = QRect(0, 0, view_->header()->sectionSize(index.column()), 1);
+        o.features |= QStyleOptionViewItem::WrapText;
+        const QWidget* w = view_;
+        return w->style()->sizeFromContents(QStyle::CT_ItemViewItem, &o, QSize(), w);
+    }
+
+private:
+    QTreeView* view_;
+};
+} // namespace
 
 MissionBrowser::MissionBrowser(QWidget* parent) : QTreeWidget(parent) {
     setHeaderLabels({tr("Mission"), tr("What it asks for")});
     setRootIsDecorated(true);
-    setUniformRowHeights(true);
+    // What a mission asks for wraps to the dock's width: in a narrow dock a one-line column cuts it off.
+    setWordWrap(true);
+    setUniformRowHeights(false);
+    setTextElideMode(Qt::ElideNone);
+    setItemDelegate(new WrappingDelegate(this));
+    // A wider or narrower column re-wraps the text.
+    connect(header(), &QHeaderView::sectionResized, this, [this] { scheduleDelayedItemsLayout(); });
     composite_ = new QTreeWidgetItem(this, {tr("Composite missions")});
     subMissions_ = new QTreeWidgetItem(this, {tr("Sub-missions")});
     examples_ = new QTreeWidgetItem(this, {tr("Examples")});
