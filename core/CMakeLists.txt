@@ -14,6 +14,7 @@ add_library(dtf_core STATIC
   control/ControllerFile.cpp
   control/FsmExplanation.cpp
   control/FsmString.cpp
+  control/StateName.cpp
   control/ParameterSpace.cpp
   design/DemonstrationDesign.cpp
   design/DesignCost.cpp

@@ -90,7 +90,8 @@ target_compile_definitions(tst_runpanel PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOUR
 set_tests_properties(tst_runpanel PROPERTIES TIMEOUT 400)
 dtf_add_test(tst_statediagram ui/tst_statediagram.cpp dtf_ui)
 target_compile_definitions(tst_statediagram PRIVATE
-                           DTF_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/bench/workload/design-workload.json")
+                           DTF_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/bench/workload/design-workload.json"
+                           DTF_RUNS_DIR="${PROJECT_SOURCE_DIR}/bench/results/twelve-missions/runs")
 # The tests that lay out state diagrams (the run panel's too, opening committed designs in the Controller
 # tab): under the sanitizers, full stacks for allocations, so that the suppression of Graphviz 2.43's own
 # leak (tests/lsan.supp) can tell it from any of ours (Graphviz is built without frame pointers: a fast

@@ -9,6 +9,7 @@ add_library(dtf_ui STATIC
   arena/RobotItem.cpp
   arena/StartItem.cpp
   controller/ControllerView.cpp
+  controller/DiagramView.cpp
   controller/StateDiagram.cpp
   controller/StateDiagramLayout.cpp
   document/FileDialogs.cpp
@@ -44,6 +45,7 @@ add_library(dtf_ui STATIC
   plots/WeightHeatMap.cpp
   replay/ReplayRobotItem.cpp
   replay/ReplayView.cpp
+  replay/TimelineSlider.cpp
   runs/DesignJob.cpp
   runs/DesignQueue.cpp
   runs/DesignSettingsForm.cpp

@@ -1,7 +1,9 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The replay shows what `dtf simulate` computes for the same seed; it plays, steps and exports; recordings
-// open; the controller view draws every state and transition and exports the AutoMoDe string.
+// open; the controller view draws every state and transition and exports the AutoMoDe string. A click on
+// the slider's groove jumps there; an exported frame's caption lies outside the arena; the robots' states
+// are named as the diagram names them.
 
 #include "core/control/FsmString.h"
 #include "core/design/ManualBaseline.h"
@@ -11,10 +13,13 @@
 #include "ui/replay/ReplayView.h"
 
 #include <QApplication>
+#include <QGraphicsSimpleTextItem>
 #include <QGraphicsView>
 #include <QImage>
 #include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -53,6 +58,21 @@ std::map<int, std::vector<sim::Vec2>> dtfSimulate(const QStringList& args) {
         }
     }
     return out;
+}
+
+core::ControllerDescription manualBaselineOfDE() {
+    const core::Mission de = core::MissionFile::load(missionPath().toStdString());
+    return core::manualBaseline(de, core::baselineFolderFor(de, missionPath().toStdString()));
+}
+
+/// A pixel of the arena's walls (red, blue or green blocks): strongly coloured.
+bool wallColoured(QRgb p) {
+    const int hi = std::max({qRed(p), qGreen(p), qBlue(p)}), lo = std::min({qRed(p), qGreen(p), qBlue(p)});
+    return hi - lo > 90;
+}
+/// A pixel of text, the arena's outline or a robot's body: dark grey to black.
+bool dark(QRgb p) {
+    return std::max({qRed(p), qGreen(p), qBlue(p)}) < 110;
 }
 
 } // namespace
@@ -136,6 +156,112 @@ private slots:
         QCOMPARE(button->text(), QStringLiteral("Play"));
     }
 
+    void aClickOnTheSliderJumpsThere() {
+        ui::ReplayView view;
+        view.resize(900, 800);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.setRun(core::MissionFile::load(missionPath().toStdString()), machine(), QStringLiteral("test"));
+        view.simulate(2);
+        auto* slider = view.findChild<QSlider*>();
+        QVERIFY(slider != nullptr);
+        QCOMPARE(view.frame(), 0);
+        // Three quarters along the groove: about three quarters of the run, not one page further on.
+        const QPoint at(slider->width() * 3 / 4, slider->height() / 2);
+        QTest::mouseClick(slider, Qt::LeftButton, Qt::NoModifier, at);
+        const int expected = (view.frameCount() - 1) * 3 / 4;
+        QVERIFY2(std::abs(view.frame() - expected) < view.frameCount() / 20,
+                 qPrintable(QStringLiteral("frame %1, expected about %2").arg(view.frame()).arg(expected)));
+        QCOMPARE(slider->value(), view.frame());
+        // And back near the start.
+        QTest::mouseClick(slider, Qt::LeftButton, Qt::NoModifier, QPoint(slider->width() / 10, at.y()));
+        QVERIFY2(view.frame() < view.frameCount() / 5, qPrintable(QString::number(view.frame())));
+    }
+
+    void anExportedFramesCaptionLiesOutsideTheArena() {
+        ui::ReplayView view;
+        view.resize(900, 800);
+        view.show();
+        view.setRun(core::MissionFile::load(missionPath().toStdString()), machine(), QStringLiteral("test"));
+        view.simulate(4);
+        QTemporaryDir dir;
+        // The default size, at which the arena fills the frame's width or height.
+        const QStringList files = view.exportFrames(dir.path(), 1000);
+        QCOMPARE(files.size(), 2);
+        const QImage image = QImage(files.first()).convertToFormat(QImage::Format_RGB32);
+        // The top wall: the first row with a wall colour in it.
+        int wallTop = -1;
+        for (int y = 0; y < image.height() && wallTop < 0; ++y) {
+            for (int x = 0; x < image.width(); ++x) {
+                if (wallColoured(image.pixel(x, y))) {
+                    wallTop = y;
+                    break;
+                }
+            }
+        }
+        QVERIFY(wallTop >= 0 && wallTop < image.height() / 4);
+        // The caption: the rows of dark pixels from the top down, until a row without any. They all lie
+        // above the arena, with a clear row between (were the caption over the wall, the first dark rows
+        // would run on into the arena's outline and robots).
+        const auto rowIsDark = [&image](int y) {
+            for (int x = 0; x < image.width(); ++x) {
+                if (dark(image.pixel(x, y))) {
+                    return true;
+                }
+            }
+            return false;
+        };
+        int first = 0;
+        while (first < image.height() && !rowIsDark(first)) {
+            ++first;
+        }
+        int last = first;
+        while (last + 1 < image.height() && rowIsDark(last + 1)) {
+            ++last;
+        }
+        QVERIFY2(
+            first < wallTop && last < wallTop && last - first >= 6,
+            qPrintable(
+                QStringLiteral("caption rows %1-%2, top wall at row %3").arg(first).arg(last).arg(wallTop)));
+    }
+
+    void theRobotsStatesAreNamedAsTheDiagramNamesThem() {
+        // A switched controller: before the switch every robot is in A:s<k>, after it some are in B:s<k>,
+        // names the Controller tab's diagram shows; never the recording's raw 4-7.
+        const core::ControllerDescription manual = manualBaselineOfDE();
+        QVERIFY(manual.switched());
+        ui::ReplayView view;
+        view.resize(900, 800);
+        view.setRun(core::MissionFile::load(missionPath().toStdString()), manual, QStringLiteral("manual"));
+        view.simulate(6);
+        ui::ControllerView diagram;
+        diagram.setController(manual, QStringLiteral("manual"));
+        QStringList boxes;
+        for (const QGraphicsItem* i : diagram.findChild<QGraphicsView*>()->scene()->items()) {
+            if (const auto* t = qgraphicsitem_cast<const QGraphicsSimpleTextItem*>(i)) {
+                boxes << t->text().section('\n', 0, 0);
+            }
+        }
+        view.setFrame(0);
+        for (const QString& n : view.shownStateNames()) {
+            QVERIFY2(n.startsWith(QStringLiteral("A:s")) && boxes.contains(n), qPrintable(n));
+        }
+        view.setFrame(view.frameCount() - 1);
+        const QStringList last = view.shownStateNames();
+        QVERIFY2(last.filter(QRegularExpression(QStringLiteral("^B:s[0-3]$"))).size() > 0,
+                 qPrintable(last.join(' ')));
+        for (const QString& n : last) {
+            QVERIFY2(boxes.contains(n), qPrintable(n + QStringLiteral(" not among ") + boxes.join(' ')));
+        }
+        // A single machine's states are s<k>.
+        view.setRun(core::MissionFile::load(missionPath().toStdString()), machine(), QStringLiteral("one"));
+        view.simulate(6);
+        view.setFrame(view.frameCount() / 2);
+        for (const QString& n : view.shownStateNames()) {
+            QVERIFY2(QRegularExpression(QStringLiteral("^s[0-1]$")).match(n).hasMatch(), qPrintable(n));
+        }
+    }
+
     void aLongMessageDoesNotMoveTheLayout() {
         // the message line has a fixed room; a long message does not shrink the arena.
         ui::ReplayView view;
@@ -190,9 +316,7 @@ private slots:
         QVERIFY(core::parseFsmString(txt.readAll().trimmed().toStdString()) == c.first);
 
         // A switched controller: both machines and the switch.
-        const core::Mission de = core::MissionFile::load(missionPath().toStdString());
-        const core::ControllerDescription manual =
-            core::manualBaseline(de, core::baselineFolderFor(de, missionPath().toStdString()));
+        const core::ControllerDescription manual = manualBaselineOfDE();
         QVERIFY(manual.switched());
         view.setController(manual, QStringLiteral("manual"));
         QCOMPARE(view.automodeText().split('\n').size(), 2);

@@ -8,15 +8,21 @@
 
 #include <optional>
 
+class QGraphicsItem;
+class QGraphicsRectItem;
 class QGraphicsScene;
-class QGraphicsView;
 class QLabel;
 class QPlainTextEdit;
+class QPushButton;
 
 namespace dtf::ui {
 
+class DiagramView;
+
 /// A designed controller: its PFSM as a state diagram, and its AutoMoDe string for the AutoMoDe tooling
-/// (copy, export). A switched controller (DTF-2SO, the manual baseline) shows both machines and the switch.
+/// (shown on demand, copy, export). A switched controller (DTF-2SO, the manual baseline) shows both machines
+/// and the switch, one above the other or side by side, whichever shows them larger in the view's shape now.
+/// The diagrams are fitted on open; DiagramView zooms and pans them.
 class ControllerView : public QWidget {
     Q_OBJECT
 public:
@@ -28,18 +34,30 @@ public:
     /// (`name`.json); returns the files.
     QStringList exportTo(const QString& basePath) const;
     int diagramItemCount() const;
-
-protected:
-    void resizeEvent(QResizeEvent* event) override;
-    void showEvent(QShowEvent* event) override;
+    DiagramView* diagramView() const { return view_; }
+    /// Whether a switched controller's machines are shown one above the other (else side by side).
+    bool stacked() const { return stacked_; }
+    /// Shows or hides the AutoMoDe string and its buttons (hidden where the diagram is all that is wanted,
+    /// beside another controller).
+    void setStringShown(bool shown);
 
 private:
-    void fit();
+    /// Places a switched controller's second machine and the switch for the view's size now: stacked or
+    /// side by side, by which fits larger. Moves items only; nothing is laid out again.
+    void arrange();
+    void placeSwitch();
     std::optional<core::ControllerDescription> controller_;
     QGraphicsScene* scene_;
-    QGraphicsView* view_;
+    DiagramView* view_;
     QLabel* title_;
     QPlainTextEdit* text_;
+    QPushButton* showText_;
+    QPushButton* copy_;
+    QPushButton* save_;
+    QGraphicsRectItem* first_ = nullptr;
+    QGraphicsRectItem* second_ = nullptr;
+    QGraphicsItem* switch_ = nullptr;
+    bool stacked_ = false;
 };
 
 } // namespace dtf::ui

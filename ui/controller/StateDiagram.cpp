@@ -5,6 +5,7 @@
 #include "ui/ColourPalette.h"
 #include "ui/controller/StateDiagramLayout.h"
 
+#include <QGraphicsLineItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
@@ -81,27 +82,36 @@ QString conditionLabel(const sim::Condition& c) {
     return s;
 }
 
-QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machine, QPointF origin,
-                          const QString& title) {
+QGraphicsRectItem* StateDiagram::item(const sim::StateMachine& machine, const QString& title,
+                                      core::MachineRole role) {
     statesDrawn = arrowsDrawn = 0;
-    const StateDiagramLayout layout = StateDiagramLayout::of(machine);
+    const StateDiagramLayout layout = StateDiagramLayout::of(machine, role);
+    auto* root = new QGraphicsRectItem;
+    root->setPen(Qt::NoPen);
+    root->setFlag(QGraphicsItem::ItemHasNoContents);
     // Room on the left for the entry arrow, and above for the title.
     constexpr double kEntry = 40.0;
-    auto* heading = scene.addSimpleText(title, QFont(QString(), 11, QFont::Bold));
-    heading->setPos(origin);
-    const QPointF at =
-        origin + QPointF(kEntry, heading->boundingRect().height() + 16.0) - layout.bounds.topLeft();
-    QRectF bounds = heading->sceneBoundingRect();
+    auto* heading = new QGraphicsSimpleTextItem(title, root);
+    heading->setFont(QFont(QString(), 11, QFont::Bold));
+    const QPointF at = QPointF(kEntry, heading->boundingRect().height() + 10.0) - layout.bounds.topLeft();
+    QRectF bounds = heading->boundingRect();
     const QColor ink(30, 30, 30);
+    const auto path = [root](const QPainterPath& p, const QPen& pen, const QBrush& brush = Qt::NoBrush) {
+        auto* drawn = new QGraphicsPathItem(p, root);
+        drawn->setPen(pen);
+        drawn->setBrush(brush);
+        return drawn;
+    };
     for (std::size_t i = 0; i < layout.states.size(); ++i) {
         const QRectF r = layout.states[i].box.translated(at);
         const sim::Behaviour& b = machine.states[i].behaviour;
-        auto* rect =
-            scene.addRect(r, QPen(QColor(40, 40, 40), 2),
-                          b.emitted == sim::Colour::Off ? QColor(250, 250, 245)
-                                                        : ColourPalette::led(b.emitted).lighter(170));
+        auto* rect = new QGraphicsRectItem(r, root);
+        rect->setPen(QPen(QColor(40, 40, 40), 2));
+        rect->setBrush(b.emitted == sim::Colour::Off ? QColor(250, 250, 245)
+                                                     : ColourPalette::led(b.emitted).lighter(170));
         rect->setZValue(2);
-        auto* text = scene.addSimpleText(layout.states[i].text, StateDiagramLayout::stateFont());
+        auto* text = new QGraphicsSimpleTextItem(layout.states[i].text, root);
+        text->setFont(StateDiagramLayout::stateFont());
         text->setZValue(3);
         text->setPos(r.topLeft() + QPointF(8, 8));
         bounds |= r;
@@ -111,17 +121,21 @@ QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machin
         const QRectF& first = layout.states[0].box;
         const QPointF to = QPointF(first.left(), first.center().y()) + at;
         const QPointF from = to - QPointF(kEntry - 4.0, 0);
-        scene.addLine(QLineF(from, to - QPointF(10, 0)), QPen(Qt::black, 2));
-        scene.addPath(arrowHead(to, to - from), QPen(Qt::black), Qt::black);
+        auto* line = new QGraphicsLineItem(QLineF(from, to - QPointF(10, 0)), root);
+        line->setPen(QPen(Qt::black, 2));
+        path(arrowHead(to, to - from), QPen(Qt::black), Qt::black);
         bounds |= QRectF(from, to).adjusted(0, -5, 0, 5);
     }
     for (const StateDiagramLayout::Transition& t : layout.transitions) {
-        scene.addPath(t.path.translated(at), QPen(ink, 1.6));
-        scene.addPath(arrowHead(t.tip + at, t.tip - t.tipBase), QPen(ink), ink);
+        path(t.path.translated(at), QPen(ink, 1.6));
+        path(arrowHead(t.tip + at, t.tip - t.tipBase), QPen(ink), ink);
         const QRectF room = t.label.translated(at);
-        auto* back = scene.addRect(room, Qt::NoPen, QColor(255, 255, 255, 230));
+        auto* back = new QGraphicsRectItem(room, root);
+        back->setPen(Qt::NoPen);
+        back->setBrush(QColor(255, 255, 255, 230));
         back->setZValue(4);
-        auto* label = scene.addSimpleText(t.text, StateDiagramLayout::labelFont());
+        auto* label = new QGraphicsSimpleTextItem(t.text, root);
+        label->setFont(StateDiagramLayout::labelFont());
         label->setBrush(QColor(20, 20, 120));
         label->setPos(room.center() -
                       QPointF(label->boundingRect().width() / 2, label->boundingRect().height() / 2));
@@ -129,7 +143,16 @@ QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machin
         bounds |= t.path.translated(at).boundingRect() | room;
         ++arrowsDrawn;
     }
-    return bounds;
+    root->setRect(bounds);
+    return root;
+}
+
+QRectF StateDiagram::draw(QGraphicsScene& scene, const sim::StateMachine& machine, QPointF origin,
+                          const QString& title, core::MachineRole role) {
+    QGraphicsRectItem* drawing = item(machine, title, role);
+    drawing->setPos(origin);
+    scene.addItem(drawing);
+    return drawing->sceneBoundingRect();
 }
 
 int StateDiagram::lastStates() {

@@ -59,23 +59,25 @@ QPointF point(pointf p, double height) {
 
 QFont StateDiagramLayout::stateFont() {
     QFont f;
-    f.setPointSizeF(9.0);
+    f.setPointSizeF(10.0);
     return f;
 }
 
 QFont StateDiagramLayout::labelFont() {
     QFont f;
-    f.setPointSizeF(8.0);
+    f.setPointSizeF(9.0);
     return f;
 }
 
-StateDiagramLayout StateDiagramLayout::of(const sim::StateMachine& machine) {
+StateDiagramLayout StateDiagramLayout::of(const sim::StateMachine& machine, core::MachineRole role) {
     StateDiagramLayout out;
     Graph graph;
     Agraph_t* g = graph.g;
     agattr(g, AGRAPH, c("rankdir"), c("LR"));
-    agattr(g, AGRAPH, c("nodesep"), c("0.35"));
-    agattr(g, AGRAPH, c("ranksep"), c("0.7"));
+    // Close together, so that a switched controller's two machines of four states fit a 1280x800 window
+    // with their labels at 10 pixels; the labels' rooms keep the text apart.
+    agattr(g, AGRAPH, c("nodesep"), c("0.2"));
+    agattr(g, AGRAPH, c("ranksep"), c("0.25"));
     agattr(g, AGRAPH, c("forcelabels"), c("true"));
     Agsym_t* shape = agattr(g, AGNODE, c("shape"), c("box"));
     Agsym_t* fixed = agattr(g, AGNODE, c("fixedsize"), c("true"));
@@ -91,7 +93,8 @@ StateDiagramLayout StateDiagramLayout::of(const sim::StateMachine& machine) {
     std::vector<Agnode_t*> nodes;
     for (std::size_t i = 0; i < machine.states.size(); ++i) {
         State s;
-        s.text = QStringLiteral("state %1\n").arg(i) + behaviourLabel(machine.states[i].behaviour);
+        s.text = QString::fromStdString(core::stateName(role, static_cast<int>(i))) + '\n' +
+                 behaviourLabel(machine.states[i].behaviour);
         const QSizeF size = textSize(stateFont, s.text) + QSizeF(2 * kPadding, 2 * kPadding);
         s.box.setSize(size);
         out.states.push_back(s);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/control/StateName.h"
 #include "sim/control/StateMachine.h"
 
 #include <QFont>
@@ -20,7 +21,7 @@ namespace dtf::ui {
 struct StateDiagramLayout {
     struct State {
         QRectF box;
-        QString text; ///< "state 0\nexploration\nτ = 50"
+        QString text; ///< "s0\nexploration\nτ = 50" (the state's name is core::stateName's)
     };
     struct Transition {
         int from = 0, to = 0;
@@ -37,8 +38,10 @@ struct StateDiagramLayout {
     /// The fonts the diagram is drawn with, and so measured with.
     static QFont stateFont();
     static QFont labelFont();
-    /// Lays the machine out. Throws std::runtime_error when Graphviz cannot (its dot plug-in missing).
-    static StateDiagramLayout of(const sim::StateMachine& machine);
+    /// Lays the machine out, its states named as `role`'s (s0, or A:s0 / B:s0 in a switched controller).
+    /// Throws std::runtime_error when Graphviz cannot (its dot plug-in missing).
+    static StateDiagramLayout of(const sim::StateMachine& machine,
+                                 core::MachineRole role = core::MachineRole::Only);
 };
 
 } // namespace dtf::ui

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/replay/ReplayRobotItem.h"
 
+#include "core/control/StateName.h"
 #include "ui/ColourPalette.h"
 #include "ui/arena/EpuckPainter.h"
 
@@ -25,6 +26,17 @@ void ReplayRobotItem::setFrame(double headingRadians, sim::Colour led, int state
     }
 }
 
+void ReplayRobotItem::setSwitched(bool switched) {
+    if (switched != switched_) {
+        switched_ = switched;
+        update();
+    }
+}
+
+QString ReplayRobotItem::stateName() const {
+    return QString::fromStdString(core::recordedStateName(state_, switched_));
+}
+
 QRectF ReplayRobotItem::boundingRect() const {
     const double r = epuckRadius() + 10.0;
     return {-r, -r, 2 * r, 2 * r};
@@ -36,7 +48,7 @@ void ReplayRobotItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, 
     look.rim = led_ == sim::Colour::Off ? QColor(70, 70, 70) : ColourPalette::led(led_);
     look.rimWidth = 9.0;
     look.headingTick = true;
-    look.label = QStringLiteral("%1\ns%2").arg(index_ + 1).arg(state_);
+    look.label = QStringLiteral("%1\n%2").arg(index_ + 1).arg(stateName());
     look.labelPixels = 24;
     paintEpuck(*painter, look, rotation());
 }

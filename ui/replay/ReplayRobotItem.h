@@ -9,11 +9,16 @@
 namespace dtf::ui {
 
 /// One e-puck of a replay, to scale: its body, a tick for its heading, a ring in its LED colour, and its
-/// number with the index of its current PFSM state.
+/// number with the name of its current PFSM state (core::recordedStateName: "s1", or "A:s1" / "B:s1" in a
+/// switched controller, as the state diagram names it).
 class ReplayRobotItem : public QGraphicsItem {
 public:
     explicit ReplayRobotItem(int index);
+    /// `state` as recorded; `switched` whether the controller is a switched one.
     void setFrame(double headingRadians, sim::Colour led, int state);
+    void setSwitched(bool switched);
+    /// The state's name as drawn now.
+    QString stateName() const;
 
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
@@ -22,6 +27,7 @@ private:
     int index_;
     sim::Colour led_ = sim::Colour::Off;
     int state_ = 0;
+    bool switched_ = false;
 };
 
 } // namespace dtf::ui

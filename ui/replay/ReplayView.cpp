@@ -3,16 +3,19 @@
 #include "ui/replay/ReplayView.h"
 
 #include "core/evaluation/RecordedRun.h"
+#include "sim/control/SwitchedController.h"
 #include "ui/arena/ArenaItem.h"
 #include "ui/arena/RobotItem.h"
 #include "ui/arena/StartItem.h"
 #include "ui/document/FileDialogs.h"
 #include "ui/replay/ReplayRobotItem.h"
+#include "ui/replay/TimelineSlider.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
+#include <QFontMetricsF>
 #include <QGraphicsPathItem>
 #include <QGraphicsScene>
 #include <QGraphicsView>
@@ -23,10 +26,10 @@
 #include <QPainter>
 #include <QPushButton>
 #include <QSaveFile>
-#include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dtf::ui {
@@ -45,13 +48,20 @@ protected:
     }
 };
 constexpr double kTickSeconds = 0.04; // 25 frames per second on screen
+
+/// The exported frames' caption, in pixels: 16 px on a frame 800 px high, smaller on smaller frames.
+QFont captionFont(QSize size) {
+    QFont f;
+    f.setPixelSize(std::clamp(size.height() / 50, 10, 28));
+    return f;
+}
 } // namespace
 
 ReplayView::ReplayView(QWidget* parent)
     : QWidget(parent), arena_(sim::Arena::paperHexagon()), scene_(new QGraphicsScene(this)),
-      view_(new FittedView(scene_)), slider_(new QSlider(Qt::Horizontal)), time_(new QLabel),
-      title_(new QLabel), message_(new QLabel), seed_(new QSpinBox), speedBox_(new QComboBox),
-      trailsBox_(new QCheckBox(tr("Trails"))),
+      view_(new FittedView(scene_)), slider_(new TimelineSlider), runTools_(new QWidget),
+      playBar_(new QWidget), time_(new QLabel), title_(new QLabel), message_(new QLabel), seed_(new QSpinBox),
+      speedBox_(new QComboBox), trailsBox_(new QCheckBox(tr("Trails"))),
       demosBox_(new QCheckBox(tr("Demonstrations at the sub-missions' ends"))) {
     view_->setRenderHint(QPainter::Antialiasing);
     view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -105,13 +115,17 @@ ReplayView::ReplayView(QWidget* parent)
     timer_.setInterval(static_cast<int>(kTickSeconds * 1000));
     connect(&timer_, &QTimer::timeout, this, [this] { advance(); });
 
+    auto* tools = new QHBoxLayout(runTools_);
+    tools->setContentsMargins(0, 0, 0, 0);
+    tools->addWidget(seed_);
+    tools->addWidget(simulateButton);
+    tools->addWidget(openButton);
+    tools->addWidget(exportButton);
     auto* top = new QHBoxLayout;
     top->addWidget(title_, 1);
-    top->addWidget(seed_);
-    top->addWidget(simulateButton);
-    top->addWidget(openButton);
-    top->addWidget(exportButton);
-    auto* controls = new QHBoxLayout;
+    top->addWidget(runTools_);
+    auto* controls = new QHBoxLayout(playBar_);
+    controls->setContentsMargins(0, 0, 0, 0);
     controls->addWidget(playButton);
     controls->addWidget(back);
     controls->addWidget(forward);
@@ -123,7 +137,7 @@ ReplayView::ReplayView(QWidget* parent)
     layout->addLayout(top);
     layout->addWidget(view_, 1);
     layout->addWidget(slider_);
-    layout->addLayout(controls);
+    layout->addWidget(playBar_);
     // A fixed room of two lines, so that a long message does not shrink the arena (the layout jumping).
     message_->setWordWrap(true);
     message_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
@@ -142,6 +156,7 @@ void ReplayView::setRun(core::Mission mission, core::ControllerDescription contr
     controller_ = std::move(controller);
     arena_ = mission_->arena();
     recording_ = {};
+    switchedNames_ = controller_->switched();
     title_->setText(tr("Replay: %1").arg(label));
     rebuildScene();
 }
@@ -154,6 +169,7 @@ void ReplayView::simulate(std::uint64_t seed) {
     pause();
     seed_->setValue(static_cast<int>(seed));
     recording_ = core::recordRun(*mission_, *controller_, seed);
+    switchedNames_ = controller_->switched();
     rebuildScene();
     showMessage(tr("Simulated %1 s on seed %2").arg(mission_->duration).arg(seed));
 }
@@ -179,6 +195,12 @@ bool ReplayView::openRecording(const QString& path) {
     }
     pause();
     recording_ = std::move(r);
+    // A recording does not say which controller made it; the second machine's states do.
+    switchedNames_ = std::any_of(recording_.frames.begin(), recording_.frames.end(), [](const auto& f) {
+        return std::any_of(f.robots.begin(), f.robots.end(), [](const auto& robot) {
+            return robot.state >= sim::SwitchedController::kSecondStateOffset;
+        });
+    });
     rebuildScene();
     showMessage(
         tr("Opened %1: %2 frames of %3 robots").arg(path).arg(frameCount()).arg(recording_.robotCount));
@@ -204,6 +226,7 @@ void ReplayView::rebuildScene() {
         trail->setVisible(trails_);
         trails_items_.push_back(trail);
         auto* item = new ReplayRobotItem(i);
+        item->setSwitched(switchedNames_);
         scene_->addItem(item);
         robots_.push_back(item);
     }
@@ -297,6 +320,45 @@ void ReplayView::setFrame(int frame) {
     slider_->setValue(frame);
 }
 
+double ReplayView::frameTime() const {
+    if (frameCount() == 0) {
+        return 0.0;
+    }
+    return recording_.frames[static_cast<std::size_t>(frame_)].step * recording_.controlStep;
+}
+
+double ReplayView::duration() const {
+    return frameCount() == 0 ? 0.0 : recording_.frames.back().step * recording_.controlStep;
+}
+
+void ReplayView::setTime(double seconds) {
+    if (frameCount() == 0) {
+        return;
+    }
+    // The step under way at that time; plus a hair, so that a time a clock has summed up (0.1 + 0.1 + ...)
+    // lands on its step, not the one before.
+    setFrame(frameAtStep(static_cast<int>(std::floor(seconds / recording_.controlStep + 1e-6))));
+}
+
+QStringList ReplayView::shownStateNames() const {
+    QStringList out;
+    for (const ReplayRobotItem* r : robots_) {
+        out << r->stateName();
+    }
+    return out;
+}
+
+QString ReplayView::title() const {
+    return title_->text();
+}
+
+void ReplayView::setControlsShown(bool shown) {
+    runTools_->setVisible(shown);
+    slider_->setVisible(shown);
+    playBar_->setVisible(shown);
+    message_->setVisible(shown);
+}
+
 std::vector<sim::Vec2> ReplayView::shownPositions() const {
     std::vector<sim::Vec2> out;
     for (const ReplayRobotItem* r : robots_) {
@@ -379,12 +441,13 @@ QStringList ReplayView::exportFrames(const QString& folder, int stride, QSize si
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
         image.fill(QColor(236, 236, 232));
         {
+            const FrameLayout at = frameLayout(size);
             QPainter painter(&image);
             painter.setRenderHint(QPainter::Antialiasing);
-            scene_->render(&painter, QRectF(0, 0, size.width(), size.height()), arenaItem_->boundingRect(),
-                           Qt::KeepAspectRatio);
+            scene_->render(&painter, at.arena, arenaItem_->boundingRect(), Qt::KeepAspectRatio);
             painter.setPen(Qt::black);
-            painter.drawText(QRectF(10, 10, size.width() - 20, 30), time_->text());
+            painter.setFont(captionFont(size));
+            painter.drawText(at.caption, Qt::AlignLeft | Qt::AlignVCenter, time_->text());
         }
         // Numbered without gaps, as video tools read a sequence (frame-%05d.png).
         const QString path =
@@ -399,6 +462,13 @@ QStringList ReplayView::exportFrames(const QString& folder, int stride, QSize si
     setFrame(keep);
     showMessage(tr("Wrote %1 frames to %2").arg(files.size()).arg(folder));
     return files;
+}
+
+ReplayView::FrameLayout ReplayView::frameLayout(QSize size) {
+    // The caption's band above the arena: the caption never covers the top wall, however the arena fits.
+    const double band = std::ceil(QFontMetricsF(captionFont(size)).height() * 1.6);
+    return {QRectF(0, band, size.width(), std::max(1.0, size.height() - band)),
+            QRectF(10, 0, std::max(1, size.width() - 20), band)};
 }
 
 QString ReplayView::message() const {

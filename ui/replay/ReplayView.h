@@ -17,10 +17,8 @@ class QGraphicsPathItem;
 class QGraphicsScene;
 class QGraphicsView;
 class QLabel;
-class QSlider;
-class QSpinBox;
-
 class QPushButton;
+class QSpinBox;
 
 namespace dtf::ui {
 
@@ -28,13 +26,17 @@ class ArenaItem;
 class ReplayRobotItem;
 class RobotItem;
 class StartItem;
+class TimelineSlider;
 
 /// Plays what a designed swarm does: a controller re-simulated in its mission on a chosen seed
 /// (core::recordRun, the run `dtf simulate` makes), or a recording file. Play, pause, step, scrub along the
 /// time line, 0.25x to 16x; the robots' LED colours and PFSM states, the walls' colours as they change,
 /// trails on demand, the sub-mission's demonstrations faintly around the end of each sub-mission, and the
 /// mission's start region or poses faintly in the first second. Exports the replay as a numbered PNG
-/// sequence.
+/// sequence, the time above the arena.
+///
+/// Its own controls can be hidden (setControlsShown) and the frame driven from outside (setTime), so that
+/// several replays run on one clock (CompareView).
 class ReplayView : public QWidget {
     Q_OBJECT
 public:
@@ -55,8 +57,20 @@ public:
     void setFrame(int frame);
     /// The frame at this many control steps (the first at or after it).
     int frameAtStep(int step) const;
+    /// The time of the frame shown (seconds from the start), and of the last frame.
+    double frameTime() const;
+    double duration() const;
+    /// Shows the frame of the step under way at this time (the last frame after the end).
+    void setTime(double seconds);
     /// Robot positions drawn now (metres).
     std::vector<sim::Vec2> shownPositions() const;
+    /// The robots' states as drawn now, by their names (core::recordedStateName).
+    QStringList shownStateNames() const;
+    /// The title above the arena ("Replay: <label>").
+    QString title() const;
+    /// Shows or hides the seed, the buttons, the slider, the play controls and the message line (the title
+    /// and the arena stay): for a replay driven from outside, which shows the messages itself.
+    void setControlsShown(bool shown);
     bool demonstrationsShown() const;
     /// Whether the start (region or fixed poses) is drawn now: in the first second of a mission that has one.
     bool startShown() const;
@@ -71,6 +85,12 @@ public:
     /// Writes every `stride`-th frame as folder/frame-00000.png ... at the given size; returns the files.
     QStringList exportFrames(const QString& folder, int stride = 1, QSize size = {900, 800});
     QString message() const;
+    /// Where exportFrames draws at `size`: the arena, and the caption in a band of its own above it.
+    struct FrameLayout {
+        QRectF arena;
+        QRectF caption;
+    };
+    static FrameLayout frameLayout(QSize size);
 
 signals:
     void statusMessage(const QString& text, int timeoutMs = 0);
@@ -88,6 +108,7 @@ private:
     double position_ = 0.0; // fractional frame while playing
     double speed_ = 1.0;
     bool trails_ = false;
+    bool switchedNames_ = false; // name states as a switched controller's (A:s1, B:s1)
     QTimer timer_;
     QPushButton* playButton_ = nullptr;
 
@@ -98,7 +119,9 @@ private:
     std::vector<ReplayRobotItem*> robots_;
     std::vector<QGraphicsPathItem*> trails_items_;
     std::vector<std::vector<RobotItem*>> demos_; // per sub-mission
-    QSlider* slider_;
+    TimelineSlider* slider_;
+    QWidget* runTools_;
+    QWidget* playBar_;
     QLabel* time_;
     QLabel* title_;
     QLabel* message_;
