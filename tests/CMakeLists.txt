@@ -102,5 +102,13 @@ dtf_add_test(tst_replay ui/tst_replay.cpp dtf_ui)
 target_compile_definitions(tst_replay PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                                               DTF_EXECUTABLE="$<TARGET_FILE:dtf>")
 add_dependencies(tst_replay dtf)
-set_property(TEST tst_replay APPEND PROPERTY ENVIRONMENT
+dtf_add_test(tst_compareview ui/tst_compareview.cpp dtf_ui)
+target_compile_definitions(tst_compareview PRIVATE
+                           DTF_RUNS_DIR="${PROJECT_SOURCE_DIR}/bench/results/twelve-missions/runs")
+set_property(TEST tst_replay tst_compareview APPEND PROPERTY ENVIRONMENT
              "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
+# Not a test: the pictures of the Controller tab and of two designs compared in docs/ (it says how to run it).
+add_executable(dtf-views-screenshots ui/views_screenshots.cpp)
+target_link_libraries(dtf-views-screenshots PRIVATE dtf_ui Qt6::Test)
+target_compile_definitions(dtf-views-screenshots PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
+dtf_configure_target(dtf-views-screenshots)

@@ -8,6 +8,7 @@ add_library(dtf_ui STATIC
   arena/PatchPath.cpp
   arena/RobotItem.cpp
   arena/StartItem.cpp
+  compare/CompareView.cpp
   controller/ControllerView.cpp
   controller/DiagramView.cpp
   controller/StateDiagram.cpp
