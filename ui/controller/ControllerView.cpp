@@ -46,11 +46,9 @@ ControllerView::ControllerView(QWidget* parent)
     showText_->setCheckable(true);
     showText_->setToolTip(tr("Show the AutoMoDe string under the diagram"));
     connect(showText_, &QPushButton::toggled, text_, &QWidget::setVisible);
-    QPushButton* copy = copy_;
-    connect(copy, &QPushButton::clicked, this,
+    connect(copy_, &QPushButton::clicked, this,
             [this] { QApplication::clipboard()->setText(automodeText()); });
-    QPushButton* save = save_;
-    connect(save, &QPushButton::clicked, this, [this] {
+    connect(save_, &QPushButton::clicked, this, [this] {
         const QString p =
             FileDialogs::saveFile(this, tr("Export controller"), QString(), tr("AutoMoDe string (*.txt)"));
         if (!p.isEmpty()) {
@@ -69,8 +67,8 @@ ControllerView::ControllerView(QWidget* parent)
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(title_, 1);
     buttons->addWidget(showText_);
-    buttons->addWidget(copy);
-    buttons->addWidget(save);
+    buttons->addWidget(copy_);
+    buttons->addWidget(save_);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(buttons);
     layout->addWidget(view_, 1);
