@@ -199,7 +199,7 @@ private slots:
         QVERIFY(drawn.width() >= l.bounds.width() && drawn.height() >= l.bounds.height());
     }
 
-    void theDiagramIsFittedReadableAndZooms() {
+    void theDiagramIsFittedAndReadable() {
         // The room the Controller tab's view has in a 1280x800 window (menus, tabs, status bar aside).
         ui::ControllerView v;
         v.resize(1280, 720);
@@ -225,7 +225,18 @@ private slots:
                                 .arg(room.height())));
         // Readable: no text under 10 pixels (a transition label's em).
         QVERIFY2(smallestTextPixels(view) >= 10.0, qPrintable(QString::number(smallestTextPixels(view))));
+    }
 
+    void theWheelAndTheKeysZoomAndADragPans() {
+        ui::ControllerView v;
+        v.resize(1280, 720);
+        v.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&v));
+        v.setController(switchedDesign(), QStringLiteral("EA, DTF-2SO"));
+        QApplication::processEvents();
+        QGraphicsView* view = diagramOf(v);
+        QVERIFY(view != nullptr);
+        const QRect room = view->viewport()->rect();
         const double fitted = view->transform().m11();
         wheel(view, 2);
         QVERIFY2(view->transform().m11() > fitted * 1.2,
