@@ -98,7 +98,8 @@ target_compile_definitions(tst_runpanel PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOUR
 set_tests_properties(tst_runpanel PROPERTIES TIMEOUT 400)
 dtf_add_test(tst_statediagram ui/tst_statediagram.cpp dtf_ui)
 target_compile_definitions(tst_statediagram PRIVATE
-                           DTF_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/bench/workload/design-workload.json")
+                           DTF_WORKLOAD_FILE="${PROJECT_SOURCE_DIR}/bench/workload/design-workload.json"
+                           DTF_RUNS_DIR="${PROJECT_SOURCE_DIR}/bench/results/twelve-missions/runs")
 # The tests that lay out state diagrams (the run panel's too, opening committed designs in the Controller
 # tab): under the sanitizers, full stacks for allocations, so that the suppression of Graphviz 2.43's own
 # leak (tests/lsan.supp) can tell it from any of ours (Graphviz is built without frame pointers: a fast
@@ -109,5 +110,13 @@ dtf_add_test(tst_replay ui/tst_replay.cpp dtf_ui)
 target_compile_definitions(tst_replay PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                                               DTF_EXECUTABLE="$<TARGET_FILE:dtf>")
 add_dependencies(tst_replay dtf)
-set_property(TEST tst_replay APPEND PROPERTY ENVIRONMENT
+dtf_add_test(tst_compareview ui/tst_compareview.cpp dtf_ui)
+target_compile_definitions(tst_compareview PRIVATE
+                           DTF_RUNS_DIR="${PROJECT_SOURCE_DIR}/bench/results/twelve-missions/runs")
+set_property(TEST tst_replay tst_compareview APPEND PROPERTY ENVIRONMENT
              "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
+# Not a test: the pictures of the Controller tab and of two designs compared in docs/ (it says how to run it).
+add_executable(dtf-views-screenshots ui/views_screenshots.cpp)
+target_link_libraries(dtf-views-screenshots PRIVATE dtf_ui Qt6::Test)
+target_compile_definitions(dtf-views-screenshots PRIVATE DTF_BUNDLED_MISSIONS="${PROJECT_SOURCE_DIR}/missions")
+dtf_configure_target(dtf-views-screenshots)

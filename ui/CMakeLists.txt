@@ -8,7 +8,9 @@ add_library(dtf_ui STATIC
   arena/PatchPath.cpp
   arena/RobotItem.cpp
   arena/StartItem.cpp
+  compare/CompareView.cpp
   controller/ControllerView.cpp
+  controller/DiagramView.cpp
   controller/StateDiagram.cpp
   controller/StateDiagramLayout.cpp
   document/FileDialogs.cpp
@@ -45,6 +47,7 @@ add_library(dtf_ui STATIC
   plots/WeightHeatMap.cpp
   replay/ReplayRobotItem.cpp
   replay/ReplayView.cpp
+  replay/TimelineSlider.cpp
   runs/DesignJob.cpp
   runs/DesignQueue.cpp
   runs/DesignSettingsForm.cpp
