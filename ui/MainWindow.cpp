@@ -5,7 +5,9 @@
 #include "core/control/ControllerFile.h"
 #include "core/design/RunFolder.h"
 #include "core/mission/MissionFile.h"
+#include "ui/compare/CompareView.h"
 #include "ui/controller/ControllerView.h"
+#include "ui/controller/DiagramView.h"
 #include "ui/document/FileDialogs.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/document/StudioSettings.h"
@@ -47,14 +49,15 @@ namespace dtf::ui {
 MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
     : QMainWindow(parent), missionsFolder_(missionsFolder), editor_(new DemonstrationEditor),
       runs_(new RunPanel), figures_(new FigureBrowser), replay_(new ReplayView),
-      controller_(new ControllerView), tabs_(new QTabWidget), browser_(new MissionBrowser),
-      undoGroup_(new QUndoGroup(this)), history_(new QUndoView(undoGroup_)) {
+      controller_(new ControllerView), compare_(new CompareView), tabs_(new QTabWidget),
+      browser_(new MissionBrowser), undoGroup_(new QUndoGroup(this)), history_(new QUndoView(undoGroup_)) {
     setObjectName(QStringLiteral("mainWindow"));
     tabs_->addTab(editor_, tr("Demonstrations"));
     tabs_->addTab(runs_, tr("Runs"));
     tabs_->addTab(replay_, tr("Replay"));
     tabs_->addTab(controller_, tr("Controller"));
     tabs_->addTab(figures_, tr("Figures"));
+    tabs_->addTab(compare_, tr("Compare"));
     connect(runs_, &RunPanel::replayRequested, this, [this](const QString& f) {
         if (openRunResult(f)) {
             showTab(2);
@@ -66,6 +69,8 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
         }
     });
     connect(replay_, &ReplayView::statusMessage, this,
+            [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
+    connect(compare_, &CompareView::statusMessage, this,
             [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
     tabs_->setDocumentMode(true);
     // A fixed floor for the tabs: left to their pages' own, the first visit of a tab with a wider minimum
@@ -234,16 +239,17 @@ void MainWindow::createActions() {
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("viewMenu"));
-    view->addAction(tr("&Fit arena to window"), QKeySequence(Qt::CTRL | Qt::Key_0), this,
-                    [this] { editor_->view()->fitToWindow(); });
-    view->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { editor_->view()->zoomBy(1.25); });
-    view->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { editor_->view()->zoomBy(0.8); });
+    view->addAction(tr("&Fit to window"), QKeySequence(Qt::CTRL | Qt::Key_0), this,
+                    [this] { zoomShown(0.0); });
+    view->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, this, [this] { zoomShown(1.25); });
+    view->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, this, [this] { zoomShown(0.8); });
     view->addSeparator();
     view->addAction(tr("&Demonstrations"), QKeySequence(Qt::CTRL | Qt::Key_1), this, [this] { showTab(0); });
     view->addAction(tr("&Runs"), QKeySequence(Qt::CTRL | Qt::Key_2), this, [this] { showTab(1); });
     view->addAction(tr("R&eplay"), QKeySequence(Qt::CTRL | Qt::Key_3), this, [this] { showTab(2); });
     view->addAction(tr("&Controller"), QKeySequence(Qt::CTRL | Qt::Key_4), this, [this] { showTab(3); });
     view->addAction(tr("F&igures"), QKeySequence(Qt::CTRL | Qt::Key_5), this, [this] { showTab(4); });
+    view->addAction(tr("Com&pare"), QKeySequence(Qt::CTRL | Qt::Key_6), this, [this] { showTab(5); });
     view->addSeparator();
     view->addAction(a.showGhosts);
     connect(a.showGhosts, &QAction::toggled, this, [](bool on) { settings::showOtherSubMission.set(on); });
@@ -392,6 +398,33 @@ void MainWindow::fitOnScreen() {
                     std::clamp(y(), room.top(), std::max(room.top(), room.bottom() + 1 - outer.height())));
     if (at != pos()) {
         move(at);
+    }
+}
+
+bool MainWindow::compareRuns(const QString& folderA, const QString& folderB) {
+    if (!compare_->setRuns(folderA, folderB)) {
+        tell_(tr("Cannot compare the runs"), compare_->message());
+        return false;
+    }
+    showTab(5);
+    return true;
+}
+
+void MainWindow::zoomShown(double factor) {
+    // 0: fit. The editor's arena, or the state diagram; the other tabs fit their content themselves.
+    if (tabs_->currentWidget() == controller_) {
+        DiagramView* diagram = controller_->diagramView();
+        if (factor > 0.0) {
+            diagram->zoomBy(factor);
+        } else {
+            diagram->fitToView();
+        }
+    } else if (tabs_->currentWidget() == editor_) {
+        if (factor > 0.0) {
+            editor_->view()->zoomBy(factor);
+        } else {
+            editor_->view()->fitToWindow();
+        }
     }
 }
 

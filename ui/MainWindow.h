@@ -20,6 +20,7 @@ class QToolBar;
 namespace dtf::ui {
 
 class DemonstrationEditor;
+class CompareView;
 class ControllerView;
 class FigureBrowser;
 class ReplayView;
@@ -59,10 +60,14 @@ public:
     FigureBrowser* figureBrowser() const { return figures_; }
     ReplayView* replayView() const { return replay_; }
     ControllerView* controllerView() const { return controller_; }
+    CompareView* compareView() const { return compare_; }
     /// Loads a finished run's mission and controller into the replay (simulated on `seed`) and the controller
     /// view; false, with the reason told, when the folder does not hold them.
     bool openRunResult(const QString& folder, std::uint64_t seed = 1);
-    /// Shows the tab: 0 demonstrations, 1 runs, 2 replay, 3 controller, 4 figures.
+    /// Opens two finished runs side by side in the Compare tab; false, with the reason told, when either
+    /// cannot be read.
+    bool compareRuns(const QString& folderA, const QString& folderB);
+    /// Shows the tab: 0 demonstrations, 1 runs, 2 replay, 3 controller, 4 figures, 5 compare.
     void showTab(int index);
     const RecoveryFile& recoveryFile() const { return recovery_; }
     /// Help > User guide: the README's walk-through, built into the program; opened at the desktop
@@ -90,6 +95,8 @@ private:
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void writeRecovery();
+    /// View > Zoom in, Zoom out and Fit act on the tab shown: the arena of the editor, the state diagram.
+    void zoomShown(double factor);
     /// Shrinks and moves the window into its screen's available area: a layout saved on a larger screen
     /// would otherwise open with its edges and title bar out of reach.
     void fitOnScreen();
@@ -101,6 +108,7 @@ private:
     FigureBrowser* figures_ = nullptr;
     ReplayView* replay_ = nullptr;
     ControllerView* controller_ = nullptr;
+    CompareView* compare_ = nullptr;
     QTabWidget* tabs_ = nullptr;
     MissionBrowser* browser_ = nullptr;
     QUndoGroup* undoGroup_ = nullptr;
