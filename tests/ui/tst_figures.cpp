@@ -1,7 +1,9 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's figures: box-plot statistics with notches, the results file reader, what each figure draws, and
-// that every figure exports to PNG (of the size asked), PDF and SVG that parse, with its CSV.
+// that every figure exports to PNG (of the size asked), PDF (on a page of print size) and SVG that parse,
+// with its CSV; DTF-2SO's lines stay visible under DTF-2SO-seq's; hovering a point names it; a notch that
+// passes its box says why.
 
 #include "core/experiment/ResultsTable.h"
 #include "core/features/FeatureMap.h"
@@ -16,11 +18,14 @@
 #include "ui/plots/WeightHeatMap.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
+#include <QRegularExpression>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolTip>
 #include <QXmlStreamReader>
 
 #include <cmath>
@@ -95,6 +100,106 @@ nlohmann::json syntheticResults() {
         }
     }
     return {{"protocol", {{"protocol", "synthetic"}}}, {"designs", designs}};
+}
+
+/// A results table of one mission EA with the given designs: (method, design, l2, iterations' L2 per loop).
+struct Design {
+    std::string method;
+    int design;
+    double l2;
+    std::vector<std::vector<double>> loops; ///< the L2 of each iteration, per loop
+};
+ResultsTable tableOf(const std::vector<Design>& designs) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const Design& d : designs) {
+        nlohmann::json its = nlohmann::json::array();
+        for (std::size_t loop = 0; loop < d.loops.size(); ++loop) {
+            for (std::size_t i = 0; i < d.loops[loop].size(); ++i) {
+                its.push_back({{"loop", loop + 1},
+                               {"iteration", i},
+                               {"weights", nlohmann::json::array()},
+                               {"margins", nlohmann::json::array()},
+                               {"distances", {d.loops[loop][i]}},
+                               {"l2", d.loops[loop][i]}});
+            }
+        }
+        list.push_back({{"mission", "EA"},
+                        {"method", d.method},
+                        {"design", d.design},
+                        {"folder", "runs/EA/" + d.method + "/design-" + std::to_string(d.design)},
+                        {"score", {{"distances", {d.l2 * 0.6, d.l2 * 0.8}}, {"l2", d.l2}, {"runs", 10}}},
+                        {"best", nlohmann::json::array()},
+                        {"iterations", its}});
+    }
+    return ResultsTable::fromJson({{"protocol", {{"protocol", "synthetic"}}}, {"designs", list}},
+                                  "results.json");
+}
+
+/// The figure of that name among an experiment's figures.
+ui::Figure* figureNamed(std::vector<ui::ExperimentFigures::Item>& items, const QString& name) {
+    for (auto& item : items) {
+        if (item.name == name) {
+            return item.figure.get();
+        }
+    }
+    return nullptr;
+}
+
+/// Pixels of `image` within `radius` of `at` whose colour is within 60 (per channel) of `c`.
+int pixelsNear(const QImage& image, QPoint at, int radius, QColor c) {
+    int n = 0;
+    for (int y = at.y() - radius; y <= at.y() + radius; ++y) {
+        for (int x = at.x() - radius; x <= at.x() + radius; ++x) {
+            if (!image.rect().contains(x, y)) {
+                continue;
+            }
+            const QColor p = image.pixelColor(x, y);
+            if (std::abs(p.red() - c.red()) < 60 && std::abs(p.green() - c.green()) < 60 &&
+                std::abs(p.blue() - c.blue()) < 60) {
+                ++n;
+            }
+        }
+    }
+    return n;
+}
+
+/// The tooltip the figure shows with the mouse resting at `at` (widget pixels), through the real events.
+QString hover(QWidget& w, QPoint at) {
+    // The last tooltip gone first: it keeps its text while it fades.
+    QToolTip::hideText();
+    QElapsedTimer gone;
+    gone.start();
+    while (!QToolTip::text().isEmpty() && gone.elapsed() < 3000) {
+        QTest::qWait(50);
+    }
+    // Qt shows tooltips in the active window.
+    w.window()->activateWindow();
+    if (!QTest::qWaitForWindowActive(w.window())) {
+        return QStringLiteral("<window not active>");
+    }
+    QTest::mouseMove(&w, at);
+    // Qt shows a tooltip after the mouse rested; the figure answers the QHelpEvent that follows.
+    QTest::qWait(50);
+    QTest::mouseMove(&w, at + QPoint(1, 0));
+    QTest::mouseMove(&w, at);
+    QElapsedTimer t;
+    t.start();
+    while (QToolTip::text().isEmpty() && t.elapsed() < 3000) {
+        QTest::qWait(50);
+    }
+    return QToolTip::text();
+}
+
+/// The page of a PDF's first MediaBox, in points.
+QSizeF pdfPage(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    const QRegularExpressionMatch m =
+        QRegularExpression(QStringLiteral("/MediaBox\\s*\\[\\s*0\\s+0\\s+([0-9.]+)\\s+([0-9.]+)"))
+            .match(QString::fromLatin1(f.readAll()));
+    return m.hasMatch() ? QSizeF(m.captured(1).toDouble(), m.captured(2).toDouble()) : QSizeF();
 }
 
 /// The table's variant of a method (a table of old results has one per method).
@@ -346,6 +451,138 @@ private slots:
         QCOMPARE(plot.graph(0)->data()->size(), 2);         // L2
         QCOMPARE(plot.graph(2)->data()->at(1)->value, 3.0); // d2
         QCOMPARE(plot.csv().count('\n'), 3);
+    }
+
+    void pdfHasAPrintPageOfItsOwn() {
+        // The PNG's pixels do not make the PDF's page: a 1200 x 800 figure prints 180 mm wide, its shape
+        // kept.
+        const ResultsTable r = ResultsTable::fromJson(syntheticResults(), "results.json");
+        ui::L2BoxPlot plot(r);
+        QTemporaryDir dir;
+        const QStringList files =
+            ui::FigureExport::write(plot, dir.filePath(QStringLiteral("box")),
+                                    ui::FigureExport::Png | ui::FigureExport::Pdf, QSize(1200, 800));
+        QCOMPARE(QImage(dir.filePath(QStringLiteral("box.png"))).size(), QSize(1200, 800));
+        QVERIFY(pdfParses(dir.filePath(QStringLiteral("box.pdf"))));
+        const QSizeF page = pdfPage(dir.filePath(QStringLiteral("box.pdf")));
+        const double width = 180.0 / 25.4 * 72.0; // 510.2 pt
+        QVERIFY2(std::abs(page.width() - width) < 2.0 && std::abs(page.height() - width * 800 / 1200) < 2.0,
+                 qPrintable(QStringLiteral("%1 x %2").arg(page.width()).arg(page.height())));
+    }
+
+    void dtf2soLinesStayVisibleUnderTheSeqOnes() {
+        // DTF-2SO-seq's first loop is DTF-2SO's, point for point: both must show where they coincide.
+        const std::vector<double> loop1{3.0, 2.0, 1.5, 1.2}, loop2{2.5, 2.0, 1.0, 0.8};
+        const ResultsTable r =
+            tableOf({{"2so", 1, 1.3, {loop1, loop2}}, {"2so-seq", 1, 1.1, {loop1, {2.0, 1.5, 0.9, 0.7}}}});
+        auto items = ui::ExperimentFigures::build(r);
+        ui::Figure* f = figureNamed(items, QStringLiteral("convergence-EA"));
+        QVERIFY(f != nullptr);
+        f->resize(900, 600);
+        f->show();
+        QVERIFY(QTest::qWaitForWindowExposed(f));
+        f->replot();
+        const QImage image = f->toPixmap(f->width(), f->height()).toImage();
+        const QColor two = ui::methodColour(core::DesignMethod::TwoSo);
+        const QColor seq = ui::methodColour(core::DesignMethod::TwoSoSeq);
+        // Midway between iterations 1 and 2 of loop 1, away from the markers: both colours on the line.
+        const QPoint mid(qRound(f->xAxis->coordToPixel(1.5)), qRound(f->yAxis->coordToPixel(1.75)));
+        const int twoSeen = pixelsNear(image, mid, 4, two), seqSeen = pixelsNear(image, mid, 4, seq);
+        QVERIFY2(twoSeen >= 6 && seqSeen >= 3,
+                 qPrintable(QStringLiteral("DTF-2SO %1 px, DTF-2SO-seq %2 px").arg(twoSeen).arg(seqSeen)));
+        // The legend says which is which.
+        QStringList names;
+        for (int i = 0; i < f->legend->itemCount(); ++i) {
+            if (auto* item = qobject_cast<QCPPlottableLegendItem*>(f->legend->item(i))) {
+                names << item->plottable()->name();
+            }
+        }
+        QVERIFY2(names.join('|').contains(QStringLiteral("DTF-2SO (wide line)")) &&
+                     names.join('|').contains(QStringLiteral("DTF-2SO-seq (dashed")),
+                 qPrintable(names.join('|')));
+    }
+
+    void hoveringAPointNamesIt() {
+        // The scatter, the convergence and the box plot's outlier: the mouse resting on a point shows its
+        // mission, method, design and value.
+        const ResultsTable r = ResultsTable::fromJson(syntheticResults(), "results.json");
+        ui::DistanceScatter scatter(r, "DE");
+        scatter.resize(800, 600);
+        scatter.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&scatter));
+        scatter.replot();
+        const core::DesignRecord* d = r.designs("DE", variantOf(r, core::DesignMethod::TwoSo))[2];
+        const QPoint at(qRound(scatter.xAxis->coordToPixel(d->distances[0])),
+                        qRound(scatter.yAxis->coordToPixel(d->distances[1])));
+        const QString tip = hover(scatter, at);
+        QVERIFY2(tip.contains(QStringLiteral("mission DE")) && tip.contains(QStringLiteral("DTF-2SO")) &&
+                     tip.contains(QStringLiteral("design %1").arg(d->design)) &&
+                     tip.contains(QString::number(d->l2, 'f', 3)),
+                 qPrintable(tip));
+        // Nowhere near a point: no tooltip.
+        QVERIFY(hover(scatter, QPoint(scatter.width() - 5, scatter.height() - 5)).isEmpty());
+        scatter.hide(); // the mouse goes to the window shown on top
+
+        auto items = ui::ExperimentFigures::build(r);
+        ui::Figure* conv = figureNamed(items, QStringLiteral("convergence-AB"));
+        QVERIFY(conv != nullptr);
+        conv->resize(800, 600);
+        conv->show();
+        QVERIFY(QTest::qWaitForWindowExposed(conv));
+        conv->replot();
+        // DTF-MO's designs: iteration 1 at step 1 with L2 3.5.
+        const QPoint convAt(qRound(conv->xAxis->coordToPixel(1.0)), qRound(conv->yAxis->coordToPixel(3.5)));
+        const QString convTip = hover(*conv, convAt);
+        QVERIFY2(convTip.contains(QStringLiteral("mission AB")) &&
+                     convTip.contains(QStringLiteral("DTF-MO")) &&
+                     convTip.contains(QStringLiteral("design")) && convTip.contains(QStringLiteral("3.5")),
+                 qPrintable(convTip));
+        conv->hide(); // the mouse goes to the window shown on top
+
+        const ResultsTable outlier = tableOf({{"mo", 1, 1.0, {}},
+                                              {"mo", 2, 1.1, {}},
+                                              {"mo", 3, 1.2, {}},
+                                              {"mo", 4, 1.3, {}},
+                                              {"mo", 5, 1.15, {}},
+                                              {"mo", 6, 4.0, {}}});
+        ui::L2BoxPlot box(outlier);
+        box.resize(800, 600);
+        box.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&box));
+        box.replot();
+        const double key = box.boxes(core::DesignMethod::Mo)->data()->at(0)->key;
+        QCOMPARE(box.boxes(core::DesignMethod::Mo)->data()->at(0)->outliers.size(), 1);
+        const QString boxTip =
+            hover(box, QPoint(qRound(box.xAxis->coordToPixel(key)), qRound(box.yAxis->coordToPixel(4.0))));
+        QVERIFY2(boxTip.contains(QStringLiteral("mission EA")) && boxTip.contains(QStringLiteral("DTF-MO")) &&
+                     boxTip.contains(QStringLiteral("design 6")) && boxTip.contains(QStringLiteral("4.000")),
+                 qPrintable(boxTip));
+    }
+
+    void notchesPastTheBoxSayWhy() {
+        // Three designs: the notch (1.58 IQR / sqrt(3)) reaches past the hinges, and the figure says why.
+        const auto says = [](const ui::L2BoxPlot& plot) {
+            for (int i = 0; i < plot.plotLayout()->elementCount(); ++i) {
+                if (auto* t = qobject_cast<QCPTextElement*>(plot.plotLayout()->elementAt(i));
+                    t != nullptr && t->text().contains(QStringLiteral("too few designs"))) {
+                    return t->text();
+                }
+            }
+            return QString();
+        };
+        const ResultsTable three = tableOf({{"mo", 1, 1.0, {}}, {"mo", 2, 1.4, {}}, {"mo", 3, 2.0, {}}});
+        ui::L2BoxPlot plot(three);
+        const BoxStatistics s = BoxStatistics::of({1.0, 1.4, 2.0});
+        QVERIFY(s.notchLow < s.q1 || s.notchHigh > s.q3);
+        QVERIFY2(says(plot).startsWith(QStringLiteral("Notches wider than the box: too few designs")),
+                 qPrintable(says(plot)));
+        // Thirty designs spread evenly: the notches stay inside, and nothing is said.
+        std::vector<Design> many;
+        for (int n = 1; n <= 30; ++n) {
+            many.push_back({"mo", n, 1.0 + 0.1 * n, {}});
+        }
+        ui::L2BoxPlot quiet(tableOf(many));
+        QVERIFY2(says(quiet).isEmpty(), qPrintable(says(quiet)));
     }
 };
 

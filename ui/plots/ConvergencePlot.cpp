@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/plots/ConvergencePlot.h"
 
+#include <algorithm>
+
 namespace dtf::ui {
 
 ConvergencePlot::ConvergencePlot(QWidget* parent) : Figure(parent) {
@@ -36,6 +38,7 @@ ConvergencePlot::ConvergencePlot(QWidget* parent) : Figure(parent) {
 void ConvergencePlot::reset(const QString& title) {
     setTitle(title);
     iterations_.clear();
+    clearTips();
     for (QCPGraph* g : {l2_, d1_, d2_, t1_, t2_}) {
         g->data()->clear();
     }
@@ -45,22 +48,33 @@ void ConvergencePlot::reset(const QString& title) {
 void ConvergencePlot::addIteration(const core::IterationRecord& it) {
     iterations_.push_back(it);
     const double x = static_cast<double>(iterations_.size() - 1);
-    l2_->addData(x, it.l2);
+    const QString where = tr("%1\niteration %2 of loop %3").arg(title()).arg(it.iteration).arg(it.loop);
+    const auto point = [&](QCPGraph* g, double v) {
+        g->addData(x, v);
+        addPointTip(x, v, tr("%1: %2 %3").arg(where, g->name()).arg(v, 0, 'f', 4));
+    };
+    point(l2_, it.l2);
     // DTF-2SO's loop k reports sub-mission k alone.
     const bool second = it.loop == 2 && it.distances.size() == 1;
     if (!it.distances.empty()) {
-        (second ? d2_ : d1_)->addData(x, it.distances[0]);
+        point(second ? d2_ : d1_, it.distances[0]);
     }
     if (it.distances.size() > 1) {
-        d2_->addData(x, it.distances[1]);
+        point(d2_, it.distances[1]);
     }
     if (!it.margins.empty()) {
-        (second ? t2_ : t1_)->addData(x, it.margins[0]);
+        point(second ? t2_ : t1_, it.margins[0]);
     }
     if (it.margins.size() > 1) {
-        t2_->addData(x, it.margins[1]);
+        point(t2_, it.margins[1]);
     }
     rescale();
+}
+
+bool ConvergencePlot::hasIteration(int loop, int iteration) const {
+    return std::any_of(iterations_.begin(), iterations_.end(), [&](const core::IterationRecord& it) {
+        return it.loop == loop && it.iteration == iteration;
+    });
 }
 
 void ConvergencePlot::setIterations(const std::vector<core::IterationRecord>& its) {

@@ -19,6 +19,8 @@ public:
     void addIteration(const core::IterationRecord& it);
     void setIterations(const std::vector<core::IterationRecord>& its);
     int iterationCount() const { return static_cast<int>(iterations_.size()); }
+    /// Whether iteration `iteration` of loop `loop` is drawn.
+    bool hasIteration(int loop, int iteration) const;
     QString csv() const override;
 
 private:

@@ -28,6 +28,13 @@ DistanceScatter::DistanceScatter(const core::ResultsTable& results, const std::s
                 continue;
             }
             g->addData(d->distances[0], d->distances[1]);
+            addPointTip(d->distances[0], d->distances[1],
+                        tr("mission %1, %2, design %3: d₁ %4, d₂ %5, L2 %6")
+                            .arg(QString::fromStdString(mission), QString::fromStdString(results.label(m)))
+                            .arg(d->design)
+                            .arg(d->distances[0], 0, 'f', 3)
+                            .arg(d->distances[1], 0, 'f', 3)
+                            .arg(d->l2, 0, 'f', 3));
             top = std::max({top, d->distances[0], d->distances[1]});
             csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6\n")
                         .arg(QString::fromStdString(mission), QString::fromStdString(results.key(m)))

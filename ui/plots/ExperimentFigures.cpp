@@ -42,14 +42,40 @@ QString fileNamePart(const std::string& label) {
 }
 
 /// One convergence plot for a mission: the L2 estimate per iteration of every design, a line each, coloured
-/// by method.
+/// by method. DTF-2SO-seq's first loop is DTF-2SO's, point for point: drawn the same, one would hide the
+/// other, so DTF-2SO's lines are wide and below, DTF-2SO-seq's dashed and narrow on top of them, and the
+/// legend says so.
 class MissionConvergence : public Figure {
 public:
     MissionConvergence(const core::ResultsTable& results, const std::string& mission) {
         setTitle(QObject::tr("Convergence of each design, mission %1").arg(QString::fromStdString(mission)));
         csv_ = QStringLiteral("mission,method,design,step,loop,iteration,l2\n");
+        bool both = false; // DTF-2SO and DTF-2SO-seq in one figure
+        {
+            bool two = false, seq = false;
+            for (const core::DesignVariant& m : results.variants()) {
+                two = two || (m.method == core::DesignMethod::TwoSo && !results.designs(mission, m).empty());
+                seq =
+                    seq || (m.method == core::DesignMethod::TwoSoSeq && !results.designs(mission, m).empty());
+            }
+            both = two && seq;
+        }
+        QCPLayer* below = layer(QStringLiteral("main"));
+        addLayer(QStringLiteral("above"), below, QCustomPlot::limAbove);
+        QCPLayer* above = layer(QStringLiteral("above"));
         for (const core::DesignVariant& m : results.variants()) {
             bool named = false;
+            QString name = QString::fromStdString(results.label(m));
+            QPen pen(variantColour(m), 1.5);
+            QCPLayer* on = below;
+            if (both && m.method == core::DesignMethod::TwoSo) {
+                pen.setWidthF(4.0);
+                name += QObject::tr(" (wide line)");
+            } else if (both && m.method == core::DesignMethod::TwoSoSeq) {
+                pen.setStyle(Qt::DashLine);
+                on = above;
+                name += QObject::tr(" (dashed, on top: its loop 1 is DTF-2SO's)");
+            }
             for (const core::DesignRecord* d : results.designs(mission, m)) {
                 if (d->iterations.empty()) {
                     continue;
@@ -59,28 +85,37 @@ public:
                 int loop = 0;
                 const auto line = [&] {
                     g = addGraph();
-                    const QColor c = variantColour(m);
-                    g->setPen(QPen(c, 1.5));
-                    g->setScatterStyle(QCPScatterStyle(variantMarker(m), c, 5));
-                    g->setName(QString::fromStdString(results.label(m)));
+                    g->setLayer(on);
+                    g->setPen(pen);
+                    g->setScatterStyle(QCPScatterStyle(variantMarker(m), pen.color(), 5));
+                    g->setName(name);
                     if (named) {
                         g->removeFromLegend();
                     }
                     named = true;
                 };
                 for (std::size_t i = 0; i < d->iterations.size(); ++i) {
-                    if (g == nullptr || d->iterations[i].loop != loop) {
-                        loop = d->iterations[i].loop;
+                    const core::IterationRecord& it = d->iterations[i];
+                    if (g == nullptr || it.loop != loop) {
+                        loop = it.loop;
                         line();
                     }
-                    g->addData(static_cast<double>(i), d->iterations[i].l2);
+                    g->addData(static_cast<double>(i), it.l2);
+                    addPointTip(
+                        static_cast<double>(i), it.l2,
+                        QObject::tr("mission %1, %2, design %3\niteration %4 of loop %5: L2 estimate %6")
+                            .arg(QString::fromStdString(mission), QString::fromStdString(results.label(m)))
+                            .arg(d->design)
+                            .arg(it.iteration)
+                            .arg(it.loop)
+                            .arg(it.l2, 0, 'f', 4));
                     csv_ += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n")
                                 .arg(QString::fromStdString(mission), QString::fromStdString(results.key(m)))
                                 .arg(d->design)
                                 .arg(i)
-                                .arg(d->iterations[i].loop)
-                                .arg(d->iterations[i].iteration)
-                                .arg(d->iterations[i].l2, 0, 'g', 10);
+                                .arg(it.loop)
+                                .arg(it.iteration)
+                                .arg(it.l2, 0, 'g', 10);
                 }
             }
         }
@@ -91,6 +126,7 @@ public:
             QObject::tr("apprenticeship iteration (DTF-2SO: sub-mission 1's loop, then a new line for 2's)"));
         yAxis->setLabel(QObject::tr("L2 estimate"));
         legend->setVisible(true);
+        legend->setIconSize(32, 12); // long enough to show a dash
     }
     QString csv() const override { return csv_; }
 

@@ -2,9 +2,72 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/plots/Figure.h"
 
+#include <QHelpEvent>
+#include <QToolTip>
+
 namespace dtf::ui {
 
 using core::DesignMethod;
+
+namespace {
+/// How near the mouse must be to a point to name it, in pixels.
+constexpr double kTipRadius = 8.0;
+} // namespace
+
+void Figure::addPointTip(double x, double y, const QString& text, QCPAxis* keyAxis, QCPAxis* valueAxis) {
+    tips_.push_back(
+        {keyAxis != nullptr ? keyAxis : xAxis, valueAxis != nullptr ? valueAxis : yAxis, x, y, text});
+}
+
+void Figure::addAreaTip(QCPRange x, QCPRange y, const QString& text) {
+    areaTips_.push_back({x, y, text});
+}
+
+void Figure::clearTips() {
+    tips_.clear();
+    areaTips_.clear();
+}
+
+QString Figure::toolTipAt(const QPointF& pos) const {
+    const Tip* nearest = nullptr;
+    double best = kTipRadius * kTipRadius;
+    for (const Tip& t : tips_) {
+        const QPointF p(t.keyAxis->coordToPixel(t.x), t.valueAxis->coordToPixel(t.y));
+        const double d2 = QPointF::dotProduct(p - pos, p - pos);
+        if (d2 <= best) {
+            best = d2;
+            nearest = &t;
+        }
+    }
+    if (nearest != nullptr) {
+        return nearest->text;
+    }
+    if (!axisRect()->rect().contains(pos.toPoint())) {
+        return {};
+    }
+    const double x = xAxis->pixelToCoord(pos.x()), y = yAxis->pixelToCoord(pos.y());
+    for (const AreaTip& a : areaTips_) {
+        if (a.x.contains(x) && a.y.contains(y)) {
+            return a.text;
+        }
+    }
+    return {};
+}
+
+bool Figure::event(QEvent* e) {
+    if (e->type() == QEvent::ToolTip) {
+        auto* help = static_cast<QHelpEvent*>(e);
+        const QString text = toolTipAt(help->pos());
+        if (text.isEmpty()) {
+            QToolTip::hideText();
+            e->ignore();
+        } else {
+            QToolTip::showText(help->globalPos(), text, this);
+        }
+        return true;
+    }
+    return QCustomPlot::event(e);
+}
 
 void Figure::setTitle(const QString& title) {
     title_ = title;

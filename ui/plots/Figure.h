@@ -20,13 +20,34 @@ public:
     virtual QString csv() const = 0;
     /// The figure's title, also drawn at its top.
     QString title() const { return title_; }
+    /// What the tooltip says with the mouse at `pos` (widget pixels): the point named nearest to it within
+    /// a few pixels, else the area it is in (a box of a box plot), else nothing.
+    QString toolTipAt(const QPointF& pos) const;
 
 protected:
     /// Adds the title row above the axes.
     void setTitle(const QString& title);
+    /// Names a point drawn at (x, y) of the figure's axes (xAxis, yAxis unless given), for the tooltip.
+    void addPointTip(double x, double y, const QString& text, QCPAxis* keyAxis = nullptr,
+                     QCPAxis* valueAxis = nullptr);
+    /// Names an area (x0..x1, y0..y1) of the axes, for the tooltip where no point is near.
+    void addAreaTip(QCPRange x, QCPRange y, const QString& text);
+    void clearTips();
+    bool event(QEvent* e) override;
 
 private:
+    struct Tip {
+        QCPAxis *keyAxis, *valueAxis;
+        double x, y;
+        QString text;
+    };
+    struct AreaTip {
+        QCPRange x, y;
+        QString text;
+    };
     QString title_;
+    std::vector<Tip> tips_;
+    std::vector<AreaTip> areaTips_;
 };
 
 /// One colour and one marker per design method, the same in every figure; a warm-started variant of a

@@ -55,7 +55,12 @@ FigureBrowser::FigureBrowser(QWidget* parent)
     auto* top = new QHBoxLayout;
     top->addWidget(open);
     top->addStretch(1);
-    top->addWidget(new QLabel(tr("PNG size:")));
+    auto* size = new QLabel(tr("PNG size:"));
+    size->setToolTip(
+        tr("The PNG's pixels (and the SVG's size); the PDF is a page of its own, the figure's shape "
+           "%1 mm wide")
+            .arg(FigureExport::kPdfWidthMm));
+    top->addWidget(size);
     top->addWidget(width_);
     top->addWidget(new QLabel(QStringLiteral("×")));
     top->addWidget(height_);

@@ -8,6 +8,7 @@
 #include <QSaveFile>
 #include <QSvgGenerator>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -46,7 +47,13 @@ void commit(const QString& temporary, const QString& target, bool written) {
 }
 } // namespace
 
-QStringList FigureExport::write(Figure& figure, const QString& base, int formats, QSize size) {
+QSizeF FigureExport::pdfPageSize(QSize size, double widthMm) {
+    const double width = widthMm / 25.4 * 72.0;
+    return {width, width * size.height() / std::max(1, size.width())};
+}
+
+QStringList FigureExport::write(Figure& figure, const QString& base, int formats, QSize size,
+                                double pdfWidthMm) {
     QStringList out;
     const int w = size.width(), h = size.height();
     if (formats & Png) {
@@ -58,8 +65,11 @@ QStringList FigureExport::write(Figure& figure, const QString& base, int formats
     if (formats & Pdf) {
         const QString target = base + QStringLiteral(".pdf");
         const QString part = target + QStringLiteral(".part");
+        // Laid out on the page in points, so that its 8- to 11-point text prints at that size.
+        const QSizeF page = pdfPageSize(size, pdfWidthMm);
         commit(part, target,
-               figure.savePdf(part, w, h, QCP::epNoCosmetic, QStringLiteral("DTF Studio"), figure.title()));
+               figure.savePdf(part, qRound(page.width()), qRound(page.height()), QCP::epNoCosmetic,
+                              QStringLiteral("DTF Studio"), figure.title()));
         out << target;
     }
     if (formats & Svg) {

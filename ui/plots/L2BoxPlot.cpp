@@ -17,6 +17,7 @@ L2BoxPlot::L2BoxPlot(const core::ResultsTable& results, QWidget* parent) : Figur
         "mission,method,n,lower_whisker,q1,median,q3,upper_whisker,notch_low,notch_high,values\n");
     QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
     double top = 0.0;
+    int fewest = 0; // designs in the smallest box whose notch passes its hinges
     for (std::size_t mi = 0; mi < methods.size(); ++mi) {
         auto* box = new NotchedBoxPlot(xAxis, yAxis);
         box->setName(QString::fromStdString(results.label(methods[mi])));
@@ -35,6 +36,26 @@ L2BoxPlot::L2BoxPlot(const core::ResultsTable& results, QWidget* parent) : Figur
             const double key = static_cast<double>(k + 1) - 0.4 + slot * (static_cast<double>(mi) + 0.5);
             const BoxStatistics s = BoxStatistics::of(values);
             box->addBox(key, s);
+            const QString who = tr("mission %1, %2")
+                                    .arg(QString::fromStdString(missions[k]),
+                                         QString::fromStdString(results.label(methods[mi])));
+            addAreaTip(QCPRange(key - slot * 0.4, key + slot * 0.4), QCPRange(s.lowerWhisker, s.upperWhisker),
+                       tr("%1: %2 designs, median L2 %3, quartiles %4 to %5")
+                           .arg(who)
+                           .arg(s.n)
+                           .arg(s.median, 0, 'f', 3)
+                           .arg(s.q1, 0, 'f', 3)
+                           .arg(s.q3, 0, 'f', 3));
+            // The points drawn are the outliers; each names its design.
+            for (const core::DesignRecord* d : results.designs(missions[k], methods[mi])) {
+                if (std::find(s.outliers.begin(), s.outliers.end(), d->l2) != s.outliers.end()) {
+                    addPointTip(key, d->l2,
+                                tr("%1, design %2: L2 %3").arg(who).arg(d->design).arg(d->l2, 0, 'f', 3));
+                }
+            }
+            if (s.notchLow < s.q1 || s.notchHigh > s.q3) {
+                fewest = fewest == 0 ? s.n : std::min(fewest, s.n);
+            }
             top = std::max(
                 {top, s.upperWhisker, s.notchHigh,
                  s.outliers.empty() ? 0.0 : *std::max_element(s.outliers.begin(), s.outliers.end())});
@@ -76,6 +97,15 @@ L2BoxPlot::L2BoxPlot(const core::ResultsTable& results, QWidget* parent) : Figur
     plotLayout()->insertRow(1);
     plotLayout()->addElement(1, 0, legend);
     plotLayout()->setRowStretchFactor(1, 0.001);
+    // As R's boxplot warns: with few designs the notch (1.58 IQR / sqrt(n)) reaches past the box.
+    if (fewest > 0) {
+        notchWarning_ =
+            tr("Notches wider than the box: too few designs (%1 in the smallest such box)").arg(fewest);
+        auto* note = new QCPTextElement(this, notchWarning_, QFont(font().family(), 9));
+        note->setTextColor(QColor(150, 60, 0));
+        plotLayout()->addElement(plotLayout()->rowCount(), 0, note);
+        plotLayout()->setRowStretchFactor(plotLayout()->rowCount() - 1, 0.001);
+    }
 }
 
 QString L2BoxPlot::csv() const {

@@ -19,8 +19,12 @@ public:
     /// The boxes of a variant, or of a method's first variant.
     NotchedBoxPlot* boxes(const core::DesignVariant& v) const;
     NotchedBoxPlot* boxes(core::DesignMethod m) const;
+    /// What the figure says under its axes when a notch reaches past its box's hinges (too few designs for
+    /// the notch to mean much); empty when none does.
+    QString notchWarning() const { return notchWarning_; }
 
 private:
+    QString notchWarning_;
     std::vector<std::pair<core::DesignVariant, NotchedBoxPlot*>> boxes_;
     QString csv_;
 };
