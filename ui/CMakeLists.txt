@@ -41,15 +41,21 @@ add_library(dtf_ui STATIC
   plots/FigureExport.cpp
   plots/L2BoxPlot.cpp
   plots/NotchedBoxPlot.cpp
+  plots/SeedStripPlot.cpp
   plots/WeightHeatMap.cpp
   replay/ReplayRobotItem.cpp
   replay/ReplayView.cpp
   runs/DesignJob.cpp
   runs/DesignQueue.cpp
   runs/DesignSettingsForm.cpp
+  runs/DurationEstimate.cpp
+  runs/EvaluationJob.cpp
+  runs/EvaluationPanel.cpp
   runs/RunList.cpp
   runs/RunPanel.cpp
   runs/RunSummary.cpp
+  runs/SeedScores.cpp
+  runs/SittingPace.cpp
 )
 set_target_properties(dtf_ui PROPERTIES AUTOMOC ON)
 target_include_directories(dtf_ui PUBLIC ${PROJECT_SOURCE_DIR})

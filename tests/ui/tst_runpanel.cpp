@@ -1,14 +1,22 @@
 // SPDX-FileCopyrightText: 2026 DTF Studio developers
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The run panel drives real designs off the GUI thread: a smoke design finishes, is listed and opens; a
-// cancel stops at the next race step and leaves a run that resumes; the GUI thread never freezes while a
-// design runs; the figures of an experiment show in the window.
+// cancel stops at the next race step and leaves a run that resumes, whose time left follows its own pace;
+// the GUI thread never freezes while a design runs; the figures of an experiment show in the window. The run
+// list: one current run for everything, filtered and sorted (numbers as numbers), deleted (never a running
+// or queued one), two compared, refreshed without reading unchanged runs again. The form comes back as last
+// used, says how long a design is expected to take and asks before one over an hour; runs interrupted by
+// closing are offered again; a finished run is scored on more seeds in the background, as dtf evaluate
+// scores it.
 
+#include "base/Duration.h"
 #include "base/FolderLock.h"
 #include "core/control/FsmString.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/RunFolder.h"
+#include "core/evaluation/Evaluation.h"
 #include "core/experiment/ExperimentProtocol.h"
+#include "core/features/FeatureMap.h"
 #include "core/mission/MissionFile.h"
 #include "core/mission/MissionIdentity.h"
 #include "tests/ShippedMissions.h"
@@ -20,19 +28,26 @@
 #include "ui/plots/FigureBrowser.h"
 #include "ui/plots/L2BoxPlot.h"
 #include "ui/plots/NotchedBoxPlot.h"
+#include "ui/plots/SeedStripPlot.h"
 #include "ui/replay/ReplayView.h"
 #include "ui/runs/DesignSettingsForm.h"
+#include "ui/runs/EvaluationPanel.h"
 #include "ui/runs/RunList.h"
 #include "ui/runs/RunPanel.h"
 #include "ui/runs/RunSummary.h"
+#include "ui/runs/SeedScores.h"
 
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -40,6 +55,7 @@
 #include <QTimer>
 
 #include <filesystem>
+#include <fstream>
 
 using namespace dtf;
 using core::DesignMethod;
@@ -81,6 +97,72 @@ private:
     qint64 last_ = 0;
     double worst_ = 0.0;
 };
+
+/// The twelve-mission experiment's designs, as committed (read only: copied where a test changes them).
+const QString kCommitted = QStringLiteral(DTF_MISSIONS_DIR "/../bench/results/twelve-missions/runs");
+
+/// Copies committed designs ("EA/mo/design-1", ...) under `root`, keeping their relative paths; returns
+/// their new folders.
+QStringList copyCommitted(const QString& root, const QStringList& designs) {
+    QStringList out;
+    for (const QString& d : designs) {
+        const QString to = QDir(root).filePath(d);
+        std::filesystem::create_directories(std::filesystem::path(to.toStdString()).parent_path());
+        std::filesystem::copy(QDir(kCommitted).filePath(d).toStdString(), to.toStdString(),
+                              std::filesystem::copy_options::recursive);
+        out << QDir(to).absolutePath();
+    }
+    return out;
+}
+
+QTreeWidgetItem* rowOf(ui::RunList* list, const QString& folder) {
+    for (int i = 0; i < list->topLevelItemCount(); ++i) {
+        if (list->topLevelItem(i)->data(0, Qt::UserRole + 1).toString() == folder) {
+            return list->topLevelItem(i);
+        }
+    }
+    return nullptr;
+}
+
+/// A click on a run's row, as the user makes it (with Ctrl: added to the selection).
+bool clickRow(ui::RunList* list, const QString& folder, Qt::KeyboardModifiers mods = {}) {
+    QTreeWidgetItem* item = rowOf(list, folder);
+    if (item == nullptr) {
+        return false;
+    }
+    list->scrollToItem(item);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, mods, list->visualItemRect(item).center());
+    return true;
+}
+
+void clickHeader(ui::RunList* list, int column) {
+    QHeaderView* h = list->header();
+    QTest::mouseClick(
+        h->viewport(), Qt::LeftButton, {},
+        QPoint(h->sectionViewportPosition(column) + h->sectionSize(column) / 2, h->height() / 2));
+}
+
+QPushButton* button(QWidget* w, const QString& text) {
+    for (QPushButton* b : w->findChildren<QPushButton*>()) {
+        if (b->text() == text) {
+            return b;
+        }
+    }
+    return nullptr;
+}
+
+/// "1,234 of 5,678 experiments" in a progress line: (1234, 5678), or (-1, -1).
+std::pair<long long, long long> experimentsIn(const QString& line) {
+    const QRegularExpressionMatch m =
+        QRegularExpression(QStringLiteral("([0-9][0-9,. ]*) of ([0-9][0-9,. ]*) experiments")).match(line);
+    if (!m.hasMatch()) {
+        return {-1, -1};
+    }
+    const auto number = [](QString t) {
+        return t.remove(QRegularExpression(QStringLiteral("[^0-9]"))).toLongLong();
+    };
+    return {number(m.captured(1)), number(m.captured(2))};
+}
 
 struct Studio {
     QTemporaryDir dir;
@@ -546,6 +628,402 @@ private slots:
         QVERIFY(box->boxes(DesignMethod::Mo) != nullptr && box->boxes(DesignMethod::Manual) != nullptr);
         QCOMPARE(box->boxes(DesignMethod::Mo)->data()->size(), 1); // one mission
         QVERIFY(box->boxes(DesignMethod::TwoSo) == nullptr);
+    }
+
+    void oneCurrentRunDrivesSummaryPlotReplayAndController() {
+        // A single click, or the keyboard, makes a run current; the summary, the convergence plot, Replay
+        // and Controller all take that one.
+        Studio s;
+        const QStringList runs =
+            copyCommitted(s.dir.filePath(QStringLiteral("runs")),
+                          {QStringLiteral("EA/mo/design-1"), QStringLiteral("EA/mo/design-2"),
+                           QStringLiteral("EA/2so/design-1")});
+        s.panel()->setRunsRoot(s.dir.filePath(QStringLiteral("runs")));
+        ui::RunList* list = s.panel()->runList();
+        QCOMPARE(list->folders().size(), 3);
+        QSignalSpy replay(s.panel(), &ui::RunPanel::replayRequested);
+        QSignalSpy controller(s.panel(), &ui::RunPanel::controllerRequested);
+        const QString summaryOf2 = ui::runSummary(core::RunFolder(runs[2].toStdString()));
+        QVERIFY(clickRow(list, runs[2]));
+        QCOMPARE(list->selectedFolder(), runs[2]);
+        QCOMPARE(s.panel()->resultText(), summaryOf2);
+        QCOMPARE(s.panel()->convergence()->title(), QStringLiteral("EA/2so/design-1"));
+        QCOMPARE(s.panel()->convergence()->iterationCount(),
+                 static_cast<int>(core::RunFolder(runs[2].toStdString()).iterations().size()));
+        QTest::mouseClick(button(s.panel(), QStringLiteral("Controller")), Qt::LeftButton);
+        QCOMPARE(controller.size(), 1);
+        QCOMPARE(controller[0][0].toString(), runs[2]);
+        s.window->showTab(1);
+        // Down with the keyboard: the next row (sorted by folder: EA/mo/design-1) is current everywhere.
+        QTest::keyClick(list, Qt::Key_Down);
+        QCOMPARE(list->selectedFolder(), runs[0]);
+        QCOMPARE(s.panel()->resultText(), ui::runSummary(core::RunFolder(runs[0].toStdString())));
+        QCOMPARE(s.panel()->convergence()->title(), QStringLiteral("EA/mo/design-1"));
+        QTest::mouseClick(button(s.panel(), QStringLiteral("Replay")), Qt::LeftButton);
+        QCOMPARE(replay.size(), 1);
+        QCOMPARE(replay[0][0].toString(), runs[0]);
+    }
+
+    void filterSortAndRefreshTheCommittedRuns() {
+        // 288 runs and more: narrowed by mission, method and text, sorted by L2 and date as numbers, and a
+        // refresh with nothing changed reads no run again.
+        Studio s;
+        ui::RunPanel* p = s.panel();
+        auto* mission = p->findChild<QComboBox*>(QStringLiteral("missionFilter"));
+        auto* method = p->findChild<QComboBox*>(QStringLiteral("methodFilter"));
+        auto* state = p->findChild<QComboBox*>(QStringLiteral("stateFilter"));
+        auto* text = p->findChild<QLineEdit*>(QStringLiteral("textFilter"));
+        QVERIFY(mission != nullptr && method != nullptr && state != nullptr && text != nullptr);
+        p->setRunsRoot(kCommitted);
+        ui::RunList* list = p->runList();
+        QVERIFY(list->folders().size() >= 288);
+        QElapsedTimer clock;
+        clock.start();
+        p->runList()->refresh();
+        const qint64 ms = clock.elapsed();
+        qInfo("refresh of %lld runs, none changed: %lld ms, %d read",
+              static_cast<long long>(list->folders().size()), static_cast<long long>(ms),
+              list->lastRefreshReads());
+        QCOMPARE(list->lastRefreshReads(), 0);
+        QVERIFY2(ms < 2000, qPrintable(QString::number(ms))); // generous: a shared machine
+
+        // The mission EA with the keyboard, then DTF-2SO-seq.
+        mission->setFocus();
+        QTest::keyClicks(mission, QStringLiteral("EA"));
+        QCOMPARE(mission->currentData().toString(), QStringLiteral("EA"));
+        for (const QString& f : list->visibleFolders()) {
+            QVERIFY2(f.contains(QStringLiteral("/EA/")), qPrintable(f));
+        }
+        const int ea = static_cast<int>(list->visibleFolders().size());
+        QVERIFY(ea >= 24);
+        method->setCurrentIndex(method->findData(QStringLiteral("DTF-2SO-seq")));
+        QVERIFY(method->currentIndex() > 0);
+        QVERIFY(!list->visibleFolders().isEmpty());
+        for (const QString& f : list->visibleFolders()) {
+            QVERIFY2(f.contains(QStringLiteral("/EA/2so-seq/")), qPrintable(f));
+        }
+        method->setCurrentIndex(0);
+        QCOMPARE(static_cast<int>(list->visibleFolders().size()), ea);
+        // Any text of a row: "design-3" of EA's four methods.
+        QTest::keyClicks(text, QStringLiteral("design-3"));
+        QCOMPARE(list->visibleFolders().size(), 4);
+        text->clear();
+        state->setCurrentIndex(state->findData(QStringLiteral("failed")));
+        QVERIFY(list->visibleFolders().isEmpty());
+        state->setCurrentIndex(0);
+
+        // Sorted by L2, a click on its header: ascending as numbers; again: descending.
+        clickHeader(list, ui::RunList::L2Column);
+        const auto l2s = [&] {
+            std::vector<double> v;
+            for (int i = 0; i < list->topLevelItemCount(); ++i) {
+                if (!list->topLevelItem(i)->isHidden()) {
+                    v.push_back(list->topLevelItem(i)->text(ui::RunList::L2Column).toDouble());
+                }
+            }
+            return v;
+        };
+        std::vector<double> v = l2s();
+        QCOMPARE(static_cast<int>(v.size()), ea);
+        QVERIFY(std::is_sorted(v.begin(), v.end()));
+        clickHeader(list, ui::RunList::L2Column);
+        v = l2s();
+        QVERIFY(std::is_sorted(v.rbegin(), v.rend()));
+        clickHeader(list, ui::RunList::DateColumn);
+        QCOMPARE(list->sortColumn(), static_cast<int>(ui::RunList::DateColumn));
+    }
+
+    void l2AndSeedSortAsNumbers() {
+        // "12.500" after "2.000", not between "1.xxx" and "2.xxx" as text would put it.
+        Studio s;
+        const QString root = s.dir.filePath(QStringLiteral("runs"));
+        const QStringList runs =
+            copyCommitted(root, {QStringLiteral("EA/mo/design-1"), QStringLiteral("EA/mo/design-2"),
+                                 QStringLiteral("EA/mo/design-3")});
+        const std::string result = (runs[0] + QStringLiteral("/result.json")).toStdString();
+        nlohmann::json j = nlohmann::json::parse(std::ifstream(result));
+        j["score"]["l2"] = 12.5;
+        std::ofstream(result) << j.dump();
+        s.panel()->setRunsRoot(root);
+        ui::RunList* list = s.panel()->runList();
+        clickHeader(list, ui::RunList::L2Column);
+        QCOMPARE(list->header()->sortIndicatorOrder(), Qt::AscendingOrder);
+        QCOMPARE(list->visibleFolders().last(), runs[0]);
+        QCOMPARE(list->topLevelItem(2)->text(ui::RunList::L2Column), QStringLiteral("12.500"));
+    }
+
+    void deleteTrashesOrAsksAndNeverTakesARunningOne() {
+        Studio s;
+        const QString root = s.dir.filePath(QStringLiteral("runs"));
+        const QStringList runs =
+            copyCommitted(root, {QStringLiteral("EA/mo/design-1"), QStringLiteral("EA/mo/design-2"),
+                                 QStringLiteral("EA/mo/design-3")});
+        s.panel()->setRunsRoot(root);
+        ui::RunList* list = s.panel()->runList();
+        // A trash: the folder moves there, nothing is asked.
+        const QString trash = s.dir.filePath(QStringLiteral("trash"));
+        QDir().mkpath(trash);
+        QStringList asked;
+        bool answer = false;
+        s.panel()->setTrash(
+            [&](const QString& f) { return QDir().rename(f, trash + '/' + QFileInfo(f).fileName()); });
+        s.panel()->setDeletePrompt([&](const QStringList& folders) {
+            asked << folders;
+            return answer;
+        });
+        QVERIFY(clickRow(list, runs[0]));
+        QTest::keyClick(list, Qt::Key_Delete);
+        QVERIFY(!QFileInfo::exists(runs[0]));
+        QVERIFY(QFileInfo::exists(trash + QStringLiteral("/design-1")));
+        QVERIFY(asked.isEmpty());
+        QVERIFY(!list->folders().contains(runs[0]));
+        // No trash here: deleted for good only when confirmed.
+        s.panel()->setTrash([](const QString&) { return false; });
+        QVERIFY(clickRow(list, runs[1]));
+        QVERIFY(clickRow(list, runs[2], Qt::ControlModifier));
+        QCOMPARE(list->selectedFolders(), (QStringList{runs[1], runs[2]}));
+        QTest::mouseClick(s.panel()->deleteButton(), Qt::LeftButton);
+        QCOMPARE(asked, (QStringList{runs[1], runs[2]}));
+        QVERIFY(QFileInfo::exists(runs[1]) && QFileInfo::exists(runs[2]));
+        QVERIFY2(s.panel()->message().contains(QStringLiteral("not confirmed")),
+                 qPrintable(s.panel()->message()));
+        answer = true;
+        QTest::mouseClick(s.panel()->deleteButton(), Qt::LeftButton);
+        QVERIFY(!QFileInfo::exists(runs[1]) && !QFileInfo::exists(runs[2]));
+        QVERIFY(list->folders().isEmpty());
+        // A running and a queued design are never deleted, whatever the answer.
+        s.panel()->setSettings(smoke(2, 800, 3));
+        QSignalSpy finished(s.panel(), &ui::RunPanel::runFinished);
+        const QString running = s.panel()->start(), queued = s.panel()->start();
+        QVERIFY(!running.isEmpty() && !queued.isEmpty());
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(running + QStringLiteral("/settings.json")), 60000);
+        s.panel()->runList()->refresh(QStringList{running}, QStringList{queued});
+        asked.clear();
+        QCOMPARE(s.panel()->deleteRuns({running, queued}), 0);
+        QVERIFY(asked.isEmpty());
+        QVERIFY(QFileInfo::exists(running + QStringLiteral("/settings.json")));
+        QVERIFY2(s.panel()->message().contains(QStringLiteral("Not deleted while running, queued")),
+                 qPrintable(s.panel()->message()));
+        s.panel()->stopAll();
+        QTRY_VERIFY_WITH_TIMEOUT(!s.panel()->isBusy(), 30000);
+    }
+
+    void compareIsForExactlyTwoRuns() {
+        Studio s;
+        const QString root = s.dir.filePath(QStringLiteral("runs"));
+        const QStringList runs =
+            copyCommitted(root, {QStringLiteral("EA/mo/design-1"), QStringLiteral("EA/2so/design-1"),
+                                 QStringLiteral("EA/2so-seq/design-1")});
+        s.panel()->setRunsRoot(root);
+        ui::RunList* list = s.panel()->runList();
+        QPushButton* compare = s.panel()->compareButton();
+        QVERIFY(compare != nullptr && compare->text() == QStringLiteral("Compare"));
+        QSignalSpy asked(s.panel(), &ui::RunPanel::compareRequested);
+        QVERIFY(clickRow(list, runs[1]));
+        QVERIFY(!compare->isEnabled());
+        QVERIFY(clickRow(list, runs[0], Qt::ControlModifier));
+        QVERIFY(compare->isEnabled());
+        QTest::mouseClick(compare, Qt::LeftButton);
+        QCOMPARE(asked.size(), 1);
+        // In the list's order (by folder: 2so before 2so-seq before mo).
+        QCOMPARE(asked[0][0].toString(), runs[1]);
+        QCOMPARE(asked[0][1].toString(), runs[0]);
+        QVERIFY(clickRow(list, runs[2], Qt::ControlModifier));
+        QVERIFY(!compare->isEnabled());
+        QVERIFY(!s.panel()->compareSelected());
+        QCOMPARE(asked.size(), 1);
+    }
+
+    void theLastSettingsComeBackAfterARestart() {
+        {
+            Studio s;
+            QCOMPARE(s.panel()->settings().budget, core::DesignBudget::paper()); // the first start
+            QTest::mouseClick(button(s.panel()->settingsForm(), QStringLiteral("smoke")), Qt::LeftButton);
+            QComboBox* method = s.panel()->settingsForm()->methodBox();
+            method->setCurrentIndex(method->findData(static_cast<int>(DesignMethod::TwoSoSeq)));
+            QCOMPARE(s.panel()->settings().budget, core::DesignBudget::smoke());
+            QVERIFY(s.window->close());
+        }
+        Studio again;
+        QCOMPARE(again.panel()->settings().budget, core::DesignBudget::smoke());
+        QCOMPARE(again.panel()->settings().method, DesignMethod::TwoSoSeq);
+    }
+
+    void theExpectedDurationIsShownAndLongDesignsAsk() {
+        Studio s;
+        auto* expected = s.panel()->findChild<QLabel*>(QStringLiteral("expectedDuration"));
+        QVERIFY(expected != nullptr);
+        QCOMPARE(expected->text(), QStringLiteral("no estimate yet"));
+        // Three DTF-MO designs of this machine's experiment: their seconds per experiment, scaled.
+        const QString root = s.dir.filePath(QStringLiteral("runs"));
+        const QStringList runs =
+            copyCommitted(root, {QStringLiteral("EA/mo/design-1"), QStringLiteral("EA/mo/design-2"),
+                                 QStringLiteral("EA/mo/design-3")});
+        QTest::mouseClick(button(s.panel(), QStringLiteral("Refresh")), Qt::LeftButton);
+        DesignSettings paper;
+        paper.method = DesignMethod::Mo;
+        paper.budget = core::DesignBudget::paper();
+        s.panel()->setSettings(paper);
+        s.panel()->setThreads(2);
+        QVERIFY2(expected->text().startsWith(QStringLiteral("expected ≈ ")) &&
+                     expected->text().contains(QStringLiteral("3 recent DTF-MO designs here")),
+                 qPrintable(expected->text()));
+        // The paper's budget at their pace: hours. Asked first; no starts nothing.
+        std::vector<double> perExperiment;
+        for (const QString& r : runs) {
+            const core::RunFolder f(r.toStdString());
+            const auto t = f.timing();
+            QVERIFY(t.has_value());
+            perExperiment.push_back(t->seconds /
+                                    static_cast<double>(f.settings().budget.experimentsPerLoop()));
+        }
+        QVERIFY(*std::min_element(perExperiment.begin(), perExperiment.end()) * 1.5e6 > 3600.0 * 1.0);
+        QStringList asked;
+        bool answer = false;
+        s.panel()->setLongRunPrompt([&](const QString& text) {
+            asked << text;
+            return answer;
+        });
+        QTest::mouseClick(button(s.panel(), QStringLiteral("Start design")), Qt::LeftButton);
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked[0].contains(QStringLiteral("expected ≈")), qPrintable(asked[0]));
+        QVERIFY(!s.panel()->isBusy());
+        // A smoke design is short: not asked.
+        s.panel()->setSettings(smoke(1, 60, 1));
+        QVERIFY(!s.panel()->start().isEmpty());
+        QCOMPARE(asked.size(), 1);
+        s.panel()->stopAll();
+        QTRY_VERIFY_WITH_TIMEOUT(!s.panel()->isBusy(), 60000);
+    }
+
+    void interruptedRunsAreOfferedAfterARestart() {
+        QStringList folders;
+        QTemporaryDir runs; // outlives the windows
+        {
+            Studio s;
+            s.panel()->setRunsRoot(runs.path());
+            s.panel()->setSettings(smoke(2, 300, 2));
+            folders << s.panel()->start() << s.panel()->start();
+            QVERIFY(!folders[0].isEmpty() && !folders[1].isEmpty());
+            QTRY_VERIFY_WITH_TIMEOUT(s.panel()->progressText().contains(QStringLiteral("race step")), 60000);
+            QVERIFY(s.window->close()); // answered yes: stop them
+        }                               // the window waits for the running design to stop
+        Studio again;
+        again.panel()->setRunsRoot(runs.path());
+        QCOMPARE(again.panel()->interruptedRuns(), folders);
+        QSignalSpy finished(again.panel(), &ui::RunPanel::runFinished);
+        QCOMPARE(again.panel()->resumeInterrupted(), 2);
+        QVERIFY(again.panel()->interruptedRuns().isEmpty());
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 240000);
+        QVERIFY(finished[0][1].toBool() && finished[1][1].toBool());
+        // The same seed gave the same design, one resumed mid-race and one never begun before.
+        QCOMPARE(core::RunFolder(folders[0].toStdString()).result().json(),
+                 core::RunFolder(folders[1].toStdString()).result().json());
+    }
+
+    void timeLeftAfterAResumeFollowsThisSitting() {
+        // A run stopped part-way and resumed: the time left comes from this sitting's pace alone (a clock
+        // of the test's), not from the whole run's.
+        Studio s;
+        s.panel()->setSettings(smoke(2, 800, 3));
+        QSignalSpy finished(s.panel(), &ui::RunPanel::runFinished);
+        const QString folder = s.panel()->start();
+        QVERIFY(!folder.isEmpty());
+        QTRY_VERIFY_WITH_TIMEOUT(experimentsIn(s.panel()->progressText()).first > 300, 120000);
+        s.panel()->cancel();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 30000);
+        const long long before = core::RunFolder(folder.toStdString()).timing()->experimentsRun;
+        QVERIFY(before > 0);
+        double now = 1000.0;
+        s.panel()->setClock([&now] { return now; });
+        QVERIFY(s.panel()->resume(folder));
+        // Past what the folder held (replayed, at no time of this clock), the pace is measured from there.
+        long long seen = 0;
+        QTRY_VERIFY_WITH_TIMEOUT((seen = experimentsIn(s.panel()->progressText()).first) > before, 120000);
+        QVERIFY(!s.panel()->secondsLeft().has_value()); // no time has passed on this clock
+        now += 100.0;
+        long long used = 0, budget = 0;
+        QTRY_VERIFY_WITH_TIMEOUT(
+            (std::tie(used, budget) = experimentsIn(s.panel()->progressText()), used > seen) ||
+                finished.count() == 2,
+            120000);
+        QVERIFY(finished.count() == 1);
+        QVERIFY(s.panel()->secondsLeft().has_value());
+        // The pace began at most at `seen` experiments, at least at `before`: within those bounds.
+        const double left = *s.panel()->secondsLeft();
+        const double low = 100.0 * static_cast<double>(budget - used) / static_cast<double>(used - before);
+        const double high = 100.0 * static_cast<double>(budget - used) / static_cast<double>(used - seen);
+        QVERIFY2(left >= low - 1e-6 && left <= high + 1e-6,
+                 qPrintable(QStringLiteral("%1 s left, expected %2 to %3 (%4 of %5, before %6, seen %7)")
+                                .arg(left)
+                                .arg(low)
+                                .arg(high)
+                                .arg(used)
+                                .arg(budget)
+                                .arg(before)
+                                .arg(seen)));
+        QVERIFY2(s.panel()->progressText().contains(QString::fromStdString(base::formatDuration(left)) +
+                                                    QStringLiteral(" left")),
+                 qPrintable(s.panel()->progressText()));
+        s.panel()->cancel();
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 30000);
+    }
+
+    void evaluateScoresARunOnMoreSeedsAsDtfEvaluate() {
+        // "Evaluate…" of a finished run: in the background, the numbers of core::evaluate (what dtf
+        // evaluate calls) on the same seeds, per seed and pooled, and the strip plot of them.
+        Studio s;
+        const QString root = s.dir.filePath(QStringLiteral("runs"));
+        const QStringList runs = copyCommitted(root, {QStringLiteral("EA/mo/design-1")});
+        s.panel()->setRunsRoot(root);
+        QVERIFY(clickRow(s.panel()->runList(), runs[0]));
+        ui::EvaluationPanel* e = s.panel()->evaluation();
+        e->setSeedCount(4);
+        QSignalSpy done(e, &ui::EvaluationPanel::evaluationFinished);
+        LatencyProbe probe;
+        QTest::mouseClick(s.panel()->evaluateButton(), Qt::LeftButton);
+        QVERIFY(e->isBusy());
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+        QVERIFY(done[0][1].toBool());
+        QVERIFY2(probe.worstMs() < 1000.0, qPrintable(QString::number(probe.worstMs())));
+        const core::RunFolder run(runs[0].toStdString());
+        const core::DesignResult recorded = run.result();
+        core::EvaluationSettings settings;
+        settings.runs = 4;
+        settings.seed = recorded.score.seed;
+        settings.threads = 2;
+        const core::Evaluation expected = core::evaluate(run.mission(), recorded.controller, settings);
+        const ui::SeedScores* got = e->scores();
+        QVERIFY(got != nullptr);
+        QCOMPARE(got->evaluation.seeds, expected.seeds);
+        QCOMPARE(got->measures.size(), expected.subMissions.size() + 1);
+        for (std::size_t k = 0; k < expected.subMissions.size(); ++k) {
+            QVERIFY(got->measures[k].pooled == expected.subMissions[k].distance); // bit for bit
+            for (std::size_t r = 0; r < expected.runs.size(); ++r) {
+                QVERIFY(got->measures[k].seeds[r] ==
+                        core::featureDistance(expected.runs[r][k], expected.subMissions[k].target));
+            }
+        }
+        QVERIFY(got->measures.back().pooled == expected.l2);
+        // The first seeds are those of the design's score: on as many seeds, its recorded L2.
+        QCOMPARE(std::vector<std::uint64_t>(expected.seeds.begin(), expected.seeds.begin() + 4),
+                 std::vector<std::uint64_t>(recorded.score.seeds.begin(), recorded.score.seeds.begin() + 4));
+        QVERIFY2(e->resultText().contains(QStringLiteral("L2 = %1").arg(expected.l2, 0, 'f', 4)),
+                 qPrintable(e->resultText()));
+        for (int m = 0; m < 3; ++m) {
+            QCOMPARE(e->plot()->pointCount(m), 4);
+        }
+        // Cancel: stops within a few simulations, nothing shown as a score.
+        e->setSeedCount(2000);
+        QTest::mouseClick(e->evaluateButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(e->progressBar()->value() > 0, 60000);
+        QElapsedTimer clock;
+        clock.start();
+        QTest::mouseClick(e->cancelButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 2, 30000);
+        qInfo("evaluation stopped %lld ms after cancel", static_cast<long long>(clock.elapsed()));
+        QVERIFY(!done[1][1].toBool());
+        QVERIFY2(e->resultText().contains(QStringLiteral("cancelled")), qPrintable(e->resultText()));
     }
 };
 

@@ -33,6 +33,14 @@ inline const Setting<QString> runsFolder{"runs/folder", {}};
 inline const Setting<bool> showOtherSubMission{"editor/showOtherSubMission", false};
 /// Quiet time after the last edit before the recovery file is written.
 inline const Setting<int> autosaveDelayMs{"editor/autosaveDelayMs", 3000};
+/// The run panel's design settings as last used or left (core::DesignSettings' JSON, without mission
+/// paths), and its threads: a restart shows them, not the paper's budget.
+inline const Setting<QString> lastDesignSettings{"runs/lastDesignSettings", {}};
+inline const Setting<int> lastDesignThreads{"runs/lastDesignThreads", 0};
+/// The runs that were running or queued when the run panel last stopped: offered for resuming at start.
+inline const Setting<QStringList> interruptedRuns{"runs/interrupted", {}};
+/// How many seeds "Evaluate…" scores a run on.
+inline const Setting<int> evaluationSeeds{"runs/evaluationSeeds", 100};
 } // namespace settings
 
 } // namespace dtf::ui

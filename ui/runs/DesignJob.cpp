@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/runs/DesignJob.h"
 
+#include "core/design/RunFolder.h"
+
 #include <QFileInfo>
 #include <QMetaObject>
 
@@ -39,6 +41,18 @@ DesignJob::~DesignJob() {
     cancel();
     if (thread_.joinable()) {
         thread_.join();
+    }
+}
+
+bool DesignJob::writeFolder() const {
+    if (resume_ || running_) {
+        return core::RunFolder::holdsRun(folder_.toStdString());
+    }
+    try {
+        (void)core::RunFolder::create(folder_.toStdString(), settings_, mission_);
+        return true;
+    } catch (const std::exception&) {
+        return false;
     }
 }
 

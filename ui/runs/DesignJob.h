@@ -35,6 +35,12 @@ public:
     QString folder() const { return folder_; }
     QString label() const { return label_; }
     bool isRunning() const { return running_; }
+    /// Whether it continues a run that was there before it (rather than beginning one).
+    bool isResume() const { return resume_; }
+    /// Writes a new run's folder (its mission and settings) without designing, so that a job that never
+    /// started can be resumed later (the program closing with it queued); true when the folder holds its
+    /// run. A resume's folder is there already.
+    bool writeFolder() const;
     void start();
     void cancel();
 

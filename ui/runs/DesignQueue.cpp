@@ -56,10 +56,17 @@ bool DesignQueue::cancel() {
     return true;
 }
 
-void DesignQueue::stopAll() {
+QStringList DesignQueue::stopAll() {
+    QStringList stopped = runningFolders();
+    for (const auto& job : queue_) {
+        if (job->writeFolder()) {
+            stopped << job->folder();
+        }
+    }
     queue_.clear();
     cancel();
     emit changed();
+    return stopped;
 }
 
 QStringList DesignQueue::runningFolders() const {

@@ -31,8 +31,9 @@ public:
     void add(std::unique_ptr<DesignJob> job);
     /// Asks the running job to stop at its next race step; false when nothing runs.
     bool cancel();
-    /// Drops the queued jobs and stops the running one.
-    void stopAll();
+    /// Drops the queued jobs and stops the running one. Returns the folders of both, the queued new runs'
+    /// written (DesignJob::writeFolder) so that all of them can be resumed later.
+    QStringList stopAll();
 
     bool isBusy() const { return running_ != nullptr || !queue_.empty(); }
     const DesignJob* running() const { return running_.get(); }

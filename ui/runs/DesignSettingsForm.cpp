@@ -82,6 +82,12 @@ DesignSettingsForm::DesignSettingsForm(QWidget* parent) : QWidget(parent), metho
         presets->addWidget(b);
     }
     form->addRow(tr("Presets:"), presets);
+    for (QSpinBox* s :
+         {iterations_, budget_, raceIterations_, seed_, threads_, estimationRuns_, scoreRuns_}) {
+        connect(s, &QSpinBox::valueChanged, this, &DesignSettingsForm::changed);
+    }
+    connect(method_, &QComboBox::currentIndexChanged, this, &DesignSettingsForm::changed);
+    connect(warmStart_, &QCheckBox::toggled, this, &DesignSettingsForm::changed);
 }
 
 DesignSettings DesignSettingsForm::settings() const {

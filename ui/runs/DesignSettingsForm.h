@@ -34,6 +34,10 @@ public:
     /// The method list, for tests.
     QComboBox* methodBox() const { return method_; }
 
+signals:
+    /// A setting shown changed (by the user or by setSettings).
+    void changed();
+
 private:
     QComboBox* method_;
     QCheckBox* warmStart_;

@@ -7,25 +7,33 @@
 #include "core/design/ManualBaseline.h"
 #include "ui/document/FileDialogs.h"
 #include "ui/document/MissionDocument.h"
+#include "ui/document/StudioSettings.h"
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/runs/DesignJob.h"
 #include "ui/runs/DesignQueue.h"
 #include "ui/runs/DesignSettingsForm.h"
+#include "ui/runs/DurationEstimate.h"
+#include "ui/runs/EvaluationPanel.h"
 #include "ui/runs/RunList.h"
 #include "ui/runs/RunSummary.h"
 
+#include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLocale>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <chrono>
 
 namespace dtf::ui {
 
@@ -36,13 +44,30 @@ namespace {
 QString duration(double seconds) {
     return QString::fromStdString(base::formatDuration(seconds));
 }
+
+double steadySeconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// A design expected to take longer than this asks first.
+constexpr double kLongRunSeconds = 3600.0;
+
+/// The states the filter offers, as RunList::state() names them.
+const std::vector<std::pair<const char*, const char*>> kStates = {
+    {"finished", QT_TRANSLATE_NOOP("RunPanel", "finished")},
+    {"stopped", QT_TRANSLATE_NOOP("RunPanel", "stopped")},
+    {"failed", QT_TRANSLATE_NOOP("RunPanel", "failed")},
+    {"running", QT_TRANSLATE_NOOP("RunPanel", "running")},
+    {"queued", QT_TRANSLATE_NOOP("RunPanel", "queued")},
+    {"busy", QT_TRANSLATE_NOOP("RunPanel", "in use elsewhere")},
+};
 } // namespace
 
 RunPanel::RunPanel(QWidget* parent)
-    : QWidget(parent), form_(new DesignSettingsForm), queue_(new DesignQueue(this)),
-      progress_(new QProgressBar), progressLabel_(new QLabel), message_(new QLabel),
-      convergence_(new ConvergencePlot), list_(new RunList), result_(new QPlainTextEdit),
-      rootLabel_(new QLabel) {
+    : QWidget(parent), trash_([](const QString& f) { return QFile::moveToTrash(f); }), clock_(steadySeconds),
+      form_(new DesignSettingsForm), queue_(new DesignQueue(this)), progress_(new QProgressBar),
+      progressLabel_(new QLabel), message_(new QLabel), convergence_(new ConvergencePlot), list_(new RunList),
+      result_(new QPlainTextEdit), rootLabel_(new QLabel) {
     startButton_ = new QPushButton(tr("Start design"));
     startButton_->setDefault(true);
     cancelButton_ = new QPushButton(tr("Cancel"));
@@ -55,6 +80,12 @@ RunPanel::RunPanel(QWidget* parent)
     connect(startButton_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancelButton_, &QPushButton::clicked, this, [this] { cancel(); });
     connect(resumeButton_, &QPushButton::clicked, this, [this] { resume(list_->selectedFolder()); });
+    expected_ = new QLabel;
+    expected_->setObjectName(QStringLiteral("expectedDuration"));
+    expected_->setWordWrap(true);
+    expected_->setToolTip(
+        tr("From the CPU time of the latest designs in the runs folder, per experiment of their "
+           "budget (timing.json), scaled to these settings and threads"));
 
     progress_->setRange(0, 1000);
     progress_->setValue(0);
@@ -70,11 +101,14 @@ RunPanel::RunPanel(QWidget* parent)
     message_->setWordWrap(true);
     message_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     message_->setFixedHeight(3 * message_->fontMetrics().lineSpacing() + 4);
+    expected_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    expected_->setFixedHeight(2 * expected_->fontMetrics().lineSpacing() + 4);
 
     auto* settingsBox = new QGroupBox(tr("Design"));
     auto* settingsLayout = new QVBoxLayout(settingsBox);
     settingsLayout->addWidget(form_);
     settingsLayout->addLayout(buttons);
+    settingsLayout->addWidget(expected_);
     settingsLayout->addWidget(progress_);
     settingsLayout->addWidget(progressLabel_);
     settingsLayout->addWidget(message_);
@@ -97,44 +131,101 @@ RunPanel::RunPanel(QWidget* parent)
     rootRow->addWidget(change);
     rootRow->addWidget(refresh);
     runsLayout->addLayout(rootRow);
+
+    // The filter: hundreds of runs narrowed by mission, method and state, or by any text of their row.
+    missionFilter_ = new QComboBox;
+    methodFilter_ = new QComboBox;
+    stateFilter_ = new QComboBox;
+    textFilter_ = new QLineEdit;
+    missionFilter_->setObjectName(QStringLiteral("missionFilter"));
+    methodFilter_->setObjectName(QStringLiteral("methodFilter"));
+    stateFilter_->setObjectName(QStringLiteral("stateFilter"));
+    textFilter_->setObjectName(QStringLiteral("textFilter"));
+    missionFilter_->addItem(tr("All missions"), QString());
+    methodFilter_->addItem(tr("All methods"), QString());
+    stateFilter_->addItem(tr("Any state"), QString());
+    for (const auto& [key, name] : kStates) {
+        stateFilter_->addItem(tr(name), QString::fromLatin1(key));
+    }
+    for (QComboBox* c : {missionFilter_, methodFilter_, stateFilter_}) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+        connect(c, &QComboBox::currentIndexChanged, this, [this] { applyFilter(); });
+    }
+    textFilter_->setPlaceholderText(tr("Filter by any text…"));
+    textFilter_->setClearButtonEnabled(true);
+    connect(textFilter_, &QLineEdit::textChanged, this, [this] { applyFilter(); });
+    auto* filterRow = new QHBoxLayout;
+    filterRow->addWidget(missionFilter_);
+    filterRow->addWidget(methodFilter_);
+    filterRow->addWidget(stateFilter_);
+    filterRow->addWidget(textFilter_, 1);
+    runsLayout->addLayout(filterRow);
     runsLayout->addWidget(list_, 1);
+
     auto* showRow = new QHBoxLayout;
-    auto* replay = new QPushButton(tr("Replay"));
-    auto* controller = new QPushButton(tr("Controller"));
-    replay->setToolTip(tr("Re-simulate the selected run's controller and play it"));
-    controller->setToolTip(tr("The selected run's state diagram and AutoMoDe string"));
-    connect(replay, &QPushButton::clicked, this, [this] {
+    replayButton_ = new QPushButton(tr("Replay"));
+    controllerButton_ = new QPushButton(tr("Controller"));
+    evaluateButton_ = new QPushButton(tr("Evaluate…"));
+    compareButton_ = new QPushButton(tr("Compare"));
+    deleteButton_ = new QPushButton(tr("Delete…"));
+    replayButton_->setToolTip(tr("Re-simulate the current run's controller and play it"));
+    controllerButton_->setToolTip(tr("The current run's state diagram and AutoMoDe string"));
+    evaluateButton_->setToolTip(tr("Score the current run's controller on more seeds, in the background"));
+    compareButton_->setToolTip(tr("Compare the two runs selected (Ctrl+click a second one)"));
+    deleteButton_->setToolTip(tr("Move the selected runs to the trash (never one running or queued)"));
+    connect(replayButton_, &QPushButton::clicked, this, [this] {
         if (list_->state(list_->selectedFolder()) == QLatin1String("finished")) {
             emit replayRequested(list_->selectedFolder());
         }
     });
-    connect(controller, &QPushButton::clicked, this, [this] {
+    connect(controllerButton_, &QPushButton::clicked, this, [this] {
         if (list_->state(list_->selectedFolder()) == QLatin1String("finished")) {
             emit controllerRequested(list_->selectedFolder());
         }
     });
-    showRow->addStretch(1);
-    showRow->addWidget(replay);
-    showRow->addWidget(controller);
-    runsLayout->addLayout(showRow);
-    result_->setReadOnly(true);
-    result_->setMaximumHeight(140);
-    runsLayout->addWidget(result_);
-    connect(list_, &RunList::runActivated, this, [this](const QString& f) { openRun(f); });
-    connect(list_, &QTreeWidget::currentItemChanged, this, [this] {
-        const QString f = list_->selectedFolder();
-        resumeButton_->setEnabled(!f.isEmpty() && list_->state(f) == QLatin1String("stopped"));
+    connect(evaluateButton_, &QPushButton::clicked, this, [this] {
+        details_->setCurrentWidget(evaluation_);
+        evaluation_->setRun(list_->selectedFolder());
+        evaluation_->setThreads(form_->threads());
+        evaluation_->evaluate();
     });
+    connect(compareButton_, &QPushButton::clicked, this, [this] { compareSelected(); });
+    connect(deleteButton_, &QPushButton::clicked, this, [this] { deleteRuns(list_->selectedFolders()); });
+    connect(list_, &RunList::deleteRequested, this, [this] { deleteRuns(list_->selectedFolders()); });
+    showRow->addWidget(deleteButton_);
+    showRow->addStretch(1);
+    showRow->addWidget(compareButton_);
+    showRow->addWidget(evaluateButton_);
+    showRow->addWidget(replayButton_);
+    showRow->addWidget(controllerButton_);
+    runsLayout->addLayout(showRow);
+
+    result_->setReadOnly(true);
+    evaluation_ = new EvaluationPanel;
+    evaluation_->setSeedCount(settings::evaluationSeeds.get());
+    details_ = new QTabWidget;
+    details_->setDocumentMode(true);
+    details_->addTab(result_, tr("Summary"));
+    details_->addTab(evaluation_, tr("Evaluation"));
+    connect(list_, &RunList::runActivated, this, [this](const QString& f) { openRun(f); });
+    connect(list_, &QTreeWidget::currentItemChanged, this, [this] { currentChanged(); });
+    connect(list_, &QTreeWidget::itemSelectionChanged, this, [this] { updateButtons(); });
+    connect(list_, &RunList::runsChanged, this, [this] { updateFilters(); });
+    connect(evaluation_, &EvaluationPanel::evaluationFinished, this, [this] { updateButtons(); });
 
     auto* right = new QSplitter(Qt::Vertical);
     right->addWidget(convergence_);
     right->addWidget(runsBox);
-    convergence_->setMinimumHeight(220);
+    right->addWidget(details_);
+    right->setStretchFactor(0, 2);
+    right->setStretchFactor(1, 3);
+    right->setStretchFactor(2, 2);
+    convergence_->setMinimumHeight(160);
+    details_->setMinimumHeight(120);
     auto* layout = new QHBoxLayout(this);
     layout->addWidget(settingsBox);
     layout->addWidget(right, 1);
     cancelButton_->setEnabled(false);
-    resumeButton_->setEnabled(false);
 
     connect(queue_, &DesignQueue::started, this, &RunPanel::watch);
     connect(queue_, &DesignQueue::finished, this, &RunPanel::jobFinished);
@@ -142,10 +233,32 @@ RunPanel::RunPanel(QWidget* parent)
         cancelButton_->setEnabled(queue_->running() != nullptr);
         refreshList();
     });
+
+    // The settings last used, not the paper's budget, after a restart.
+    if (const QString last = settings::lastDesignSettings.get(); !last.isEmpty()) {
+        try {
+            form_->setSettings(
+                DesignSettings::fromJson(nlohmann::json::parse(last.toStdString()), "settings"));
+        } catch (const std::exception&) { // an older program's, or damaged: the defaults
+        }
+    }
+    if (const int threads = settings::lastDesignThreads.get(); threads > 0) {
+        form_->setThreads(threads);
+    }
+    connect(form_, &DesignSettingsForm::changed, this, [this] { updateExpected(); });
+    updateExpected();
+    updateButtons();
 }
 
 RunPanel::~RunPanel() {
+    remember();
     delete queue_; // stops and joins the running job while the widgets it reports to still exist
+}
+
+void RunPanel::remember() const {
+    settings::lastDesignSettings.set(QString::fromStdString(form_->settings().json().dump()));
+    settings::lastDesignThreads.set(form_->threads());
+    settings::evaluationSeeds.set(evaluation_->seedCount());
 }
 
 void RunPanel::setDocument(MissionDocument* document) {
@@ -176,6 +289,7 @@ void RunPanel::setRunsRoot(const QString& folder) {
     list_->setRoot(folder);
     rootLabel_->setText(tr("Runs folder: %1").arg(list_->root()));
     refreshList();
+    currentChanged();
 }
 
 QString RunPanel::runsRoot() const {
@@ -250,15 +364,34 @@ QString RunPanel::start() {
             return {};
         }
     }
+    if (const auto e = DurationEstimate(measured()).of(s, form_->threads());
+        e && e->seconds > kLongRunSeconds) {
+        const QString text = tr("This design is %1 on %2 threads. Start it?")
+                                 .arg(DurationEstimate(measured()).text(s, form_->threads()))
+                                 .arg(form_->threads());
+        if (askLong_ && !askLong_(text)) {
+            showMessage(tr("Not started: %1").arg(DurationEstimate(measured()).text(s, form_->threads())),
+                        false);
+            return {};
+        }
+    }
+    remember();
     const QString folder = queue_->freeFolder(runsRoot(), document_->mission().name, s.method, s.seed);
     auto job = std::make_unique<DesignJob>(folder, s, document_->mission(), form_->threads());
     showMessage(tr("Queued %1").arg(job->label()), false);
     queue_->add(std::move(job));
+    list_->selectFolder(folder); // the run just started is the one to watch
     return folder;
 }
 
 bool RunPanel::resume(const QString& folder) {
-    if (folder.isEmpty() || list_->state(folder) != QLatin1String("stopped")) {
+    // A run outside the folder listed (an interrupted one, the runs folder changed since) says its state.
+    const QString state =
+        list_->folders().contains(folder)
+            ? list_->state(folder)
+            : QString::fromUtf8(core::stateKey(core::RunFolder(folder.toStdString()).state()).data());
+    if (folder.isEmpty() || state != QLatin1String("stopped") || queue_->queuedFolders().contains(folder) ||
+        queue_->runningFolders().contains(folder)) {
         showMessage(tr("Select a stopped run to resume."), true);
         return false;
     }
@@ -267,7 +400,33 @@ bool RunPanel::resume(const QString& folder) {
 }
 
 void RunPanel::stopAll() {
-    queue_->stopAll();
+    remember();
+    settings::interruptedRuns.set(queue_->stopAll());
+}
+
+QStringList RunPanel::interruptedRuns() const {
+    QStringList out;
+    for (const QString& f : settings::interruptedRuns.get()) {
+        const core::RunState s = core::RunFolder(f.toStdString()).state();
+        if (s == core::RunState::Stopped && !queue_->queuedFolders().contains(f) &&
+            !queue_->runningFolders().contains(f)) {
+            out << f;
+        }
+    }
+    return out;
+}
+
+int RunPanel::resumeInterrupted() {
+    int queued = 0;
+    for (const QString& f : interruptedRuns()) {
+        queued += resume(f) ? 1 : 0;
+    }
+    forgetInterrupted();
+    return queued;
+}
+
+void RunPanel::forgetInterrupted() {
+    settings::interruptedRuns.set({});
 }
 
 void RunPanel::cancel() {
@@ -281,7 +440,25 @@ bool RunPanel::isBusy() const {
 }
 
 void RunPanel::watch(DesignJob* job) {
-    convergence_->reset(job->label());
+    long long before = 0; // what the folder holds: a resume replays it before it goes on
+    if (job->isResume()) {
+        try {
+            if (const auto t = core::RunFolder(job->folder().toStdString()).timing()) {
+                before = t->experimentsRun;
+            }
+        } catch (const std::exception&) { // counted from zero
+        }
+    }
+    pace_.begin(before, clock_());
+    // The plot draws the new job when nothing else is current, or it is.
+    if (list_->selectedFolder().isEmpty() || list_->selectedFolder() == job->folder()) {
+        shown_ = job->folder();
+        convergence_->reset(job->label());
+        try {
+            convergence_->setIterations(core::RunFolder(job->folder().toStdString()).iterations());
+        } catch (const std::exception&) { // a new run: none yet
+        }
+    }
     progress_->setValue(0);
     progressLabel_->setText(tr("Starting %1…").arg(job->label()));
     connect(job, &DesignJob::progressed, this, [this, listed = false](const core::DesignProgress& p) mutable {
@@ -289,6 +466,7 @@ void RunPanel::watch(DesignJob* job) {
             listed = true;
             refreshList();
         }
+        pace_.report(p.used, p.budget, clock_());
         progress_->setValue(p.budget > 0 ? static_cast<int>(1000.0 * static_cast<double>(p.used) /
                                                             static_cast<double>(p.budget))
                                          : 0);
@@ -300,10 +478,16 @@ void RunPanel::watch(DesignJob* job) {
                 .arg(p.race.raceStep)
                 .arg(QLocale().toString(p.used), QLocale().toString(p.budget))
                 .arg(duration(p.elapsedSeconds),
-                     p.estimatedSecondsLeft > 0 ? duration(p.estimatedSecondsLeft) : tr("—")));
+                     pace_.secondsLeft() ? duration(*pace_.secondsLeft()) : tr("—")));
     });
     connect(job, &DesignJob::iterationDone, this,
-            [this](const core::IterationRecord& it) { convergence_->addIteration(it); });
+            [this, folder = job->folder()](const core::IterationRecord& it) {
+                // Live only while it is the run shown; read from its folder when it becomes current, an
+                // iteration may be there before its signal.
+                if (shown_ == folder && !convergence_->hasIteration(it.loop, it.iteration)) {
+                    convergence_->addIteration(it);
+                }
+            });
 }
 
 void RunPanel::jobFinished(const QString& folder, const QString& label, bool completed,
@@ -323,9 +507,24 @@ void RunPanel::jobFinished(const QString& folder, const QString& label, bool com
 
 void RunPanel::refreshList() {
     list_->refresh(queue_->runningFolders(), queue_->queuedFolders());
+    updateExpected();
+    updateButtons();
 }
 
 void RunPanel::openRun(const QString& folder) {
+    if (list_->selectedFolder() != folder && list_->folders().contains(folder)) {
+        list_->selectFolder(folder);
+        if (list_->selectedFolder() == folder) {
+            return; // opened when it became current (currentChanged)
+        }
+    }
+    shown_ = folder;
+    if (folder.isEmpty()) {
+        convergence_->reset(tr("Convergence"));
+        result_->clear();
+        evaluation_->setRun({});
+        return;
+    }
     const core::RunFolder run(folder.toStdString());
     // The iterations so far (a run being written, or a broken record, shows what can be read).
     std::vector<core::IterationRecord> its;
@@ -333,11 +532,129 @@ void RunPanel::openRun(const QString& folder) {
         its = run.iterations();
     } catch (const std::exception&) {
     }
-    if (queue_->running() == nullptr || queue_->running()->folder() != folder) {
-        convergence_->reset(QDir(runsRoot()).relativeFilePath(folder));
-        convergence_->setIterations(its);
-    }
+    const bool running = queue_->running() != nullptr && queue_->running()->folder() == folder;
+    convergence_->reset(running ? queue_->running()->label() : QDir(runsRoot()).relativeFilePath(folder));
+    convergence_->setIterations(its);
     result_->setPlainText(runSummary(run));
+    evaluation_->setThreads(form_->threads());
+    evaluation_->setRun(folder);
+}
+
+void RunPanel::currentChanged() {
+    openRun(list_->selectedFolder());
+    updateButtons();
+}
+
+void RunPanel::updateButtons() {
+    const QString f = list_->selectedFolder();
+    const QString state = list_->state(f);
+    const bool finished = state == QLatin1String("finished");
+    resumeButton_->setEnabled(!f.isEmpty() && state == QLatin1String("stopped"));
+    replayButton_->setEnabled(finished);
+    controllerButton_->setEnabled(finished);
+    evaluateButton_->setEnabled(finished && !evaluation_->isBusy());
+    const QStringList selected = list_->selectedFolders();
+    compareButton_->setEnabled(selected.size() == 2);
+    deleteButton_->setEnabled(!selected.isEmpty());
+}
+
+void RunPanel::updateFilters() {
+    // The choices follow the runs listed; what was chosen stays chosen while it is there.
+    const auto fill = [](QComboBox* box, const QStringList& values) {
+        const QString chosen = box->currentData().toString();
+        const bool blocked = box->blockSignals(true);
+        while (box->count() > 1) {
+            box->removeItem(1);
+        }
+        for (const QString& v : values) {
+            box->addItem(v, v);
+        }
+        box->setCurrentIndex(std::max(0, box->findData(chosen)));
+        box->blockSignals(blocked);
+    };
+    fill(missionFilter_, list_->missions());
+    fill(methodFilter_, list_->methods());
+    applyFilter();
+}
+
+void RunPanel::applyFilter() {
+    RunFilter f;
+    f.mission = missionFilter_->currentData().toString();
+    f.method = methodFilter_->currentData().toString();
+    f.state = stateFilter_->currentData().toString();
+    f.text = textFilter_->text();
+    if (f != list_->filter()) {
+        list_->setFilter(f);
+        updateButtons();
+    }
+}
+
+std::vector<DurationEstimate::Measured> RunPanel::measured() const {
+    std::vector<DurationEstimate::Measured> out;
+    for (const RunList::Finished& f : list_->finishedWithTiming()) {
+        out.push_back({f.settings, f.timing, f.date});
+    }
+    return out;
+}
+
+void RunPanel::updateExpected() {
+    expected_->setText(expectedDuration());
+}
+
+QString RunPanel::expectedDuration() const {
+    return DurationEstimate(measured()).text(form_->settings(), form_->threads());
+}
+
+int RunPanel::deleteRuns(const QStringList& folders) {
+    QStringList refused, go;
+    for (const QString& f : folders) {
+        const QString state = list_->state(f);
+        if (queue_->runningFolders().contains(f) || queue_->queuedFolders().contains(f) ||
+            state == QLatin1String("running") || state == QLatin1String("queued") ||
+            state == QLatin1String("busy") || (evaluation_->isBusy() && evaluation_->run() == f)) {
+            refused << QDir(runsRoot()).relativeFilePath(f);
+        } else {
+            go << f;
+        }
+    }
+    QStringList permanent;
+    int deleted = 0;
+    for (const QString& f : go) {
+        if (trash_ && trash_(f)) {
+            ++deleted;
+        } else {
+            permanent << f;
+        }
+    }
+    // Where there is no trash, for good: only when asked and answered yes.
+    if (!permanent.isEmpty() && confirmDelete_ && confirmDelete_(permanent)) {
+        for (const QString& f : permanent) {
+            deleted += QDir(f).removeRecursively() ? 1 : 0;
+        }
+        permanent.clear();
+    }
+    QString text = deleted == 1 ? tr("Deleted 1 run.") : tr("Deleted %1 runs.").arg(deleted);
+    if (!refused.isEmpty()) {
+        text +=
+            QLatin1Char(' ') +
+            tr("Not deleted while running, queued or in use: %1.").arg(refused.join(QStringLiteral(", ")));
+    }
+    if (!permanent.isEmpty()) {
+        text += QLatin1Char(' ') + tr("Kept (no trash here, and not confirmed): %1.").arg(permanent.size());
+    }
+    showMessage(text, !refused.isEmpty());
+    refreshList();
+    return deleted;
+}
+
+bool RunPanel::compareSelected() {
+    const QStringList selected = list_->selectedFolders();
+    if (selected.size() != 2) {
+        showMessage(tr("Select exactly two runs to compare (Ctrl+click the second)."), true);
+        return false;
+    }
+    emit compareRequested(selected[0], selected[1]);
+    return true;
 }
 
 QString RunPanel::progressText() const {

@@ -1,0 +1,181 @@
+// SPDX-FileCopyrightText: 2026 DTF Studio developers
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/runs/EvaluationPanel.h"
+
+#include "core/design/RunFolder.h"
+#include "ui/plots/SeedStripPlot.h"
+#include "ui/runs/EvaluationJob.h"
+#include "ui/runs/SeedScores.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace dtf::ui {
+
+EvaluationPanel::EvaluationPanel(QWidget* parent)
+    : QWidget(parent), seeds_(new QSpinBox), evaluate_(new QPushButton(tr("Evaluate"))),
+      cancel_(new QPushButton(tr("Cancel"))), progress_(new QProgressBar), text_(new QLabel),
+      plot_(new SeedStripPlot) {
+    seeds_->setRange(1, 100000);
+    seeds_->setValue(100);
+    seeds_->setGroupSeparatorShown(true);
+    seeds_->setToolTip(
+        tr("Simulations, each on its own seed; the first ones are those of the design's score"));
+    evaluate_->setToolTip(tr("Score the run's controller on this many seeds, in the background"));
+    cancel_->setEnabled(false);
+    evaluate_->setEnabled(false);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    progress_->setFormat(QStringLiteral("%v of %m seeds"));
+    text_->setWordWrap(true);
+    text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    text_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    text_->setText(tr("Select a finished run to score its controller on more seeds."));
+    auto* row = new QHBoxLayout;
+    row->addWidget(new QLabel(tr("Seeds:")));
+    row->addWidget(seeds_);
+    row->addWidget(evaluate_);
+    row->addWidget(cancel_);
+    row->addWidget(progress_, 1);
+    auto* body = new QHBoxLayout;
+    text_->setMinimumWidth(260);
+    body->addWidget(text_, 2);
+    plot_->setMinimumSize(280, 160);
+    body->addWidget(plot_, 3);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addLayout(row);
+    layout->addLayout(body, 1);
+    connect(evaluate_, &QPushButton::clicked, this, [this] { evaluate(); });
+    connect(cancel_, &QPushButton::clicked, this, [this] { cancel(); });
+}
+
+EvaluationPanel::~EvaluationPanel() = default; // the job cancels and joins its thread
+
+void EvaluationPanel::setSeedCount(int n) {
+    seeds_->setValue(n);
+}
+
+int EvaluationPanel::seedCount() const {
+    return seeds_->value();
+}
+
+void EvaluationPanel::setRun(const QString& folder) {
+    folder_ = folder;
+    own_ = {};
+    bool finished = false;
+    try {
+        if (!folder.isEmpty()) {
+            own_ = core::RunFolder(folder.toStdString()).result().score;
+            finished = true;
+        }
+    } catch (const std::exception&) { // not finished: nothing to score
+    }
+    evaluate_->setEnabled(finished && !isBusy());
+    if (isBusy()) {
+        return; // the evaluation running stays shown
+    }
+    if (scores_ && scoresFolder_ == folder) {
+        show(*scores_);
+        return;
+    }
+    plot_->clear();
+    progress_->setValue(0);
+    text_->setText(finished ? tr("Evaluate scores this run's controller on %1 seeds from its score's seed %2 "
+                                 "(its own score ran %3).")
+                                  .arg(seeds_->value())
+                                  .arg(own_.seed)
+                                  .arg(own_.runs)
+                            : tr("Select a finished run to score its controller on more seeds."));
+}
+
+bool EvaluationPanel::evaluate() {
+    if (isBusy()) {
+        return false;
+    }
+    if (folder_.isEmpty() || own_.runs == 0) {
+        text_->setText(tr("Select a finished run to evaluate."));
+        return false;
+    }
+    job_ = std::make_unique<EvaluationJob>(folder_, seeds_->value(), own_.seed, threads_);
+    connect(job_.get(), &EvaluationJob::progressed, this, [this](int done, int total) {
+        progress_->setRange(0, total);
+        progress_->setValue(done);
+    });
+    connect(job_.get(), &EvaluationJob::finished, this, &EvaluationPanel::finished);
+    progress_->setRange(0, seeds_->value());
+    progress_->setValue(0);
+    evaluate_->setEnabled(false);
+    cancel_->setEnabled(true);
+    seeds_->setEnabled(false);
+    text_->setText(tr("Scoring %1 on %2 seeds…").arg(folder_).arg(seeds_->value()));
+    job_->start();
+    return true;
+}
+
+void EvaluationPanel::cancel() {
+    if (job_) {
+        job_->cancel();
+    }
+}
+
+bool EvaluationPanel::isBusy() const {
+    return job_ && job_->isRunning();
+}
+
+void EvaluationPanel::finished(bool completed, const QString& message) {
+    const QString folder = job_->folder();
+    if (completed && job_->result()) {
+        scores_ = std::make_unique<SeedScores>(*job_->result());
+        scoresFolder_ = folder;
+    }
+    // Deleted once this slot returns: its thread has posted this as its last act.
+    job_.release()->deleteLater();
+    cancel_->setEnabled(false);
+    seeds_->setEnabled(true);
+    evaluate_->setEnabled(own_.runs > 0);
+    if (completed && scores_ && scoresFolder_ == folder_) {
+        show(*scores_);
+    } else if (!completed) {
+        text_->setText(tr("Not scored: %1").arg(message));
+    }
+    emit evaluationFinished(folder, completed);
+}
+
+void EvaluationPanel::show(const SeedScores& s) {
+    const std::size_t n = s.evaluation.seeds.size();
+    QString out = tr("On %1 seeds from seed %2 (dtf evaluate --run … --runs %1 gives the same):\n")
+                      .arg(n)
+                      .arg(own_.seed);
+    for (const SeedScores::Measure& m : s.measures) {
+        out += tr("%1 = %2   per seed: mean %3, sd %4; median %5 (quartiles %6 to %7)\n")
+                   .arg(QString::fromStdString(m.name))
+                   .arg(m.pooled, 0, 'f', 4)
+                   .arg(m.mean, 0, 'f', 4)
+                   .arg(m.sd, 0, 'f', 4)
+                   .arg(m.box.median, 0, 'f', 4)
+                   .arg(m.box.q1, 0, 'f', 4)
+                   .arg(m.box.q3, 0, 'f', 4);
+    }
+    if (own_.runs > 0) {
+        out += tr("The design's own score, on %1 seeds: L2 %2").arg(own_.runs).arg(own_.l2, 0, 'f', 4);
+    }
+    text_->setText(out);
+    progress_->setRange(0, static_cast<int>(n));
+    progress_->setValue(static_cast<int>(n));
+    plot_->setScores(s, own_);
+}
+
+const SeedScores* EvaluationPanel::scores() const {
+    return scores_.get();
+}
+
+QString EvaluationPanel::resultText() const {
+    return text_->text();
+}
+
+} // namespace dtf::ui
