@@ -8,10 +8,17 @@ namespace dtf::ui {
 
 SeedStripPlot::SeedStripPlot(QWidget* parent) : Figure(parent) {
     setTitle(tr("Scores on more seeds"));
-    yAxis->setLabel(tr("distance (lower is better)"));
+    yAxis->setLabel(tr("distance"));
+    // The legend in a row under the title: inside the axes it covered the points.
     legend->setVisible(true);
-    legend->setFont(QFont(font().family(), 8));
-    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    legend->setFont(QFont(font().family(), 7));
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    legend->setWrap(2);
+    legend->setBorderPen(Qt::NoPen);
+    legend->setIconSize(12, 10);
+    plotLayout()->insertRow(1);
+    plotLayout()->addElement(1, 0, legend);
+    plotLayout()->setRowStretchFactor(1, 0.001);
     clear();
 }
 
@@ -35,15 +42,15 @@ void SeedStripPlot::setScores(const SeedScores& scores, const core::DesignScore&
     const auto& seeds = scores.evaluation.seeds;
     QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
     QCPGraph* pooled = addGraph();
-    pooled->setName(tr("mean features of the %1 seeds (dtf evaluate)").arg(seeds.size()));
+    pooled->setName(tr("all %1 seeds (dtf evaluate)").arg(seeds.size()));
     pooled->setLineStyle(QCPGraph::lsNone);
     pooled->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssPlus, QColor(200, 30, 30), 16));
     QCPGraph* design = addGraph();
-    design->setName(tr("the design's own score (%1 seeds)").arg(own.runs));
+    design->setName(tr("own score (%1 seeds)").arg(own.runs));
     design->setLineStyle(QCPGraph::lsNone);
     design->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond, Qt::black, QColor(255, 200, 0), 11));
     QCPGraph* meanBars = addGraph();
-    meanBars->setName(tr("per-seed mean and quartiles"));
+    meanBars->setName(tr("per seed: mean, quartiles"));
     meanBars->setLineStyle(QCPGraph::lsNone);
     meanBars->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(31, 119, 180), 9));
     auto* bars = new QCPErrorBars(xAxis, yAxis);
@@ -110,7 +117,7 @@ void SeedStripPlot::setScores(const SeedScores& scores, const core::DesignScore&
     xAxis->setSubTicks(false);
     xAxis->grid()->setVisible(false);
     xAxis->setRange(0.4, static_cast<double>(scores.measures.size()) + 0.6);
-    yAxis->setRange(0.0, top > 0.0 ? top * 1.35 : 1.0); // room for the legend above the points
+    yAxis->setRange(0.0, top > 0.0 ? top * 1.08 : 1.0);
     replot(QCustomPlot::rpQueuedReplot);
 }
 

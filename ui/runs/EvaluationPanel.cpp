@@ -42,10 +42,11 @@ EvaluationPanel::EvaluationPanel(QWidget* parent)
     row->addWidget(cancel_);
     row->addWidget(progress_, 1);
     auto* body = new QHBoxLayout;
-    text_->setMinimumWidth(260);
+    text_->setMinimumWidth(300);
+    text_->setTextFormat(Qt::AutoText);
     body->addWidget(text_, 2);
-    plot_->setMinimumSize(280, 160);
-    body->addWidget(plot_, 3);
+    plot_->setMinimumSize(220, 160);
+    body->addWidget(plot_, 1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addLayout(row);
@@ -85,6 +86,7 @@ void EvaluationPanel::setRun(const QString& folder) {
     }
     plot_->clear();
     progress_->setValue(0);
+    plain_.clear();
     text_->setText(finished ? tr("Evaluate scores this run's controller on %1 seeds from its score's seed %2 "
                                  "(its own score ran %3).")
                                   .arg(seeds_->value())
@@ -112,6 +114,7 @@ bool EvaluationPanel::evaluate() {
     evaluate_->setEnabled(false);
     cancel_->setEnabled(true);
     seeds_->setEnabled(false);
+    plain_.clear();
     text_->setText(tr("Scoring %1 on %2 seeds…").arg(folder_).arg(seeds_->value()));
     job_->start();
     return true;
@@ -141,6 +144,7 @@ void EvaluationPanel::finished(bool completed, const QString& message) {
     if (completed && scores_ && scoresFolder_ == folder_) {
         show(*scores_);
     } else if (!completed) {
+        plain_.clear();
         text_->setText(tr("Not scored: %1").arg(message));
     }
     emit evaluationFinished(folder, completed);
@@ -148,23 +152,42 @@ void EvaluationPanel::finished(bool completed, const QString& message) {
 
 void EvaluationPanel::show(const SeedScores& s) {
     const std::size_t n = s.evaluation.seeds.size();
-    QString out = tr("On %1 seeds from seed %2 (dtf evaluate --run … --runs %1 gives the same):\n")
-                      .arg(n)
-                      .arg(own_.seed);
-    for (const SeedScores::Measure& m : s.measures) {
-        out += tr("%1 = %2   per seed: mean %3, sd %4; median %5 (quartiles %6 to %7)\n")
-                   .arg(QString::fromStdString(m.name))
-                   .arg(m.pooled, 0, 'f', 4)
-                   .arg(m.mean, 0, 'f', 4)
-                   .arg(m.sd, 0, 'f', 4)
-                   .arg(m.box.median, 0, 'f', 4)
-                   .arg(m.box.q1, 0, 'f', 4)
-                   .arg(m.box.q3, 0, 'f', 4);
+    const auto f = [](double v) { return QString::number(v, 'f', 4); };
+    // Plain for copying and tests, a table on screen.
+    QString plain = tr("On %1 seeds from seed %2 (dtf evaluate --run … --runs %1 gives the same):\n")
+                        .arg(n)
+                        .arg(own_.seed);
+    QString html =
+        tr("<p>On %1 seeds from seed %2, as <tt>dtf evaluate --run … --runs %1</tt> scores it:</p>")
+            .arg(n)
+            .arg(own_.seed);
+    html += tr("<table cellspacing='0' cellpadding='2'><tr><th></th><th align='right'>all</th>"
+               "<th align='right'>mean&nbsp;±&nbsp;sd</th><th align='right'>median</th>"
+               "<th align='right'>own</th></tr>");
+    const auto g = [](double v) { return QString::number(v, 'f', 3); };
+    for (std::size_t k = 0; k < s.measures.size(); ++k) {
+        const SeedScores::Measure& m = s.measures[k];
+        const QString name = QString::fromStdString(m.name);
+        const bool isL2 = k + 1 == s.measures.size();
+        const double mine = isL2 ? own_.l2 : (k < own_.distances.size() ? own_.distances[k] : -1.0);
+        plain += tr("%1 = %2   per seed: mean %3, sd %4; median %5 (quartiles %6 to %7)\n")
+                     .arg(name, f(m.pooled), f(m.mean), f(m.sd), f(m.box.median), f(m.box.q1), f(m.box.q3));
+        html += QStringLiteral("<tr><td><b>%1</b></td><td align='right'><b>%2</b></td>"
+                               "<td align='right'>%3&nbsp;±&nbsp;%4</td><td align='right'>%5</td>"
+                               "<td align='right'>%6</td></tr>")
+                    .arg(name.toHtmlEscaped().replace(' ', QStringLiteral("&nbsp;")), g(m.pooled), g(m.mean),
+                         g(m.sd), g(m.box.median), mine >= 0.0 ? g(mine) : QString());
     }
+    html += QStringLiteral("</table>");
     if (own_.runs > 0) {
-        out += tr("The design's own score, on %1 seeds: L2 %2").arg(own_.runs).arg(own_.l2, 0, 'f', 4);
+        plain += tr("The design's own score, on %1 seeds: L2 %2").arg(own_.runs).arg(f(own_.l2));
+        html += tr("<p>all: of the runs' mean features, as dtf evaluate prints it; mean, sd, median (and in "
+                   "the plot the quartiles): of each seed's run alone; own: the design's score, on the first "
+                   "%1 of these seeds.</p>")
+                    .arg(own_.runs);
     }
-    text_->setText(out);
+    plain_ = plain;
+    text_->setText(html);
     progress_->setRange(0, static_cast<int>(n));
     progress_->setValue(static_cast<int>(n));
     plot_->setScores(s, own_);
@@ -175,7 +198,7 @@ const SeedScores* EvaluationPanel::scores() const {
 }
 
 QString EvaluationPanel::resultText() const {
-    return text_->text();
+    return plain_.isEmpty() ? text_->text() : plain_;
 }
 
 } // namespace dtf::ui

@@ -65,6 +65,7 @@ private:
     std::unique_ptr<EvaluationJob> job_;
     std::unique_ptr<SeedScores> scores_;
     QString scoresFolder_;
+    QString plain_; ///< the scores shown, as plain text
     QSpinBox* seeds_;
     QPushButton *evaluate_, *cancel_;
     QProgressBar* progress_;

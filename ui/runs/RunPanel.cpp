@@ -220,6 +220,14 @@ RunPanel::RunPanel(QWidget* parent)
     right->setStretchFactor(0, 2);
     right->setStretchFactor(1, 3);
     right->setStretchFactor(2, 2);
+    // The evaluation's numbers and strip plot need room: the list gives some up when its tab opens.
+    connect(details_, &QTabWidget::currentChanged, this, [this, right](int tab) {
+        const QList<int> sizes = right->sizes();
+        const int total = sizes.value(0) + sizes.value(1) + sizes.value(2);
+        if (details_->widget(tab) == evaluation_ && sizes.value(2) < total * 2 / 5) {
+            right->setSizes({total / 5, total * 2 / 5, total - total / 5 - total * 2 / 5});
+        }
+    });
     convergence_->setMinimumHeight(160);
     details_->setMinimumHeight(120);
     auto* layout = new QHBoxLayout(this);
