@@ -7,7 +7,8 @@
 // saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
 // scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in the twelve-mission
 // experiment. With --own-mission: the arena editor on missions/examples/WG.json, and the replay of a smoke
-// design made on it in the run panel.
+// design made on it in the run panel. With --run-list RUNS (a copy of the twelve-mission experiment's runs):
+// the run list filtered and sorted, and a design evaluated on 100 seeds, at 1280x800 and 1600x1000.
 #include "core/control/ControllerFile.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/DesignMethod.h"
@@ -25,11 +26,13 @@
 #include "ui/plots/ConvergencePlot.h"
 #include "ui/plots/FigureBrowser.h"
 #include "ui/replay/ReplayView.h"
+#include "ui/runs/EvaluationPanel.h"
 #include "ui/runs/RunList.h"
 #include "ui/runs/RunPanel.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
 #include <QPainter>
@@ -38,6 +41,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -203,6 +207,37 @@ bool ownMission(dtf::ui::MainWindow& window, const QDir& out) {
 }
 } // namespace
 
+/// The run list of RUNS filtered to DTF-2SO-seq on EA and sorted by L2, and its best design scored on 100
+/// seeds, at each of the two window sizes users tried.
+bool runList(dtf::ui::MainWindow& window, const QDir& out, const QString& runs) {
+    bool ok = true;
+    dtf::ui::RunPanel* panel = window.runPanel();
+    panel->setRunsRoot(QDir(runs).absolutePath());
+    window.showTab(1);
+    dtf::ui::RunList* list = panel->runList();
+    panel->missionFilter()->setCurrentIndex(panel->missionFilter()->findData(QStringLiteral("EA")));
+    panel->methodFilter()->setCurrentIndex(panel->methodFilter()->findData(QStringLiteral("DTF-2SO-seq")));
+    list->sortByColumn(dtf::ui::RunList::L2Column, Qt::AscendingOrder);
+    const QString best = list->visibleFolders().value(0);
+    list->selectFolder(best);
+    QSignalSpy scored(panel->evaluation(), &dtf::ui::EvaluationPanel::evaluationFinished);
+    for (const QSize size : {QSize(1280, 800), QSize(1600, 1000)}) {
+        window.resize(size);
+        panel->details()->setCurrentIndex(0);
+        const QString w = QString::number(size.width());
+        ok = shoot(window, out.filePath(QStringLiteral("runs-filtered-%1.png").arg(w))) && ok;
+        if (scored.isEmpty()) {
+            panel->evaluation()->setSeedCount(100);
+            QTest::mouseClick(panel->evaluateButton(), Qt::LeftButton);
+            ok = QTest::qWaitFor([&] { return scored.count() > 0; }, 1800000) && ok;
+        } else {
+            panel->details()->setCurrentIndex(1);
+        }
+        ok = shoot(window, out.filePath(QStringLiteral("evaluate-%1.png").arg(w))) && ok;
+    }
+    return ok;
+}
+
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("dtf-studio"));
@@ -211,9 +246,10 @@ int main(int argc, char** argv) {
     QSettings().clear();                      // and the same first start every time
     const bool replaysOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--replays");
     const bool committedOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--committed");
-    if (argc != 2 && argc != 3 && !replaysOnly && !committedOnly) {
+    const bool runListOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--run-list");
+    if (argc != 2 && argc != 3 && !replaysOnly && !committedOnly && !runListOnly) {
         std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs | "
-                             "--own-mission | --replays EXPERIMENT | --committed RUNS]\n");
+                             "--own-mission | --replays EXPERIMENT | --committed RUNS | --run-list RUNS]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
@@ -233,6 +269,9 @@ int main(int argc, char** argv) {
     }
     if (replaysOnly) {
         return replays(window, out, QString::fromLocal8Bit(argv[3])) ? 0 : 1;
+    }
+    if (runListOnly) {
+        return runList(window, out, QString::fromLocal8Bit(argv[3])) ? 0 : 1;
     }
     if (argc == 3 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--own-mission")) {
         return ownMission(window, out) ? 0 : 1;
