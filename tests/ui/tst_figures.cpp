@@ -485,10 +485,12 @@ private slots:
         const QImage image = f->toPixmap(f->width(), f->height()).toImage();
         const QColor two = ui::methodColour(core::DesignMethod::TwoSo);
         const QColor seq = ui::methodColour(core::DesignMethod::TwoSoSeq);
-        // Midway between iterations 1 and 2 of loop 1, away from the markers: both colours on the line.
+        // Midway between iterations 1 and 2 of loop 1, away from the markers: both colours on the line (drawn
+        // the same, DTF-2SO's showed 4 pixels here, its anti-aliased edge).
         const QPoint mid(qRound(f->xAxis->coordToPixel(1.5)), qRound(f->yAxis->coordToPixel(1.75)));
         const int twoSeen = pixelsNear(image, mid, 4, two), seqSeen = pixelsNear(image, mid, 4, seq);
-        QVERIFY2(twoSeen >= 6 && seqSeen >= 3,
+        qInfo("at the midpoint of loop 1: %d px of DTF-2SO's colour, %d of DTF-2SO-seq's", twoSeen, seqSeen);
+        QVERIFY2(twoSeen >= 15 && seqSeen >= 5,
                  qPrintable(QStringLiteral("DTF-2SO %1 px, DTF-2SO-seq %2 px").arg(twoSeen).arg(seqSeen)));
         // The legend says which is which.
         QStringList names;
