@@ -7,7 +7,7 @@
 namespace dtf::ui {
 
 SeedStripPlot::SeedStripPlot(QWidget* parent) : Figure(parent) {
-    setTitle(tr("Scores on more seeds"));
+    setTitle(tr("Per seed"));
     yAxis->setLabel(tr("distance"));
     // The legend in a row under the title: inside the axes it covered the points.
     legend->setVisible(true);

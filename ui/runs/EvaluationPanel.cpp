@@ -42,10 +42,9 @@ EvaluationPanel::EvaluationPanel(QWidget* parent)
     row->addWidget(cancel_);
     row->addWidget(progress_, 1);
     auto* body = new QHBoxLayout;
-    text_->setMinimumWidth(300);
     text_->setTextFormat(Qt::AutoText);
     body->addWidget(text_, 2);
-    plot_->setMinimumSize(220, 160);
+    plot_->setMinimumSize(160, 120);
     body->addWidget(plot_, 1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);

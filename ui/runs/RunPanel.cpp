@@ -148,7 +148,9 @@ RunPanel::RunPanel(QWidget* parent)
         stateFilter_->addItem(tr(name), QString::fromLatin1(key));
     }
     for (QComboBox* c : {missionFilter_, methodFilter_, stateFilter_}) {
+        // As wide as their entries, yet narrower when the window is at its smallest.
         c->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+        c->setMinimumWidth(c->fontMetrics().horizontalAdvance(QStringLiteral("DTF-MO")) + 32);
         connect(c, &QComboBox::currentIndexChanged, this, [this] { applyFilter(); });
     }
     textFilter_->setPlaceholderText(tr("Filter by any text…"));
