@@ -63,6 +63,9 @@ int main(int argc, char** argv) {
             window.openFile(QDir(parser.value(missions)).filePath(QStringLiteral("AB.json")));
         }
     }
+    if (!parser.isSet(screenshot)) {
+        window.offerInterruptedRuns();
+    }
     if (parser.isSet(screenshot)) {
         const QString file = parser.value(screenshot);
         QTimer::singleShot(1500, &app, [&] {

@@ -101,6 +101,18 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
                            : settings::runsFolder.get());
     connect(runs_, &RunPanel::statusMessage, this,
             [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
+    connect(runs_, &RunPanel::compareRequested, this,
+            [this](const QString& a, const QString& b) { compareRuns(a, b); });
+    runs_->setLongRunPrompt([this](const QString& text) {
+        return ask_(tr("A long design"), text + tr("\n\nStart it?"), QMessageBox::Yes | QMessageBox::No) ==
+               QMessageBox::Yes;
+    });
+    runs_->setDeletePrompt([this](const QStringList& folders) {
+        return ask_(tr("Delete for good?"),
+                    tr("These run folders cannot be moved to the trash here:\n\n%1\n\nDelete them for good?")
+                        .arg(folders.join('\n')),
+                    QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
+    });
     connect(figures_, &FigureBrowser::statusMessage, this,
             [this](const QString& t, int ms) { statusBar()->showMessage(t, ms); });
     setAcceptDrops(true);
@@ -575,6 +587,30 @@ bool MainWindow::offerRecovery() {
 bool MainWindow::restoreLastSession() {
     const QString last = settings::lastMission.get();
     return !last.isEmpty() && QFileInfo::exists(last) && openFile(last);
+}
+
+int MainWindow::offerInterruptedRuns() {
+    const QStringList runs = runs_->interruptedRuns();
+    if (runs.isEmpty()) {
+        return 0;
+    }
+    const auto answer =
+        ask_(tr("Resume interrupted designs?"),
+             tr("When DTF Studio last closed, %n design(s) were running or queued:\n\n%1\n\nResume them now? "
+                "(No forgets this list; each run stays resumable from the run list.)",
+                nullptr, static_cast<int>(runs.size()))
+                 .arg(runs.join('\n')),
+             QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel);
+    if (answer == QMessageBox::No) {
+        runs_->forgetInterrupted();
+        return 0;
+    }
+    if (answer != QMessageBox::Yes) {
+        return 0;
+    }
+    const int queued = runs_->resumeInterrupted();
+    showTab(1);
+    return queued;
 }
 
 void MainWindow::writeRecovery() {

@@ -52,6 +52,10 @@ public:
     bool offerRecovery();
     /// Reopens the mission of the last session, when there is one and it still reads.
     bool restoreLastSession();
+    /// Offers to resume the designs that were running or queued when the program last closed: Yes queues
+    /// them again, No forgets them (their folders stay resumable from the run list), Cancel asks again at
+    /// the next start. Returns how many were queued.
+    int offerInterruptedRuns();
 
     MissionDocument* document() const { return document_.get(); }
     DemonstrationEditor* editor() const { return editor_; }

@@ -21,6 +21,7 @@
 #include "core/mission/MissionIdentity.h"
 #include "tests/ShippedMissions.h"
 #include "ui/MainWindow.h"
+#include "ui/compare/CompareView.h"
 #include "ui/controller/ControllerView.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/editor/MoveRobots.h"
@@ -50,6 +51,7 @@
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -832,6 +834,100 @@ private slots:
         QVERIFY(!compare->isEnabled());
         QVERIFY(!s.panel()->compareSelected());
         QCOMPARE(asked.size(), 1);
+    }
+
+    void theWindowComparesTheTwoRunsSelected() {
+        Studio s;
+        const QString root = s.dir.filePath(QStringLiteral("runs"));
+        const QStringList runs =
+            copyCommitted(root, {QStringLiteral("EA/mo/design-1"), QStringLiteral("EA/2so/design-1")});
+        s.panel()->setRunsRoot(root);
+        QVERIFY(clickRow(s.panel()->runList(), runs[0]));
+        QVERIFY(clickRow(s.panel()->runList(), runs[1], Qt::ControlModifier));
+        QTest::mouseClick(s.panel()->compareButton(), Qt::LeftButton);
+        // The Compare tab, with both runs and their scores.
+        auto* tabs = s.window->findChild<QTabWidget*>();
+        QCOMPARE(tabs->currentWidget(), s.window->compareView());
+        const QString a = s.window->compareView()->runLabel(0), b = s.window->compareView()->runLabel(1);
+        QVERIFY2(a.contains(QStringLiteral("L2")) && b.contains(QStringLiteral("L2")),
+                 qPrintable(a + " | " + b));
+        QVERIFY(a.contains(QStringLiteral("DTF-2SO")) != b.contains(QStringLiteral("DTF-2SO")));
+    }
+
+    void theWindowAsksBeforeALongDesignAndBeforeDeletingForGood() {
+        Studio s;
+        QStringList asked;
+        QMessageBox::StandardButton answer = QMessageBox::No;
+        s.window->setPrompts(
+            [&](const QString& title, const QString&, QMessageBox::StandardButtons) {
+                asked << title;
+                return answer;
+            },
+            [](const QString&, const QString&) {});
+        const QString root = s.dir.filePath(QStringLiteral("runs"));
+        const QStringList runs =
+            copyCommitted(root, {QStringLiteral("EA/mo/design-1"), QStringLiteral("EA/mo/design-2")});
+        s.panel()->setRunsRoot(root);
+        DesignSettings paper;
+        paper.method = DesignMethod::Mo;
+        paper.budget = core::DesignBudget::paper();
+        s.panel()->setSettings(paper);
+        // Hours at this machine's pace: the window asks, and No starts nothing.
+        QTest::mouseClick(button(s.panel(), QStringLiteral("Start design")), Qt::LeftButton);
+        QCOMPARE(asked, QStringList{QStringLiteral("A long design")});
+        QVERIFY(!s.panel()->isBusy());
+        QCOMPARE(s.panel()->runList()->folders().size(), 2);
+        // Without a trash, the window asks before deleting for good; No keeps the run.
+        s.panel()->setTrash([](const QString&) { return false; });
+        QVERIFY(clickRow(s.panel()->runList(), runs[0]));
+        QTest::mouseClick(s.panel()->deleteButton(), Qt::LeftButton);
+        QCOMPARE(asked.size(), 2);
+        QCOMPARE(asked[1], QStringLiteral("Delete for good?"));
+        QVERIFY(QFileInfo::exists(runs[0]));
+        answer = QMessageBox::Yes;
+        QTest::mouseClick(s.panel()->deleteButton(), Qt::LeftButton);
+        QVERIFY(!QFileInfo::exists(runs[0]));
+    }
+
+    void theWindowOffersTheInterruptedDesignsAtStart() {
+        QTemporaryDir runs; // outlives the windows
+        QString folder;
+        {
+            Studio s;
+            s.panel()->setRunsRoot(runs.path());
+            s.panel()->setSettings(smoke(2, 300, 2));
+            folder = s.panel()->start();
+            QVERIFY(!folder.isEmpty());
+            QTRY_VERIFY_WITH_TIMEOUT(s.panel()->progressText().contains(QStringLiteral("race step")), 60000);
+            QVERIFY(s.window->close()); // answered yes: stop it
+        }
+        Studio again;
+        again.panel()->setRunsRoot(runs.path());
+        QStringList told;
+        QMessageBox::StandardButton answer = QMessageBox::Cancel;
+        again.window->setPrompts(
+            [&](const QString& title, const QString& text, QMessageBox::StandardButtons) {
+                told << title + ": " + text;
+                return answer;
+            },
+            [](const QString&, const QString&) {});
+        // Cancel: asked again at the next start.
+        QCOMPARE(again.window->offerInterruptedRuns(), 0);
+        QCOMPARE(told.size(), 1);
+        QVERIFY2(told[0].contains(folder), qPrintable(told[0]));
+        QCOMPARE(again.panel()->interruptedRuns(), QStringList{folder});
+        // Yes: resumed, on the Runs tab.
+        again.window->showTab(0);
+        answer = QMessageBox::Yes;
+        QSignalSpy finished(again.panel(), &ui::RunPanel::runFinished);
+        QCOMPARE(again.window->offerInterruptedRuns(), 1);
+        QCOMPARE(again.window->findChild<QTabWidget*>()->currentWidget(), again.panel());
+        QVERIFY(again.panel()->interruptedRuns().isEmpty());
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 120000);
+        QVERIFY(finished[0][1].toBool());
+        // Nothing left to offer.
+        QCOMPARE(again.window->offerInterruptedRuns(), 0);
+        QCOMPARE(told.size(), 2);
     }
 
     void theLastSettingsComeBackAfterARestart() {

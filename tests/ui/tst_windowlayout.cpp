@@ -7,6 +7,8 @@
 
 #include "ui/MainWindow.h"
 #include "ui/arena/ArenaItem.h"
+#include "ui/controller/ControllerView.h"
+#include "ui/controller/DiagramView.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/document/StudioSettings.h"
 #include "ui/editor/ArenaScene.h"
@@ -24,6 +26,7 @@
 #include <QMouseEvent>
 #include <QScreen>
 #include <QSettings>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -214,6 +217,30 @@ private slots:
         QAction* redo = s.window->findChild<QAction*>(QStringLiteral("toolRedoAction"));
         QVERIFY(redo != nullptr && redo->isEnabled());
         QVERIFY2(redo->toolTip().size() > 6, qPrintable(redo->toolTip()));
+    }
+
+    void viewZoomActsOnTheTabShown() {
+        Studio s;
+        const QString run =
+            kMissions + QStringLiteral("/../bench/results/twelve-missions/runs/EA/2so/design-1");
+        QVERIFY(s.window->openRunResult(run));
+        s.window->showTab(3);
+        QApplication::processEvents();
+        ui::DiagramView* diagram = s.window->controllerView()->diagramView();
+        const double fitted = diagram->zoom();
+        const QTransform arena = s.window->editor()->view()->transform();
+        s.tabs()->tabBar()->setFocus(); // the window's shortcuts, not the diagram's own keys
+        QTest::keySequence(s.window.get(), QKeySequence::ZoomIn);
+        QVERIFY2(diagram->zoom() > 1.2 * fitted, qPrintable(QString::number(diagram->zoom() / fitted)));
+        QCOMPARE(s.window->editor()->view()->transform(), arena);
+        QTest::keySequence(s.window.get(), QKeySequence(Qt::CTRL | Qt::Key_0));
+        QVERIFY(diagram->fitted());
+        QVERIFY(std::abs(diagram->zoom() - fitted) < 1e-9);
+        // On the editor's tab the same keys zoom the arena.
+        s.window->showTab(0);
+        s.tabs()->tabBar()->setFocus();
+        QTest::keySequence(s.window.get(), QKeySequence::ZoomIn);
+        QVERIFY(s.window->editor()->view()->transform().m11() > 1.2 * arena.m11());
     }
 
     void userGuideOpensTheWalkThroughWithItsPictures() {
