@@ -143,8 +143,16 @@ MainWindow::MainWindow(const QString& missionsFolder, QWidget* parent)
 
     statusBar()->showMessage(tr("Open a mission from the list on the left, or drop a mission file here"));
     resize(1280, 820);
-    // Wide enough for the mission list's names and what they ask for; a saved layout overrides it.
-    resizeDocks({browserDock, historyDock}, {300, 200}, Qt::Horizontal);
+    // Wide enough for the mission list's names and what they ask for; a saved layout overrides it. On a
+    // laptop's screen the history is a tab beside the missions, so that the arena and the state diagrams
+    // get the width.
+    if (const QScreen* s = screen(); s != nullptr && s->availableGeometry().width() < 1500) {
+        tabifyDockWidget(browserDock, historyDock);
+        browserDock->raise();
+        resizeDocks({browserDock}, {300}, Qt::Horizontal);
+    } else {
+        resizeDocks({browserDock, historyDock}, {300, 200}, Qt::Horizontal);
+    }
     restoreGeometry(settings::mainWindowGeometry.get());
     restoreState(settings::mainWindowState.get());
     fitOnScreen();

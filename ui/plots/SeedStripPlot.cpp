@@ -13,7 +13,7 @@ SeedStripPlot::SeedStripPlot(QWidget* parent) : Figure(parent) {
     legend->setVisible(true);
     legend->setFont(QFont(font().family(), 7));
     legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-    legend->setWrap(2);
+    legend->setWrap(1); // one entry a row: two a row were cut off in a narrow panel
     legend->setBorderPen(Qt::NoPen);
     legend->setIconSize(12, 10);
     plotLayout()->insertRow(1);
