@@ -113,7 +113,7 @@ add_dependencies(tst_replay dtf)
 dtf_add_test(tst_compareview ui/tst_compareview.cpp dtf_ui)
 target_compile_definitions(tst_compareview PRIVATE
                            DTF_RUNS_DIR="${PROJECT_SOURCE_DIR}/bench/results/twelve-missions/runs")
-set_property(TEST tst_replay tst_compareview APPEND PROPERTY ENVIRONMENT
+set_property(TEST tst_replay tst_compareview tst_windowlayout APPEND PROPERTY ENVIRONMENT
              "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
 # Not a test: the pictures of the Controller tab and of two designs compared in docs/ (it says how to run it).
 add_executable(dtf-views-screenshots ui/views_screenshots.cpp)
