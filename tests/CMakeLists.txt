@@ -66,12 +66,6 @@ if(TARGET dtf_mpi AND MPIEXEC_EXECUTABLE)
   dtf_configure_target(mpi_pool_after_error)
   target_compile_definitions(tst_cli PRIVATE DTF_MPI_POOL_HELPER="$<TARGET_FILE:mpi_pool_after_error>")
   add_dependencies(tst_cli mpi_pool_after_error)
-  # The pool's chunks of several jobs, against one job per message and a local thread.
-  add_executable(mpi_pool_chunks app/mpi_pool_chunks.cpp)
-  target_link_libraries(mpi_pool_chunks PRIVATE dtf_mpi)
-  dtf_configure_target(mpi_pool_chunks)
-  target_compile_definitions(tst_cli PRIVATE DTF_MPI_POOL_CHUNKS="$<TARGET_FILE:mpi_pool_chunks>")
-  add_dependencies(tst_cli mpi_pool_chunks)
   # A rank that speaks the wire of another build, to be refused.
   add_executable(mpi_other_build app/mpi_other_build.cpp)
   target_link_libraries(mpi_other_build PRIVATE dtf_mpi)

@@ -78,33 +78,20 @@ int main(int argc, char** argv) {
     const Timing here = timed(local, local.addMission(mission), jobs);
     line((std::to_string(workers) + " local thread" + (workers == 1 ? "" : "s") + " (same run)").c_str(),
          here);
-    // Twice over the same jobs: as the pool sends them (up to kMostJobsPerThread jobs per message while
-    // many wait), then one job per message, so that rank 0's cost splits into a part per message and a
-    // part per job (bench/scaling models the dispatcher with both).
-    struct Pass {
-        Timing timing;
-        double overhead = 0.0, workerOverhead = 0.0; ///< seconds per job
-        long long messages = 0, jobs = 0;
-    };
-    const auto pass = [&](int mostJobsPerThread) {
-        Pass p;
-        core::MpiSimulationPool pool(session, 1, mostJobsPerThread);
+    Timing there;
+    double overhead = 0.0, workerOverhead = 0.0;
+    {
+        core::MpiSimulationPool pool(session, 1);
         const int m = pool.addMission(mission);
         // Warm-up: OpenMPI opens its connections on first use.
         pool.run(std::vector<core::SimulationJob>(jobs.begin(), jobs.begin() + std::min(count, 2 * workers)));
         const double before = pool.overheadSeconds(), workerBefore = pool.workerOverheadSeconds();
-        const long long done = pool.jobsRun(), sent = pool.messagesSent();
-        p.timing = timed(pool, m, jobs);
-        p.jobs = pool.jobsRun() - done;
-        p.messages = pool.messagesSent() - sent;
-        p.overhead = (pool.overheadSeconds() - before) / static_cast<double>(p.jobs);
-        p.workerOverhead = (pool.workerOverheadSeconds() - workerBefore) / static_cast<double>(p.jobs);
-        return p;
-    };
-    const Pass chunked = pass(core::MpiSimulationPool::kMostJobsPerThread);
-    const Pass single = pass(1);
-    const Timing there = chunked.timing;
-    const double overhead = chunked.overhead, workerOverhead = chunked.workerOverhead;
+        const long long done = pool.jobsRun();
+        there = timed(pool, m, jobs);
+        overhead = (pool.overheadSeconds() - before) / static_cast<double>(pool.jobsRun() - done);
+        workerOverhead =
+            (pool.workerOverheadSeconds() - workerBefore) / static_cast<double>(pool.jobsRun() - done);
+    }
     line((std::to_string(session.size()) + " MPI ranks (" + std::to_string(workers) + " worker" +
           (workers == 1 ? "" : "s") + " x 1 thread)")
              .c_str(),
@@ -121,21 +108,5 @@ int main(int argc, char** argv) {
         1e6 * overhead, 1e6 * workerOverhead, work, 1e3 * simulation);
     std::printf("target: MPI work per experiment under 2 %% of a simulation: %s (%.3f %%)\n",
                 work < 2.0 ? "met" : "NOT met", work);
-    // overhead x jobs = perMessage x messages + perJob x jobs, for both passes.
-    const double total1 = single.overhead * static_cast<double>(single.jobs);
-    const double totalK = chunked.overhead * static_cast<double>(chunked.jobs);
-    const double perMessage =
-        single.messages > chunked.messages
-            ? (total1 - totalK) / static_cast<double>(single.messages - chunked.messages)
-            : 0.0;
-    const double perJob =
-        (total1 - perMessage * static_cast<double>(single.messages)) / static_cast<double>(single.jobs);
-    std::printf("rank 0, one job per message           : %.1f us per job (%lld messages, wall %.2f s)\n",
-                1e6 * single.overhead, single.messages, single.timing.wall);
-    std::printf("rank 0, up to %d jobs per thread       : %.1f us per job (%lld messages, wall %.2f s)\n",
-                core::MpiSimulationPool::kMostJobsPerThread, 1e6 * chunked.overhead, chunked.messages,
-                chunked.timing.wall);
-    std::printf("rank 0's dispatcher                   : %.1f us per message + %.1f us per job\n",
-                1e6 * perMessage, 1e6 * perJob);
     return 0;
 }

@@ -25,7 +25,6 @@ SlotModel::Outcome SlotModel::run(const std::vector<const DesignTrace*>& designs
     const int most = maxOpen > 0 ? maxOpen : slots + 1;
     int free = slots, open = 0;
     double dispatcherFree = 0.0;
-    std::size_t waiting = 0; // jobs put in and not begun
     std::size_t opened = 0;
     Outcome out;
     const auto begin = [&](double t) {
@@ -50,15 +49,9 @@ SlotModel::Outcome SlotModel::run(const std::vector<const DesignTrace*>& designs
             }
             --free;
             out.busySeconds += job;
-            const double perMessage = static_cast<double>(threadsPerRank) *
-                                      static_cast<double>(std::clamp<std::size_t>(
-                                          waiting / (2 * static_cast<std::size_t>(slots)), 1,
-                                          static_cast<std::size_t>(std::max(1, mostJobsPerThread))));
-            --waiting;
-            const double cost = dispatchSeconds + messageSeconds / perMessage;
             const double start = std::max(t, dispatcherFree);
-            dispatcherFree = start + cost;
-            out.dispatcherSeconds += cost;
+            dispatcherFree = start + dispatchSeconds;
+            out.dispatcherSeconds += dispatchSeconds;
             events.emplace(start + job + jobOverhead, kJobEnd, d);
         }
     };
@@ -78,7 +71,6 @@ SlotModel::Outcome SlotModel::run(const std::vector<const DesignTrace*>& designs
                 s.left = 1;
             } else {
                 ready.insert(d);
-                waiting += s.left;
             }
         } else if (kind == kJobEnd) {
             if (!trace.batches[s.batch].jobs.empty()) {

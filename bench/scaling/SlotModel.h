@@ -13,19 +13,13 @@ namespace dtf::bench {
 /// design waits its gap, puts its batch in, and waits for all of it; a free slot takes the next job of the
 /// open design of the lowest place. A design's gaps take no slot (its own thread; on a cluster rank 0's
 /// core). `jobOverhead` seconds are added to every job (an MPI worker's messages and (de)serialisation),
-/// and under MPI every job takes rank 0's one dispatcher thread first, `dispatchSeconds` plus its share of
-/// `messageSeconds`: a throughput bound (its sends run ahead of the slots, two chunks per rank, so only a
-/// busy dispatcher delays a job). A message holds, as MpiSimulationPool sends them, one job per thread of
-/// a rank, and up to `mostJobsPerThread` per thread while more jobs wait than two chunks per rank of one
-/// job per thread would take.
+/// and under MPI every job takes `dispatchSeconds` of rank 0's one dispatcher thread first: a throughput
+/// bound (its sends run ahead of the slots, two chunks per rank, so only a busy dispatcher delays a job).
 struct SlotModel {
     int slots = 1;
     int maxOpen = 0;
     double jobOverhead = 0.0;
     double dispatchSeconds = 0.0;
-    double messageSeconds = 0.0;
-    int threadsPerRank = 1;
-    int mostJobsPerThread = 4;
 
     struct Outcome {
         double wallSeconds = 0.0;

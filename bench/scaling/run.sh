@@ -20,9 +20,8 @@ mkdir -p "$work"
 # The validation experiment: 2 missions x the 3 racing methods x 1 design at the smoke protocol.
 designs=(--protocol smoke --missions AB,DE --methods mo,2so,2so-seq --designs 1 --missions-dir missions)
 experiment=("${designs[@]}" --quiet)
-# MPI's costs, as bench/mpi measured them with 2 workers: rank 0's per message and per job, a worker's per job.
-message=$(sed -n "s/^rank 0's dispatcher *: \([0-9.-]*\) us per message.*/\1/p" bench/results/mpi.txt | tail -1)
-dispatch=$(sed -n "s/^rank 0's dispatcher *: [0-9.-]* us per message + \([0-9.-]*\) us per job.*/\1/p" bench/results/mpi.txt | tail -1)
+# MPI's cost per job, as bench/mpi measured it with 2 workers: rank 0's and a worker's.
+dispatch=$(sed -n 's/^MPI work per experiment *: rank 0 \([0-9.]*\) us.*/\1/p' bench/results/mpi.txt | tail -1)
 worker=$(sed -n 's/^MPI work per experiment *: rank 0 [0-9.]* us + worker \([0-9.]*\) us.*/\1/p' bench/results/mpi.txt | tail -1)
 wall() { # command...: runs it, prints its wall seconds
   local t0 t1 ms
@@ -45,16 +44,16 @@ scaling() {
   m3=$(wall mpirun -np 3 --oversubscribe "$dtf" experiment "${experiment[@]}" --threads 1 --out "$work/exp-mpi3")
   echo "# threads (1, 2):"
   "$bench" model --slots 1,2 --measured "$t1,$t2" -- "$work"/smoke/*.json
-  echo "# MPI, 2 and 3 ranks (1 and 2 workers; rank 0 ${message} us per message + ${dispatch} us per job, a worker ${worker} us per job):"
-  "$bench" model --slots 1,2 --job-overhead-us "$worker" --dispatch-us "$dispatch" --message-us "$message" --measured "$m2,$m3" -- \
+  echo "# MPI, 2 and 3 ranks (1 and 2 workers; rank 0 ${dispatch} us and a worker ${worker} us per job):"
+  "$bench" model --slots 1,2 --job-overhead-us "$worker" --dispatch-us "$dispatch" --measured "$m2,$m3" -- \
     "$work"/smoke/*.json
-  python3 - "$t1" "$t2" "$m2" "$m3" "$work" "$bench" "$worker" "$dispatch" "$message" <<'PY'
+  python3 - "$t1" "$t2" "$m2" "$m3" "$work" "$bench" "$worker" "$dispatch" <<'PY'
 import glob, re, subprocess, sys
 t1, t2, m2, m3 = map(float, sys.argv[1:5])
-work, bench, worker, dispatch, message = sys.argv[5:10]
+work, bench, worker, dispatch = sys.argv[5:9]
 traces = sorted(glob.glob(work + "/smoke/*.json"))
 def model(slots, mpi):
-    extra = ["--job-overhead-us", worker, "--dispatch-us", dispatch, "--message-us", message] if mpi else []
+    extra = ["--job-overhead-us", worker, "--dispatch-us", dispatch] if mpi else []
     out = subprocess.run([bench, "model", "--slots", str(slots)] + extra + ["--"] + traces,
                          capture_output=True, text=True, check=True).stdout
     return float(re.search(r"slots: +([0-9.]+) s wall", out).group(1))
@@ -70,6 +69,6 @@ PY
   fi
   echo "## projections"
   "$bench" project --paper "$work/paper/AB-mo-1.json" --smoke "$(ls "$work"/smoke/*.json | paste -sd,)" \
-    --job-overhead-us "$worker" --dispatch-us "$dispatch" --message-us "$message"
+    --job-overhead-us "$worker" --dispatch-us "$dispatch"
 }
 bench_run bench/results/scaling.txt scaling

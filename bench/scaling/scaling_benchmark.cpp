@@ -89,7 +89,7 @@ std::vector<bench::DesignTrace> loadAll(const std::vector<std::string>& files) {
 
 struct ModelOptions {
     std::vector<int> slots{1, 2};
-    double overheadUs = 0.0, dispatchUs = 0.0, messageUs = 0.0;
+    double overheadUs = 0.0, dispatchUs = 0.0;
     std::vector<double> measured;
     std::vector<std::string> traces;
     int maxOpen = 0;
@@ -117,7 +117,6 @@ int model(const ModelOptions& o) {
         m.maxOpen = o.maxOpen;
         m.jobOverhead = 1e-6 * o.overheadUs;
         m.dispatchSeconds = 1e-6 * o.dispatchUs;
-        m.messageSeconds = 1e-6 * o.messageUs;
         const bench::SlotModel::Outcome r = m.run(designs);
         std::printf("model: %4d slots: %8.1f s wall, %5.1f %% of slot time simulating", m.slots,
                     r.wallSeconds, 100.0 * r.efficiency(m.slots));
@@ -160,7 +159,7 @@ bench::DesignTrace paperDesign(const bench::DesignTrace& one, int iterations, in
 struct ProjectOptions {
     std::string paper;
     std::vector<std::string> smoke;
-    double overheadUs = 0.0, dispatchUs = 0.0, messageUs = 0.0;
+    double overheadUs = 0.0, dispatchUs = 0.0;
     int iterations = 15;
     int designs = 10;
     int missions = 12;
@@ -193,15 +192,11 @@ int project(const ProjectOptions& o) {
     const bench::DesignTrace mos = paperDesign(one, o.iterations, 1, 1.0, "paper-mo");
     const bench::DesignTrace twos = paperDesign(one, o.iterations, 2, twoSo, "paper-2so");
     const bench::DesignTrace seqs = paperDesign(one, o.iterations, 2, seq, "paper-2so-seq");
-    // The slots with MPI's costs per job and per message: ranks of one thread each (the most messages)
-    // unless said otherwise.
-    const auto modelOn = [&o](int slots, int threadsPerRank = 1) {
+    const auto modelOn = [&o](int slots) { // the slots with MPI's costs per job
         bench::SlotModel m;
         m.slots = slots;
-        m.threadsPerRank = threadsPerRank;
         m.jobOverhead = 1e-6 * o.overheadUs;
         m.dispatchSeconds = 1e-6 * o.dispatchUs;
-        m.messageSeconds = 1e-6 * o.messageUs;
         return m;
     };
     std::printf("\none paper-budget DTF-MO design (%lld simulations, %.1f h of simulation):\n",
@@ -237,31 +232,19 @@ int project(const ProjectOptions& o) {
     }
     std::printf(
         "\nthe paper's protocol, %d missions x %d designs x DTF-MO, DTF-2SO, DTF-2SO-seq (%zu designs, "
-        "%.0f h of simulation), side by side, ranks of 1 thread (rank 0 %.1f us per message + %.1f us per "
-        "job):\n",
-        o.missions, o.designs, protocol.size(), total / 3600.0, o.messageUs, o.dispatchUs);
-    const auto row = [&](int slots, const bench::SlotModel& m, const char* what) {
-        const auto r = m.run(protocol);
-        std::printf("  %4d slots: %8s wall, %5.1f %% efficiency, rank 0's dispatcher %3.0f %% busy%s\n",
-                    slots, base::formatDuration(r.wallSeconds).c_str(), 100.0 * r.efficiency(slots),
-                    100.0 * r.dispatcherSeconds / r.wallSeconds, what);
-        return r;
-    };
+        "%.0f h of simulation), side by side:\n",
+        o.missions, o.designs, protocol.size(), total / 3600.0);
     for (const int slots : {16, 64, 256, 1024}) {
-        const auto r = row(slots, modelOn(slots), "");
+        const auto r = modelOn(slots).run(protocol);
+        std::printf("  %4d slots: %8s wall, %5.1f %% efficiency, rank 0's dispatcher %3.0f %% busy\n", slots,
+                    base::formatDuration(r.wallSeconds).c_str(), 100.0 * r.efficiency(slots),
+                    100.0 * r.dispatcherSeconds / r.wallSeconds);
         if (slots == 256) {
             std::printf("target: paper protocol on 256 slots within 24 h: %s (%.1f h)\n",
                         r.wallSeconds <= 24 * 3600.0 ? "met" : "NOT met", r.wallSeconds / 3600.0);
             std::printf("target: paper protocol on 256 slots at least 90 %% efficient: %s (%.1f %%)\n",
                         r.efficiency(slots) >= 0.9 ? "met" : "NOT met", 100.0 * r.efficiency(slots));
         }
-    }
-    std::printf("the same, other layouts and the single-job messages of before:\n");
-    for (const int slots : {256, 1024}) {
-        bench::SlotModel single = modelOn(slots);
-        single.mostJobsPerThread = 1;
-        row(slots, single, ", one job per message");
-        row(slots, modelOn(slots, 16), ", ranks of 16 threads");
     }
     return 0;
 }
@@ -288,7 +271,6 @@ int main(int argc, char** argv) {
     mod->add_option("--slots", m.slots)->delimiter(',');
     mod->add_option("--job-overhead-us", m.overheadUs, "a worker rank's own time per job (MPI)");
     mod->add_option("--dispatch-us", m.dispatchUs, "rank 0's time per job (MPI)");
-    mod->add_option("--message-us", m.messageUs, "rank 0's time per message of jobs (MPI)");
     mod->add_option("--measured", m.measured, "measured wall seconds, one per --slots")->delimiter(',');
     mod->add_option("--max-open", m.maxOpen);
     mod->add_option("traces", m.traces)->required();
@@ -298,7 +280,6 @@ int main(int argc, char** argv) {
     pro->add_option("--smoke", p.smoke)->delimiter(',');
     pro->add_option("--job-overhead-us", p.overheadUs, "a worker rank's own time per job (MPI)");
     pro->add_option("--dispatch-us", p.dispatchUs, "rank 0's time per job (MPI)");
-    pro->add_option("--message-us", p.messageUs, "rank 0's time per message of jobs (MPI)");
     CLI11_PARSE(app, argc, argv);
     try {
         if (*rec) {

@@ -223,9 +223,8 @@ struct MpiSimulationPool::Chunk {
     MPI_Request request{};
 };
 
-MpiSimulationPool::MpiSimulationPool(const MpiSession& session, int threadsPerRank, int mostJobsPerThread)
-    : workers_(session.size() - 1), threadsPerRank_(threadsPerRank),
-      mostJobsPerThread_(std::max(1, mostJobsPerThread)), born_(now()) {
+MpiSimulationPool::MpiSimulationPool(const MpiSession& session, int threadsPerRank)
+    : workers_(session.size() - 1), threadsPerRank_(threadsPerRank), born_(now()) {
     if (session.rank() != 0 || workers_ < 1) {
         throw std::logic_error("an MPI pool lives on rank 0 of a job of two ranks or more");
     }
@@ -306,7 +305,6 @@ std::vector<RunFeatures> MpiSimulationPool::runRanked(const std::vector<Simulati
         return x->rank != y->rank ? x->rank < y->rank : x->order < y->order;
     });
     waiting_.insert(place, &b);
-    waitingJobs_ += jobs.size();
     open_.push_back(&b);
     wake_.notify_all();
     b.finished.wait(lock, [&] { return b.done == jobs.size() || !b.failure.empty(); });
@@ -324,7 +322,6 @@ std::vector<std::pair<std::size_t, const SimulationJob*>> MpiSimulationPool::tak
         const std::size_t i = b->next++;
         out_[numbered_] = {b, i};
         taken.emplace_back(numbered_++, &(*b->jobs)[i]);
-        --waitingJobs_;
         if (b->next == b->jobs->size()) {
             waiting_.erase(waiting_.begin());
         }
@@ -341,7 +338,6 @@ void MpiSimulationPool::breakDown(const std::string& why) {
         b->finished.notify_all();
     }
     waiting_.clear();
-    waitingJobs_ = 0;
     out_.clear();
 }
 
@@ -349,8 +345,7 @@ void MpiSimulationPool::dispatch() {
     std::vector<int> inFlight(static_cast<std::size_t>(workers_) + 1, 0);
     std::list<Chunk> sending; // sent without blocking: a second chunk for a rank still busy with its
                               // first would otherwise wait until that rank next calls MPI
-    const std::size_t perThread = static_cast<std::size_t>(std::max(1, threadsPerRank_));
-    const std::size_t oneRound = 2 * static_cast<std::size_t>(workers_) * perThread;
+    const std::size_t chunk = static_cast<std::size_t>(std::max(1, threadsPerRank_));
     std::unique_lock lock(mutex_);
     while (true) {
         const bool outstanding = !out_.empty();
@@ -366,9 +361,6 @@ void MpiSimulationPool::dispatch() {
         missionTexts_.clear();
         std::vector<std::pair<int, std::vector<std::pair<std::size_t, const SimulationJob*>>>> chunks;
         if (broken_.empty()) {
-            const std::size_t chunk =
-                perThread * std::clamp<std::size_t>(waitingJobs_ / oneRound, 1,
-                                                    static_cast<std::size_t>(mostJobsPerThread_));
             for (int round = 0; round < 2; ++round) {
                 for (int w = 1; w <= workers_ && !waiting_.empty(); ++w) {
                     if (inFlight[static_cast<std::size_t>(w)] <= round) {
@@ -378,7 +370,6 @@ void MpiSimulationPool::dispatch() {
                 }
             }
         }
-        messages_ += static_cast<long long>(chunks.size());
         lock.unlock();
         const double t0 = now();
         // Without blocking, as the chunks: a worker may be sending results at the same time, and would
@@ -517,11 +508,6 @@ double MpiSimulationPool::workerOverheadSeconds() const {
 long long MpiSimulationPool::jobsRun() const {
     const std::lock_guard lock(mutex_);
     return jobs_;
-}
-
-long long MpiSimulationPool::messagesSent() const {
-    const std::lock_guard lock(mutex_);
-    return messages_;
 }
 
 std::string MpiSimulationPool::describe() const {

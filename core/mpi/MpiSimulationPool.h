@@ -38,8 +38,8 @@ private:
     int size_ = 1;
 };
 
-/// Rank 0's pool: hands the jobs out to the worker ranks (ranks 1 ... N-1) in chunks, each to the first
-/// rank that is free, and puts the results back in job order, so that a design is identical to a
+/// Rank 0's pool: hands the jobs out to the worker ranks (ranks 1 ... N-1) a few at a time, each to the
+/// first rank that is free, and puts the results back in job order, so that a design is identical to a
 /// local one with the same seed. Each worker simulates on `threadsPerRank` threads (0: its cores). What
 /// the ranks send each other is MpiMessage's: the constructor greets every worker and throws MpiMessageError
 /// (after telling them all to stop) when one runs another build.
@@ -48,21 +48,13 @@ private:
 /// designs may call run() at once from their own threads: their jobs queue by rank (runRanked) and a chunk
 /// may mix batches. Callers only queue jobs and wait for their results.
 ///
-/// A chunk holds one job per worker thread, and up to `mostJobsPerThread` per thread while more jobs wait
-/// than two chunks per rank of one job per thread would take: rank 0's cost per message (the MPI calls,
-/// its loop) is then paid once for several jobs, which is what bounds its throughput on many slots, while
-/// the end of a batch (few jobs waiting) still spreads one job per thread over the ranks.
-///
 /// A rank that dies ends the whole MPI job (mpirun names it); the run folder's checkpoint then resumes
 /// with or without MPI. After any error (a rank's, an interruption) the pool refuses further work and every
 /// batch waiting fails with that error: chunks may still be out, and their results must not be taken for
 /// a later batch's.
 class MpiSimulationPool final : public SimulationPool {
 public:
-    static constexpr int kMostJobsPerThread = 4;
-
-    MpiSimulationPool(const MpiSession& session, int threadsPerRank,
-                      int mostJobsPerThread = kMostJobsPerThread);
+    MpiSimulationPool(const MpiSession& session, int threadsPerRank);
     ~MpiSimulationPool() override; ///< tells the workers to stop
     MpiSimulationPool(const MpiSimulationPool&) = delete;
     MpiSimulationPool& operator=(const MpiSimulationPool&) = delete;
@@ -83,13 +75,11 @@ public:
     /// std::runtime_error naming the ranks results were due from (mpirun signals rank 0 when a rank dies).
     void setInterruption(std::function<bool()> f);
 
-    /// Rank 0's own time spent serialising, sending and receiving, in seconds, the jobs run and the
-    /// messages of jobs sent.
+    /// Rank 0's own time spent serialising, sending and receiving, in seconds, and the jobs run.
     double overheadSeconds() const;
     /// The worker ranks' time outside their simulations (receive, unpack, pack results), in seconds.
     double workerOverheadSeconds() const;
     long long jobsRun() const;
-    long long messagesSent() const;
 
 private:
     struct Batch;
@@ -103,7 +93,6 @@ private:
 
     int workers_;
     int threadsPerRank_;
-    int mostJobsPerThread_;
     double born_;
     mutable std::mutex mutex_;
     std::condition_variable wake_; ///< the dispatcher, when work or the end comes
@@ -112,7 +101,6 @@ private:
     std::vector<std::string> missionTexts_; ///< missions added, not yet sent
     int missions_ = 0;
     std::vector<Batch*> waiting_; ///< batches with jobs not yet sent, by rank then age
-    std::size_t waitingJobs_ = 0; ///< their jobs not yet sent
     std::vector<Batch*> open_;    ///< batches whose results are not all in
     std::uint64_t batches_ = 0;
     std::size_t numbered_ = 0;                                  ///< jobs sent so far
@@ -122,7 +110,6 @@ private:
     double simulating_ = 0.0;
     std::map<int, double> cpuSeconds_;
     long long jobs_ = 0;
-    long long messages_ = 0;
     std::function<bool()> interrupted_;
     std::thread dispatcher_;
 };

@@ -12,7 +12,6 @@
 #include "core/features/FeatureMap.h"
 #include "core/mission/MissionFile.h"
 #include "core/mpi/MpiMessage.h"
-#include "core/mpi/MpiSimulationPool.h"
 #include "sim/Recording.h"
 #include "tests/ShippedMissions.h"
 
@@ -156,7 +155,6 @@ private slots:
     void mpiDesignIsIdenticalToLocal();
     void mpiWorkerKilledStopsTheRunAndItResumes();
     void mpiPoolRefusesWorkAfterAnError();
-    void mpiPoolSendsSeveralJobsPerMessage();
     void mpiRankOfAnotherBuildIsRefused();
     void mpiExperimentIsIdenticalToLocal();
 };
@@ -1705,45 +1703,6 @@ void TestCli::mpiPoolRefusesWorkAfterAnError() {
         qPrintable(out));
 }
 
-void TestCli::mpiPoolSendsSeveralJobsPerMessage() {
-    // With many jobs waiting, a message carries several of them (rank 0's cost per message is what bounds
-    // it on many ranks), and the results are still the local ones, job for job.
-    QTemporaryDir dir;
-    const QString mission = dir.filePath(QStringLiteral("DE-short.json"));
-    writeShortDE(mission);
-    const auto run = [&](int most) {
-        QProcess p;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT"), QStringLiteral("1"));
-        env.insert(QStringLiteral("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"), QStringLiteral("1"));
-        env.insert(QStringLiteral("ASAN_OPTIONS"), QStringLiteral("detect_leaks=0:abort_on_error=1"));
-        p.setProcessEnvironment(env);
-        p.start(QStringLiteral(DTF_MPIRUN),
-                {QStringLiteral("-np"), QStringLiteral("3"), QStringLiteral("--oversubscribe"),
-                 QStringLiteral(DTF_MPI_POOL_CHUNKS), mission, QString::number(most)});
-        if (!p.waitForFinished(120000)) {
-            p.kill();
-            p.waitForFinished();
-            return QStringLiteral("(timed out)");
-        }
-        return QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError()) +
-               QStringLiteral("exit %1").arg(p.exitCode());
-    };
-    const QString single = run(1);
-    QVERIFY2(single.contains(QStringLiteral("up to 1 jobs per thread: 40 messages for 40 jobs, the same "
-                                            "features\nexit 0")),
-             qPrintable(single));
-    const int most = dtf::core::MpiSimulationPool::kMostJobsPerThread;
-    const QString chunked = run(most);
-    const QRegularExpressionMatch m =
-        QRegularExpression(QStringLiteral("up to %1 jobs per thread: (\\d+) messages for 40 jobs, the same "
-                                          "features\nexit 0")
-                               .arg(most))
-            .match(chunked);
-    QVERIFY2(m.hasMatch(), qPrintable(chunked));
-    QVERIFY2(m.captured(1).toInt() < 20 && m.captured(1).toInt() >= 40 / most, qPrintable(chunked));
-}
-
 void TestCli::mpiRankOfAnotherBuildIsRefused() {
     // The wire's version is checked at the greeting, both ways: a worker of another build is refused by
     // rank 0, and rank 0 of another build by the workers, with one line that names both builds.
@@ -1815,9 +1774,6 @@ void TestCli::mpiWorkerKilledStopsTheRunAndItResumes() {
     QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
 }
 void TestCli::mpiPoolRefusesWorkAfterAnError() {
-    QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
-}
-void TestCli::mpiPoolSendsSeveralJobsPerMessage() {
     QSKIP("built without MPI (OpenMPI and mpirun not found when configuring): the MPI back end is untested");
 }
 void TestCli::mpiRankOfAnotherBuildIsRefused() {
