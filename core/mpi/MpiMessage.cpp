@@ -87,21 +87,36 @@ std::string MpiMessage::mission(int id, const Mission& mission) {
     return text("mission", std::move(body));
 }
 
-std::string MpiMessage::jobs(const std::vector<std::pair<std::size_t, const SimulationJob*>>& numbered) {
-    json jobs = json::array();
-    for (const auto& [number, j] : numbered) {
-        jobs.push_back({{"index", number},
-                        {"mission", j->mission},
-                        {"seed", j->seed},
-                        {"controller", j->controller.json()}});
+std::string MpiMessage::job(const SimulationJob& j) {
+    return json{{"mission", j.mission}, {"seed", j.seed}, {"controller", j.controller.json()}}.dump();
+}
+
+std::string MpiMessage::jobs(const std::vector<std::pair<std::size_t, const std::string*>>& numbered) {
+    // The header as text() writes it, with an empty list that the jobs are spliced into: each job's
+    // object gets its number as its first member.
+    std::string header = text("jobs", {{"jobs", json::array()}});
+    const std::string empty = "\"jobs\":[]";
+    const std::size_t at = header.find(empty);
+    std::string out = header.substr(0, at + empty.size() - 1);
+    for (std::size_t k = 0; k < numbered.size(); ++k) {
+        const auto& [number, body] = numbered[k];
+        out += k == 0 ? "{\"index\":" : ",{\"index\":";
+        out += std::to_string(number);
+        out += body->size() > 2 ? "," : "";
+        out.append(*body, 1);
     }
-    return text("jobs", {{"jobs", jobs}});
+    out.append(header, at + empty.size() - 1);
+    return out;
 }
 
 std::string MpiMessage::jobs(const std::vector<SimulationJob>& batch, std::size_t first, std::size_t count) {
-    std::vector<std::pair<std::size_t, const SimulationJob*>> numbered;
+    std::vector<std::string> bodies;
     for (std::size_t i = first; i < first + count && i < batch.size(); ++i) {
-        numbered.emplace_back(i, &batch[i]);
+        bodies.push_back(job(batch[i]));
+    }
+    std::vector<std::pair<std::size_t, const std::string*>> numbered;
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+        numbered.emplace_back(first + k, &bodies[k]);
     }
     return jobs(numbered);
 }

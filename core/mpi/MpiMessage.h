@@ -58,8 +58,11 @@ public:
     static std::string hello(int threads);
     static std::string ready(int threads);
     static std::string mission(int id, const Mission& mission);
-    /// Jobs with their numbers.
-    static std::string jobs(const std::vector<std::pair<std::size_t, const SimulationJob*>>& numbered);
+    /// One job of a "jobs" message without its number, made by the thread that queues it, so that rank
+    /// 0's one dispatcher only joins texts (serialising a controller is most of rank 0's cost per job).
+    static std::string job(const SimulationJob& job);
+    /// Jobs with their numbers, each as job() made it.
+    static std::string jobs(const std::vector<std::pair<std::size_t, const std::string*>>& numbered);
     /// Jobs [first, first + count) of a batch, numbered by their place in it.
     static std::string jobs(const std::vector<SimulationJob>& batch, std::size_t first, std::size_t count);
 

@@ -208,6 +208,7 @@ int MpiSession::serve() {
 /// A caller's batch while it waits for its results.
 struct MpiSimulationPool::Batch {
     const std::vector<SimulationJob>* jobs = nullptr;
+    std::vector<std::string> texts; ///< each job as the wire carries it (MpiMessage::job)
     std::vector<RunFeatures>* out = nullptr;
     int rank = 0;
     std::uint64_t order = 0;
@@ -296,6 +297,12 @@ std::vector<RunFeatures> MpiSimulationPool::runRanked(const std::vector<Simulati
     }
     Batch b;
     b.jobs = &jobs;
+    // Serialised here, on the caller's thread (one per open design), before the lock: rank 0's one
+    // dispatcher then only joins texts, and serialising a controller was most of its cost per job.
+    b.texts.reserve(jobs.size());
+    for (const SimulationJob& j : jobs) {
+        b.texts.push_back(MpiMessage::job(j));
+    }
     b.out = &out;
     b.rank = rank;
     std::unique_lock lock(mutex_);
@@ -315,13 +322,13 @@ std::vector<RunFeatures> MpiSimulationPool::runRanked(const std::vector<Simulati
     return out;
 }
 
-std::vector<std::pair<std::size_t, const SimulationJob*>> MpiSimulationPool::takeJobs(std::size_t count) {
-    std::vector<std::pair<std::size_t, const SimulationJob*>> taken;
+std::vector<std::pair<std::size_t, const std::string*>> MpiSimulationPool::takeJobs(std::size_t count) {
+    std::vector<std::pair<std::size_t, const std::string*>> taken;
     while (taken.size() < count && !waiting_.empty()) {
         Batch* b = waiting_.front();
         const std::size_t i = b->next++;
         out_[numbered_] = {b, i};
-        taken.emplace_back(numbered_++, &(*b->jobs)[i]);
+        taken.emplace_back(numbered_++, &b->texts[i]);
         if (b->next == b->jobs->size()) {
             waiting_.erase(waiting_.begin());
         }
@@ -359,7 +366,7 @@ void MpiSimulationPool::dispatch() {
         // Missions first: a job queued after its mission's addMission then always follows it.
         std::vector<std::string> missions = std::move(missionTexts_);
         missionTexts_.clear();
-        std::vector<std::pair<int, std::vector<std::pair<std::size_t, const SimulationJob*>>>> chunks;
+        std::vector<std::pair<int, std::vector<std::pair<std::size_t, const std::string*>>>> chunks;
         if (broken_.empty()) {
             for (int round = 0; round < 2; ++round) {
                 for (int w = 1; w <= workers_ && !waiting_.empty(); ++w) {

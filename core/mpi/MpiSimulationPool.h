@@ -46,7 +46,9 @@ private:
 ///
 /// One thread of rank 0 (the dispatcher) makes every MPI call once the greeting is done, so any number of
 /// designs may call run() at once from their own threads: their jobs queue by rank (runRanked) and a chunk
-/// may mix batches. Callers only queue jobs and wait for their results.
+/// may mix batches. Callers serialise their jobs (MpiMessage::job), queue them and wait for their results,
+/// so that the dispatcher, the one thread that bounds the pool's throughput on many ranks, only joins
+/// texts and makes MPI calls.
 ///
 /// A rank that dies ends the whole MPI job (mpirun names it); the run folder's checkpoint then resumes
 /// with or without MPI. After any error (a rank's, an interruption) the pool refuses further work and every
@@ -86,7 +88,7 @@ private:
     struct Chunk;
     void dispatch();
     /// Takes up to `count` jobs off the waiting batches, lowest rank first. Under mutex_.
-    std::vector<std::pair<std::size_t, const SimulationJob*>> takeJobs(std::size_t count);
+    std::vector<std::pair<std::size_t, const std::string*>> takeJobs(std::size_t count);
     /// Fails every open batch with `why` and takes no more work. Under mutex_.
     void breakDown(const std::string& why);
     void refuseWhenBroken() const; ///< under mutex_
