@@ -21,6 +21,7 @@ if [[ ! -x "$old/build/app/dtf" ]]; then
   cmake --build "$old/build" --target dtf >/dev/null
 fi
 work=build/bench-busy
+mkdir -p "$work"
 args=(experiment --protocol quick --missions AB,DE --methods mo,2so,2so-seq --designs 2 --missions-dir missions --quiet)
 measure() { # label dtf out: runs the experiment under GNU time
   rm -rf "$3"
