@@ -21,10 +21,8 @@ add_library(dtf_ui STATIC
   editor/ArenaScene.cpp
   editor/ArenaView.cpp
   editor/DemonstrationEditor.cpp
-  editor/EditFloor.cpp
-  editor/EditStart.cpp
+  editor/EditMissionPart.cpp
   editor/EditSubMissions.cpp
-  editor/EditWalls.cpp
   editor/FeaturePanel.cpp
   editor/MissionBrowser.cpp
   editor/MoveRobots.cpp
@@ -49,6 +47,7 @@ add_library(dtf_ui STATIC
   replay/ReplayRobotItem.cpp
   replay/ReplayView.cpp
   replay/TimelineSlider.cpp
+  runs/BackgroundJob.cpp
   runs/DesignJob.cpp
   runs/DesignQueue.cpp
   runs/DesignSettingsForm.cpp

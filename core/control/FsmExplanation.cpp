@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/control/FsmExplanation.h"
 
+#include "core/control/StateName.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -87,7 +89,9 @@ std::string conditionInWords(const sim::Condition& c) {
 std::string explainStateMachine(const sim::StateMachine& m) {
     std::ostringstream out;
     const std::size_t n = m.states.size();
-    out << n << (n == 1 ? " state" : " states") << "; every robot starts in state 0.";
+    // States named as the diagram and the replay name them.
+    const auto name = [](auto k) { return stateName(MachineRole::Only, static_cast<int>(k)); };
+    out << n << (n == 1 ? " state" : " states") << "; every robot starts in " << name(0) << ".";
     if (n > 1) {
         out << " Each step the current state's transitions are tried in random order and the first that "
                "holds "
@@ -96,9 +100,9 @@ std::string explainStateMachine(const sim::StateMachine& m) {
     out << "\n";
     for (std::size_t k = 0; k < n; ++k) {
         const sim::State& s = m.states[k];
-        out << "State " << k << ": " << behaviourInWords(s.behaviour) << ".\n";
+        out << "State " << name(k) << ": " << behaviourInWords(s.behaviour) << ".\n";
         for (const sim::Transition& t : s.transitions) {
-            out << "  -> state " << t.destination << " " << conditionInWords(t.condition) << ".\n";
+            out << "  -> " << name(t.destination) << " " << conditionInWords(t.condition) << ".\n";
         }
     }
     return out.str();

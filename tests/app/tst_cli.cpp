@@ -442,12 +442,11 @@ void TestCli::fsmExplain() {
     const Run tokens = runDtf(tokensArgs);
     for (const Run& r : {quoted, tokens}) {
         QVERIFY2(r.exitCode == 0, qPrintable(describe(r)));
-        QVERIFY2(r.out.contains(QStringLiteral("State 0: attraction to neighbours, alpha 3.5; LEDs off.")),
+        QVERIFY2(r.out.contains(QStringLiteral("State s0: attraction to neighbours, alpha 3.5; LEDs off.")),
                  qPrintable(r.out));
-        QVERIFY2(
-            r.out.contains(QStringLiteral("-> state 1 on a white floor, with probability 0.8 per step.")),
-            qPrintable(r.out));
-        QVERIFY(r.out.contains(QStringLiteral("State 1: stop; LEDs magenta.")));
+        QVERIFY2(r.out.contains(QStringLiteral("-> s1 on a white floor, with probability 0.8 per step.")),
+                 qPrintable(r.out));
+        QVERIFY(r.out.contains(QStringLiteral("State s1: stop; LEDs magenta.")));
         QVERIFY(r.out.contains(QStringLiteral("Canonical string: ") + text));
     }
 }

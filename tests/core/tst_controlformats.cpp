@@ -348,8 +348,8 @@ void TestControlFormats::iraceParameterFile() {
 
 void TestControlFormats::explanation() {
     const std::string words = core::explainStateMachine(parseFsmString(kAggregation));
-    QVERIFY(words.find("State 0: color-following of cyan; LEDs yellow.") != std::string::npos);
-    QVERIFY(words.find("-> state 1 when blue is seen, with probability 0.6 per step.") != std::string::npos);
+    QVERIFY(words.find("State s0: color-following of cyan; LEDs yellow.") != std::string::npos);
+    QVERIFY(words.find("-> s1 when blue is seen, with probability 0.6 per step.") != std::string::npos);
     QVERIFY(words.find("1 / (1 + exp(4.44 (4 - n)))") != std::string::npos);
 }
 

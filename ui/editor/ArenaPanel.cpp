@@ -7,10 +7,8 @@
 #include "ui/arena/ArenaItem.h"
 #include "ui/document/MissionDocument.h"
 #include "ui/editor/ArenaScene.h"
-#include "ui/editor/EditFloor.h"
-#include "ui/editor/EditStart.h"
+#include "ui/editor/EditMissionPart.h"
 #include "ui/editor/EditSubMissions.h"
-#include "ui/editor/EditWalls.h"
 #include "ui/editor/RenameMission.h"
 #include "ui/editor/WallTimeline.h"
 

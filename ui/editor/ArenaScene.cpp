@@ -9,8 +9,7 @@
 #include "ui/arena/RobotItem.h"
 #include "ui/arena/StartItem.h"
 #include "ui/document/MissionDocument.h"
-#include "ui/editor/EditFloor.h"
-#include "ui/editor/EditStart.h"
+#include "ui/editor/EditMissionPart.h"
 #include "ui/editor/MoveRobots.h"
 
 #include <QGraphicsEllipseItem>
@@ -22,9 +21,29 @@
 #include <QPainterPath>
 
 #include <cmath>
+#include <optional>
 #include <utility>
 
 namespace dtf::ui {
+
+namespace {
+/// An arrow key's step, 1 cm or with Shift 1 mm; none for any other key.
+std::optional<sim::Vec2> arrowNudge(const QKeyEvent* event) {
+    const double step = (event->modifiers() & Qt::ShiftModifier) ? 0.001 : 0.01;
+    switch (event->key()) {
+    case Qt::Key_Left:
+        return sim::Vec2{-step, 0.0};
+    case Qt::Key_Right:
+        return sim::Vec2{step, 0.0};
+    case Qt::Key_Up:
+        return sim::Vec2{0.0, step};
+    case Qt::Key_Down:
+        return sim::Vec2{0.0, -step};
+    default:
+        return std::nullopt;
+    }
+}
+} // namespace
 
 ArenaScene::ArenaScene(QObject* parent) : QGraphicsScene(parent) {
     setItemIndexMethod(QGraphicsScene::NoIndex); // 20 items that move all the time: a BSP tree only costs
@@ -549,27 +568,12 @@ void ArenaScene::keyPressEvent(QKeyEvent* event) {
         }
         return;
     }
-    // Arrow keys: 1 cm, with Shift 1 mm.
-    const double step = (event->modifiers() & Qt::ShiftModifier) ? 0.001 : 0.01;
-    sim::Vec2 d;
-    switch (event->key()) {
-    case Qt::Key_Left:
-        d = {-step, 0.0};
-        break;
-    case Qt::Key_Right:
-        d = {step, 0.0};
-        break;
-    case Qt::Key_Up:
-        d = {0.0, step};
-        break;
-    case Qt::Key_Down:
-        d = {0.0, -step};
-        break;
-    default:
+    const std::optional<sim::Vec2> d = arrowNudge(event);
+    if (!d) {
         QGraphicsScene::keyPressEvent(event);
         return;
     }
-    nudgeSelection(d);
+    nudgeSelection(*d);
     event->accept();
 }
 
@@ -793,26 +797,9 @@ bool ArenaScene::arenaKey(QKeyEvent* event) {
         emit deletePatchRequested();
         return true;
     }
-    const double step = (event->modifiers() & Qt::ShiftModifier) ? 0.001 : 0.01;
-    sim::Vec2 d;
-    switch (event->key()) {
-    case Qt::Key_Left:
-        d = {-step, 0.0};
-        break;
-    case Qt::Key_Right:
-        d = {step, 0.0};
-        break;
-    case Qt::Key_Up:
-        d = {0.0, step};
-        break;
-    case Qt::Key_Down:
-        d = {0.0, -step};
-        break;
-    default:
-        return false;
-    }
+    const std::optional<sim::Vec2> nudge = arrowNudge(event);
     const std::optional<sim::FloorPatch> shape = selectedShape();
-    if (!shape) {
+    if (!nudge || !shape) {
         return false;
     }
     const QString what =
@@ -820,7 +807,8 @@ bool ArenaScene::arenaKey(QKeyEvent* event) {
                        : QString::fromStdString(core::patchTitle(document_->mission().floor,
                                                                  static_cast<std::size_t>(selectedPatch_)));
     const sim::FloorPatch before = *shape;
-    editShape([before, d](double t) { return core::movedPatch(before, d * t); }, tr("Nudge %1").arg(what), 0);
+    editShape([before, d = *nudge](double t) { return core::movedPatch(before, d * t); },
+              tr("Nudge %1").arg(what), 0);
     return true;
 }
 

@@ -4,14 +4,11 @@
 
 #include "core/design/DemonstrationDesign.h"
 #include "core/experiment/ResultsTable.h"
+#include "ui/runs/BackgroundJob.h"
 
-#include <QObject>
 #include <QString>
 
 #include <atomic>
-#include <chrono>
-#include <memory>
-#include <thread>
 
 Q_DECLARE_METATYPE(dtf::core::DesignProgress)
 Q_DECLARE_METATYPE(dtf::core::IterationRecord)
@@ -22,7 +19,7 @@ namespace dtf::ui {
 /// own. The core's callbacks come back as queued signals (progress at most 20 times a second, so the event
 /// loop never floods), and cancel() asks the core's stop token to stop at the next race step; what is done
 /// stays in the folder and resume() continues it.
-class DesignJob : public QObject {
+class DesignJob : public BackgroundJob {
     Q_OBJECT
 public:
     /// A new run in `folder` (created; it must not exist or be empty).
@@ -34,24 +31,21 @@ public:
 
     QString folder() const { return folder_; }
     QString label() const { return label_; }
-    bool isRunning() const { return running_; }
     /// Whether it continues a run that was there before it (rather than beginning one).
     bool isResume() const { return resume_; }
     /// Writes a new run's folder (its mission and settings) without designing, so that a job that never
     /// started can be resumed later (the program closing with it queued); true when the folder holds its
     /// run. A resume's folder is there already.
     bool writeFolder() const;
-    void start();
-    void cancel();
 
 signals:
     void progressed(const dtf::core::DesignProgress& p);
     void iterationDone(const dtf::core::IterationRecord& it);
-    /// completed: result.json written; otherwise stopped (resumable) or failed with `message`.
-    void finished(bool completed, const QString& message);
+    // finished(completed, message): completed when result.json is written; otherwise stopped (resumable)
+    // or failed with `message`.
 
 private:
-    void work(std::stop_token stop);
+    void work(std::stop_token stop) override;
 
     QString folder_;
     QString label_;
@@ -59,9 +53,7 @@ private:
     core::DesignSettings settings_;
     core::Mission mission_;
     int threads_ = 0;
-    bool running_ = false;
     std::atomic<long long> lastProgressMs_{0};
-    std::jthread thread_;
 };
 
 } // namespace dtf::ui

@@ -5,14 +5,7 @@
 #include "core/design/RunFolder.h"
 #include "core/evaluation/SimulationPool.h"
 
-#include <QMetaObject>
-
 #include <functional>
-
-#ifdef __linux__
-#include <sys/resource.h>
-#include <unistd.h>
-#endif
 
 namespace dtf::ui {
 
@@ -62,40 +55,20 @@ private:
 } // namespace
 
 EvaluationJob::EvaluationJob(QString folder, int runs, std::uint64_t seed, int threads, QObject* parent)
-    : QObject(parent), folder_(std::move(folder)), runs_(runs), seed_(seed), threads_(threads) {
+    : BackgroundJob(parent), folder_(std::move(folder)), runs_(runs), seed_(seed), threads_(threads) {
 }
 
 EvaluationJob::~EvaluationJob() {
-    cancel();
-    if (thread_.joinable()) {
-        thread_.join();
-    }
-}
-
-void EvaluationJob::start() {
-    if (running_) {
-        return;
-    }
-    running_ = true;
-    thread_ = std::jthread([this](std::stop_token stop) { work(std::move(stop)); });
-}
-
-void EvaluationJob::cancel() {
-    thread_.request_stop();
+    stopAndWait();
 }
 
 void EvaluationJob::work(std::stop_token stop) {
-#ifdef __linux__
-    // Below the GUI thread, as a design is (DesignJob).
-    ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 10);
-#endif
-    const auto post = [this](auto f) { QMetaObject::invokeMethod(this, std::move(f), Qt::QueuedConnection); };
     try {
         const core::RunFolder folder(folder_.toStdString());
         const core::Mission mission = folder.mission();
         const core::DesignResult recorded = folder.result();
         core::LocalSimulationPool local(threads_);
-        SteppedPool pool(local, stop, [this, post](int done, int total) {
+        SteppedPool pool(local, stop, [this](int done, int total) {
             post([this, done, total] { emit progressed(done, total); });
         });
         core::EvaluationSettings settings;
@@ -104,22 +77,12 @@ void EvaluationJob::work(std::stop_token stop) {
         settings.threads = threads_;
         SeedScores scores = SeedScores::of(
             core::evaluate(pool, pool.addMission(mission), mission, recorded.controller, settings));
-        post([this, scores = std::move(scores)]() mutable {
-            running_ = false;
-            result_ = std::move(scores);
-            emit finished(true, QString());
-        });
+        finish(true, QString(),
+               [this, scores = std::move(scores)]() mutable { result_ = std::move(scores); });
     } catch (const Cancelled&) {
-        post([this] {
-            running_ = false;
-            emit finished(false, tr("cancelled"));
-        });
+        finish(false, tr("cancelled"));
     } catch (const std::exception& e) {
-        const QString message = QString::fromUtf8(e.what());
-        post([this, message] {
-            running_ = false;
-            emit finished(false, message);
-        });
+        finish(false, QString::fromUtf8(e.what()));
     }
 }
 
