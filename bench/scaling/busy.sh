@@ -52,8 +52,23 @@ same = open(f"{work}/before/results.csv").read() == open(f"{work}/now/results.cs
 print("wall time, this build / before: %.3f" % (new_wall / old_wall))
 print("target: at least 95 %% of slot time simulating (in-process): %s (%.1f %%)" % ("met" if busy is not None and busy >= 95 else "NOT met", busy or 0))
 print("target: CPU / wall at least 1.9 on 2 cores (the OS's count): %s (%.2f)" % ("met" if ratio >= 1.9 else "NOT met", ratio))
-print("target: less wall time than before: %s (%.1f %% less)" % ("met" if new_wall < old_wall else "NOT met", 100 * (1 - new_wall / old_wall)))
+change = 100 * (new_wall / old_wall - 1)
+print("target: less wall time than before: %s (%.1f %% %s)" % ("met" if new_wall < old_wall else "NOT met", abs(change), "less" if change < 0 else "more"))
 print("target: the same results.csv as before: %s" % ("met" if same else "NOT met"))
+# The same design does the same simulations on both sides, so its CPU seconds should agree; a design
+# that took much more on one side ran while the machine was slower (these machines are shared).
+import glob, json, os
+drift = []
+for f in sorted(glob.glob(f"{work}/now/runs/*/*/*/timing.json")):
+    name = os.path.relpath(os.path.dirname(f), f"{work}/now/runs")
+    try:
+        a = json.load(open(f"{work}/before/runs/{name}/timing.json"))["cpuSeconds"]
+        b = json.load(open(f))["cpuSeconds"]
+    except (OSError, KeyError, ValueError):
+        continue
+    if abs(b / a - 1) > 0.05:
+        drift.append("%s %.2f" % (name, b / a))
+print("designs whose CPU time differs by more than 5 %% between the sides: %d%s" % (len(drift), (" (" + ", ".join(drift) + "): the machine's speed changed during a side, measure again") if drift else ""))
 PY
 }
 bench_run bench/results/scaling-busy.txt busy
