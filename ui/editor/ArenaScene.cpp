@@ -798,8 +798,11 @@ bool ArenaScene::arenaKey(QKeyEvent* event) {
         return true;
     }
     const std::optional<sim::Vec2> nudge = arrowNudge(event);
+    if (!nudge) {
+        return false;
+    }
     const std::optional<sim::FloorPatch> shape = selectedShape();
-    if (!nudge || !shape) {
+    if (!shape) {
         return false;
     }
     const QString what =
