@@ -103,8 +103,8 @@ int main(int argc, char** argv) {
     const double simulation = here.wall * workers / count;
     const double work = 100.0 * (overhead + workerOverhead) / simulation;
     std::printf(
-        "MPI work per experiment            : rank 0 %.1f us + worker %.1f us (messages, serialisation) "
-        "= %.3f %% of a simulation's %.1f ms\n",
+        "MPI work per experiment            : rank 0 %.1f us (send, receive, read results) + worker %.1f us "
+        "(receive, unpack, pack results) = %.3f %% of a simulation's %.1f ms\n",
         1e6 * overhead, 1e6 * workerOverhead, work, 1e3 * simulation);
     std::printf("target: MPI work per experiment under 2 %% of a simulation: %s (%.3f %%)\n",
                 work < 2.0 ? "met" : "NOT met", work);

@@ -77,7 +77,8 @@ public:
     /// std::runtime_error naming the ranks results were due from (mpirun signals rank 0 when a rank dies).
     void setInterruption(std::function<bool()> f);
 
-    /// Rank 0's own time spent serialising, sending and receiving, in seconds, and the jobs run.
+    /// Rank 0's dispatcher's own time spent sending jobs and receiving and reading results, in seconds (the
+    /// jobs are serialised beforehand, on the threads that queue them), and the jobs run.
     double overheadSeconds() const;
     /// The worker ranks' time outside their simulations (receive, unpack, pack results), in seconds.
     double workerOverheadSeconds() const;
