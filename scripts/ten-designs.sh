@@ -91,6 +91,9 @@ if [[ "${1:-}" == "--checkpoint" ]]; then
 fi
 stage=${1:-}
 experiments "$stage" >/dev/null || { sed -n '5,27s/^# \{0,1\}//p' "$0" >&2; exit 2; }
+# Under autogroup scheduling a nice value weighs only within a session, so a run started with setsid (its
+# own session) would take an equal share of the cores from builds beside it: lower the session too.
+if (($(ps -o sid= -p $$) == $$)) && [[ -w /proc/self/autogroup ]]; then echo 10 >/proc/self/autogroup; fi
 while read -r archive out args; do
     # shellcheck disable=SC2086 # the arguments are words
     run "$archive" "$out" $args
