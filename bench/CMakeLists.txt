@@ -20,7 +20,7 @@ target_link_libraries(dtf_bench_editor PRIVATE dtf_ui Qt6::Test)
 target_compile_definitions(dtf_bench_editor PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 dtf_configure_target(dtf_bench_editor)
 
-add_executable(dtf_bench_fidelity fidelity/fidelity_check.cpp)
+add_executable(dtf_bench_fidelity fidelity/fidelity_check.cpp fidelity/SwarmShape.cpp fidelity/ShapeTest.cpp)
 target_link_libraries(dtf_bench_fidelity PRIVATE dtf_core)
 target_compile_definitions(dtf_bench_fidelity
                            PRIVATE DTF_FIDELITY_REFERENCE="${PROJECT_SOURCE_DIR}/bench/fidelity/argos-reference.json")

@@ -24,6 +24,11 @@ dtf_add_test(tst_modules sim/tst_modules.cpp dtf_sim)
 dtf_add_test(tst_controlformats core/tst_controlformats.cpp dtf_core)
 dtf_add_test(tst_features core/tst_features.cpp dtf_core)
 dtf_add_test(tst_statistics core/tst_statistics.cpp dtf_core)
+# The fidelity check's statistics (bench/fidelity), built here too so that they are tested when the
+# benchmarks are not built.
+dtf_add_test(tst_fidelitystatistics bench/tst_fidelitystatistics.cpp dtf_sim)
+target_sources(tst_fidelitystatistics PRIVATE ${PROJECT_SOURCE_DIR}/bench/fidelity/ShapeTest.cpp
+                                              ${PROJECT_SOURCE_DIR}/bench/fidelity/SwarmShape.cpp)
 dtf_add_test(tst_learning core/tst_learning.cpp dtf_core)
 dtf_add_test(tst_tuning core/tst_tuning.cpp dtf_core)
 dtf_add_test(tst_tuningreport core/tst_tuningreport.cpp dtf_core)
