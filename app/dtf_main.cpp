@@ -11,6 +11,7 @@
 #include "app/SimulateCommand.h"
 #include "app/TuneCommand.h"
 #include "core/Version.h"
+#include "sim/SimulatorModel.h"
 
 #include <CLI/CLI.hpp>
 
@@ -27,7 +28,9 @@ int main(int argc, char** argv) {
     }
     CLI::App dtf{"DTF Studio command line: design robot swarms from demonstrations", "dtf"};
     dtf.set_version_flag("--version", std::string("dtf ") + std::string(dtf::core::programVersion()) +
-                                          " (commit " + std::string(dtf::core::programCommit()) + ")");
+                                          " (commit " + std::string(dtf::core::programCommit()) +
+                                          ", simulator model " + std::to_string(dtf::sim::kSimulatorModel) +
+                                          ")");
     dtf.require_subcommand(1);
     const auto simulate = dtf::app::addSimulateCommand(dtf);
     const auto fsm = dtf::app::addFsmCommand(dtf);

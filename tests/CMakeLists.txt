@@ -48,6 +48,8 @@ dtf_add_test(tst_mpimessage core/tst_mpimessage.cpp dtf_core)
 foreach(t tst_features tst_missionfile tst_evaluation tst_design tst_rewardlearning tst_mpimessage tst_arenarules)
   target_compile_definitions(${t} PRIVATE DTF_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 endforeach()
+# It pools copies of committed designs.
+target_compile_definitions(tst_design PRIVATE DTF_RUNS_DIR="${PROJECT_SOURCE_DIR}/bench/results/twelve-missions/runs")
 # It reads the committed designs' missions, which must write back as they are.
 target_compile_definitions(tst_missionfile PRIVATE DTF_BENCH_RESULTS_DIR="${PROJECT_SOURCE_DIR}/bench/results")
 

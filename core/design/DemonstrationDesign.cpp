@@ -49,6 +49,9 @@ DemonstrationDesign DemonstrationDesign::create(const std::string& folder, const
 DemonstrationDesign DemonstrationDesign::open(const std::string& folder) {
     RunFolder f(folder);
     DesignSettings s = f.settings();
+    if (!f.finished()) {
+        f.checkSimulatorModel();
+    }
     Mission m = f.mission();
     s.check(m);
     DemonstrationDesign d(f, s, m);

@@ -9,6 +9,7 @@
 #include "core/control/FsmString.h"
 #include "core/mission/MissionFile.h"
 #include "core/mission/MissionIdentity.h"
+#include "sim/SimulatorModel.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -108,6 +109,7 @@ RunFolder RunFolder::create(const std::string& path, const DesignSettings& setti
     nlohmann::json j = settings.json();
     j["program"] = std::string(programVersion());
     j["commit"] = std::string(programCommit());
+    j["simulator_model"] = sim::kSimulatorModel;
     // Written last: a folder with settings is a run that can be resumed.
     writeText(f.file(kSettings), j.dump(2) + "\n");
     return f;
@@ -190,6 +192,32 @@ std::string RunFolder::program() const {
         s += (s.empty() ? "commit " : ", commit ") + c;
     }
     return s;
+}
+
+int RunFolder::simulatorModel() const {
+    const std::string p = file(kSettings);
+    const nlohmann::json j = readJson(p);
+    if (!j.is_object() || !j.contains("simulator_model")) {
+        return 1; // written before folders recorded it, when there was only the first model
+    }
+    const nlohmann::json& m = j.at("simulator_model");
+    if (!m.is_number_integer() || m.get<int>() < 1) {
+        throw RunFolderError(p + ": /simulator_model: must be a whole number of at least 1");
+    }
+    return m.get<int>();
+}
+
+void RunFolder::checkSimulatorModel() const {
+    const int model = simulatorModel();
+    if (model != sim::kSimulatorModel) {
+        const std::string made = program();
+        throw RunFolderError(path_ + " was begun on simulator model " + std::to_string(model) +
+                             " and this program simulates model " + std::to_string(sim::kSimulatorModel) +
+                             ": going on would mix two models in one design. Begin it again in a new folder, "
+                             "or go on with a program of model " +
+                             std::to_string(model) +
+                             (made.empty() ? std::string() : " (it was begun by " + made + ")"));
+    }
 }
 
 Mission RunFolder::mission() const {

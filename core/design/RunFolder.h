@@ -46,9 +46,9 @@ public:
     const std::string& path() const { return path_; }
 
     /// Begins a new run in `path`, which must not exist or be empty (nothing is overwritten): writes the
-    /// mission as it is run, then the settings with the program's version and commit. From then on the
-    /// folder holds a run that can be resumed. A mission file named by the settings must hold `mission`
-    /// itself: a run never names a file whose content differs from what it ran.
+    /// mission as it is run, then the settings with the program's version and commit and the simulator model.
+    /// From then on the folder holds a run that can be resumed. A mission file named by the settings must
+    /// hold `mission` itself: a run never names a file whose content differs from what it ran.
     static RunFolder create(const std::string& path, const DesignSettings& settings, const Mission& mission);
 
     /// Whether `path` holds a run (its settings).
@@ -67,6 +67,12 @@ public:
     DesignSettings settings() const;
     /// The version and commit of the program that began the run ("0.1.0, commit 1a2b..."), or empty.
     std::string program() const;
+    /// The simulator model the run was begun on (sim/SimulatorModel.h); 1 for folders written before
+    /// folders recorded it.
+    int simulatorModel() const;
+    /// Throws RunFolderError, saying which model and program began it, unless the run was begun on this
+    /// program's simulator model: a design goes on only on the model it began on.
+    void checkSimulatorModel() const;
     /// The mission as it was run.
     Mission mission() const;
     /// Whether the folder holds its mission (archives of an earlier version left it out).

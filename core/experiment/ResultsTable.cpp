@@ -185,11 +185,26 @@ ResultsTable ResultsTable::fromRuns(const std::vector<std::string>& roots, const
             }
             d.cost = f.cost();
             d.timing = f.timing();
+            d.simulatorModel = f.simulatorModel();
             t.designs_.push_back(std::move(d));
             groupOfDesign.push_back(g->second);
         } catch (const std::runtime_error& e) {
             t.warnings_.push_back(rel + ": left out: " + e.what());
         }
+    }
+    // Designs of two simulator models behave as two simulators' designs would: they are listed together
+    // only with a warning that says so.
+    std::map<int, int> models;
+    for (const DesignRecord& d : t.designs_) {
+        ++models[d.simulatorModel];
+    }
+    if (models.size() > 1) {
+        std::string counts;
+        for (const auto& [model, n] : models) {
+            counts += (counts.empty() ? "" : ", ") + std::to_string(n) + " of model " + std::to_string(model);
+        }
+        t.warnings_.push_back("designs of more than one simulator model are pooled here (" + counts +
+                              "): a difference between them may be the simulator's, not the method's");
     }
     // Labels: per name, the bundled mission of that name (or else the first found) keeps the name, and
     // every other mission of that name is "NAME (edited k)".

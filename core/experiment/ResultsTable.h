@@ -58,6 +58,7 @@ struct DesignRecord {
     std::vector<std::pair<int, int>> best; ///< (loop, iteration) of the machine kept, per loop
     std::optional<DesignCost> cost;
     std::optional<DesignTiming> timing;
+    int simulatorModel = 1; ///< the simulator model it was designed on (sim/SimulatorModel.h)
 
     DesignVariant variant() const;
     /// The learned rewards of the controller kept, one w per sub-mission of the mission: the weights its

@@ -378,6 +378,7 @@ void TestCli::version() {
     const Run r = runDtf({QStringLiteral("--version")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.startsWith(QStringLiteral("dtf ")), qPrintable(r.out));
+    QVERIFY2(r.out.contains(QStringLiteral("simulator model ")), qPrintable(r.out));
 }
 
 void TestCli::simulateFsm() {

@@ -19,10 +19,12 @@
 #include "core/evaluation/RecordedRun.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/experiment/ExperimentReport.h"
+#include "core/experiment/ResultsTable.h"
 #include "core/mission/MissionFile.h"
 #include "core/mission/MissionIdentity.h"
 #include "core/tuning/ExperimentLog.h"
 #include "sim/Simulation.h"
+#include "sim/SimulatorModel.h"
 #include "tests/ShippedMissions.h"
 
 #include <QTemporaryDir>
@@ -143,6 +145,8 @@ private slots:
     void refusedSettings_data();
     void refusedSettings();
     void occupiedFolderIsNotOverwritten();
+    void aRunGoesOnOnlyOnItsSimulatorModel();
+    void designsOfTwoSimulatorModelsArePooledWithAWarning();
     void sameSeedSameDesignOnOneOrTwoThreads_data();
     void sameSeedSameDesignOnOneOrTwoThreads();
     void stoppedInSecondIterationResumesToSameResult_data();
@@ -396,6 +400,80 @@ void TestDesign::sequentialSecondLoopSeesTheFirstLoopsSwarm() {
     const core::ControllerDescription c = RunFolder(b).result().controller;
     QVERIFY(c.switched());
     QCOMPARE(fsm(*c.second), fsm(rb.best[1].machine));
+}
+
+void TestDesign::aRunGoesOnOnlyOnItsSimulatorModel() {
+    QTemporaryDir tmp;
+    const std::string folder = tmp.path().toStdString() + "/run";
+    DemonstrationDesign::create(folder, tiny(DesignMethod::Mo), shortDE());
+    nlohmann::json settings = nlohmann::json::parse(text(folder + "/settings.json"));
+    QCOMPARE(settings.at("simulator_model").get<int>(), sim::kSimulatorModel);
+    QCOMPARE(RunFolder(folder).simulatorModel(), sim::kSimulatorModel);
+    const auto write = [&](const nlohmann::json& j) {
+        dtf::base::AtomicFile::writeAll(folder + "/settings.json", j.dump(2) + "\n");
+    };
+    // Begun on another model: it does not go on here, and the error says which model and program began it.
+    settings["simulator_model"] = sim::kSimulatorModel + 1;
+    write(settings);
+    try {
+        DemonstrationDesign::open(folder);
+        QFAIL("accepted");
+    } catch (const RunFolderError& e) {
+        const std::string w = e.what();
+        QVERIFY2(w.find("simulator model " + std::to_string(sim::kSimulatorModel + 1)) != std::string::npos,
+                 e.what());
+        QVERIFY2(w.find("this program simulates model " + std::to_string(sim::kSimulatorModel)) !=
+                     std::string::npos,
+                 e.what());
+        QVERIFY2(w.find("commit") != std::string::npos, e.what());
+    }
+    // Folders written before the field were all of the first model.
+    settings.erase("simulator_model");
+    write(settings);
+    QCOMPARE(RunFolder(folder).simulatorModel(), 1);
+    // A field that is not a model number is named.
+    settings["simulator_model"] = "two";
+    write(settings);
+    try {
+        (void)RunFolder(folder).simulatorModel();
+        QFAIL("accepted");
+    } catch (const RunFolderError& e) {
+        QVERIFY2(std::string(e.what()).find("settings.json: /simulator_model") != std::string::npos,
+                 e.what());
+    }
+}
+
+void TestDesign::designsOfTwoSimulatorModelsArePooledWithAWarning() {
+    // Two committed designs of one mission, copied; then one of them marked as of another model.
+    QTemporaryDir tmp;
+    const fs::path root = fs::path(tmp.path().toStdString()) / "runs";
+    for (const char* method : {"mo", "2so"}) {
+        fs::create_directories(root / method);
+        fs::copy(fs::path(DTF_RUNS_DIR) / "EA" / method / "design-1", root / method / "design-1",
+                 fs::copy_options::recursive);
+    }
+    const auto modelWarnings = [&] {
+        int n = 0;
+        const ResultsTable table = ResultsTable::fromRuns(root.string(), root.string());
+        for (const std::string& w : table.warnings()) {
+            n += w.find("simulator model") != std::string::npos;
+        }
+        return n;
+    };
+    QCOMPARE(ResultsTable::fromRuns(root.string(), root.string()).designs().size(), std::size_t{2});
+    QCOMPARE(modelWarnings(), 0);
+    const std::string settingsFile = (root / "2so" / "design-1" / "settings.json").string();
+    nlohmann::json settings = nlohmann::json::parse(text(settingsFile));
+    settings["simulator_model"] = 2;
+    dtf::base::AtomicFile::writeAll(settingsFile, settings.dump(2) + "\n");
+    const ResultsTable mixed = ResultsTable::fromRuns(root.string(), root.string());
+    QCOMPARE(mixed.designs().size(), std::size_t{2});
+    QCOMPARE(modelWarnings(), 1);
+    bool said = false;
+    for (const std::string& w : mixed.warnings()) {
+        said = said || w.find("(1 of model 1, 1 of model 2)") != std::string::npos;
+    }
+    QVERIFY(said);
 }
 
 void TestDesign::sameSeedSameDesignOnOneOrTwoThreads_data() {
