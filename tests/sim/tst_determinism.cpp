@@ -142,6 +142,44 @@ std::uint64_t cameraRunHash() {
     return hash.value();
 }
 
+/// The same for the modules of the reference's own check runs (exploration with rwm 50, attraction and
+/// repulsion with alpha 3), joined by fixed-probability transitions so that every robot uses each of them:
+/// the random walk above reads no message buffer and takes no exploration turn, so a change to those moves
+/// only this hash.
+constexpr std::uint64_t kGoldenModulesHash = 0x8968ea3db9dc00c6ull;
+
+std::uint64_t modulesRunHash() {
+    Behaviour explore;
+    explore.type = BehaviourType::Exploration;
+    explore.randomWalkSteps = 50;
+    Behaviour attract;
+    attract.type = BehaviourType::Attraction;
+    attract.attraction = 3.0;
+    Behaviour repel;
+    repel.type = BehaviourType::Repulsion;
+    repel.repulsion = 3.0;
+    Condition sometimes;
+    sometimes.type = ConditionType::FixedProbability;
+    sometimes.probability = 0.01;
+    StateMachine m;
+    m.states.push_back({explore, {Transition{1, sometimes}}});
+    m.states.push_back({attract, {Transition{2, sometimes}}});
+    m.states.push_back({repel, {Transition{0, sometimes}}});
+    SimulationSettings settings;
+    settings.seed = 42;
+    Simulation sim(Arena::paperHexagon(), settings, StateMachineController::factory(m));
+    Fnv1a hash;
+    for (int s = 0; s < 1200; ++s) {
+        sim.step();
+        for (const RobotBody& b : sim.robots()) {
+            hash.add(b.position.x);
+            hash.add(b.position.y);
+            hash.add(b.heading);
+        }
+    }
+    return hash.value();
+}
+
 QString hex(std::uint64_t v) {
     return QStringLiteral("0x%1").arg(v, 16, 16, QLatin1Char('0'));
 }
@@ -157,6 +195,7 @@ private slots:
     void twoThreadsAtOnce();
     void goldenCrowdHash();
     void goldenCameraHash();
+    void goldenModulesHash();
     void otherSeedsDiffer();
     void skippingAnUnreadCameraChangesNothing();
     void runEqualsSteps();
@@ -209,6 +248,12 @@ void TestDeterminism::goldenCameraHash() {
     const std::uint64_t h = cameraRunHash();
     qInfo("golden hash of the camera run: %s", qPrintable(hex(h)));
     QCOMPARE(hex(h), hex(kGoldenCameraHash));
+}
+
+void TestDeterminism::goldenModulesHash() {
+    const std::uint64_t h = modulesRunHash();
+    qInfo("golden hash of the modules run: %s", qPrintable(hex(h)));
+    QCOMPARE(hex(h), hex(kGoldenModulesHash));
 }
 
 void TestDeterminism::otherSeedsDiffer() {
