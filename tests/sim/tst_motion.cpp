@@ -421,7 +421,7 @@ void TestMotion::crowdInCorner() {
         meanDistance += (b.position - corner).length() / sim.robotCount();
     }
     QVERIFY2(meanDistance < 0.35, qPrintable(QString::number(meanDistance)));
-    QVERIFY(c.worstOverlap > -0.001);       // some robots touched
+    QVERIFY(c.worstOverlap > -0.001);              // some robots touched
     QCOMPARE(sim.physics().missedContacts(), 0LL); // no robot judged out of reach was reached
 }
 
