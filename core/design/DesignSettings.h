@@ -24,7 +24,9 @@ public:
 /// Everything that decides a design's result (the number of threads does not: the same settings give
 /// the same design on any number of threads or processes).
 struct DesignSettings {
-    static constexpr int kVersion = 1;
+    /// 2: the run folder's settings.json also records the simulator model (RunFolder), so that a program
+    /// from before models, which would resume a run on whatever simulator it has, refuses the file.
+    static constexpr int kVersion = 2;
 
     std::string missionPath; ///< as given; the run directory keeps its own copy of the mission
     DesignMethod method = DesignMethod::Mo;
