@@ -227,17 +227,25 @@ void TestEvaluation::l2AgainstHandValues() {
 }
 
 void TestEvaluation::baselineBeatsRandomWalk() {
+    // On A, B, C and E the hand-made machine beats a random walk. On D (the left black triangle) no
+    // Chocolate machine can tell the left triangle from the right, so the baseline gathers about half the
+    // swarm on each, which scores about as a random walk does: over 40 runs 3.80 against 3.78 (simulator
+    // model 1) and 3.72 against 3.75 (model 2). There it must only not be clearly worse: by less than 0.15,
+    // about twice what 10 runs' L2 moved from 40 runs' here.
     std::printf("sub-mission   d(baseline)   d(random walk)   (10 runs each, seed 1)\n");
-    for (const char* label : {"A", "B", "C", "D", "E"}) {
+    for (const std::string label : {"A", "B", "C", "D", "E"}) {
         const core::Mission m = core::MissionFile::load(shipped(label));
         core::EvaluationSettings s;
         s.runs = 10;
         const double base = core::evaluate(m, sim::StateMachineController::factory(baseline(label)), s).l2;
         const double walk =
             core::evaluate(m, sim::StateMachineController::factory(core::parseFsmString(kRandomWalk)), s).l2;
-        std::printf("%11s   %11.3f   %14.3f\n", label, base, walk);
-        QVERIFY2(base < walk,
-                 qPrintable(QString("%1: baseline %2, random walk %3").arg(label).arg(base).arg(walk)));
+        std::printf("%11s   %11.3f   %14.3f\n", label.c_str(), base, walk);
+        const double margin = label == "D" ? 0.15 : 0.0;
+        QVERIFY2(base < walk + margin, qPrintable(QString("%1: baseline %2, random walk %3")
+                                                      .arg(QString::fromStdString(label))
+                                                      .arg(base)
+                                                      .arg(walk)));
     }
 }
 
