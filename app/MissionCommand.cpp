@@ -7,6 +7,7 @@
 #include "core/evaluation/Evaluation.h"
 #include "core/features/FeatureMap.h"
 #include "core/mission/MissionFile.h"
+#include "sim/SimulatorModel.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -136,12 +137,14 @@ int evaluate(EvaluateOptions o) {
     core::ControllerDescription controller;
     std::string described = o.controller.describe();
     std::optional<core::DesignResult> recorded;
+    int recordedModel = sim::kSimulatorModel;
     if (!o.run.empty()) {
         // A run folder: its controller on its own mission, by default on the seeds its score ran.
         try {
             const core::RunFolder folder(o.run);
             m = folder.mission();
             recorded = folder.result();
+            recordedModel = folder.simulatorModel();
             o.mission = folder.missionFile();
         } catch (const core::RunFolderError& e) {
             std::cerr << "dtf evaluate: --run " << e.what() << "\n";
@@ -180,8 +183,9 @@ int evaluate(EvaluateOptions o) {
         std::cerr << "dtf evaluate: " << bad.what() << "\n";
         return 2;
     }
-    // The design's own score runs: the result must be the recorded one.
+    // The design's own score runs: the result must be the recorded one, if this is the simulator it ran on.
     const bool sameRuns = recorded && e.seeds == recorded->score.seeds;
+    const bool sameModel = recordedModel == sim::kSimulatorModel;
     if (o.json) {
         nlohmann::json j;
         j["mission"] = o.mission;
@@ -190,9 +194,12 @@ int evaluate(EvaluateOptions o) {
         j["seed"] = o.settings.seed;
         j["seeds"] = e.seeds;
         j["L2"] = e.l2;
+        j["simulatorModel"] = sim::kSimulatorModel;
         if (recorded) {
             j["run"] = o.run;
-            j["recorded"] = {{"L2", recorded->score.l2}, {"seeds", recorded->score.seeds}};
+            j["recorded"] = {{"L2", recorded->score.l2},
+                             {"seeds", recorded->score.seeds},
+                             {"simulatorModel", recordedModel}};
         }
         for (std::size_t s = 0; s < e.subMissions.size(); ++s) {
             nlohmann::json sub;
@@ -224,7 +231,13 @@ int evaluate(EvaluateOptions o) {
         std::printf("d%zu (%s) = %.6f\n", s + 1, e.subMissions[s].label.c_str(), e.subMissions[s].distance);
     }
     std::printf("L2     = %.6f\n", e.l2);
-    if (recorded) {
+    if (recorded && !sameModel) {
+        // Another simulator gives another number on the same seeds: say so rather than "DIFFERENT".
+        std::printf("recorded L2 %.6f on %s, but on simulator model %d; this program simulates model %d, so "
+                    "the numbers are of two simulators\n",
+                    recorded->score.l2, sameRuns ? "the same seeds" : "its own seeds", recordedModel,
+                    sim::kSimulatorModel);
+    } else if (recorded) {
         std::printf(
             "recorded L2 %.6f on %s\n", recorded->score.l2,
             sameRuns ? (e.l2 == recorded->score.l2 ? "the same seeds: the same" : "the same seeds: DIFFERENT")

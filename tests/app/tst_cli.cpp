@@ -560,6 +560,8 @@ void TestCli::evaluateRunGivesTheRecordedScore() {
     QVERIFY2(l2.hasMatch(), qPrintable(j.out));
     const double printed = std::strtod(l2.captured(1).toLatin1().constData(), nullptr);
     QCOMPARE(std::bit_cast<std::uint64_t>(printed), std::bit_cast<std::uint64_t>(recorded.score.l2));
+    // Both the run's simulator model and this program's are given.
+    QVERIFY2(j.out.contains(QStringLiteral("\"simulatorModel\": 1")), qPrintable(j.out));
     const Run t = runDtf({QStringLiteral("evaluate"), QStringLiteral("--run"), folder});
     QVERIFY2(t.exitCode == 0 && t.out.contains(QStringLiteral("(the seeds of the design's score)")) &&
                  t.out.contains(QStringLiteral("the same seeds: the same")) &&
