@@ -46,10 +46,8 @@ private:
     std::uint64_t hash_ = 0xcbf29ce484222325ull;
 };
 
-std::uint64_t runHash(std::uint64_t seed, bool readsCamera = true) {
-    SimulationSettings settings;
-    settings.seed = seed;
-    Simulation sim(Arena::paperHexagon(), settings, RandomWalkController::factory(20, readsCamera));
+/// The hash of every robot's x, y and heading after each of the simulation's next 1,200 steps.
+std::uint64_t poseHash(Simulation& sim) {
     Fnv1a hash;
     for (int s = 0; s < 1200; ++s) {
         sim.step();
@@ -60,6 +58,13 @@ std::uint64_t runHash(std::uint64_t seed, bool readsCamera = true) {
         }
     }
     return hash.value();
+}
+
+std::uint64_t runHash(std::uint64_t seed, bool readsCamera = true) {
+    SimulationSettings settings;
+    settings.seed = seed;
+    Simulation sim(Arena::paperHexagon(), settings, RandomWalkController::factory(20, readsCamera));
+    return poseHash(sim);
 }
 
 /// The same hash for a run that exercises the contacts, which the random walk of seed 42 never does (its
@@ -168,16 +173,7 @@ std::uint64_t modulesRunHash() {
     SimulationSettings settings;
     settings.seed = 42;
     Simulation sim(Arena::paperHexagon(), settings, StateMachineController::factory(m));
-    Fnv1a hash;
-    for (int s = 0; s < 1200; ++s) {
-        sim.step();
-        for (const RobotBody& b : sim.robots()) {
-            hash.add(b.position.x);
-            hash.add(b.position.y);
-            hash.add(b.heading);
-        }
-    }
-    return hash.value();
+    return poseHash(sim);
 }
 
 QString hex(std::uint64_t v) {
