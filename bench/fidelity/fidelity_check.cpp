@@ -167,28 +167,34 @@ Options parse(int argc, char** argv) {
 /// 60 and 120 s; the reference has one run per start.
 using Shapes = std::vector<std::vector<std::array<SwarmShape, 3>>>;
 
+/// |difference| / standard error: 0 when both are 0, infinite for a difference without any spread.
+double zOf(double difference, double se) {
+    const double d = std::abs(difference);
+    return se > 0.0 ? d / se : (d == 0.0 ? 0.0 : INFINITY);
+}
+
 /// A per-run quantity, as in the means table: the reference's value per start, ours the mean over a
 /// start's seeds; z against the combined standard error.
 struct Comparison {
+    std::vector<double> argosPerStart, oursPerStart;
     Summary argos, ours;
     double z = 0.0;
 };
 
 Comparison compare(const Shapes& argos, const Shapes& ours, std::size_t c,
                    const std::function<double(const std::array<SwarmShape, 3>&, std::size_t)>& value) {
-    std::vector<double> a, b;
+    Comparison r;
     for (std::size_t s = 0; s < argos.size(); ++s) {
-        a.push_back(value(argos[s][0], c));
+        r.argosPerStart.push_back(value(argos[s][0], c));
         double mean = 0.0;
         for (const auto& run : ours[s]) {
             mean += value(run, c) / static_cast<double>(ours[s].size());
         }
-        b.push_back(mean);
+        r.oursPerStart.push_back(mean);
     }
-    Comparison r{summarise(a), summarise(b)};
-    const double se = std::hypot(r.argos.se, r.ours.se);
-    const double diff = std::abs(r.argos.mean - r.ours.mean);
-    r.z = se > 0.0 ? diff / se : (diff == 0.0 ? 0.0 : INFINITY);
+    r.argos = summarise(r.argosPerStart);
+    r.ours = summarise(r.oursPerStart);
+    r.z = zOf(r.argos.mean - r.ours.mean, std::hypot(r.argos.se, r.ours.se));
     return r;
 }
 
@@ -328,21 +334,15 @@ int run(const Options& o) {
                     }
                     cmp.argos.se = summarise(perRun).se * std::sqrt(static_cast<double>(perRun.size()) /
                                                                     static_cast<double>(starts));
-                    const double se = std::hypot(cmp.argos.se, cmp.ours.se);
-                    const double diff = std::abs(cmp.argos.mean - cmp.ours.mean);
-                    cmp.z = se > 0.0 ? diff / se : (diff == 0.0 ? 0.0 : INFINITY);
+                    cmp.z = zOf(cmp.argos.mean - cmp.ours.mean, std::hypot(cmp.argos.se, cmp.ours.se));
                 }
                 // Paired over the starts both simulators share: the spread between starts cancels.
                 std::vector<double> d(starts);
                 for (std::size_t s = 0; s < starts; ++s) {
-                    double mean = 0.0;
-                    for (const auto& r : ours[s]) {
-                        mean += value(r, c) / static_cast<double>(k);
-                    }
-                    d[s] = value(argosOf[s][0], c) - mean;
+                    d[s] = cmp.argosPerStart[s] - cmp.oursPerStart[s];
                 }
                 const Summary pd = summarise(d);
-                const double zp = pd.se > 0.0 ? std::abs(pd.mean) / pd.se : (pd.mean == 0.0 ? 0.0 : INFINITY);
+                const double zp = zOf(pd.mean, pd.se);
                 ++count;
                 within2 += cmp.z <= 2.0;
                 char paired[16] = "       -"; // no spread to pair against when every ARGoS run agrees
