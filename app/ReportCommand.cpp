@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/ReportCommand.h"
 
+#include "base/AtomicFile.h"
 #include "core/experiment/ExperimentReport.h"
 #include "core/experiment/ResultsTable.h"
 
@@ -18,6 +19,7 @@ struct ReportOptions {
     std::vector<std::string> folders;
     std::string missionsDir;
     std::vector<std::string> missions;
+    std::string csv;
 };
 } // namespace
 
@@ -35,6 +37,9 @@ std::function<int()> addReportCommand(CLI::App& dtf) {
     cmd->add_option("--missions-dir", o->missionsDir,
                     "The bundled missions: another mission of a bundled name is labelled \"NAME (edited k)\" "
                     "(default: the bundled missions)");
+    cmd->add_option("--csv", o->csv,
+                    "Also write the designs' table as CSV to this file (an experiment's results.csv, for "
+                    "the folders pooled)");
     return [o]() -> int {
         const std::string missions = !o->missionsDir.empty()                       ? o->missionsDir
                                      : std::filesystem::exists("missions/AB.json") ? std::string("missions")
@@ -51,6 +56,14 @@ std::function<int()> addReportCommand(CLI::App& dtf) {
         }
         for (const std::string& w : table.warnings()) {
             std::cerr << "dtf report: warning: " << w << "\n";
+        }
+        if (!o->csv.empty()) {
+            try {
+                base::AtomicFile::writeAll(o->csv, table.csv());
+            } catch (const std::exception& e) {
+                std::cerr << "dtf report: --csv: " << e.what() << "\n";
+                return 2;
+            }
         }
         const core::ExperimentReport report(table);
         std::cout << report.medianTable() << "\n" << report.costTable();

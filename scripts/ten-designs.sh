@@ -19,9 +19,10 @@
 #
 #   bash scripts/ten-designs.sh STAGE             run (or go on with) a stage, at nice 10
 #   bash scripts/ten-designs.sh --checkpoint      keep every stage's finished designs under bench/results/
-#   bash scripts/ten-designs.sh --collect         the tables (bench/results/ten-designs/) and the figures
-#                                                 (docs/figures/) of what bench/results/ holds, with the
-#                                                 current build (build/release) and the data as committed
+#   bash scripts/ten-designs.sh --collect         the tables and results.csv (bench/results/twelve-missions/
+#                                                 for the twelve, bench/results/ten-designs/ for all) and
+#                                                 the figures (docs/figures/) of what bench/results/ holds,
+#                                                 with the current build (build/release)
 #
 # Each stage works in build/ten-designs/STAGE[-warm] and starts from what bench/results/ holds, so a new
 # machine goes on where the last one stopped: restore, run, checkpoint, commit.
@@ -59,8 +60,13 @@ if [[ "${1:-}" == "--collect" ]]; then
     tables=bench/results/ten-designs
     mkdir -p "$tables"
     r=bench/results
+    twelve=AB,BA,CB,BC,CD,DC,EA,AE,BE,EB,DE,ED
+    # The twelve missions' table and designs with the committed experiment, cold and warm designs in one;
+    # every mission, the three beyond the twelve too, in one table beside it.
+    build/release/app/dtf report "$r/twelve-missions" "$r/warm-start" --missions "$twelve" \
+        --csv "$r/twelve-missions/results.csv" >"$r/twelve-missions/median-table.txt"
     build/release/app/dtf report "$r/twelve-missions" "$r/warm-start" $([[ -d $r/beyond-twelve ]] && echo "$r/beyond-twelve") \
-        >"$tables/median-table.txt"
+        --csv "$tables/results.csv" >"$tables/median-table.txt"
     budgets=()
     for b in 4x 10x; do
         [[ -d "$r/budget-$b" ]] && budgets+=("$r/budget-$b")
@@ -90,7 +96,7 @@ if [[ "${1:-}" == "--checkpoint" ]]; then
     exit 0
 fi
 stage=${1:-}
-experiments "$stage" >/dev/null || { sed -n '5,27s/^# \{0,1\}//p' "$0" >&2; exit 2; }
+experiments "$stage" >/dev/null || { sed -n '5,28s/^# \{0,1\}//p' "$0" >&2; exit 2; }
 # Under autogroup scheduling a nice value weighs only within a session, so a run started with setsid (its
 # own session) would take an equal share of the cores from builds beside it: lower the session too.
 if (($(ps -o sid= -p $$) == $$)) && [[ -w /proc/self/autogroup ]]; then echo 10 >/proc/self/autogroup; fi

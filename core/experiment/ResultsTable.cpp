@@ -428,8 +428,9 @@ std::string ResultsTable::csv() const {
         return std::string(t);
     };
     for (const DesignRecord& d : designs_) {
-        const std::string head =
-            d.mission + "," + std::string(methodKey(d.method)) + "," + std::to_string(d.design) + ",";
+        // The variant's key, not the method's alone: a table of cold and warm designs (or of two budgets)
+        // would otherwise give two rows the same mission, method and design number.
+        const std::string head = d.mission + "," + key(d.variant()) + "," + std::to_string(d.design) + ",";
         std::string row = head + "final,,,";
         for (std::size_t k = 0; k < 2; ++k) {
             row += (k < d.distances.size() ? number(d.distances[k]) : "") + ",";

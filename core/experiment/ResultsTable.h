@@ -110,7 +110,8 @@ public:
     /// The same table with the designs of these missions only (by label).
     ResultsTable only(const std::vector<std::string>& missions) const;
     /// One row per design ("final": the fresh-seed score) and per apprenticeship iteration ("iteration":
-    /// what the design saw); DTF-2SO's loop 1 fills the sub-mission-1 columns, loop 2 those of 2.
+    /// what the design saw); DTF-2SO's loop 1 fills the sub-mission-1 columns, loop 2 those of 2. The
+    /// method column is the variant's key(): "2so-seq+warm" for a warm-started design.
     std::string csv() const;
 
     const std::vector<DesignRecord>& designs() const { return designs_; }

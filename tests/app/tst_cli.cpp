@@ -638,6 +638,14 @@ void TestCli::missionCompose() {
     QCOMPARE(dtf::core::MissionFile::load(mission("AD").toStdString()).name, std::string("AD"));
 }
 
+namespace {
+QString readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+} // namespace
+
 void TestCli::reportJoinsFolders() {
     // The committed twelve-mission designs and the warm-started ones in one table: a column each for the
     // cold and the warm DTF-2SO-seq, the designs of both counted, nothing written.
@@ -651,6 +659,20 @@ void TestCli::reportJoinsFolders() {
              qPrintable(r.out));
     QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("# \\d+ designs of \\d+ missions"))),
              qPrintable(r.out));
+    // --csv writes the pooled table's results.csv, its method column naming the variant.
+    QTemporaryDir dir;
+    const QString csvFile = dir.filePath(QStringLiteral("ea.csv"));
+    const Run csv = runDtf({QStringLiteral("report"), results + QStringLiteral("/twelve-missions"),
+                            results + QStringLiteral("/warm-start"), QStringLiteral("--missions"),
+                            QStringLiteral("EA"), QStringLiteral("--csv"), csvFile});
+    QVERIFY2(csv.exitCode == 0, qPrintable(describe(csv)));
+    const QRegularExpressionMatch designs =
+        QRegularExpression(QStringLiteral("# (\\d+) designs of 1 missions")).match(csv.out);
+    QVERIFY2(designs.hasMatch(), qPrintable(csv.out));
+    const QString rows = readAll(csvFile);
+    QCOMPARE(rows.count(QStringLiteral(",final,")), designs.captured(1).toInt());
+    QVERIFY(rows.contains(QStringLiteral("\nEA,2so-seq+warm,1,final,")) &&
+            rows.contains(QStringLiteral("\nEA,2so-seq,1,final,")));
     const Run none = runDtf({QStringLiteral("report"), QStringLiteral(DTF_TESTS_DIR "/data")});
     QCOMPARE(none.exitCode, 2);
 }
@@ -788,11 +810,6 @@ void TestCli::leadInMissionRunsAsInThePoolAndTheReplay() {
 namespace {
 QString tuneData(const char* name) {
     return QStringLiteral(DTF_TESTS_DIR "/data/tune/") + QString::fromLatin1(name);
-}
-
-QString readAll(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
 }
 
 QJsonObject jsonObject(const QString& path) {

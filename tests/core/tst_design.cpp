@@ -147,6 +147,7 @@ private slots:
     void occupiedFolderIsNotOverwritten();
     void aRunGoesOnOnlyOnItsSimulatorModel();
     void designsOfTwoSimulatorModelsArePooledWithAWarning();
+    void csvNamesEachVariant();
     void sameSeedSameDesignOnOneOrTwoThreads_data();
     void sameSeedSameDesignOnOneOrTwoThreads();
     void stoppedInSecondIterationResumesToSameResult_data();
@@ -474,6 +475,27 @@ void TestDesign::designsOfTwoSimulatorModelsArePooledWithAWarning() {
         said = said || w.find("(1 of model 1, 1 of model 2)") != std::string::npos;
     }
     QVERIFY(said);
+}
+
+void TestDesign::csvNamesEachVariant() {
+    // Design 1 of EA's DTF-2SO-seq, cold and warm-started (committed, copied): one mission, method and seed,
+    // two variants, so two rows that the method column must tell apart.
+    QTemporaryDir tmp;
+    const fs::path root = fs::path(tmp.path().toStdString()) / "runs";
+    const fs::path committed = fs::path(DTF_RUNS_DIR).parent_path().parent_path();
+    for (const char* experiment : {"twelve-missions", "warm-start"}) {
+        fs::create_directories(root / experiment);
+        fs::copy(committed / experiment / "runs" / "EA" / "2so-seq" / "design-1",
+                 root / experiment / "design-1", fs::copy_options::recursive);
+    }
+    const ResultsTable table = ResultsTable::fromRuns(root.string(), root.string());
+    QCOMPARE(table.designs().size(), std::size_t{2});
+    const std::string csv = table.csv();
+    QVERIFY(csv.find("\nEA,2so-seq,1,final,") != std::string::npos);
+    QVERIFY(csv.find("\nEA,2so-seq+warm,1,final,") != std::string::npos);
+    // A header, and per design its final row and one row per apprenticeship iteration (0, the first
+    // machine, to 4) of each of its two loops.
+    QCOMPARE(std::count(csv.begin(), csv.end(), '\n'), std::ptrdiff_t{1 + 2 * (1 + 2 * 5)});
 }
 
 void TestDesign::sameSeedSameDesignOnOneOrTwoThreads_data() {
