@@ -98,6 +98,10 @@ QString describe(const Run& r) {
     return QStringLiteral("exit %1, stdout:\n%2\nstderr:\n%3").arg(r.exitCode).arg(r.out, r.err);
 }
 
+QString readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
 } // namespace
 
 class TestCli : public QObject {
@@ -637,14 +641,6 @@ void TestCli::missionCompose() {
     // The bundled missions beyond the paper's twelve are such composites.
     QCOMPARE(dtf::core::MissionFile::load(mission("AD").toStdString()).name, std::string("AD"));
 }
-
-namespace {
-QString readAll(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
-}
-
-} // namespace
 
 void TestCli::reportJoinsFolders() {
     // The committed twelve-mission designs and the warm-started ones in one table: a column each for the
