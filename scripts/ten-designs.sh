@@ -37,8 +37,8 @@ experiments() {
     case "$1" in
     twelve) echo "twelve-missions twelve --designs 10 --methods mo,2so,2so-seq,manual" ;;
     warm) echo "warm-start warm --designs 10 --methods 2so-seq --warm-start" ;;
-    beyond) echo "beyond-twelve beyond --designs 10 --methods 2so,2so-seq,manual --missions AD,CE,DB"
-            echo "warm-start warm --designs 10 --methods 2so-seq --warm-start --missions AD,CE,DB" ;;
+    beyond) echo "warm-start warm --designs 10 --methods 2so-seq --warm-start --missions AD,CE,DB"
+            echo "beyond-twelve beyond --designs 10 --methods 2so,2so-seq,manual --missions AD,CE,DB" ;;
     budget) echo "budget-4x budget-4x --designs 4 --methods 2so,2so-seq --missions EA,BA --budget 10000"
             echo "budget-4x-warm budget-4x-warm --designs 4 --methods 2so-seq --warm-start --missions EA,BA --budget 10000" ;;
     budget10) echo "budget-10x budget-10x --designs 4 --methods 2so,2so-seq --missions EA,BA --budget 25000"
