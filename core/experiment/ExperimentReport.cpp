@@ -235,6 +235,26 @@ std::string ExperimentReport::comparisons() const {
              (lowerSig.empty() ? "" : " (" + lowerSig + ")") +
              format("; median higher on %d, significantly on %d", higher, count(higherSig)) +
              (higherSig.empty() ? "" : " (" + higherSig + ")") + "\n";
+        // Every pair of every mission in one test: a small shift common to the missions, which ten pairs
+        // of one mission cannot show, shows here (the differences keep each mission's scale).
+        if (rows.size() > 1) {
+            std::vector<double> x, y;
+            std::size_t below = 0;
+            for (const Row& r : rows) {
+                const ByDesign& theirs = *of(r.mission, other);
+                for (const auto& [design, v] : *of(r.mission, *mine)) {
+                    if (const auto it = theirs.find(design); it != theirs.end()) {
+                        x.push_back(v);
+                        y.push_back(it->second);
+                        below += v < it->second ? 1 : 0;
+                    }
+                }
+            }
+            const WilcoxonResult w = wilcoxonPaired(x, y);
+            s += format(
+                "pooled over the %zu missions: %zu pairs, %zu lower; shift %.3f [%.3f, %.3f], p %.2g\n",
+                rows.size(), x.size(), below, w.pseudoMedian, w.shiftLow, w.shiftHigh, w.pValue);
+        }
     }
     return s;
 }

@@ -14,9 +14,10 @@ namespace dtf::core {
 /// (method, warm start, budget; ResultsTable): the median fresh-seed L2 of each mission with the paired
 /// test of the lowest against the runner-up, Holm-adjusted over the missions; how often one method's median
 /// is below another's; the recommended method (recommendedMethod()) against every other, mission by
-/// mission, with the Hodges-Lehmann shift, its 95 % interval, p and Holm-adjusted p; and what each
-/// method's designs cost. The comparisons follow from the methods present: every racing method against the
-/// manual baseline, and every racing method against each one listed before it.
+/// mission, with the Hodges-Lehmann shift, its 95 % interval, p and Holm-adjusted p, and every pair of the
+/// missions pooled in one test; and what each method's designs cost. The comparisons follow from the
+/// methods present: every racing method against the manual baseline, and every racing method against each
+/// one listed before it.
 class ExperimentReport {
 public:
     explicit ExperimentReport(const ResultsTable& results);

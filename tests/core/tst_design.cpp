@@ -889,6 +889,13 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
         table.find("median lower on 2 of 2 missions, significantly (Holm p < 0.05) on 1 (XY); median higher "
                    "on 0, significantly on 0") != std::string::npos,
         table.c_str());
+    // Pooled over both missions, the 20 differences have no ties; the positive ones (YX's odd designs) hold
+    // the ranks 1, 3, 5, 7 and 9: V = 25, whose exact two-sided p over 20 pairs is 0.0017; the
+    // Hodges-Lehmann estimate of the 210 Walsh averages is -0.2755.
+    const std::size_t pooled =
+        table.find("pooled over the 2 missions: 20 pairs, 15 lower; shift -0.27", against);
+    QVERIFY2(pooled != std::string::npos && pooled < table.find("DTF-2SO-seq against manual"), table.c_str());
+    QVERIFY2(table.substr(pooled, table.find('\n', pooled) - pooled).ends_with("p 0.0017"), table.c_str());
     QVERIFY2(table.find("DTF-2SO-seq against manual") != std::string::npos, table.c_str());
 }
 
