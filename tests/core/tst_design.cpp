@@ -843,6 +843,11 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
     // two-sided p of 10 pairs all one way is 2 / 2^10, 0.0039 once Holm-adjusted over the two missions. On
     // YX its median is lower too, but the pairs differ by alternating signs: not significant. Six designs
     // all one way (2 / 2^6 = 0.031) would not be significant over two missions: 0.0625.
+    // DTF-2SO-seq's designs are made as the program recommends them (warm-started or not), so that the
+    // comparisons of the recommended method are the ones printed.
+    const core::RecommendedMethod recommended = core::recommendedMethod();
+    QCOMPARE(recommended.method, core::DesignMethod::TwoSoSeq);
+    const std::string seq = recommended.warmStart ? "DTF-2SO-seq (warm)" : "DTF-2SO-seq";
     nlohmann::json r;
     r["designs"] = nlohmann::json::array();
     const auto add = [&](const std::string& mission, const std::string& method, int design, double l2) {
@@ -859,7 +864,12 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
         add("YX", "2so-seq", n, 1.0 + (n % 2 ? 0.01 * n : -0.011 * n));
         add("YX", "manual", n, 3.0);
     }
-    const ResultsTable results = ResultsTable::fromJson(r, "results.json");
+    // Written in today's format (the one with a warm start per design), DTF-2SO-seq's set as recommended.
+    nlohmann::json today = ResultsTable::fromJson(r, "results.json").json();
+    for (nlohmann::json& d : today["designs"]) {
+        d["warmStart"] = d["method"] == "2so-seq" && recommended.warmStart;
+    }
+    const ResultsTable results = ResultsTable::fromJson(today, "results.json");
     const std::string table = core::ExperimentReport(results).medianTable();
     const auto line = [&](const std::string& start) {
         const std::size_t at = table.find("\n" + start);
@@ -867,19 +877,17 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
                                        : table.substr(at + 1, table.find('\n', at + 1) - at - 1);
     };
     const std::string xy = line("XY  "), yx = line("YX  ");
-    QVERIFY2(xy.find("DTF-2SO-seq DTF-2SO") != std::string::npos, table.c_str());
+    QVERIFY2(xy.find(seq + " DTF-2SO") != std::string::npos, table.c_str());
     QVERIFY2(xy.find(" 0.0020 (10) 0.0039 significant") != std::string::npos, table.c_str());
-    QVERIFY2(yx.find("DTF-2SO-seq DTF-2SO") != std::string::npos &&
-                 yx.find("significant") == std::string::npos,
+    QVERIFY2(yx.find(seq + " DTF-2SO") != std::string::npos && yx.find("significant") == std::string::npos,
              table.c_str());
-    QVERIFY2(table.find("DTF-2SO-seq below DTF-2SO: 2 of 2 missions (XY YX)") != std::string::npos,
-             table.c_str());
+    QVERIFY2(table.find(seq + " below DTF-2SO: 2 of 2 missions (XY YX)") != std::string::npos, table.c_str());
     QVERIFY2(table.find("DTF-2SO below manual: 2 of 2 missions (XY YX)") != std::string::npos, table.c_str());
     QVERIFY2(table.find("DTF-MO below") == std::string::npos, table.c_str()); // no DTF-MO designs
     // The recommended method against each other one: the differences of XY are -0.6 + 0.01 n, their
     // Hodges-Lehmann shift -0.545, its interval [-0.570, -0.520]; significant over the two missions, and
     // lower.
-    const std::size_t against = table.find("DTF-2SO-seq against DTF-2SO: shift");
+    const std::size_t against = table.find(seq + " against DTF-2SO: shift");
     QVERIFY2(against != std::string::npos, table.c_str());
     const std::size_t row = table.find("\nXY ", against);
     const std::string shift = table.substr(row + 1, table.find('\n', row + 1) - row - 1);
@@ -894,9 +902,9 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
     // Hodges-Lehmann estimate of the 210 Walsh averages is -0.2755.
     const std::size_t pooled =
         table.find("pooled over the 2 missions: 20 pairs, 15 lower; shift -0.27", against);
-    QVERIFY2(pooled != std::string::npos && pooled < table.find("DTF-2SO-seq against manual"), table.c_str());
+    QVERIFY2(pooled != std::string::npos && pooled < table.find(seq + " against manual"), table.c_str());
     QVERIFY2(table.substr(pooled, table.find('\n', pooled) - pooled).ends_with("p 0.0017"), table.c_str());
-    QVERIFY2(table.find("DTF-2SO-seq against manual") != std::string::npos, table.c_str());
+    QVERIFY2(table.find(seq + " against manual") != std::string::npos, table.c_str());
 }
 
 void TestDesign::costIsWhatTheDesignSimulated_data() {
