@@ -20,6 +20,7 @@ struct ReportOptions {
     std::string missionsDir;
     std::vector<std::string> missions;
     std::string csv;
+    std::string markdown;
 };
 } // namespace
 
@@ -40,6 +41,9 @@ std::function<int()> addReportCommand(CLI::App& dtf) {
     cmd->add_option("--csv", o->csv,
                     "Also write the designs' table as CSV to this file (an experiment's results.csv, for "
                     "the folders pooled)");
+    cmd->add_option("--markdown", o->markdown,
+                    "Also write the median table and the recommended method's comparisons as Markdown "
+                    "tables to this file (for a README or a paper)");
     return [o]() -> int {
         const std::string missions = !o->missionsDir.empty()                       ? o->missionsDir
                                      : std::filesystem::exists("missions/AB.json") ? std::string("missions")
@@ -66,6 +70,14 @@ std::function<int()> addReportCommand(CLI::App& dtf) {
             }
         }
         const core::ExperimentReport report(table);
+        if (!o->markdown.empty()) {
+            try {
+                base::AtomicFile::writeAll(o->markdown, report.markdown());
+            } catch (const std::exception& e) {
+                std::cerr << "dtf report: --markdown: " << e.what() << "\n";
+                return 2;
+            }
+        }
         std::cout << report.medianTable() << "\n" << report.costTable();
         std::cout << "# " << table.designs().size() << " designs of " << table.missions().size()
                   << " missions\n";

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <map>
+#include <set>
 
 namespace dtf::core {
 
@@ -166,26 +168,19 @@ std::string ExperimentReport::medianTable() const {
     return s + comparisons();
 }
 
-std::string ExperimentReport::comparisons() const {
+std::vector<ExperimentReport::Comparison> ExperimentReport::comparisonData() const {
     const std::optional<DesignVariant> mine = ours();
     if (!mine) {
         return {};
     }
-    const std::vector<std::string> missions = results_.missions();
-    const std::string name = results_.label(*mine);
-    std::string s;
+    std::vector<Comparison> out;
     for (const DesignVariant& other : results_.variants()) {
         if (other == *mine) {
             continue;
         }
-        struct Row {
-            std::string mission;
-            std::size_t pairs;
-            WilcoxonResult w;
-        };
-        std::vector<Row> rows;
-        std::vector<double> ps;
-        for (const std::string& m : missions) {
+        Comparison c{other, {}, {}, 0, 0};
+        std::vector<double> ps, x, y;
+        for (const std::string& m : results_.missions()) {
             const ByDesign *a = of(m, *mine), *b = of(m, other);
             if (a == nullptr || b == nullptr) {
                 continue;
@@ -194,69 +189,169 @@ std::string ExperimentReport::comparisons() const {
             if (n == 0) {
                 continue;
             }
-            rows.push_back({m, n, w});
+            c.rows.push_back({m, n, w, 0.0, median(*a), median(*b)});
             ps.push_back(w.pValue);
+            for (const auto& [design, v] : *a) {
+                if (const auto it = b->find(design); it != b->end()) {
+                    x.push_back(v);
+                    y.push_back(it->second);
+                    c.pooledBelow += v < it->second ? 1 : 0;
+                }
+            }
         }
-        if (rows.empty()) {
+        if (c.rows.empty()) {
             continue;
         }
         const std::vector<double> holm = holmAdjusted(ps);
-        s += "\n" + name + " against " + results_.label(other) +
+        for (std::size_t k = 0; k < c.rows.size(); ++k) {
+            c.rows[k].holm = holm[k];
+        }
+        // Every pair of every mission in one test: a small shift common to the missions, which ten pairs
+        // of one mission cannot show, shows here (the differences keep each mission's scale).
+        if (c.rows.size() > 1) {
+            c.pooled = wilcoxonPaired(x, y);
+            c.pooledPairs = x.size();
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+std::vector<std::string> ExperimentReport::Comparison::significant(bool lower) const {
+    std::vector<std::string> missions;
+    for (const Row& r : rows) {
+        if (r.holm < 0.05 && (r.w.pseudoMedian < 0) == lower) {
+            missions.push_back(r.mission);
+        }
+    }
+    return missions;
+}
+
+std::size_t ExperimentReport::Comparison::medians(bool lower) const {
+    return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [lower](const Row& r) {
+        return lower ? r.mine < r.theirs : r.mine > r.theirs;
+    }));
+}
+
+std::string ExperimentReport::comparisons() const {
+    const std::optional<DesignVariant> mine = ours();
+    std::string s;
+    for (const Comparison& c : comparisonData()) {
+        s += "\n";
+        s += results_.label(*mine) + " against " + results_.label(c.other) +
              ": shift = the Hodges-Lehmann estimate of its L2 minus the other's over the designs of the same "
              "seed (negative: lower), with its 95 % interval; p: the paired Wilcoxon signed-rank test; Holm: "
-             "p "
-             "adjusted over these missions\n";
+             "p adjusted over these missions\n";
         std::size_t width = 7;
-        for (const Row& r : rows) {
+        for (const Comparison::Row& r : c.rows) {
             width = std::max(width, r.mission.size());
         }
         s += format("%-*s %5s %8s %20s %8s %8s\n", static_cast<int>(width), "mission", "pairs", "shift",
                     "95 % interval", "p", "Holm p");
-        int lower = 0, higher = 0;
-        std::string lowerSig, higherSig;
-        for (std::size_t k = 0; k < rows.size(); ++k) {
-            const Row& r = rows[k];
+        for (const Comparison::Row& r : c.rows) {
             s += format("%-*s %5zu %8.3f   [%7.3f, %7.3f] %8.4f %8.4f%s\n", static_cast<int>(width),
                         r.mission.c_str(), r.pairs, r.w.pseudoMedian, r.w.shiftLow, r.w.shiftHigh, r.w.pValue,
-                        holm[k], holm[k] < 0.05 ? (r.w.pseudoMedian < 0 ? " lower" : " higher") : "");
-            const double mine2 = median(*of(r.mission, *mine)), theirs = median(*of(r.mission, other));
-            lower += mine2 < theirs ? 1 : 0;
-            higher += mine2 > theirs ? 1 : 0;
-            if (holm[k] < 0.05) {
-                std::string& list = r.w.pseudoMedian < 0 ? lowerSig : higherSig;
-                list += (list.empty() ? "" : " ") + r.mission;
-            }
+                        r.holm, r.holm < 0.05 ? (r.w.pseudoMedian < 0 ? " lower" : " higher") : "");
         }
-        const auto count = [](const std::string& list) {
-            return list.empty() ? 0 : static_cast<int>(std::count(list.begin(), list.end(), ' ')) + 1;
-        };
-        s += format("median lower on %d of %zu missions, significantly (Holm p < 0.05) on %d", lower,
-                    rows.size(), count(lowerSig)) +
-             (lowerSig.empty() ? "" : " (" + lowerSig + ")") +
-             format("; median higher on %d, significantly on %d", higher, count(higherSig)) +
-             (higherSig.empty() ? "" : " (" + higherSig + ")") + "\n";
-        // Every pair of every mission in one test: a small shift common to the missions, which ten pairs
-        // of one mission cannot show, shows here (the differences keep each mission's scale).
-        if (rows.size() > 1) {
-            std::vector<double> x, y;
-            std::size_t below = 0;
-            for (const Row& r : rows) {
-                const ByDesign& theirs = *of(r.mission, other);
-                for (const auto& [design, v] : *of(r.mission, *mine)) {
-                    if (const auto it = theirs.find(design); it != theirs.end()) {
-                        x.push_back(v);
-                        y.push_back(it->second);
-                        below += v < it->second ? 1 : 0;
-                    }
-                }
+        const auto listed = [](const std::vector<std::string>& missions) {
+            std::string list;
+            for (const std::string& m : missions) {
+                list += (list.empty() ? " (" : " ") + m;
             }
-            const WilcoxonResult w = wilcoxonPaired(x, y);
+            return list.empty() ? list : list + ")";
+        };
+        const std::vector<std::string> lowerSig = c.significant(true), higherSig = c.significant(false);
+        s += format("median lower on %zu of %zu missions, significantly (Holm p < 0.05) on %zu",
+                    c.medians(true), c.rows.size(), lowerSig.size()) +
+             listed(lowerSig) +
+             format("; median higher on %zu, significantly on %zu", c.medians(false), higherSig.size()) +
+             listed(higherSig) + "\n";
+        if (c.pooled) {
             s += format(
                 "pooled over the %zu missions: %zu pairs, %zu lower; shift %.3f [%.3f, %.3f], p %.2g\n",
-                rows.size(), x.size(), below, w.pseudoMedian, w.shiftLow, w.shiftHigh, w.pValue);
+                c.rows.size(), c.pooledPairs, c.pooledBelow, c.pooled->pseudoMedian, c.pooled->shiftLow,
+                c.pooled->shiftHigh, c.pooled->pValue);
         }
     }
     return s;
+}
+
+std::string ExperimentReport::markdown() const {
+    const std::vector<std::string> missions = results_.missions();
+    const std::vector<DesignVariant> present = results_.variants();
+    std::string s =
+        "Median L2 on fresh seeds (lower is better); bold: the lowest of the mission.\n\n| mission |";
+    std::string rule = "| --- |";
+    for (const DesignVariant& v : present) {
+        s += " ";
+        s += results_.label(v) + " |";
+        rule += " ---: |";
+    }
+    s += "\n";
+    s += rule + "\n";
+    std::set<std::size_t> counts;
+    for (const std::string& m : missions) {
+        double lowest = std::numeric_limits<double>::infinity();
+        for (const DesignVariant& v : present) {
+            if (const ByDesign* d = of(m, v)) {
+                lowest = std::min(lowest, median(*d));
+                counts.insert(d->size());
+            }
+        }
+        s += "| ";
+        s += m + " |";
+        for (const DesignVariant& v : present) {
+            const ByDesign* d = of(m, v);
+            s += d == nullptr           ? std::string(" - |")
+                 : median(*d) == lowest ? format(" **%.3f** |", median(*d))
+                                        : format(" %.3f |", median(*d));
+        }
+        s += "\n";
+    }
+    if (counts.size() > 1) {
+        s += "\nThe missions and methods do not all have the same number of designs (from " +
+             std::to_string(*counts.begin()) + " to " + std::to_string(*counts.rbegin()) + ").\n";
+    }
+    const std::vector<Comparison> all = comparisonData();
+    if (all.empty()) {
+        return s;
+    }
+    const std::string mine = results_.label(*ours());
+    s += "\nEach cell: the Hodges-Lehmann shift of " + mine +
+         "'s L2 minus the other's over the designs of the same seed (negative: lower), its 95 % interval, "
+         "and the paired Wilcoxon signed-rank p, Holm-adjusted over the missions (bold below 0.05); pooled: "
+         "every pair of every mission in one test, its p unadjusted.\n\n| mission |";
+    rule = "| --- |";
+    for (const Comparison& c : all) {
+        s += " ";
+        s += mine + " against " + results_.label(c.other) + " |";
+        rule += " ---: |";
+    }
+    s += "\n";
+    s += rule + "\n";
+    const auto cell = [](const WilcoxonResult& w, const std::string& p) {
+        return format(" %.3f [%.3f, %.3f], ", w.pseudoMedian, w.shiftLow, w.shiftHigh) + p + " |";
+    };
+    for (const std::string& m : missions) {
+        s += "| ";
+        s += m + " |";
+        for (const Comparison& c : all) {
+            const auto r = std::find_if(c.rows.begin(), c.rows.end(),
+                                        [&m](const Comparison::Row& row) { return row.mission == m; });
+            s += r == c.rows.end() ? std::string(" - |")
+                                   : cell(r->w, format(r->holm < 0.05 ? "**%.3f**" : "%.3f", r->holm));
+        }
+        s += "\n";
+    }
+    s += "| pooled |";
+    for (const Comparison& c : all) {
+        s += c.pooled ? cell(*c.pooled, "p " + format("%.2g", c.pooled->pValue)) : std::string(" - |");
+    }
+    s += "\n| lower (significantly) |";
+    for (const Comparison& c : all) {
+        s += format(" %zu of %zu (%zu) |", c.medians(true), c.rows.size(), c.significant(true).size());
+    }
+    return s + "\n";
 }
 
 std::string ExperimentReport::costTable() const {

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "core/experiment/ResultsTable.h"
+#include "core/tuning/Statistics.h"
 
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace dtf::core {
 
@@ -28,10 +30,33 @@ public:
     std::string costTable() const;
     /// The recommended method's variant in the table (of its most-run budget), if it has one.
     std::optional<DesignVariant> ours() const;
+    /// The median table and the recommended method's comparisons as Markdown tables, for a paper or a
+    /// README: a cell per comparison and mission gives the shift, its interval and the Holm-adjusted p (in
+    /// bold below 0.05), the pooled row its unadjusted p.
+    std::string markdown() const;
 
 private:
     using ByDesign = std::map<int, double>;
+    /// The recommended method against one other variant, over the missions both have.
+    struct Comparison {
+        struct Row {
+            std::string mission;
+            std::size_t pairs;
+            WilcoxonResult w;
+            double holm;         ///< p adjusted over the comparison's missions
+            double mine, theirs; ///< the medians
+        };
+        DesignVariant other;
+        std::vector<Row> rows;
+        std::optional<WilcoxonResult> pooled; ///< every pair of every mission in one test (two or more)
+        std::size_t pooledPairs, pooledBelow;
+        /// The missions where the difference is significant and the recommended method lower (or higher).
+        std::vector<std::string> significant(bool lower) const;
+        /// On how many missions the recommended method's median is lower (or higher).
+        std::size_t medians(bool lower) const;
+    };
     const ByDesign* of(const std::string& mission, const DesignVariant& v) const;
+    std::vector<Comparison> comparisonData() const;
     /// The recommended method against every other, mission by mission.
     std::string comparisons() const;
 

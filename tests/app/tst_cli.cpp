@@ -650,17 +650,20 @@ void TestCli::reportJoinsFolders() {
                           results + QStringLiteral("/warm-start")});
     QVERIFY2(r.exitCode == 0 && r.err.isEmpty(), qPrintable(describe(r)));
     QVERIFY2(r.out.contains(QStringLiteral("DTF-2SO-seq (warm)")) &&
-                 r.out.contains(QStringLiteral("DTF-2SO-seq against DTF-2SO: shift")) &&
+                 r.out.contains(QStringLiteral(" against DTF-2SO: shift")) &&
                  r.out.contains(QStringLiteral("Holm p")),
              qPrintable(r.out));
     QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("# \\d+ designs of \\d+ missions"))),
              qPrintable(r.out));
-    // --csv writes the pooled table's results.csv, its method column naming the variant.
+    // --csv writes the pooled table's results.csv, its method column naming the variant; --markdown the
+    // median table and the comparisons, a row of EA in each.
     QTemporaryDir dir;
     const QString csvFile = dir.filePath(QStringLiteral("ea.csv"));
-    const Run csv = runDtf({QStringLiteral("report"), results + QStringLiteral("/twelve-missions"),
-                            results + QStringLiteral("/warm-start"), QStringLiteral("--missions"),
-                            QStringLiteral("EA"), QStringLiteral("--csv"), csvFile});
+    const QString markdownFile = dir.filePath(QStringLiteral("ea.md"));
+    const Run csv =
+        runDtf({QStringLiteral("report"), results + QStringLiteral("/twelve-missions"),
+                results + QStringLiteral("/warm-start"), QStringLiteral("--missions"), QStringLiteral("EA"),
+                QStringLiteral("--csv"), csvFile, QStringLiteral("--markdown"), markdownFile});
     QVERIFY2(csv.exitCode == 0, qPrintable(describe(csv)));
     const QRegularExpressionMatch designs =
         QRegularExpression(QStringLiteral("# (\\d+) designs of 1 missions")).match(csv.out);
@@ -669,6 +672,13 @@ void TestCli::reportJoinsFolders() {
     QCOMPARE(rows.count(QStringLiteral(",final,")), designs.captured(1).toInt());
     QVERIFY(rows.contains(QStringLiteral("\nEA,2so-seq+warm,1,final,")) &&
             rows.contains(QStringLiteral("\nEA,2so-seq,1,final,")));
+    const QString markdown = readAll(markdownFile);
+    QVERIFY2(
+        markdown.contains(QStringLiteral("| mission | DTF-MO | DTF-2SO | DTF-2SO-seq | DTF-2SO-seq (warm) | "
+                                         "manual |\n| --- | ---: |")) &&
+            markdown.count(QStringLiteral("\n| EA | ")) == 2 &&
+            markdown.contains(QStringLiteral(" against DTF-2SO |")),
+        qPrintable(markdown));
     const Run none = runDtf({QStringLiteral("report"), QStringLiteral(DTF_TESTS_DIR "/data")});
     QCOMPARE(none.exitCode, 2);
 }

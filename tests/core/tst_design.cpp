@@ -905,6 +905,14 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
     QVERIFY2(pooled != std::string::npos && pooled < table.find(seq + " against manual"), table.c_str());
     QVERIFY2(table.substr(pooled, table.find('\n', pooled) - pooled).ends_with("p 0.0017"), table.c_str());
     QVERIFY2(table.find(seq + " against manual") != std::string::npos, table.c_str());
+    // The same as Markdown: DTF-2SO-seq's median in bold on both missions (XY: 0.4 + 0.11 * 5.5 = 1.005),
+    // XY's shift against DTF-2SO with its Holm p in bold, the pooled p, and the count of lower medians.
+    const std::string md = core::ExperimentReport(results).markdown();
+    QVERIFY2(md.find("| XY | 1.550 | **1.005** | 2.000 |") != std::string::npos, md.c_str());
+    QVERIFY2(md.find("| XY | -0.545 [-0.570, -0.520], **0.004** | ") != std::string::npos, md.c_str());
+    QVERIFY2(md.find("| pooled | -0.27") != std::string::npos && md.find("p 0.0017 |") != std::string::npos,
+             md.c_str());
+    QVERIFY2(md.find("| lower (significantly) | 2 of 2 (1) | 2 of 2 (2) |") != std::string::npos, md.c_str());
 }
 
 void TestDesign::costIsWhatTheDesignSimulated_data() {
