@@ -19,10 +19,11 @@
 #
 #   bash scripts/ten-designs.sh STAGE             run (or go on with) a stage, at nice 10
 #   bash scripts/ten-designs.sh --checkpoint      keep every stage's finished designs under bench/results/
-#   bash scripts/ten-designs.sh --collect         the tables and results.csv (bench/results/twelve-missions/
-#                                                 for the twelve, bench/results/ten-designs/ for all) and
-#                                                 the figures (docs/figures/) of what bench/results/ holds,
-#                                                 with the current build (build/release)
+#   bash scripts/ten-designs.sh --collect         the tables (text and Markdown) and results.csv
+#                                                 (bench/results/twelve-missions/ for the twelve,
+#                                                 bench/results/ten-designs/ for all) and the figures
+#                                                 (docs/figures/) of what bench/results/ holds, with the
+#                                                 current build (build/release)
 #
 # Each stage works in build/ten-designs/STAGE[-warm] and starts from what bench/results/ holds, so a new
 # machine goes on where the last one stopped: restore, run, checkpoint, commit.
@@ -64,9 +65,10 @@ if [[ "${1:-}" == "--collect" ]]; then
     # The twelve missions' table and designs with the committed experiment, cold and warm designs in one;
     # every mission, the three beyond the twelve too, in one table beside it.
     build/release/app/dtf report "$r/twelve-missions" "$r/warm-start" --missions "$twelve" \
-        --csv "$r/twelve-missions/results.csv" >"$r/twelve-missions/median-table.txt"
+        --csv "$r/twelve-missions/results.csv" --markdown "$r/twelve-missions/median-table.md" \
+        >"$r/twelve-missions/median-table.txt"
     build/release/app/dtf report "$r/twelve-missions" "$r/warm-start" $([[ -d $r/beyond-twelve ]] && echo "$r/beyond-twelve") \
-        --csv "$tables/results.csv" >"$tables/median-table.txt"
+        --csv "$tables/results.csv" --markdown "$tables/median-table.md" >"$tables/median-table.txt"
     budgets=()
     for b in 4x 10x; do
         [[ -d "$r/budget-$b" ]] && budgets+=("$r/budget-$b")
@@ -96,7 +98,7 @@ if [[ "${1:-}" == "--checkpoint" ]]; then
     exit 0
 fi
 stage=${1:-}
-experiments "$stage" >/dev/null || { sed -n '5,28s/^# \{0,1\}//p' "$0" >&2; exit 2; }
+experiments "$stage" >/dev/null || { sed -n '5,29s/^# \{0,1\}//p' "$0" >&2; exit 2; }
 # Under autogroup scheduling a nice value weighs only within a session, so a run started with setsid (its
 # own session) would take an equal share of the cores from builds beside it: lower the session too.
 if (($(ps -o sid= -p $$) == $$)) && [[ -w /proc/self/autogroup ]]; then echo 10 >/proc/self/autogroup; fi
