@@ -61,22 +61,23 @@ std::function<int()> addReportCommand(CLI::App& dtf) {
         for (const std::string& w : table.warnings()) {
             std::cerr << "dtf report: warning: " << w << "\n";
         }
-        if (!o->csv.empty()) {
-            try {
-                base::AtomicFile::writeAll(o->csv, table.csv());
-            } catch (const std::exception& e) {
-                std::cerr << "dtf report: --csv: " << e.what() << "\n";
-                return 2;
-            }
-        }
         const core::ExperimentReport report(table);
-        if (!o->markdown.empty()) {
-            try {
-                base::AtomicFile::writeAll(o->markdown, report.markdown());
-            } catch (const std::exception& e) {
-                std::cerr << "dtf report: --markdown: " << e.what() << "\n";
-                return 2;
+        // Each file asked for, written whole or not at all.
+        const auto write = [](const std::string& file, const char* option, const auto& text) {
+            if (file.empty()) {
+                return true;
             }
+            try {
+                base::AtomicFile::writeAll(file, text());
+                return true;
+            } catch (const std::exception& e) {
+                std::cerr << "dtf report: " << option << ": " << e.what() << "\n";
+                return false;
+            }
+        };
+        if (!write(o->csv, "--csv", [&] { return table.csv(); }) ||
+            !write(o->markdown, "--markdown", [&] { return report.markdown(); })) {
+            return 2;
         }
         std::cout << report.medianTable() << "\n" << report.costTable();
         std::cout << "# " << table.designs().size() << " designs of " << table.missions().size()
