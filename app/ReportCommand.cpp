@@ -62,7 +62,7 @@ std::function<int()> addReportCommand(CLI::App& dtf) {
             std::cerr << "dtf report: warning: " << w << "\n";
         }
         const core::ExperimentReport report(table);
-        // Each file asked for, written whole or not at all.
+        // Atomically: a report that fails leaves the table that was there, never half of a new one.
         const auto write = [](const std::string& file, const char* option, const auto& text) {
             if (file.empty()) {
                 return true;

@@ -168,7 +168,7 @@ std::string ExperimentReport::medianTable() const {
     return s + comparisons();
 }
 
-std::vector<ExperimentReport::Comparison> ExperimentReport::comparisonData() const {
+std::vector<ExperimentReport::Comparison> ExperimentReport::comparisonsOfOurs() const {
     const std::optional<DesignVariant> mine = ours();
     if (!mine) {
         return {};
@@ -178,8 +178,11 @@ std::vector<ExperimentReport::Comparison> ExperimentReport::comparisonData() con
         if (other == *mine) {
             continue;
         }
-        Comparison c{other, {}, {}, 0, 0};
-        std::vector<double> ps, x, y;
+        Comparison c;
+        c.other = other;
+        std::vector<double> ps;
+        std::vector<std::vector<double>> differences; // a stratum per mission
+        std::size_t below = 0;
         for (const std::string& m : results_.missions()) {
             const ByDesign *a = of(m, *mine), *b = of(m, other);
             if (a == nullptr || b == nullptr) {
@@ -191,11 +194,11 @@ std::vector<ExperimentReport::Comparison> ExperimentReport::comparisonData() con
             }
             c.rows.push_back({m, n, w, 0.0, median(*a), median(*b)});
             ps.push_back(w.pValue);
+            differences.emplace_back();
             for (const auto& [design, v] : *a) {
                 if (const auto it = b->find(design); it != b->end()) {
-                    x.push_back(v);
-                    y.push_back(it->second);
-                    c.pooledBelow += v < it->second ? 1 : 0;
+                    differences.back().push_back(v - it->second);
+                    below += v < it->second ? 1 : 0;
                 }
             }
         }
@@ -206,18 +209,19 @@ std::vector<ExperimentReport::Comparison> ExperimentReport::comparisonData() con
         for (std::size_t k = 0; k < c.rows.size(); ++k) {
             c.rows[k].holm = holm[k];
         }
-        // Every pair of every mission in one test: a small shift common to the missions, which ten pairs
-        // of one mission cannot show, shows here (the differences keep each mission's scale).
+        // The missions together, each ranked on its own: a shift of one direction over the missions, which
+        // ten pairs of one mission cannot show, shows here, and a mission of large L2 weighs no more than
+        // one of small.
         if (c.rows.size() > 1) {
-            c.pooled = wilcoxonPaired(x, y);
-            c.pooledPairs = x.size();
+            c.pooled = signedRankStratified(differences);
+            c.pooledBelow = below;
         }
         out.push_back(std::move(c));
     }
     return out;
 }
 
-std::vector<std::string> ExperimentReport::Comparison::significant(bool lower) const {
+std::vector<std::string> ExperimentReport::Comparison::significantly(bool lower) const {
     std::vector<std::string> missions;
     for (const Row& r : rows) {
         if (r.holm < 0.05 && (r.w.pseudoMedian < 0) == lower) {
@@ -227,18 +231,17 @@ std::vector<std::string> ExperimentReport::Comparison::significant(bool lower) c
     return missions;
 }
 
-std::size_t ExperimentReport::Comparison::medians(bool lower) const {
+std::size_t ExperimentReport::Comparison::missionsWithMedian(bool lower) const {
     return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [lower](const Row& r) {
         return lower ? r.mine < r.theirs : r.mine > r.theirs;
     }));
 }
 
 std::string ExperimentReport::comparisons() const {
-    const std::optional<DesignVariant> mine = ours();
     std::string s;
-    for (const Comparison& c : comparisonData()) {
+    for (const Comparison& c : comparisonsOfOurs()) {
         s += "\n";
-        s += results_.label(*mine) + " against " + results_.label(c.other) +
+        s += results_.label(*ours()) + " against " + results_.label(c.other) +
              ": shift = the Hodges-Lehmann estimate of its L2 minus the other's over the designs of the same "
              "seed (negative: lower), with its 95 % interval; p: the paired Wilcoxon signed-rank test; Holm: "
              "p adjusted over these missions\n";
@@ -260,17 +263,18 @@ std::string ExperimentReport::comparisons() const {
             }
             return list.empty() ? list : list + ")";
         };
-        const std::vector<std::string> lowerSig = c.significant(true), higherSig = c.significant(false);
+        const std::vector<std::string> lower = c.significantly(true), higher = c.significantly(false);
         s += format("median lower on %zu of %zu missions, significantly (Holm p < 0.05) on %zu",
-                    c.medians(true), c.rows.size(), lowerSig.size()) +
-             listed(lowerSig) +
-             format("; median higher on %zu, significantly on %zu", c.medians(false), higherSig.size()) +
-             listed(higherSig) + "\n";
+                    c.missionsWithMedian(true), c.rows.size(), lower.size()) +
+             listed(lower) +
+             format("; median higher on %zu, significantly on %zu", c.missionsWithMedian(false),
+                    higher.size()) +
+             listed(higher) + "\n";
         if (c.pooled) {
             s += format(
-                "pooled over the %zu missions: %zu pairs, %zu lower; shift %.3f [%.3f, %.3f], p %.2g\n",
-                c.rows.size(), c.pooledPairs, c.pooledBelow, c.pooled->pseudoMedian, c.pooled->shiftLow,
-                c.pooled->shiftHigh, c.pooled->pValue);
+                "all %zu missions in one test (signed-rank, stratified by mission): %zu pairs, %zu lower, "
+                "p %.2g (not adjusted)\n",
+                c.rows.size(), c.pooled->pairs, c.pooledBelow, c.pooled->pValue);
         }
     }
     return s;
@@ -311,16 +315,22 @@ std::string ExperimentReport::markdown() const {
     if (counts.size() > 1) {
         s += "\nThe missions and methods do not all have the same number of designs (from " +
              std::to_string(*counts.begin()) + " to " + std::to_string(*counts.rbegin()) + ").\n";
+    } else if (counts.size() == 1) {
+        s += "\nEvery median over " + std::to_string(*counts.begin()) + " designs.\n";
     }
-    const std::vector<Comparison> all = comparisonData();
+    const std::vector<Comparison> all = comparisonsOfOurs();
     if (all.empty()) {
         return s;
     }
     const std::string mine = results_.label(*ours());
     s += "\nEach cell: the Hodges-Lehmann shift of " + mine +
          "'s L2 minus the other's over the designs of the same seed (negative: lower), its 95 % interval, "
-         "and the paired Wilcoxon signed-rank p, Holm-adjusted over the missions (bold below 0.05); pooled: "
-         "every pair of every mission in one test, its p unadjusted.\n\n| mission |";
+         "and the paired Wilcoxon signed-rank p, Holm-adjusted over the missions (bold below 0.05). All "
+         "missions: the signed-rank test stratified by mission (each mission's pairs ranked on their own), "
+         "its p not adjusted. Lower, higher: on how many missions " +
+         mine +
+         "'s median is lower (higher) than the other's, and in brackets on how many significantly.\n\n| "
+         "mission |";
     rule = "| --- |";
     for (const Comparison& c : all) {
         s += " ";
@@ -329,27 +339,34 @@ std::string ExperimentReport::markdown() const {
     }
     s += "\n";
     s += rule + "\n";
-    const auto cell = [](const WilcoxonResult& w, const std::string& p) {
-        return format(" %.3f [%.3f, %.3f], ", w.pseudoMedian, w.shiftLow, w.shiftHigh) + p + " |";
-    };
     for (const std::string& m : missions) {
         s += "| ";
         s += m + " |";
         for (const Comparison& c : all) {
             const auto r = std::find_if(c.rows.begin(), c.rows.end(),
                                         [&m](const Comparison::Row& row) { return row.mission == m; });
-            s += r == c.rows.end() ? std::string(" - |")
-                                   : cell(r->w, format(r->holm < 0.05 ? "**%.3f**" : "%.3f", r->holm));
+            s += r == c.rows.end()
+                     ? std::string(" - |")
+                     : format(" %.3f [%.3f, %.3f], ", r->w.pseudoMedian, r->w.shiftLow, r->w.shiftHigh) +
+                           format(r->holm < 0.05 ? "**%.4f**" : "%.4f", r->holm) + " |";
         }
         s += "\n";
     }
-    s += "| pooled |";
+    s += "| all missions |";
     for (const Comparison& c : all) {
-        s += c.pooled ? cell(*c.pooled, "p " + format("%.2g", c.pooled->pValue)) : std::string(" - |");
+        s += c.pooled ? format(" %zu of %zu pairs lower, p %.2g |", c.pooledBelow, c.pooled->pairs,
+                               c.pooled->pValue)
+                      : std::string(" - |");
     }
-    s += "\n| lower (significantly) |";
+    s += "\n| lower |";
     for (const Comparison& c : all) {
-        s += format(" %zu of %zu (%zu) |", c.medians(true), c.rows.size(), c.significant(true).size());
+        s += format(" %zu of %zu (%zu) |", c.missionsWithMedian(true), c.rows.size(),
+                    c.significantly(true).size());
+    }
+    s += "\n| higher |";
+    for (const Comparison& c : all) {
+        s += format(" %zu of %zu (%zu) |", c.missionsWithMedian(false), c.rows.size(),
+                    c.significantly(false).size());
     }
     return s + "\n";
 }

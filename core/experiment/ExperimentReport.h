@@ -32,7 +32,8 @@ public:
     std::optional<DesignVariant> ours() const;
     /// The median table and the recommended method's comparisons as Markdown tables, for a paper or a
     /// README: a cell per comparison and mission gives the shift, its interval and the Holm-adjusted p (in
-    /// bold below 0.05), the pooled row its unadjusted p.
+    /// bold below 0.05); a row gives the missions' stratified test, rows the counts of lower and higher
+    /// medians.
     std::string markdown() const;
 
 private:
@@ -41,22 +42,24 @@ private:
     struct Comparison {
         struct Row {
             std::string mission;
-            std::size_t pairs;
+            std::size_t pairs = 0;
             WilcoxonResult w;
-            double holm;         ///< p adjusted over the comparison's missions
-            double mine, theirs; ///< the medians
+            double holm = 1.0;               ///< p adjusted over the comparison's missions
+            double mine = 0.0, theirs = 0.0; ///< the medians
         };
         DesignVariant other;
         std::vector<Row> rows;
-        std::optional<WilcoxonResult> pooled; ///< every pair of every mission in one test (two or more)
-        std::size_t pooledPairs, pooledBelow;
+        /// The missions' pairs in one test, stratified by mission (two missions or more).
+        std::optional<StratifiedSignedRankResult> pooled;
+        std::size_t pooledBelow = 0; ///< of its pairs, those where the recommended method is lower
         /// The missions where the difference is significant and the recommended method lower (or higher).
-        std::vector<std::string> significant(bool lower) const;
+        std::vector<std::string> significantly(bool lower) const;
         /// On how many missions the recommended method's median is lower (or higher).
-        std::size_t medians(bool lower) const;
+        std::size_t missionsWithMedian(bool lower) const;
     };
     const ByDesign* of(const std::string& mission, const DesignVariant& v) const;
-    std::vector<Comparison> comparisonData() const;
+    /// The recommended method against every other variant present, as comparisons() prints them.
+    std::vector<Comparison> comparisonsOfOurs() const;
     /// The recommended method against every other, mission by mission.
     std::string comparisons() const;
 

@@ -130,6 +130,47 @@ double signedRankCdf(int n, double v) {
     }
     return cumulative / total;
 }
+/// The signed-rank statistic of differences: V (the sum of the ranks of the positive ones among the
+/// magnitudes of the non-zero ones), how many are non-zero, and their ties' t^3 - t sum.
+struct SignedRanks {
+    double v = 0.0;
+    int n = 0;
+    double ties = 0.0;
+};
+SignedRanks signedRanks(std::span<const double> differences) {
+    std::vector<double> magnitudes;
+    std::vector<bool> positive;
+    for (double v : differences) {
+        if (v != 0.0) {
+            magnitudes.push_back(std::abs(v));
+            positive.push_back(v > 0.0);
+        }
+    }
+    SignedRanks out;
+    out.n = static_cast<int>(magnitudes.size());
+    const std::vector<double> r = ranks(magnitudes);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        out.v += positive[i] ? r[i] : 0.0;
+    }
+    out.ties = tieSum(magnitudes);
+    return out;
+}
+
+/// The null variance of V for n non-zero differences with the given ties (R's wilcox.test).
+double signedRankVariance(int n, double ties) {
+    return n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - ties / 48.0;
+}
+
+/// Two-sided p of a centred statistic z0 of standard deviation sigma, with R's continuity correction.
+double normalTwoSided(double z0, double sigma) {
+    if (sigma == 0.0) {
+        return 1.0;
+    }
+    const double correction = z0 > 0.0 ? 0.5 : (z0 < 0.0 ? -0.5 : 0.0);
+    const boost::math::normal normal;
+    return std::min(
+        1.0, 2.0 * boost::math::cdf(boost::math::complement(normal, std::abs((z0 - correction) / sigma))));
+}
 } // namespace
 
 WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double> y, double confidence) {
@@ -152,29 +193,15 @@ WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double>
     WilcoxonResult out;
     out.pseudoMedian = m % 2 ? walsh[m / 2] : 0.5 * (walsh[m / 2 - 1] + walsh[m / 2]);
 
-    std::vector<double> d;
-    for (double v : all) {
-        if (v != 0.0) {
-            d.push_back(v);
-        }
-    }
-    const bool zeros = d.size() != all.size();
-    const int n = static_cast<int>(d.size());
+    const SignedRanks sr = signedRanks(all);
+    const int n = sr.n;
     if (n == 0) {
         out.pValue = 1.0;
         return out;
     }
-    std::vector<double> magnitudes;
-    for (double v : d) {
-        magnitudes.push_back(std::abs(v));
-    }
-    const std::vector<double> r = ranks(magnitudes);
-    for (int i = 0; i < n; ++i) {
-        if (d[static_cast<std::size_t>(i)] > 0.0) {
-            out.statistic += r[static_cast<std::size_t>(i)];
-        }
-    }
-    const double ties = tieSum(magnitudes);
+    const bool zeros = static_cast<std::size_t>(n) != all.size();
+    out.statistic = sr.v;
+    const double ties = sr.ties;
     out.exact = n < 50 && ties == 0.0 && !zeros;
     // The interval of the shift: the qu-th smallest and the qu-th largest Walsh average (1-based), qu the
     // lower alpha/2 quantile of the signed-rank distribution (R: qsignrank, at least 1).
@@ -207,16 +234,21 @@ WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double>
         return out;
     }
     // Normal approximation with continuity and tie corrections, as R.
-    const double z0 = out.statistic - n * (n + 1) / 4.0;
-    const double sigma = std::sqrt(n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - ties / 48.0);
-    if (sigma == 0.0) {
-        out.pValue = 1.0;
-        return out;
+    out.pValue = normalTwoSided(out.statistic - n * (n + 1) / 4.0, std::sqrt(signedRankVariance(n, ties)));
+    return out;
+}
+
+StratifiedSignedRankResult signedRankStratified(std::span<const std::vector<double>> differences) {
+    StratifiedSignedRankResult out;
+    double variance = 0.0;
+    for (const std::vector<double>& stratum : differences) {
+        const SignedRanks sr = signedRanks(stratum);
+        out.statistic += sr.v;
+        out.expected += sr.n * (sr.n + 1) / 4.0;
+        variance += signedRankVariance(sr.n, sr.ties);
+        out.pairs += stratum.size();
     }
-    const double correction = z0 > 0.0 ? 0.5 : (z0 < 0.0 ? -0.5 : 0.0);
-    const double z = (z0 - correction) / sigma;
-    const boost::math::normal normal;
-    out.pValue = std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(normal, std::abs(z))));
+    out.pValue = normalTwoSided(out.statistic - out.expected, std::sqrt(variance));
     return out;
 }
 

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -53,6 +54,19 @@ struct WilcoxonResult {
 /// The paired Wilcoxon signed-rank test of x against y, as R's wilcox.test(x, y, paired = TRUE,
 /// conf.int = TRUE, conf.level = confidence).
 WilcoxonResult wilcoxonPaired(std::span<const double> x, std::span<const double> y, double confidence = 0.95);
+
+/// The signed-rank test stratified over samples of paired differences (x - y), for a shift of one
+/// direction over strata of different scales (missions, say): each stratum's differences are ranked on
+/// their own, and the sum of the strata's V is compared with the sum of their null means and variances
+/// (normal approximation, each stratum's tie correction, R's continuity correction). A stratum of large
+/// differences weighs no more than one of small ones, as it would if all were ranked together.
+struct StratifiedSignedRankResult {
+    double statistic = 0.0; ///< the sum of the strata's V
+    double expected = 0.0;  ///< its mean under no shift
+    std::size_t pairs = 0;
+    double pValue = 1.0; ///< two-sided
+};
+StratifiedSignedRankResult signedRankStratified(std::span<const std::vector<double>> differences);
 
 /// Holm's step-down adjustment of p-values for testing them all at once, as R's p.adjust(p, "holm"): the
 /// i-th smallest of m is multiplied by m - i + 1, and no adjusted p is below one of a smaller p. A result

@@ -649,10 +649,12 @@ void TestCli::reportJoinsFolders() {
     const Run r = runDtf({QStringLiteral("report"), results + QStringLiteral("/twelve-missions"),
                           results + QStringLiteral("/warm-start")});
     QVERIFY2(r.exitCode == 0 && r.err.isEmpty(), qPrintable(describe(r)));
-    QVERIFY2(r.out.contains(QStringLiteral("DTF-2SO-seq (warm)")) &&
-                 r.out.contains(QStringLiteral(" against DTF-2SO: shift")) &&
-                 r.out.contains(QStringLiteral("Holm p")),
-             qPrintable(r.out));
+    QVERIFY2(
+        r.out.contains(QStringLiteral("DTF-2SO-seq (warm)")) &&
+            r.out.contains(QStringLiteral(" against DTF-2SO: shift")) &&
+            r.out.contains(QStringLiteral("Holm p")) &&
+            r.out.contains(QStringLiteral(" missions in one test (signed-rank, stratified by mission): ")),
+        qPrintable(r.out));
     QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("# \\d+ designs of \\d+ missions"))),
              qPrintable(r.out));
     // --csv writes the pooled table's results.csv, its method column naming the variant; --markdown the
@@ -677,8 +679,16 @@ void TestCli::reportJoinsFolders() {
         markdown.contains(QStringLiteral("| mission | DTF-MO | DTF-2SO | DTF-2SO-seq | DTF-2SO-seq (warm) | "
                                          "manual |\n| --- | ---: |")) &&
             markdown.count(QStringLiteral("\n| EA | ")) == 2 &&
-            markdown.contains(QStringLiteral(" against DTF-2SO |")),
+            markdown.contains(QStringLiteral(" against DTF-2SO |")) &&
+            markdown.contains(QStringLiteral("\n| all missions | - | - | - | - |\n")),
         qPrintable(markdown));
+    QVERIFY2(!csv.out.contains(QStringLiteral("missions in one test")), qPrintable(csv.out)); // one mission
+    // A file that cannot be written: an error naming the option.
+    const Run unwritable =
+        runDtf({QStringLiteral("report"), results + QStringLiteral("/warm-start"),
+                QStringLiteral("--markdown"), dir.filePath(QStringLiteral("no/such/dir.md"))});
+    QCOMPARE(unwritable.exitCode, 2);
+    QVERIFY2(unwritable.err.contains(QStringLiteral("--markdown: ")), qPrintable(describe(unwritable)));
     const Run none = runDtf({QStringLiteral("report"), QStringLiteral(DTF_TESTS_DIR "/data")});
     QCOMPARE(none.exitCode, 2);
 }

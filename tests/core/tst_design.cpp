@@ -842,7 +842,8 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
     // Ten designs per method on two missions. On XY DTF-2SO-seq is below DTF-2SO in every pair: the exact
     // two-sided p of 10 pairs all one way is 2 / 2^10, 0.0039 once Holm-adjusted over the two missions. On
     // YX its median is lower too, but the pairs differ by alternating signs: not significant. Six designs
-    // all one way (2 / 2^6 = 0.031) would not be significant over two missions: 0.0625.
+    // all one way (2 / 2^6 = 0.031) would not be significant over two missions: 0.0625. The manual baseline
+    // ran on XY only, so its column and comparison have a gap.
     // DTF-2SO-seq's designs are made as the program recommends them (warm-started or not), so that the
     // comparisons of the recommended method are the ones printed.
     const core::RecommendedMethod recommended = core::recommendedMethod();
@@ -862,7 +863,6 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
         add("XY", "manual", n, 2.0);
         add("YX", "2so", n, 1.0);
         add("YX", "2so-seq", n, 1.0 + (n % 2 ? 0.01 * n : -0.011 * n));
-        add("YX", "manual", n, 3.0);
     }
     // Written in today's format (the one with a warm start per design), DTF-2SO-seq's set as recommended.
     nlohmann::json today = ResultsTable::fromJson(r, "results.json").json();
@@ -882,7 +882,7 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
     QVERIFY2(yx.find(seq + " DTF-2SO") != std::string::npos && yx.find("significant") == std::string::npos,
              table.c_str());
     QVERIFY2(table.find(seq + " below DTF-2SO: 2 of 2 missions (XY YX)") != std::string::npos, table.c_str());
-    QVERIFY2(table.find("DTF-2SO below manual: 2 of 2 missions (XY YX)") != std::string::npos, table.c_str());
+    QVERIFY2(table.find("DTF-2SO below manual: 1 of 1 missions (XY)") != std::string::npos, table.c_str());
     QVERIFY2(table.find("DTF-MO below") == std::string::npos, table.c_str()); // no DTF-MO designs
     // The recommended method against each other one: the differences of XY are -0.6 + 0.01 n, their
     // Hodges-Lehmann shift -0.545, its interval [-0.570, -0.520]; significant over the two missions, and
@@ -897,22 +897,41 @@ void TestDesign::medianTableNamesTheLowestAndItsSignificance() {
         table.find("median lower on 2 of 2 missions, significantly (Holm p < 0.05) on 1 (XY); median higher "
                    "on 0, significantly on 0") != std::string::npos,
         table.c_str());
-    // Pooled over both missions, the 20 differences have no ties; the positive ones (YX's odd designs) hold
-    // the ranks 1, 3, 5, 7 and 9: V = 25, whose exact two-sided p over 20 pairs is 0.0017; the
-    // Hodges-Lehmann estimate of the 210 Walsh averages is -0.2755.
-    const std::size_t pooled =
-        table.find("pooled over the 2 missions: 20 pairs, 15 lower; shift -0.27", against);
-    QVERIFY2(pooled != std::string::npos && pooled < table.find(seq + " against manual"), table.c_str());
-    QVERIFY2(table.substr(pooled, table.find('\n', pooled) - pooled).ends_with("p 0.0017"), table.c_str());
-    QVERIFY2(table.find(seq + " against manual") != std::string::npos, table.c_str());
-    // The same as Markdown: DTF-2SO-seq's median in bold on both missions (XY: 0.4 + 0.11 * 5.5 = 1.005),
-    // XY's shift against DTF-2SO with its Holm p in bold, the pooled p, and the count of lower medians.
+    // Both missions in one test, each ranked on its own: XY's V = 0 and YX's (its positive differences, the
+    // odd designs, hold the ranks 1, 3, 5, 7 and 9) 25, against 27.5 each; the variance 2 * 10 * 11 * 21 /
+    // 24 = 192.5, z = (55 - 25 - 0.5) / sqrt(192.5) = 2.126, two-sided p 0.0335. Against manual, one
+    // mission only: no such test.
+    const std::size_t both = table.find(
+        "all 2 missions in one test (signed-rank, stratified by mission): 20 pairs, 15 lower, p 0.033 (not "
+        "adjusted)\n",
+        against);
+    const std::size_t manual = table.find(seq + " against manual");
+    QVERIFY2(both != std::string::npos && manual != std::string::npos && both < manual, table.c_str());
+    QVERIFY2(table.find("missions in one test", manual) == std::string::npos, table.c_str());
+    // The same as Markdown: DTF-2SO-seq's median in bold on both missions (XY: 0.4 + 0.11 * 5.5 = 1.005,
+    // YX: (0.978 + 1.01) / 2 = 0.994), a gap where manual did not run; XY's shift against DTF-2SO with its
+    // Holm p in bold, against manual (differences -1.6 + 0.11 n: the shift -0.995, the interval from the 9th
+    // smallest to the 9th largest of the 55 Walsh averages) with its p over one mission, 2 / 2^10; the test
+    // of both missions and
+    // the counts of lower and higher medians.
     const std::string md = core::ExperimentReport(results).markdown();
-    QVERIFY2(md.find("| XY | 1.550 | **1.005** | 2.000 |") != std::string::npos, md.c_str());
-    QVERIFY2(md.find("| XY | -0.545 [-0.570, -0.520], **0.004** | ") != std::string::npos, md.c_str());
-    QVERIFY2(md.find("| pooled | -0.27") != std::string::npos && md.find("p 0.0017 |") != std::string::npos,
+    QVERIFY2(md.find("| XY | 1.550 | **1.005** | 2.000 |\n| YX | 1.000 | **0.994** | - |\n") !=
+                 std::string::npos,
              md.c_str());
-    QVERIFY2(md.find("| lower (significantly) | 2 of 2 (1) | 2 of 2 (2) |") != std::string::npos, md.c_str());
+    QVERIFY2(
+        md.find("| XY | -0.545 [-0.570, -0.520], **0.0039** | -0.995 [-1.270, -0.720], **0.0020** |\n") !=
+            std::string::npos,
+        md.c_str());
+    const std::string yxShift =
+        md.substr(md.rfind("| YX | "), md.find('\n', md.rfind("| YX | ")) - md.rfind("| YX | "));
+    QVERIFY2(md.find("| YX | ") != md.rfind("| YX | ") && yxShift.ends_with(" | - |") &&
+                 yxShift.find("**") == std::string::npos,
+             md.c_str());
+    QVERIFY2(md.find("| all missions | 15 of 20 pairs lower, p 0.033 | - |\n") != std::string::npos,
+             md.c_str());
+    QVERIFY2(md.find("| lower | 2 of 2 (1) | 1 of 1 (1) |\n| higher | 0 of 2 (0) | 0 of 1 (0) |\n") !=
+                 std::string::npos,
+             md.c_str());
 }
 
 void TestDesign::costIsWhatTheDesignSimulated_data() {

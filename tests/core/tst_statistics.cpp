@@ -35,6 +35,7 @@ private slots:
     void wilcoxonNormalApproximation();
     void shiftInterval();
     void holmAdjustment();
+    void stratifiedSignedRank();
 };
 
 void TestStatistics::ranksWithTies() {
@@ -168,6 +169,40 @@ void TestStatistics::shiftInterval() {
     QCOMPARE(t.shiftLow, 3.0);  // the 9th of the 55 Walsh averages (i + j) / 2 of 1..10
     QCOMPARE(t.shiftHigh, 8.0); // the 47th
     QCOMPARE(t.confidence, 1.0 - 50.0 / 1024.0);
+}
+
+void TestStatistics::stratifiedSignedRank() {
+    // One stratum: the normal approximation of the paired test, the same p (the tie example above).
+    const std::vector<std::vector<double>> one{{1, 2, 2, 3, 3, -2}};
+    const StratifiedSignedRankResult a = signedRankStratified(one);
+    QCOMPARE(a.statistic, 18.0);
+    QCOMPARE(a.expected, 10.5);
+    QCOMPARE(a.pairs, std::size_t{6});
+    QVERIFY2(std::abs(a.pValue - 0.1367026) < 5e-7, qPrintable(QString::number(a.pValue, 'g', 10)));
+    // Two strata of five positive differences each: V = 15 + 15 against 7.5 + 7.5, variance 2 * 5 * 6 * 11
+    // / 24 = 27.5, z = (30 - 15 - 0.5) / sqrt(27.5), two-sided p = 0.0056916.
+    std::vector<std::vector<double>> two{{0.1, 0.2, 0.3, 0.4, 0.5}, {1, 2, 3, 4, 5}};
+    const StratifiedSignedRankResult b = signedRankStratified(two);
+    QCOMPARE(b.statistic, 30.0);
+    QVERIFY2(std::abs(b.pValue - 0.0056916) < 5e-7, qPrintable(QString::number(b.pValue, 'g', 10)));
+    // Each stratum ranked on its own: scaling one changes nothing, where ranking all together would let
+    // the larger stratum's signs decide. Here the small stratum turns negative: pooled, its ranks are the
+    // five smallest (V = 40 of 55, exact p 0.2324); stratified, the strata cancel (V = 15 against 15, p 1).
+    for (double& d : two[0]) {
+        d = -d;
+    }
+    const StratifiedSignedRankResult c = signedRankStratified(two);
+    QCOMPARE(c.statistic, 15.0);
+    QCOMPARE(c.pValue, 1.0);
+    std::vector<double> pooled = two[0];
+    pooled.insert(pooled.end(), two[1].begin(), two[1].end());
+    const WilcoxonResult all = wilcoxonPaired(pooled, std::vector<double>(pooled.size(), 0.0));
+    QCOMPARE(all.statistic, 40.0);
+    QVERIFY2(std::abs(all.pValue - 0.232421875) < 1e-9, qPrintable(QString::number(all.pValue, 'g', 10)));
+    for (double& d : two[1]) {
+        d *= 1000.0;
+    }
+    QCOMPARE(signedRankStratified(two).pValue, c.pValue);
 }
 
 void TestStatistics::holmAdjustment() {
