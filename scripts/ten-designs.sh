@@ -11,10 +11,10 @@
 #            (bench/results/twelve-missions: seeds 1 to 6 are there)
 #   warm     the twelve missions, seeds 1 to 10 of DTF-2SO-seq warm-started
 #            (bench/results/warm-start: seeds 1 to 6 of EA, BA, CD and AB are there)
-#   beyond   missions AD, CE and DB, seeds 1 to 10 of DTF-2SO, DTF-2SO-seq (cold and warm) and manual
-#            (bench/results/beyond-twelve, bench/results/warm-start)
+#   beyond   missions AD, CE and DB, seeds 1 to 10 of DTF-2SO, of our method (DTF-2SO-seq warm-started)
+#            and of manual (bench/results/beyond-twelve, bench/results/warm-start)
 #   budget   EA and BA at 4 times the race budget (10,000 experiments a race), seeds 1 to 4 of DTF-2SO
-#            and DTF-2SO-seq (cold and warm) (bench/results/budget-4x, budget-4x-warm)
+#            and of our method (bench/results/budget-4x, budget-4x-warm)
 #   budget10 the same at 10 times (25,000): bench/results/budget-10x, budget-10x-warm
 #
 #   bash scripts/ten-designs.sh STAGE             run (or go on with) a stage, at nice 10
@@ -39,10 +39,10 @@ experiments() {
     twelve) echo "twelve-missions twelve --designs 10 --methods mo,2so,2so-seq,manual" ;;
     warm) echo "warm-start warm --designs 10 --methods 2so-seq --warm-start" ;;
     beyond) echo "warm-start warm --designs 10 --methods 2so-seq --warm-start --missions AD,CE,DB"
-            echo "beyond-twelve beyond --designs 10 --methods 2so,2so-seq,manual --missions AD,CE,DB" ;;
-    budget) echo "budget-4x budget-4x --designs 4 --methods 2so,2so-seq --missions EA,BA --budget 10000"
+            echo "beyond-twelve beyond --designs 10 --methods 2so,manual --missions AD,CE,DB" ;;
+    budget) echo "budget-4x budget-4x --designs 4 --methods 2so --missions EA,BA --budget 10000"
             echo "budget-4x-warm budget-4x-warm --designs 4 --methods 2so-seq --warm-start --missions EA,BA --budget 10000" ;;
-    budget10) echo "budget-10x budget-10x --designs 4 --methods 2so,2so-seq --missions EA,BA --budget 25000"
+    budget10) echo "budget-10x budget-10x --designs 4 --methods 2so --missions EA,BA --budget 25000"
               echo "budget-10x-warm budget-10x-warm --designs 4 --methods 2so-seq --warm-start --missions EA,BA --budget 25000" ;;
     *) return 1 ;;
     esac
