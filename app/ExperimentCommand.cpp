@@ -5,6 +5,7 @@
 #include "app/Cluster.h"
 #include "app/SlotReport.h"
 #include "app/TerminalProgress.h"
+#include "core/design/DesignMethod.h"
 #include "core/experiment/ExperimentArchive.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/experiment/ExperimentReport.h"
@@ -217,8 +218,16 @@ std::function<int()> addExperimentCommand(CLI::App& dtf) {
                     "the slots, so that none is idle)")
         ->check(CLI::Range(1, 1 << 20));
     cmd->add_option("--out", o->out, "The experiment folder (created; rerun to continue)")->required();
-    cmd->add_flag("--warm-start", o->warmStart,
-                  "Every racing method's designs warm-started (dtf design --warm-start)");
+    cmd->add_flag(
+        "--warm-start", o->warmStart,
+        std::string("Every racing method's designs warm-started (dtf design --warm-start); off, the "
+                    "methods race as the paper's irace did") +
+            (core::recommendedMethod().warmStart
+                 ? ", so the recommended method (" +
+                       std::string(core::methodKey(core::recommendedMethod().method)) +
+                       " warm-started) takes an experiment folder of its own, joined to the others "
+                       "by dtf report"
+                 : ""));
     cmd->add_flag("--report", o->report,
                   "Print the median table of the designs finished so far and exit, running nothing");
     auto* archive =

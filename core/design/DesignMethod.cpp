@@ -45,7 +45,10 @@ const std::vector<DesignMethod>& allMethods() {
 }
 
 RecommendedMethod recommendedMethod() {
-    return {DesignMethod::TwoSoSeq, false};
+    // Chosen on the twelve missions, ten designs each (README, "Results on the twelve missions"):
+    // warm-started DTF-2SO-seq has the lowest median on 10 of 12 and is below cold DTF-2SO-seq over the
+    // missions together.
+    return {DesignMethod::TwoSoSeq, true};
 }
 
 bool designsPerSubMission(DesignMethod m) {
