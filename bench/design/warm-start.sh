@@ -3,8 +3,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 #
 # Does a warm start help? Six warm-started DTF-2SO-seq designs of the quick protocol on each of MISSIONS,
-# against the cold designs of the same seeds in the twelve-mission experiment COLD
-# (scripts/twelve-missions.sh), paired by mission and seed (dtf_bench_paired). About 25 minutes a mission
+# against the cold designs of the same seeds in the twelve-mission experiment COLD (an experiment folder:
+# bench/results/twelve-missions put back with dtf experiment --restore), paired by mission and seed
+# (dtf_bench_paired). About 25 minutes a mission
 # on 2 cores; rerunning continues a killed run, from the designs kept in bench/results/warm-start/ on a new
 # machine (--checkpoint keeps them there). Writes bench/results/warm-start.txt.
 #
