@@ -6,11 +6,13 @@
 #include "app/SlotReport.h"
 #include "app/TerminalProgress.h"
 #include "core/design/DesignMethod.h"
+#include "core/design/RunFolder.h"
 #include "core/experiment/ExperimentArchive.h"
 #include "core/experiment/ExperimentProtocol.h"
 #include "core/experiment/ExperimentReport.h"
 #include "core/mission/MissionFile.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -122,11 +124,24 @@ int experiment(const ExperimentOptions& o) {
         std::cerr << "dtf experiment: " << e.what() << "\n";
         return 2;
     }
+    // Of this command's designs, how many are finished, and the folder's others (of missions or seeds it
+    // did not ask for) apart: the tables print every finished design in the folder.
+    const auto done = [&](const ResultsTable& results) {
+        const std::size_t mine = static_cast<std::size_t>(
+            std::count_if(protocol->entries().begin(), protocol->entries().end(),
+                          [](const auto& e) { return core::RunFolder(e.folder).finished(); }));
+        std::string s = "# " + std::to_string(mine) + " of " + std::to_string(protocol->entries().size()) +
+                        " designs done";
+        if (results.designs().size() > mine) {
+            s += " (and " + std::to_string(results.designs().size() - mine) +
+                 " other finished designs in the folder, in the tables)";
+        }
+        return s;
+    };
     if (o.report) { // what is finished so far, writing nothing; a run working on the folder goes on
         const ResultsTable results = ExperimentProtocol::results(o.out, missionsDir);
         printTables(results);
-        std::cout << "# " << results.designs().size() << " of " << protocol->entries().size()
-                  << " designs done\n";
+        std::cout << done(results) << "\n";
         return 0;
     }
     protocol->setThreads(o.threads);
@@ -177,9 +192,8 @@ int experiment(const ExperimentOptions& o) {
     const ResultsTable results = ExperimentProtocol::results(o.out, missionsDir);
     printTables(results);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "# " << results.designs().size() << " of " << protocol->entries().size() << " designs done ("
-              << base::formatDuration(seconds) << " this run); results in " << o.out << "/results.json and "
-              << o.out << "/results.csv\n";
+    std::cout << done(results) << "; " << base::formatDuration(seconds) << " this run; results in " << o.out
+              << "/results.json and " << o.out << "/results.csv\n";
     if (protocol->usage().slotCount > 0 && protocol->usage().wallSeconds > 0.0) {
         std::cout << slotReport(protocol->usage(), processCpuSeconds() - cpuStart, seconds) << "\n";
     }

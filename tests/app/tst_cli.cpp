@@ -1549,6 +1549,17 @@ void TestCli::experimentSmokeOnOneMission() {
     QVERIFY2(r0.exitCode == 0 && r0.out.contains(QStringLiteral("# 0 of 3 designs done")),
              qPrintable(describe(r0)));
     QVERIFY(!QFileInfo::exists(none));
+    // Asked for a mission the folder has no designs of, --report counts this command's designs apart from
+    // the folder's others, which its tables still show.
+    QVERIFY(QFile::copy(dir.filePath(QStringLiteral("missions/DE.json")),
+                        dir.filePath(QStringLiteral("missions/XX.json"))));
+    QStringList other = args;
+    other.replace(other.indexOf(QStringLiteral("DE")), QStringLiteral("XX"));
+    const Run r1 = runDtf(other << QStringLiteral("--report"));
+    QVERIFY2(r1.exitCode == 0 &&
+                 r1.out.contains(QStringLiteral(
+                     "# 0 of 3 designs done (and 3 other finished designs in the folder, in the tables)")),
+             qPrintable(describe(r1)));
     // Its finished designs kept without their race logs (--archive) and put back into a new folder
     // (--restore) are the same experiment: nothing left to run, the same results and tables. The missions
     // folder given as the repository's scripts give it keeps this machine's folders out of the archive.
