@@ -24,8 +24,8 @@ double median(const ByDesign& byDesign) {
     return base::median(std::move(v));
 }
 
-/// The paired test over the design numbers both sides have (designs of one number share their seed).
-std::pair<std::size_t, WilcoxonResult> paired(const ByDesign& a, const ByDesign& b) {
+/// The L2 of the design numbers both sides have (designs of one number share their seed), side by side.
+std::pair<std::vector<double>, std::vector<double>> pairsOf(const ByDesign& a, const ByDesign& b) {
     std::vector<double> x, y;
     for (const auto& [design, v] : a) {
         if (const auto it = b.find(design); it != b.end()) {
@@ -33,6 +33,12 @@ std::pair<std::size_t, WilcoxonResult> paired(const ByDesign& a, const ByDesign&
             y.push_back(it->second);
         }
     }
+    return {x, y};
+}
+
+/// The paired test over those designs.
+std::pair<std::size_t, WilcoxonResult> paired(const ByDesign& a, const ByDesign& b) {
+    const auto [x, y] = pairsOf(a, b);
     return {x.size(), x.empty() ? WilcoxonResult{} : wilcoxonPaired(x, y)};
 }
 
@@ -188,18 +194,17 @@ std::vector<ExperimentReport::Comparison> ExperimentReport::comparisonsOfOurs() 
             if (a == nullptr || b == nullptr) {
                 continue;
             }
-            const auto [n, w] = paired(*a, *b);
-            if (n == 0) {
+            const auto [x, y] = pairsOf(*a, *b);
+            if (x.empty()) {
                 continue;
             }
-            c.rows.push_back({m, n, w, 0.0, median(*a), median(*b)});
+            const WilcoxonResult w = wilcoxonPaired(x, y);
+            c.rows.push_back({m, x.size(), w, 0.0, median(*a), median(*b)});
             ps.push_back(w.pValue);
             differences.emplace_back();
-            for (const auto& [design, v] : *a) {
-                if (const auto it = b->find(design); it != b->end()) {
-                    differences.back().push_back(v - it->second);
-                    below += v < it->second ? 1 : 0;
-                }
+            for (std::size_t k = 0; k < x.size(); ++k) {
+                differences.back().push_back(x[k] - y[k]);
+                below += x[k] < y[k] ? 1 : 0;
             }
         }
         if (c.rows.empty()) {
