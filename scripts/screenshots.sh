@@ -25,6 +25,8 @@ QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/d
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --runs
 # A mission of one's own: the arena editor on missions/examples/WG.json, and the replay of a smoke design on it.
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --own-mission
+# The design settings as a first start shows them (the recommended method chosen).
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --first-start
 # The replays of EA and BA in the twelve-mission experiment, its designs in the run list, and the question
 # about unsaved edits, when it is here.
 if [[ -d "$twelve/runs" ]]; then

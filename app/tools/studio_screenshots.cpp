@@ -7,8 +7,9 @@
 // saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
 // scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in the twelve-mission
 // experiment. With --own-mission: the arena editor on missions/examples/WG.json, and the replay of a smoke
-// design made on it in the run panel. With --run-list RUNS (a copy of the twelve-mission experiment's runs):
-// the run list filtered and sorted, and a design evaluated on 100 seeds, at 1280x800 and 1600x1000.
+// design made on it in the run panel. With --first-start: the design settings of a first start. With
+// --run-list RUNS (a copy of the twelve-mission experiment's runs): the run list filtered and sorted, and a
+// design evaluated on 100 seeds, at 1280x800 and 1600x1000.
 #include "core/control/ControllerFile.h"
 #include "core/design/DemonstrationDesign.h"
 #include "core/design/DesignMethod.h"
@@ -248,8 +249,10 @@ int main(int argc, char** argv) {
     const bool committedOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--committed");
     const bool runListOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--run-list");
     if (argc != 2 && argc != 3 && !replaysOnly && !committedOnly && !runListOnly) {
-        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs | "
-                             "--own-mission | --replays EXPERIMENT | --committed RUNS | --run-list RUNS]\n");
+        std::fprintf(
+            stderr,
+            "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs | "
+            "--own-mission | --first-start | --replays EXPERIMENT | --committed RUNS | --run-list RUNS]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
@@ -275,6 +278,11 @@ int main(int argc, char** argv) {
     }
     if (argc == 3 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--own-mission")) {
         return ownMission(window, out) ? 0 : 1;
+    }
+    if (argc == 3 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--first-start")) {
+        // The design settings as a first start shows them: the recommended method chosen, as it races.
+        window.showTab(1);
+        return shoot(window, out.filePath(QStringLiteral("runs-first-start.png"))) ? 0 : 1;
     }
     if (committedOnly) {
         // The committed designs listed as they are (mission, state, score, seeds), and the question a

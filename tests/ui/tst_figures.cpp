@@ -20,6 +20,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFontMetrics>
 #include <QImage>
 #include <QRegularExpression>
 #include <QSvgRenderer>
@@ -451,6 +452,18 @@ private slots:
         QCOMPARE(plot.graph(0)->data()->size(), 2);         // L2
         QCOMPARE(plot.graph(2)->data()->at(1)->value, 3.0); // d2
         QCOMPARE(plot.csv().count('\n'), 3);
+        // The whole y label where it fits upright, a short one where the axis is too short for it.
+        const QString full = QStringLiteral("distance in feature space");
+        plot.resize(600, 400);
+        plot.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&plot));
+        plot.replot();
+        QCOMPARE(plot.yAxis->label(), full);
+        plot.resize(600, 140);
+        plot.replot();
+        QCOMPARE(plot.yAxis->label(), QStringLiteral("distance"));
+        QVERIFY(QFontMetrics(plot.yAxis->labelFont()).horizontalAdvance(full) >
+                plot.yAxis->axisRect()->height());
     }
 
     void pdfHasAPrintPageOfItsOwn() {

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/plots/ConvergencePlot.h"
 
+#include <QFontMetrics>
+
 #include <algorithm>
 
 namespace dtf::ui {
@@ -22,6 +24,14 @@ ConvergencePlot::ConvergencePlot(QWidget* parent) : Figure(parent) {
     t2_ = graph(tr("margin t₂"), QColor(255, 127, 14), Qt::DashLine, QCPScatterStyle::ssCross);
     xAxis->setLabel(tr("apprenticeship iteration"));
     yAxis->setLabel(tr("distance in feature space"));
+    // The run panel's strip is too short for the whole label upright (it was cut at both ends): there the
+    // axis says "distance", the legend's names say of what.
+    connect(this, &QCustomPlot::afterLayout, this, [this] {
+        const QString full = tr("distance in feature space");
+        const int room = yAxis->axisRect()->height();
+        yAxis->setLabel(QFontMetrics(yAxis->labelFont()).horizontalAdvance(full) <= room ? full
+                                                                                         : tr("distance"));
+    });
     // The legend beside the axes: the lines may be anywhere.
     legend->setVisible(true);
     legend->setFont(QFont(font().family(), 8));
