@@ -27,9 +27,11 @@ QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/d
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --own-mission
 # The design settings as a first start shows them (the recommended method chosen).
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --first-start
-# The replays of EA and BA in the twelve-mission experiment, its designs in the run list, and the question
-# about unsaved edits, when it is here.
+# The replays of EA and BA in the twelve-mission experiment (our method's from the warm-started designs),
+# its designs in the run list, and the question about unsaved edits, when it is here.
 if [[ -d "$twelve/runs" ]]; then
-    QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --replays "$twelve"
+    warm=${WARM:-bench/results/warm-start}
+    QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --replays "$twelve" \
+        $([[ -d "$warm/runs" ]] && echo "$warm")
     QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1400x900x24" ./build/release/app/dtf-studio-screenshots docs --committed "$twelve/runs"
 fi

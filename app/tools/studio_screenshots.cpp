@@ -5,9 +5,10 @@
 // opens the real window on the bundled mission AB, puts it in the states a user would (editing, a smoke
 // design mid-run, its replay at 60 s, its state diagram, the figures of the smoke experiment EXPERIMENT), and
 // saves what the screen shows (QScreen::grabWindow: the display server's pixels, so run it under Xvfb:
-// scripts/screenshots.sh). With --replays EXPERIMENT: only the replays of EA and BA in the twelve-mission
-// experiment. With --own-mission: the arena editor on missions/examples/WG.json, and the replay of a smoke
-// design made on it in the run panel. With --first-start: the design settings of a first start. With
+// scripts/screenshots.sh). With --replays EXPERIMENT [WARM]: only the replays of EA and BA in the
+// twelve-mission experiment (with WARM, the warm-started designs of our method for DTF-2SO-seq's). With
+// --own-mission: the arena editor on missions/examples/WG.json, and the replay of a smoke design made on it
+// in the run panel. With --first-start: the design settings of a first start. With
 // --run-list RUNS (a copy of the twelve-mission experiment's runs): the run list filtered and sorted, and a
 // design evaluated on 100 seeds, at 1280x800 and 1600x1000.
 #include "core/control/ControllerFile.h"
@@ -63,18 +64,31 @@ bool shoot(QWidget& w, const QString& path) {
 
 /// The replays of the twelve-mission experiment's missions EA and BA: for each method the design of median L2
 /// in EXPERIMENT, replayed on seed 1 in the replay view, at 60 s (the walls turn blue) and at 120 s; one
-/// image per mission, the methods side by side, each panel the screen's pixels of the replay view.
-bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experiment) {
+/// image per mission, the methods side by side, each panel the screen's pixels of the replay view. With
+/// WARM (the warm-started designs' experiment), its DTF-2SO-seq, the recommended method, takes the place
+/// of the cold one.
+bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experiment, const QString& warm) {
     bool ok = true;
-    const QStringList methods{QStringLiteral("mo"), QStringLiteral("2so"), QStringLiteral("2so-seq"),
-                              QStringLiteral("manual")};
+    struct Column {
+        QString method, experiment, label;
+    };
+    const auto label = [](const char* key) {
+        return QString::fromUtf8(dtf::core::methodLabel(*dtf::core::methodFromKey(key)).data());
+    };
+    std::vector<Column> columns{{QStringLiteral("mo"), experiment, label("mo")},
+                                {QStringLiteral("2so"), experiment, label("2so")},
+                                {QStringLiteral("2so-seq"), experiment, label("2so-seq")},
+                                {QStringLiteral("manual"), experiment, label("manual")}};
+    if (!warm.isEmpty()) {
+        columns[2] = {QStringLiteral("2so-seq"), warm, label("2so-seq") + QStringLiteral(" (warm)")};
+    }
     for (const QString& mission : {QStringLiteral("EA"), QStringLiteral("BA")}) {
         std::vector<std::vector<QPixmap>> panels(2); // at 60 s, at 120 s
         QStringList labels;
-        for (const QString& method : methods) {
+        for (const auto& [method, root, name] : columns) {
             // The median design: the middle one (the lower middle of an even count) by fresh-seed L2.
             std::vector<std::pair<double, QString>> designs;
-            const QDir dir(experiment + QStringLiteral("/runs/%1/%2").arg(mission, method));
+            const QDir dir(root + QStringLiteral("/runs/%1/%2").arg(mission, method));
             for (const QString& d : dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
                 try {
                     const auto r = dtf::core::RunFolder(dir.filePath(d).toStdString()).result();
@@ -94,10 +108,7 @@ bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experi
             dtf::ui::ReplayView* replay = window.replayView();
             replay->setTrails(true);
             labels << QStringLiteral("%1, %2 (median of %3): L2 %4, replay seed 1")
-                          .arg(QString::fromUtf8(
-                                   dtf::core::methodLabel(*dtf::core::methodFromKey(method.toStdString()))
-                                       .data()),
-                               QFileInfo(folder).fileName())
+                          .arg(name, QFileInfo(folder).fileName())
                           .arg(designs.size())
                           .arg(l2, 0, 'f', 2);
             for (int k = 0; k < 2; ++k) {
@@ -245,14 +256,14 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("DTF Studio screenshots"));
     QStandardPaths::setTestModeEnabled(true); // none of the user's settings or recovery files
     QSettings().clear();                      // and the same first start every time
-    const bool replaysOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--replays");
+    const bool replaysOnly =
+        (argc == 4 || argc == 5) && QString::fromLocal8Bit(argv[2]) == QLatin1String("--replays");
     const bool committedOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--committed");
     const bool runListOnly = argc == 4 && QString::fromLocal8Bit(argv[2]) == QLatin1String("--run-list");
     if (argc != 2 && argc != 3 && !replaysOnly && !committedOnly && !runListOnly) {
-        std::fprintf(
-            stderr,
-            "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs | "
-            "--own-mission | --first-start | --replays EXPERIMENT | --committed RUNS | --run-list RUNS]\n");
+        std::fprintf(stderr, "usage: dtf-studio-screenshots FOLDER [EXPERIMENT | --controllers | --runs | "
+                             "--own-mission | --first-start | --replays EXPERIMENT [WARM] | --committed RUNS "
+                             "| --run-list RUNS]\n");
         return 2;
     }
     const QDir out(QString::fromLocal8Bit(argv[1]));
@@ -271,7 +282,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     if (replaysOnly) {
-        return replays(window, out, QString::fromLocal8Bit(argv[3])) ? 0 : 1;
+        return replays(window, out, QString::fromLocal8Bit(argv[3]),
+                       argc == 5 ? QString::fromLocal8Bit(argv[4]) : QString())
+                   ? 0
+                   : 1;
     }
     if (runListOnly) {
         return runList(window, out, QString::fromLocal8Bit(argv[3])) ? 0 : 1;
