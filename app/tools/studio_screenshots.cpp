@@ -69,23 +69,16 @@ bool shoot(QWidget& w, const QString& path) {
 /// of the cold one.
 bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experiment, const QString& warm) {
     bool ok = true;
-    struct Column {
-        QString method, experiment, label;
-    };
-    const auto label = [](const char* key) {
-        return QString::fromUtf8(dtf::core::methodLabel(*dtf::core::methodFromKey(key)).data());
-    };
-    std::vector<Column> columns{{QStringLiteral("mo"), experiment, label("mo")},
-                                {QStringLiteral("2so"), experiment, label("2so")},
-                                {QStringLiteral("2so-seq"), experiment, label("2so-seq")},
-                                {QStringLiteral("manual"), experiment, label("manual")}};
-    if (!warm.isEmpty()) {
-        columns[2] = {QStringLiteral("2so-seq"), warm, label("2so-seq") + QStringLiteral(" (warm)")};
-    }
+    // Each column: a method's designs, and the experiment they are in.
+    const std::vector<std::pair<QString, QString>> columns{
+        {QStringLiteral("mo"), experiment},
+        {QStringLiteral("2so"), experiment},
+        {QStringLiteral("2so-seq"), warm.isEmpty() ? experiment : warm},
+        {QStringLiteral("manual"), experiment}};
     for (const QString& mission : {QStringLiteral("EA"), QStringLiteral("BA")}) {
         std::vector<std::vector<QPixmap>> panels(2); // at 60 s, at 120 s
         QStringList labels;
-        for (const auto& [method, root, name] : columns) {
+        for (const auto& [method, root] : columns) {
             // The median design: the middle one (the lower middle of an even count) by fresh-seed L2.
             std::vector<std::pair<double, QString>> designs;
             const QDir dir(root + QStringLiteral("/runs/%1/%2").arg(mission, method));
@@ -107,8 +100,11 @@ bool replays(dtf::ui::MainWindow& window, const QDir& out, const QString& experi
             window.showTab(2);
             dtf::ui::ReplayView* replay = window.replayView();
             replay->setTrails(true);
+            const dtf::core::DesignSettings settings = dtf::core::RunFolder(folder.toStdString()).settings();
             labels << QStringLiteral("%1, %2 (median of %3): L2 %4, replay seed 1")
-                          .arg(name, QFileInfo(folder).fileName())
+                          .arg(QString::fromStdString(
+                                   dtf::core::methodLabel(settings.method, settings.warmStart)),
+                               QFileInfo(folder).fileName())
                           .arg(designs.size())
                           .arg(l2, 0, 'f', 2);
             for (int k = 0; k < 2; ++k) {

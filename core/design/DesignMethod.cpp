@@ -29,6 +29,14 @@ std::string_view methodLabel(DesignMethod m) {
     return kNames[static_cast<std::size_t>(m)].label;
 }
 
+std::string methodLabel(DesignMethod m, bool warmStart) {
+    std::string s(methodLabel(m));
+    if (warmStart) {
+        s += " (warm)";
+    }
+    return s;
+}
+
 std::optional<DesignMethod> methodFromKey(std::string_view key) {
     for (const Names& n : kNames) {
         if (n.key == key) {

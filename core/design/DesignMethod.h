@@ -24,6 +24,8 @@ enum class DesignMethod {
 std::string_view methodKey(DesignMethod m);
 /// The paper's name: "DTF-MO", "DTF-2SO", "DTF-MO-rank", "manual"; ours: "DTF-2SO-seq".
 std::string_view methodLabel(DesignMethod m);
+/// The same, warm-started ones marked: "DTF-2SO-seq (warm)".
+std::string methodLabel(DesignMethod m, bool warmStart);
 std::optional<DesignMethod> methodFromKey(std::string_view key);
 /// Every method, in the order tables list them.
 const std::vector<DesignMethod>& allMethods();

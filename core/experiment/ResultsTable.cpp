@@ -511,10 +511,7 @@ bool ResultsTable::severalBudgets() const {
 }
 
 std::string ResultsTable::label(const DesignVariant& v) const {
-    std::string s(methodLabel(v.method));
-    if (v.warmStart) {
-        s += " (warm)";
-    }
+    std::string s = methodLabel(v.method, v.warmStart);
     if (v.method != DesignMethod::Manual && severalBudgets()) {
         // 25000 as 25,000 (built digit by digit: GCC 12 warns falsely on std::string::insert here).
         const std::string digits = std::to_string(v.budget.experimentsPerRace);

@@ -53,11 +53,7 @@ BudgetCurve::BudgetCurve(const core::ResultsTable& results, const std::string& m
     double top = 0.0, low = 1e18, high = 0.0;
     for (const auto& [method, points] : curves) {
         QCPGraph* g = addGraph();
-        std::string name(core::methodLabel(method.method));
-        if (method.warmStart) {
-            name += " (warm)";
-        }
-        g->setName(QString::fromStdString(name));
+        g->setName(QString::fromStdString(core::methodLabel(method.method, method.warmStart)));
         const QColor c = variantColour(method);
         g->setPen(QPen(c, 2.0));
         g->setScatterStyle(QCPScatterStyle(variantMarker(method), c, 8));

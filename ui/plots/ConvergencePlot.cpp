@@ -23,11 +23,11 @@ ConvergencePlot::ConvergencePlot(QWidget* parent) : Figure(parent) {
     t1_ = graph(tr("margin t₁"), QColor(31, 119, 180), Qt::DashLine, QCPScatterStyle::ssCross);
     t2_ = graph(tr("margin t₂"), QColor(255, 127, 14), Qt::DashLine, QCPScatterStyle::ssCross);
     xAxis->setLabel(tr("apprenticeship iteration"));
-    yAxis->setLabel(tr("distance in feature space"));
     // The run panel's strip is too short for the whole label upright (it was cut at both ends): there the
-    // axis says "distance", the legend's names say of what.
-    connect(this, &QCustomPlot::afterLayout, this, [this] {
-        const QString full = tr("distance in feature space");
+    // axis says "distance", the legend's names say of what. Chosen after each layout, from the axis's height.
+    const QString full = tr("distance in feature space");
+    yAxis->setLabel(full);
+    connect(this, &QCustomPlot::afterLayout, this, [this, full] {
         const int room = yAxis->axisRect()->height();
         yAxis->setLabel(QFontMetrics(yAxis->labelFont()).horizontalAdvance(full) <= room ? full
                                                                                          : tr("distance"));
